@@ -1,0 +1,20 @@
+//! KayakErgometer: simulation of paddling on a kayak ergometer with a sliding footrest-seat
+//! trolley and an air brake (Begon & Sardain, "Simulation of Paddling on Ergometer").
+//!
+//! Three steps, as in the paper:
+//! 1. inverse kinematics: the seven kinematic tasks (paddle middle, paddle azimuth and
+//!    elevation, pelvis and thorax rotation) give the 22 joint angles of the paddler with their
+//!    exact velocities and accelerations ([`ik`]);
+//! 2. forward dynamics: the trolley surge and the air-brake shaft, with the freewheel mode
+//!    switches located as events ([`ergometer`], [`integrator`]);
+//! 3. inverse dynamics: contact forces and joint torques ([`inverse_dynamics`]).
+//!
+//! The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
+#![deny(unsafe_code)]
+
+pub mod error;
+pub mod motion;
+pub mod params;
+
+pub use error::SimError;
+pub use params::Params;

@@ -1,0 +1,650 @@
+//! Model parameters: every number of DESIGN sections 3–8, with its default and its validation.
+//!
+//! All values are SI (m, kg, s, rad, N, N·m). Angles are stored in rad even where the design
+//! document quotes degrees. Each group is a plain serde struct so that a parameter set can be
+//! written to and read from `resources/` and the command line; `Params::validate` refuses an
+//! invalid set with an error naming the parameter (by its public FMU name) and the reason.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::SimError;
+
+/// Number of paddler degrees of freedom q1..q22.
+pub const N_PADDLER: usize = 22;
+
+/// Public names of q1..q22 (DESIGN §9), in model order.
+pub const JOINT_NAMES: [&str; N_PADDLER] = [
+    "pelvisRotation",
+    "hipFlexionRight",
+    "hipAbductionRight",
+    "kneeFlexionRight",
+    "hipFlexionLeft",
+    "hipAbductionLeft",
+    "kneeFlexionLeft",
+    "thoraxFlexion",
+    "thoraxLateralBending",
+    "thoraxRotation",
+    "shoulderFlexionRight",
+    "shoulderAbductionRight",
+    "shoulderRotationRight",
+    "elbowFlexionRight",
+    "forearmPronationRight",
+    "wristFlexionRight",
+    "shoulderFlexionLeft",
+    "shoulderAbductionLeft",
+    "shoulderRotationLeft",
+    "elbowFlexionLeft",
+    "forearmPronationLeft",
+    "wristFlexionLeft",
+];
+
+/// Public names of the seven task signals (DESIGN §5), in task order.
+pub const TASK_NAMES: [&str; 7] = [
+    "task.paddle.x",
+    "task.paddle.y",
+    "task.paddle.z",
+    "task.paddle.azimuth",
+    "task.paddle.elevation",
+    "task.pelvis.rotation",
+    "task.thorax.rotation",
+];
+
+/// Athlete anthropometry inputs (DESIGN §4).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AthleteParams {
+    /// Body mass [kg] (default 75 kg, Begon's thesis p.49).
+    pub mass: f64,
+    /// Stature [m] (default 1.80 m).
+    pub stature: f64,
+    /// Sex used to select the de Leva column (false: male).
+    pub female: bool,
+    /// Segment-length overrides [m]; 0 means "de Leva mean length scaled by stature".
+    pub lengths: SegmentLengths,
+}
+
+/// Segment lengths [m]; a value of 0 selects the scaled de Leva length.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct SegmentLengths {
+    /// Head, VERT–MIDG.
+    pub head: f64,
+    /// Upper trunk, SUPR–XYPH.
+    pub upper_trunk: f64,
+    /// Middle trunk, XYPH–OMPH.
+    pub middle_trunk: f64,
+    /// Lower trunk (pelvis), OMPH–MIDH.
+    pub lower_trunk: f64,
+    /// Upper arm, SJC–EJC.
+    pub upper_arm: f64,
+    /// Forearm, EJC–WJC.
+    pub forearm: f64,
+    /// Hand, WJC–MET3.
+    pub hand: f64,
+    /// Thigh, HJC–KJC.
+    pub thigh: f64,
+    /// Shank, KJC–LMAL (knee to ankle joint centre).
+    pub shank: f64,
+    /// Foot, HEEL–TTIP.
+    pub foot: f64,
+}
+
+/// Reference geometry of the paddler, paddle, trolley and ropes (DESIGN §3), all *estimated*
+/// unless noted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GeometryParams {
+    /// Half distance between the hip joint centres [m] (pelvis frame y).
+    pub hip_half_width: f64,
+    /// Height of the lumbar joint above the mid-hip point [m] (pelvis frame z).
+    pub lumbar_height: f64,
+    /// Half distance between the shoulder joint centres [m] (thorax frame y).
+    pub shoulder_half_width: f64,
+    /// Height of the shoulder joint centres above the lumbar joint [m] (thorax frame z).
+    pub shoulder_height: f64,
+    /// Height of the neck base (head's MIDG point) above the shoulder line [m].
+    pub neck_height: f64,
+    /// Seat contact point S below the mid-hip point [m] (pelvis frame z, negative down).
+    pub seat_z: f64,
+    /// Footrest: ankle joint centre x in T [m].
+    pub footrest_x: f64,
+    /// Footrest: ankle joint centre |y| in T [m].
+    pub footrest_half_width: f64,
+    /// Footrest: ankle joint centre z in T [m].
+    pub footrest_z: f64,
+    /// Heel position relative to the ankle joint centre along the foot's long axis [m]
+    /// (negative: behind the ankle), used to place the foot's centre of mass.
+    pub heel_x: f64,
+    /// Heel position below the ankle joint centre [m] (negative: below).
+    pub heel_z: f64,
+    /// Paddle tip-to-tip length [m] (1.645 m, Begon's thesis Tab 2.1).
+    pub paddle_length: f64,
+    /// Distance of each grip from the paddle middle [m].
+    pub grip_half_spacing: f64,
+    /// Offset of the paddle shaft from the hand's long axis towards the palm [m].
+    pub grip_palm_offset: f64,
+    /// Paddle mass [kg], split evenly between the two half-paddles (uniform rods).
+    pub paddle_mass: f64,
+    /// Rope guide (pulley exit) point x in W [m].
+    pub rope_guide_x: f64,
+    /// Rope guide |y| in W [m] (right guide at -y).
+    pub rope_guide_half_width: f64,
+    /// Rope guide z in W [m].
+    pub rope_guide_z: f64,
+    /// Trolley mass [kg].
+    pub trolley_mass: f64,
+    /// Rail travel: lowest trolley position [m] (a warning is reported outside).
+    pub rail_min: f64,
+    /// Rail travel: highest trolley position [m].
+    pub rail_max: f64,
+}
+
+/// Which task source drives the inverse kinematics (DESIGN §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TaskSource {
+    /// Fourier series of eq. 2 with the coefficients of `TaskParams::coefficients`.
+    Fourier = 0,
+    /// Seven values (and derivatives) supplied by the caller at every instant.
+    External = 1,
+}
+
+/// Kinematic task parameters (DESIGN §5).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TaskParams {
+    /// Task source selector.
+    pub source: TaskSource,
+    /// Stroke rate [strokes/min]; one cycle (right + left stroke) lasts 120 / rate seconds.
+    pub stroke_rate: f64,
+    /// Fourier coefficients c1..c5 of eq. 2 for the seven tasks, in `TASK_NAMES` order
+    /// (m for the paddle position, rad for the angles).
+    pub coefficients: [[f64; 5]; 7],
+}
+
+/// Joint range of one paddler DoF [rad].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct JointRange {
+    /// Lower limit [rad].
+    pub min: f64,
+    /// Upper limit [rad].
+    pub max: f64,
+}
+
+/// Inverse-kinematics settings (DESIGN §6).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IkParams {
+    /// Damping λ of the damped pseudo-inverse [-] (relative to the Jacobian's scale, m).
+    pub damping: f64,
+    /// Convergence tolerance on the task residual [m] and on the projected gradient [-].
+    pub tolerance: f64,
+    /// Maximum iterations per solve.
+    pub max_iterations: u32,
+    /// A converged joint step beyond this, relative to the warm-start prediction, is counted
+    /// as a branch jump (fold) [rad].
+    pub jump_threshold: f64,
+    /// Joint ranges of q1..q22 (DESIGN §6 defaults).
+    pub ranges: [JointRange; N_PADDLER],
+}
+
+/// Ergometer parameters (DESIGN §7).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ErgometerParams {
+    /// Bungee eq. 4 coefficient a1 [N/m].
+    pub bungee_a1: f64,
+    /// Bungee coefficient a2 [N/m²].
+    pub bungee_a2: f64,
+    /// Bungee coefficient a3 [N/m³].
+    pub bungee_a3: f64,
+    /// Coulomb rail friction F_c [N] (0: the paper's frictionless model).
+    pub friction_coulomb: f64,
+    /// Viscous rail friction c [N·s/m].
+    pub friction_viscous: f64,
+    /// Coulomb regularisation speed v_s [m/s].
+    pub friction_speed: f64,
+    /// Return-cord torque eq. 8, first Gaussian amplitude k1 [N·m].
+    pub cord_k1: f64,
+    /// First Gaussian centre n1 [turns].
+    pub cord_n1: f64,
+    /// First Gaussian width w1 [turns].
+    pub cord_w1: f64,
+    /// Second Gaussian amplitude k2 [N·m].
+    pub cord_k2: f64,
+    /// Second Gaussian centre n2 [turns].
+    pub cord_n2: f64,
+    /// Second Gaussian width w2 [turns].
+    pub cord_w2: f64,
+    /// Cord turns on each pulley at t = 0 [turns].
+    pub cord_initial_turns: f64,
+    /// Air-brake torque eq. 9, p0 [N·m] (negative: resisting).
+    pub brake_p0: f64,
+    /// Air-brake torque p1 [N·m·s].
+    pub brake_p1: f64,
+    /// Air-brake torque p2 [N·m·s²].
+    pub brake_p2: f64,
+    /// Flywheel + fan inertia about the shaft I29 [kg·m²].
+    pub shaft_inertia: f64,
+    /// Inertia of each rope pulley I30 = I31 [kg·m²].
+    pub pulley_inertia: f64,
+    /// Radius of each rope pulley R30 = R31 [m].
+    pub pulley_radius: f64,
+}
+
+/// Initial state (DESIGN §7).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct InitialParams {
+    /// Trolley position q26 at t = 0 [m].
+    pub trolley_position: f64,
+    /// Trolley velocity at t = 0 [m/s].
+    pub trolley_velocity: f64,
+    /// Shaft angle q29 at t = 0 [rad].
+    pub shaft_angle: f64,
+    /// Requested shaft speed ω0 at t = 0 [rad/s]; the consistent start raises it to the
+    /// fastest paying-out pulley.
+    pub shaft_speed: f64,
+}
+
+/// Integrator settings (DESIGN §7).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverParams {
+    /// Relative and absolute local error tolerance of the embedded Runge–Kutta method [-].
+    pub tolerance: f64,
+    /// Time tolerance of the event location [s].
+    pub event_tolerance: f64,
+    /// Largest internal step [s].
+    pub max_step: f64,
+}
+
+/// Contact-force weights of the weighted pseudo-inverse, eq. 19 (DESIGN §8).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ContactParams {
+    /// Weights of the seat force components x, y, z [-].
+    pub seat: [f64; 3],
+    /// Weights of each foot force's components x, y, z [-].
+    pub foot: [f64; 3],
+}
+
+/// The complete parameter set.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Anthropometry.
+    pub athlete: AthleteParams,
+    /// Geometry.
+    pub geometry: GeometryParams,
+    /// Kinematic tasks.
+    pub task: TaskParams,
+    /// Inverse kinematics.
+    pub ik: IkParams,
+    /// Ergometer.
+    pub ergometer: ErgometerParams,
+    /// Initial state.
+    pub initial: InitialParams,
+    /// Integrator.
+    pub solver: SolverParams,
+    /// Contact weights.
+    pub contact: ContactParams,
+}
+
+const fn deg(x: f64) -> f64 {
+    x * std::f64::consts::PI / 180.0
+}
+
+const fn range_deg(min: f64, max: f64) -> JointRange {
+    JointRange {
+        min: deg(min),
+        max: deg(max),
+    }
+}
+
+/// Default joint ranges of DESIGN §6, q1..q22.
+pub const DEFAULT_RANGES: [JointRange; N_PADDLER] = [
+    range_deg(-35.0, 35.0),  // pelvis rotation
+    range_deg(40.0, 140.0),  // hip flexion R
+    range_deg(-20.0, 45.0),  // hip abduction R
+    range_deg(0.0, 150.0),   // knee flexion R
+    range_deg(40.0, 140.0),  // hip flexion L
+    range_deg(-20.0, 45.0),  // hip abduction L
+    range_deg(0.0, 150.0),   // knee flexion L
+    range_deg(-30.0, 60.0),  // thorax flexion
+    range_deg(-35.0, 35.0),  // thorax lateral bending
+    range_deg(-50.0, 50.0),  // thorax axial rotation
+    range_deg(-50.0, 180.0), // shoulder flexion R
+    range_deg(-30.0, 150.0), // shoulder abduction R
+    range_deg(-90.0, 90.0),  // shoulder internal rotation R
+    range_deg(0.0, 150.0),   // elbow flexion R
+    range_deg(-90.0, 90.0),  // pronation R
+    range_deg(-70.0, 80.0),  // wrist flexion R
+    range_deg(-50.0, 180.0), // shoulder flexion L
+    range_deg(-30.0, 150.0), // shoulder abduction L
+    range_deg(-90.0, 90.0),  // shoulder internal rotation L
+    range_deg(0.0, 150.0),   // elbow flexion L
+    range_deg(-90.0, 90.0),  // pronation L
+    range_deg(-70.0, 80.0),  // wrist flexion L
+];
+
+/// Default Fourier coefficients (DESIGN §5), rows in `TASK_NAMES` order.
+pub const DEFAULT_COEFFICIENTS: [[f64; 5]; 7] = [
+    [0.35, 0.0, 0.0, 0.06, 0.0],  // Px
+    [0.0, 0.0, 0.08, 0.0, 0.0],   // Py
+    [0.42, 0.0, 0.0, 0.04, 0.0],  // Pz
+    [0.0, 0.60, 0.0, 0.0, 0.0],   // azimuth
+    [0.0, -0.20, -0.55, 0.0, 0.0], // elevation
+    [0.0, 0.17, 0.0, 0.0, 0.0],   // pelvis rotation
+    [0.0, 0.35, 0.0, 0.0, 0.0],   // thorax rotation
+];
+
+impl Default for AthleteParams {
+    fn default() -> Self {
+        Self {
+            mass: 75.0,
+            stature: 1.80,
+            female: false,
+            lengths: SegmentLengths::default(),
+        }
+    }
+}
+
+impl Default for GeometryParams {
+    fn default() -> Self {
+        Self {
+            hip_half_width: 0.085,
+            lumbar_height: 0.15,
+            shoulder_half_width: 0.19,
+            shoulder_height: 0.40,
+            neck_height: 0.05,
+            seat_z: -0.08,
+            footrest_x: 0.72,
+            footrest_half_width: 0.12,
+            footrest_z: -0.12,
+            heel_x: -0.05,
+            heel_z: -0.06,
+            paddle_length: 1.645,
+            grip_half_spacing: 0.32,
+            grip_palm_offset: 0.02,
+            paddle_mass: 0.8,
+            rope_guide_x: 2.2,
+            rope_guide_half_width: 0.30,
+            rope_guide_z: -0.05,
+            trolley_mass: 20.0,
+            rail_min: 0.0,
+            rail_max: 1.2,
+        }
+    }
+}
+
+impl Default for TaskParams {
+    fn default() -> Self {
+        Self {
+            source: TaskSource::Fourier,
+            stroke_rate: 92.0,
+            coefficients: DEFAULT_COEFFICIENTS,
+        }
+    }
+}
+
+impl Default for IkParams {
+    fn default() -> Self {
+        Self {
+            damping: 1e-3,
+            tolerance: 1e-12,
+            max_iterations: 60,
+            jump_threshold: 0.15,
+            ranges: DEFAULT_RANGES,
+        }
+    }
+}
+
+impl Default for ErgometerParams {
+    fn default() -> Self {
+        Self {
+            bungee_a1: -300.0,
+            bungee_a2: 0.0,
+            bungee_a3: -50.0,
+            friction_coulomb: 0.0,
+            friction_viscous: 0.0,
+            friction_speed: 0.01,
+            cord_k1: 0.6,
+            cord_n1: 6.0,
+            cord_w1: 4.0,
+            cord_k2: 0.4,
+            cord_n2: 12.0,
+            cord_w2: 6.0,
+            cord_initial_turns: 2.0,
+            brake_p0: -0.05,
+            brake_p1: -1e-3,
+            brake_p2: -2e-3,
+            shaft_inertia: 0.015,
+            pulley_inertia: 2e-4,
+            pulley_radius: 0.035,
+        }
+    }
+}
+
+impl Default for InitialParams {
+    fn default() -> Self {
+        Self {
+            trolley_position: 0.35,
+            trolley_velocity: 0.0,
+            shaft_angle: 0.0,
+            shaft_speed: 0.0,
+        }
+    }
+}
+
+impl Default for SolverParams {
+    fn default() -> Self {
+        Self {
+            tolerance: 1e-6,
+            event_tolerance: 1e-12,
+            max_step: 0.01,
+        }
+    }
+}
+
+impl Default for ContactParams {
+    fn default() -> Self {
+        Self {
+            seat: [100.0, 100.0, 1.0],
+            foot: [1.0, 1.0, 1.0],
+        }
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            athlete: AthleteParams::default(),
+            geometry: GeometryParams::default(),
+            task: TaskParams::default(),
+            ik: IkParams::default(),
+            ergometer: ErgometerParams::default(),
+            initial: InitialParams::default(),
+            solver: SolverParams::default(),
+            contact: ContactParams::default(),
+        }
+    }
+}
+
+fn finite(name: &str, v: f64) -> Result<(), SimError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(SimError::InvalidParameter {
+            name: name.to_string(),
+            reason: format!("must be finite, got {v}"),
+        })
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<(), SimError> {
+    finite(name, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::InvalidParameter {
+            name: name.to_string(),
+            reason: format!("must be > 0, got {v}"),
+        })
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<(), SimError> {
+    finite(name, v)?;
+    if v >= 0.0 {
+        Ok(())
+    } else {
+        Err(SimError::InvalidParameter {
+            name: name.to_string(),
+            reason: format!("must be >= 0, got {v}"),
+        })
+    }
+}
+
+impl Params {
+    /// Checks every parameter; the error names the first invalid one by its public name.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let a = &self.athlete;
+        positive("athlete.mass", a.mass)?;
+        positive("athlete.stature", a.stature)?;
+        let l = &a.lengths;
+        for (name, v) in [
+            ("athlete.length.head", l.head),
+            ("athlete.length.upperTrunk", l.upper_trunk),
+            ("athlete.length.middleTrunk", l.middle_trunk),
+            ("athlete.length.lowerTrunk", l.lower_trunk),
+            ("athlete.length.upperArm", l.upper_arm),
+            ("athlete.length.forearm", l.forearm),
+            ("athlete.length.hand", l.hand),
+            ("athlete.length.thigh", l.thigh),
+            ("athlete.length.shank", l.shank),
+            ("athlete.length.foot", l.foot),
+        ] {
+            non_negative(name, v)?;
+        }
+        let g = &self.geometry;
+        positive("geometry.hipHalfWidth", g.hip_half_width)?;
+        positive("geometry.lumbarHeight", g.lumbar_height)?;
+        positive("geometry.shoulderHalfWidth", g.shoulder_half_width)?;
+        positive("geometry.shoulderHeight", g.shoulder_height)?;
+        non_negative("geometry.neckHeight", g.neck_height)?;
+        finite("geometry.seatZ", g.seat_z)?;
+        finite("geometry.footrest.x", g.footrest_x)?;
+        positive("geometry.footrest.halfWidth", g.footrest_half_width)?;
+        finite("geometry.footrest.z", g.footrest_z)?;
+        finite("geometry.heelX", g.heel_x)?;
+        finite("geometry.heelZ", g.heel_z)?;
+        positive("paddle.length", g.paddle_length)?;
+        positive("paddle.gripHalfSpacing", g.grip_half_spacing)?;
+        if 2.0 * g.grip_half_spacing >= g.paddle_length {
+            return Err(SimError::InvalidParameter {
+                name: "paddle.gripHalfSpacing".into(),
+                reason: "the grips must lie between the paddle tips".into(),
+            });
+        }
+        finite("paddle.gripPalmOffset", g.grip_palm_offset)?;
+        positive("paddle.mass", g.paddle_mass)?;
+        finite("rope.guide.x", g.rope_guide_x)?;
+        non_negative("rope.guide.halfWidth", g.rope_guide_half_width)?;
+        finite("rope.guide.z", g.rope_guide_z)?;
+        positive("trolley.mass", g.trolley_mass)?;
+        finite("trolley.railMin", g.rail_min)?;
+        finite("trolley.railMax", g.rail_max)?;
+        if g.rail_max <= g.rail_min {
+            return Err(SimError::InvalidParameter {
+                name: "trolley.railMax".into(),
+                reason: "must exceed trolley.railMin".into(),
+            });
+        }
+        let t = &self.task;
+        positive("task.strokeRate", t.stroke_rate)?;
+        for (i, row) in t.coefficients.iter().enumerate() {
+            for (k, c) in row.iter().enumerate() {
+                finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
+            }
+        }
+        let ik = &self.ik;
+        non_negative("ik.damping", ik.damping)?;
+        positive("ik.tolerance", ik.tolerance)?;
+        if ik.max_iterations == 0 {
+            return Err(SimError::InvalidParameter {
+                name: "ik.maxIterations".into(),
+                reason: "must be at least 1".into(),
+            });
+        }
+        positive("ik.jumpThreshold", ik.jump_threshold)?;
+        for (i, r) in ik.ranges.iter().enumerate() {
+            finite(&format!("joint.{}.min", JOINT_NAMES[i]), r.min)?;
+            finite(&format!("joint.{}.max", JOINT_NAMES[i]), r.max)?;
+            if r.max <= r.min {
+                return Err(SimError::InvalidParameter {
+                    name: format!("joint.{}.max", JOINT_NAMES[i]),
+                    reason: format!("must exceed joint.{}.min", JOINT_NAMES[i]),
+                });
+            }
+        }
+        let e = &self.ergometer;
+        finite("bungee.a1", e.bungee_a1)?;
+        finite("bungee.a2", e.bungee_a2)?;
+        finite("bungee.a3", e.bungee_a3)?;
+        non_negative("friction.coulomb", e.friction_coulomb)?;
+        non_negative("friction.viscous", e.friction_viscous)?;
+        positive("friction.speed", e.friction_speed)?;
+        finite("cord.k1", e.cord_k1)?;
+        finite("cord.n1", e.cord_n1)?;
+        positive("cord.w1", e.cord_w1)?;
+        finite("cord.k2", e.cord_k2)?;
+        finite("cord.n2", e.cord_n2)?;
+        positive("cord.w2", e.cord_w2)?;
+        finite("cord.initialTurns", e.cord_initial_turns)?;
+        finite("brake.p0", e.brake_p0)?;
+        finite("brake.p1", e.brake_p1)?;
+        finite("brake.p2", e.brake_p2)?;
+        positive("brake.shaft.inertia", e.shaft_inertia)?;
+        positive("brake.pulley.inertia", e.pulley_inertia)?;
+        positive("brake.pulleyRadius", e.pulley_radius)?;
+        let i = &self.initial;
+        finite("initial.trolley.position", i.trolley_position)?;
+        finite("initial.trolley.velocity", i.trolley_velocity)?;
+        finite("initial.shaft.angle", i.shaft_angle)?;
+        non_negative("initial.shaft.speed", i.shaft_speed)?;
+        let s = &self.solver;
+        positive("solver.tolerance", s.tolerance)?;
+        positive("solver.eventTolerance", s.event_tolerance)?;
+        positive("solver.maxStep", s.max_step)?;
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            positive(&format!("contact.seat.weight.{axis}"), self.contact.seat[k])?;
+            positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;
+        }
+        Ok(())
+    }
+
+    /// Duration of one paddling cycle (a right and a left stroke) [s].
+    pub fn cycle_period(&self) -> f64 {
+        120.0 / self.task.stroke_rate
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        Params::default().validate().unwrap();
+    }
+
+    #[test]
+    fn invalid_values_name_the_parameter() {
+        let mut p = Params::default();
+        p.athlete.mass = f64::NAN;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("athlete.mass"), "{e}");
+        let mut p = Params::default();
+        p.ergometer.pulley_radius = 0.0;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("brake.pulleyRadius"), "{e}");
+        let mut p = Params::default();
+        p.ergometer.shaft_inertia = -1.0;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("brake.shaft.inertia"), "{e}");
+        let mut p = Params::default();
+        p.ik.ranges[3].max = p.ik.ranges[3].min;
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("kneeFlexionRight"), "{e}");
+    }
+}
