@@ -12,7 +12,9 @@
 //! The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
 #![deny(unsafe_code)]
 
+pub mod ergometer;
 pub mod error;
+pub mod integrator;
 pub mod motion;
 pub mod params;
 
