@@ -13,10 +13,17 @@
 #![deny(unsafe_code)]
 
 pub mod ergometer;
+#[allow(unsafe_code)]
+pub mod fmi2;
 pub mod error;
 pub mod integrator;
 pub mod motion;
+pub mod outputs;
 pub mod params;
+pub mod simulation;
+pub mod variables;
 
 pub use error::SimError;
+pub use outputs::Outputs;
 pub use params::Params;
+pub use simulation::Simulation;

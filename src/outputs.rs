@@ -1,0 +1,77 @@
+//! Plain-data results of the simulation at one communication point (DESIGN §9).
+//!
+//! Vectors are in the world frame W (x forward towards the air brake, y to the paddler's
+//! left, z up) unless named otherwise. Forces are those acting *on the paddler* (rope on tip,
+//! seat on pelvis, footrest on foot), except `bungee_force` and `friction_force`, which act on
+//! the trolley. Index 0 of two-element arrays is the paddler's right side.
+
+use serde::{Deserialize, Serialize};
+
+use crate::params::N_PADDLER;
+
+/// Number of joint torques reported: q2..q22 (q1 is the unactuated seat rotation, balanced by
+/// the contact forces).
+pub const N_TORQUES: usize = N_PADDLER - 1;
+
+/// Every output of the simulation at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    /// Time [s].
+    pub time: f64,
+    /// Trolley position q26 [m].
+    pub trolley_position: f64,
+    /// Trolley velocity [m/s].
+    pub trolley_velocity: f64,
+    /// Trolley acceleration [m/s²].
+    pub trolley_acceleration: f64,
+    /// Shaft angle q29 [rad].
+    pub shaft_angle: f64,
+    /// Shaft speed ω [rad/s].
+    pub shaft_speed: f64,
+    /// Pulley angles q30, q31 [rad], `[right, left]`.
+    pub pulley_angle: [f64; 2],
+    /// Pulley speeds [rad/s].
+    pub pulley_speed: [f64; 2],
+    /// Brake mode: 0 free, 1 right drives, 2 left drives, 3 shaft stopped.
+    pub brake_mode: i32,
+    /// Number of mode switches since the start.
+    pub event_count: i32,
+    /// Bungee force on the trolley, x [N].
+    pub bungee_force: f64,
+    /// Rail friction force on the trolley, x [N].
+    pub friction_force: f64,
+    /// Rope tensions [N].
+    pub rope_tension: [f64; 2],
+    /// Rope force on each paddle tip, W [N].
+    pub tip_force: [[f64; 3]; 2],
+    /// Seat force on the pelvis at the seat point S, W [N].
+    pub seat_force: [f64; 3],
+    /// Footrest force on each foot at the ankle joint centre, W [N].
+    pub foot_force: [[f64; 3]; 2],
+    /// Paddle-tip positions, W [m].
+    pub tip_position: [[f64; 3]; 2],
+    /// Centre of mass of the paddler and paddle, W [m].
+    pub athlete_com: [f64; 3],
+    /// Joint angles q1..q22 [rad].
+    pub joint_angle: [f64; N_PADDLER],
+    /// Joint velocities [rad/s].
+    pub joint_velocity: [f64; N_PADDLER],
+    /// Joint accelerations [rad/s²].
+    pub joint_acceleration: [f64; N_PADDLER],
+    /// Joint torques of q2..q22 [N·m] (index 0 is q2).
+    pub joint_torque: [f64; N_TORQUES],
+    /// Power delivered by each rope to its pulley, τ_i R φ̇_i [W].
+    pub rope_power: [f64; 2],
+    /// Power dissipated by the air brake, −τ29 ω ≥ 0 [W].
+    pub brake_power: f64,
+    /// Net mechanical power of the joint torques, Σ τ_j q̇_j [W].
+    pub joint_power: f64,
+    /// Norm of the inverse-kinematics task residual [m].
+    pub task_residual: f64,
+    /// True while a rope tension is negative (the taut-rope assumption fails).
+    pub rope_slack: bool,
+    /// True while the seat's vertical force is negative (the unilateral seat would lift off).
+    pub seat_lift: bool,
+    /// Number of inverse-kinematics branch jumps (folds) detected since the start.
+    pub ik_jumps: i32,
+}

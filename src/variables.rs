@@ -1,0 +1,1 @@
+//! The single variable table: value references, names, causality, variability, units.
