@@ -12,15 +12,20 @@
 //! The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
 #![deny(unsafe_code)]
 
+pub mod algorithms;
 pub mod ergometer;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod error;
+pub mod ik;
 pub mod integrator;
+pub mod model;
 pub mod motion;
 pub mod outputs;
 pub mod params;
 pub mod simulation;
+pub mod spatial;
+pub mod tasks;
 pub mod variables;
 
 pub use error::SimError;

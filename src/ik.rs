@@ -1,0 +1,769 @@
+//! Inverse kinematics with two closed loops (DESIGN §6, the paper's section 4).
+//!
+//! q1 and q10 come straight from their tasks.
+//!
+//! **Lower limbs** (square): for each leg the ankle joint centre a(q1, q_hip, q_knee) must sit
+//! at its footrest point F (fixed in T): f(q) = a − F = 0, 3 equations in (hip flexion, hip
+//! abduction, knee flexion), solved by Newton–Raphson with the analytic Jacobian; then
+//!   J q̇ = −J_q1 q̇1,   J q̈ = −(J̇q̇ + J_q1 q̈1)   (J̇q̇ from the bias acceleration recursion).
+//!
+//! **Upper limbs** (redundant): 16 coordinates u = (q1, q8, q9, q10, q11–q22) and 12 task
+//! equations f(u, t) = 0: paddle middle of each half-paddle at P (3 + 3), shaft axis x_s of
+//! each half-paddle along ∓d, written x_s·u1 = x_s·u2 = 0 with (d, u1, u2) the orthonormal
+//! paddle frame (2 + 2), and q1 − q1ᵈ(t) = q10 − q10ᵈ(t) = 0 (2). The secondary task of eq. 3 is
+//! the criterion H(q) = Σᵢ ((qᵢ − q̄ᵢ)/Δqᵢ)² over the 14 free joints (q̄ mid-range, Δq range).
+//! The solution q(t) is the stationary point of H on the task manifold: the KKT conditions
+//!   G(u, λ, t) = [∇H + Jᵀλ; f] = 0,
+//! solved by Newton's method on G with the exact Hessian W = ∇²H + Σₖ λₖ ∇²fₖ (analytic second
+//! derivatives of the kinematics), warm-started from the Taylor prediction of the previous
+//! solution. From a poor start (cold start, after a jump) the paper's damped pseudo-inverse
+//! iteration Δu = J^{+λ}(−f) − γ N (u − ū), N = I − J⁺J, brings the pose near the manifold
+//! first. Differentiating G along the solution gives the exact rates:
+//!   K [u̇; λ̇] = −[(∂ₜJ)ᵀλ; ∂ₜf],     K [ü; λ̈] = −[Ψ′(0); b],     K = [W Jᵀ; J 0],
+//! where b = J̇u̇ + ∂ₜ-terms is the exact task bias (recursion with ü = 0) and
+//! Ψ(s) = W(u + s u̇, λ + s λ̇, t + s) u̇ + J(·)ᵀ λ̇ + ∂ₜJ(·)ᵀ(λ + s λ̇), differentiated by a
+//! central difference (its error, O(h²) ≈ 1e-10 relative, only affects the null-space part of
+//! ü: the task-level identity J ü + J̇ u̇ = ẍ holds to solver precision).
+//!
+//! **Folds**: a converged pose farther than `ik.jump_threshold` from the warm-start prediction
+//! is a branch jump; it is counted and flagged, never hidden.
+//!
+//! **Unreachable tasks**: when the task equations cannot be met the damped iteration returns
+//! the closest pose it reaches, the residual is reported, the rates come from the damped KKT
+//! system (K with −μI in its lower-right block), and everything stays finite.
+
+use nalgebra::{SMatrix, SVector, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::algorithms::jacobian::{direction_hessian, point_hessian};
+use crate::algorithms::kinematics::{
+    forward_accelerations, forward_placements, forward_velocities, point_acceleration,
+    point_position,
+};
+use crate::algorithms::{Data, VecQ};
+use crate::error::SimError;
+use crate::model::{Model, NQ};
+use crate::params::IkParams;
+use crate::tasks::Tasks;
+
+/// Number of upper-body coordinates.
+pub const NU: usize = 16;
+/// Number of upper-body task equations.
+pub const NT: usize = 12;
+/// Size of the KKT system.
+pub const NK: usize = NU + NT;
+/// Model coordinates of the upper-body unknowns, in order.
+pub const UPPER: [usize; NU] = [1, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
+/// Model coordinates of each leg (hip flexion, hip abduction, knee flexion).
+pub const LEGS: [[usize; 3]; 2] = [[2, 3, 4], [5, 6, 7]];
+/// Upper-coordinate indices (into `UPPER`) supporting each hand: q1, q8, q9, q10, the arm.
+const SIDE_COLS: [[usize; 10]; 2] = [
+    [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
+    [0, 1, 2, 3, 10, 11, 12, 13, 14, 15],
+];
+
+type MatK = SMatrix<f64, NK, NK>;
+type VecK = SVector<f64, NK>;
+type MatTU = SMatrix<f64, NT, NU>;
+type MatUU = SMatrix<f64, NU, NU>;
+type VecU = SVector<f64, NU>;
+type VecT = SVector<f64, NT>;
+
+/// Central-difference step of Ψ′(0) [s].
+const PSI_STEP: f64 = 1e-5;
+/// Largest accepted Newton step [rad]; larger steps fall back to the damped iteration.
+const MAX_NEWTON_STEP: f64 = 0.3;
+/// Smallest accepted eigenvalue of the reduced Hessian Zᵀ W Z in a Newton step [-].
+const MIN_CURVATURE: f64 = 1e-3;
+/// Largest damped step [rad].
+const MAX_DAMPED_STEP: f64 = 0.2;
+
+/// The warm start kept between solves (plain data, part of the simulation state).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WarmStart {
+    /// Whether the fields hold a solution.
+    pub valid: bool,
+    /// Time of the solution [s].
+    pub t: f64,
+    /// Configuration (index 0 unused: the trolley is not part of the IK).
+    pub q: [f64; NQ],
+    /// Velocities.
+    pub qd: [f64; NQ],
+    /// Accelerations.
+    pub qdd: [f64; NQ],
+    /// Multipliers of the upper-body task equations.
+    pub lambda: [f64; NT],
+    /// Multiplier rates.
+    pub lambda_d: [f64; NT],
+}
+
+impl Default for WarmStart {
+    fn default() -> Self {
+        Self {
+            valid: false,
+            t: 0.0,
+            q: [0.0; NQ],
+            qd: [0.0; NQ],
+            qdd: [0.0; NQ],
+            lambda: [0.0; NT],
+            lambda_d: [0.0; NT],
+        }
+    }
+}
+
+/// Result of one kinematic evaluation (positions, exact rates, diagnostics). q26 entries are 0:
+/// the kinematics is relative to the trolley frame T.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// The tasks solved for.
+    pub tasks: Tasks,
+    /// Joint angles [rad].
+    pub q: VecQ,
+    /// Joint velocities [rad/s].
+    pub qd: VecQ,
+    /// Joint accelerations [rad/s²].
+    pub qdd: VecQ,
+    /// Task residual: ∞-norm of the position errors [m] and of the direction errors scaled by
+    /// half the paddle length [m].
+    pub residual: f64,
+    /// ∞-norm of ∇H + Jᵀλ, an upper bound of the projected gradient N∇H [-].
+    pub projected_gradient: f64,
+    /// Smallest eigenvalue of the criterion's reduced Hessian on the task manifold: it goes
+    /// to zero at a fold of the solution branch [-].
+    pub reduced_hessian_min: f64,
+    /// Iterations used (legs and upper body together).
+    pub iterations: u32,
+    /// Whether every equation met the tolerance.
+    pub converged: bool,
+    /// Whether the pose jumped to another solution branch relative to the warm start.
+    pub jumped: bool,
+}
+
+/// Evaluation of the upper-body system at one configuration.
+struct UpperEval {
+    f: VecT,
+    j: MatTU,
+    jt: MatTU,
+    ft: VecT,
+    g: VecU,
+    w: MatUU,
+}
+
+/// The inverse-kinematics solver: settings, warm start and preallocated workspaces.
+#[derive(Debug, Clone)]
+pub struct IkSolver {
+    params: IkParams,
+    /// Workspace of the main evaluation (after a solve: placements, velocities and
+    /// accelerations of the solution).
+    pub data: Data,
+    scratch: Data,
+    warm: WarmStart,
+    weight: [f64; NQ],
+    mid: [f64; NQ],
+    half_paddle: f64,
+}
+
+/// The cold-start guess: a seated paddling pose (rad), q1..q22 at indices 1..22.
+const COLD_GUESS: [f64; NQ] = [
+    0.0, 0.0, 1.6, 0.15, 1.2, 1.6, 0.15, 1.2, 0.25, 0.0, 0.0, 1.2, 0.2, 0.0, 0.6, 0.9, 0.0, 1.2,
+    0.2, 0.0, 0.6, 0.9, 0.0,
+];
+
+impl IkSolver {
+    /// A solver for `model` with settings `params` and no warm start.
+    pub fn new(model: &Model, params: &IkParams, paddle_length: f64) -> Self {
+        let _ = model;
+        let mut weight = [0.0; NQ];
+        let mut mid = [0.0; NQ];
+        for k in 1..NQ {
+            let r = params.ranges[k - 1];
+            mid[k] = 0.5 * (r.min + r.max);
+            // q1 and q10 are fixed by their tasks: no criterion term
+            if k != 1 && k != 10 {
+                weight[k] = 1.0 / (r.max - r.min).powi(2);
+            }
+        }
+        Self {
+            params: *params,
+            data: Data::new(),
+            scratch: Data::new(),
+            warm: WarmStart::default(),
+            weight,
+            mid,
+            half_paddle: 0.5 * paddle_length,
+        }
+    }
+
+    /// The warm start in force.
+    pub fn warm_start(&self) -> &WarmStart {
+        &self.warm
+    }
+
+    /// Replaces the warm start (snapshot restore).
+    pub fn set_warm_start(&mut self, w: WarmStart) {
+        self.warm = w;
+    }
+
+    /// Forgets the warm start: the next solve is a cold start.
+    pub fn clear_warm_start(&mut self) {
+        self.warm.valid = false;
+    }
+
+    /// Criterion H(q) over the free joints.
+    pub fn criterion(&self, q: &VecQ) -> f64 {
+        (1..NQ)
+            .map(|k| self.weight[k] * (q[k] - self.mid[k]).powi(2))
+            .sum()
+    }
+
+    /// Solves the kinematics for `tasks`, warm-started from the previous solution when there
+    /// is one, and makes the solution the new warm start.
+    pub fn solve(&mut self, model: &Model, tasks: &Tasks) -> Result<Kinematics, SimError> {
+        if !tasks.is_finite() {
+            return Err(SimError::Kinematics {
+                time: tasks.t,
+                reason: "non-finite task values or derivatives".into(),
+            });
+        }
+        let (q0, lam0, predicted) = if self.warm.valid {
+            let dt = tasks.t - self.warm.t;
+            let mut q = VecQ::zeros();
+            for k in 1..NQ {
+                q[k] = self.warm.q[k] + dt * self.warm.qd[k] + 0.5 * dt * dt * self.warm.qdd[k];
+            }
+            let mut lam = [0.0; NT];
+            for (r, l) in lam.iter_mut().enumerate() {
+                *l = self.warm.lambda[r] + dt * self.warm.lambda_d[r];
+            }
+            (q, lam, dt.abs() <= 0.05)
+        } else {
+            (VecQ::from_column_slice(&COLD_GUESS), [0.0; NT], false)
+        };
+        let mut kin = self.solve_from(model, tasks, q0, lam0, !self.warm.valid)?;
+        if predicted {
+            let jump = (1..NQ)
+                .map(|k| (kin.q[k] - q0[k]).abs())
+                .fold(0.0, f64::max);
+            kin.jumped = jump > self.params.jump_threshold;
+        }
+        Ok(kin)
+    }
+
+    /// Solves from the cold-start guess, ignoring (and then replacing) the warm start.
+    pub fn solve_cold(&mut self, model: &Model, tasks: &Tasks) -> Result<Kinematics, SimError> {
+        self.warm.valid = false;
+        self.solve(model, tasks)
+    }
+
+    fn solve_from(
+        &mut self,
+        model: &Model,
+        tasks: &Tasks,
+        mut q: VecQ,
+        lam0: [f64; NT],
+        cold: bool,
+    ) -> Result<Kinematics, SimError> {
+        let tol = self.params.tolerance;
+        let max_it = self.params.max_iterations;
+        q[0] = 0.0;
+        q[1] = tasks.x[5].v;
+        q[10] = tasks.x[6].v;
+        let mut iterations = 0u32;
+
+        // ---- lower limbs: Newton–Raphson per leg
+        let mut leg_res = 0.0f64;
+        for side in 0..2 {
+            let cols = LEGS[side];
+            let mut res = f64::INFINITY;
+            for _ in 0..max_it {
+                iterations += 1;
+                forward_placements(model, &mut self.data, &q);
+                let (f, j) = self.leg_system(model, side);
+                res = f.amax();
+                let jtj = j * j.transpose();
+                let step = match j.lu().solve(&(-f)) {
+                    Some(s) if s.amax() <= MAX_NEWTON_STEP => s,
+                    _ => {
+                        let d2 = self.params.damping.powi(2).max(1e-8);
+                        let m = jtj + nalgebra::Matrix3::identity() * d2;
+                        let y = m.lu().solve(&(-f)).unwrap_or_else(nalgebra::Vector3::zeros);
+                        clamp_step(j.transpose() * y, MAX_DAMPED_STEP)
+                    }
+                };
+                for (c, &k) in cols.iter().enumerate() {
+                    q[k] += step[c];
+                }
+                if res <= tol && step.amax() <= 1e-10 {
+                    break;
+                }
+            }
+            forward_placements(model, &mut self.data, &q);
+            res = res.min(self.leg_system(model, side).0.amax());
+            leg_res = leg_res.max(res);
+        }
+
+        // ---- upper limbs: inertia-corrected Newton on the KKT system (a minimum of H on the
+        // task manifold, never a saddle), the damped pseudo-inverse iteration as fallback
+        let mut lam = VecT::from_column_slice(&lam0);
+        let mut kkt_res = f64::INFINITY;
+        let mut task_res = f64::INFINITY;
+        let mut converged = false;
+        let mut newton_steps = 0;
+        let upper_it = if cold { 8 * max_it } else { max_it };
+        for _ in 0..upper_it {
+            iterations += 1;
+            forward_placements(model, &mut self.data, &q);
+            let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
+            task_res = self.task_norm(&ev.f);
+            kkt_res = (ev.g + ev.j.transpose() * lam).amax();
+            let curvature = reduced_hessian_min_eig(&ev.j, &ev.w);
+            if task_res <= tol && kkt_res <= tol && newton_steps > 0 && curvature > 0.0 {
+                converged = true;
+                break;
+            }
+            let mut took_newton = false;
+            if let Some(c) = curvature.is_finite().then_some(curvature) {
+                // shift W so that the reduced Hessian is positive definite: the step is then a
+                // descent step of H on the linearised manifold
+                let sigma = if c > MIN_CURVATURE { 0.0 } else { MIN_CURVATURE - c + 0.1 };
+                let mut w = ev.w;
+                for d in 0..NU {
+                    w[(d, d)] += sigma;
+                }
+                let k = kkt_matrix(&w, &ev.j, 0.0);
+                let mut rhs = VecK::zeros();
+                rhs.fixed_rows_mut::<NU>(0).copy_from(&(-ev.g));
+                rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-ev.f));
+                if let Some(z) = k.lu().solve(&rhs) {
+                    if z.iter().all(|v| v.is_finite()) {
+                        let dq = z.fixed_rows::<NU>(0).into_owned();
+                        let big = dq.amax();
+                        let alpha = if big > MAX_NEWTON_STEP {
+                            MAX_NEWTON_STEP / big
+                        } else {
+                            1.0
+                        };
+                        for (c, &kq) in UPPER.iter().enumerate() {
+                            q[kq] += alpha * dq[c];
+                        }
+                        let lam_new = z.fixed_rows::<NT>(NU).into_owned();
+                        lam += (lam_new - lam) * alpha;
+                        took_newton = true;
+                        if alpha == 1.0 && sigma == 0.0 {
+                            newton_steps += 1;
+                        }
+                    }
+                }
+            }
+            if !took_newton {
+                let dq = self.damped_step(&ev, &q);
+                for (c, &kq) in UPPER.iter().enumerate() {
+                    q[kq] += dq[c];
+                }
+                lam = least_squares_multipliers(&ev.j, &ev.g);
+            }
+        }
+
+        // ---- final evaluation at the solution
+        forward_placements(model, &mut self.data, &q);
+        let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
+        task_res = task_res.min(self.task_norm(&ev.f));
+        kkt_res = kkt_res.min((ev.g + ev.j.transpose() * lam).amax());
+        if !converged {
+            converged = task_res <= tol.max(1e-10) && kkt_res <= 1e-8;
+        }
+        let converged = converged && leg_res <= tol.max(1e-10);
+        let mu = if converged {
+            0.0
+        } else {
+            self.params.damping.powi(2).max(1e-10)
+        };
+        let kkt = kkt_matrix(&ev.w, &ev.j, mu).lu();
+
+        // ---- velocities
+        let mut qd = VecQ::zeros();
+        qd[1] = tasks.x[5].d;
+        qd[10] = tasks.x[6].d;
+        let mut rhs = VecK::zeros();
+        rhs.fixed_rows_mut::<NU>(0)
+            .copy_from(&(-(ev.jt.transpose() * lam)));
+        rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-ev.ft));
+        let z = kkt.solve(&rhs).ok_or_else(|| SimError::Kinematics {
+            time: tasks.t,
+            reason: "singular KKT matrix".into(),
+        })?;
+        for (c, &kq) in UPPER.iter().enumerate() {
+            qd[kq] = z[c];
+        }
+        let lam_d = z.fixed_rows::<NT>(NU).into_owned();
+        for side in 0..2 {
+            let (_, j) = self.leg_system(model, side);
+            let col_q1 = self.leg_q1_column(model, side);
+            let v = solve3(&j, &(-col_q1 * qd[1]), self.params.damping);
+            for (c, &k) in LEGS[side].iter().enumerate() {
+                qd[k] = v[c];
+            }
+        }
+        forward_velocities(model, &mut self.data, &qd);
+
+        // ---- accelerations: bias recursion (q̈ = 0), then the KKT rows
+        let zero = VecQ::zeros();
+        forward_accelerations(model, &mut self.data, &qd, &zero);
+        let b = self.upper_bias(model, tasks, &q);
+        let mut qd_u = VecU::zeros();
+        for (c, &kq) in UPPER.iter().enumerate() {
+            qd_u[c] = qd[kq];
+        }
+        let psi_p = self.psi(model, &q, &qd, &lam, &lam_d, tasks, PSI_STEP, &qd_u);
+        let psi_m = self.psi(model, &q, &qd, &lam, &lam_d, tasks, -PSI_STEP, &qd_u);
+        let dpsi = (psi_p - psi_m) / (2.0 * PSI_STEP);
+        let mut rhs = VecK::zeros();
+        rhs.fixed_rows_mut::<NU>(0).copy_from(&(-dpsi));
+        rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-b));
+        let z = kkt.solve(&rhs).ok_or_else(|| SimError::Kinematics {
+            time: tasks.t,
+            reason: "singular KKT matrix".into(),
+        })?;
+        let mut qdd = VecQ::zeros();
+        for (c, &kq) in UPPER.iter().enumerate() {
+            qdd[kq] = z[c];
+        }
+        for side in 0..2 {
+            // J q̈_leg = −(bias + J_q1 q̈1), bias from the q̈ = 0 recursion still in `data`
+            let (_, j) = self.leg_system(model, side);
+            let jt = model.landmarks.shank_joint[side];
+            let p = point_position(&self.data, jt, &model.landmarks.ankle[side]);
+            let bias = point_acceleration(&self.data, jt, &p);
+            let col_q1 = self.leg_q1_column(model, side);
+            let a = solve3(&j, &(-(bias + col_q1 * qdd[1])), self.params.damping);
+            for (c, &k) in LEGS[side].iter().enumerate() {
+                qdd[k] = a[c];
+            }
+        }
+        forward_accelerations(model, &mut self.data, &qd, &qdd);
+
+        let all_finite = q.iter().chain(qd.iter()).chain(qdd.iter()).all(|v| v.is_finite());
+        if !all_finite {
+            return Err(SimError::Kinematics {
+                time: tasks.t,
+                reason: "non-finite joint state".into(),
+            });
+        }
+        self.warm = WarmStart {
+            valid: true,
+            t: tasks.t,
+            q: q.into(),
+            qd: qd.into(),
+            qdd: qdd.into(),
+            lambda: lam.into(),
+            lambda_d: lam_d.into(),
+        };
+        Ok(Kinematics {
+            tasks: *tasks,
+            q,
+            qd,
+            qdd,
+            residual: task_res.max(leg_res),
+            projected_gradient: kkt_res,
+            reduced_hessian_min: reduced_hessian_min_eig(&ev.j, &ev.w),
+            iterations,
+            converged,
+            jumped: false,
+        })
+    }
+
+    /// Ankle error and its 3×3 Jacobian for one leg (placements current).
+    fn leg_system(&self, model: &Model, side: usize) -> (Vector3<f64>, nalgebra::Matrix3<f64>) {
+        let jt = model.landmarks.shank_joint[side];
+        let p = point_position(&self.data, jt, &model.landmarks.ankle[side]);
+        let f = p - model.landmarks.footrest[side];
+        let mut j = nalgebra::Matrix3::zeros();
+        for (c, &k) in LEGS[side].iter().enumerate() {
+            let s = &self.data.s[k];
+            j.set_column(c, &(s.v + s.w.cross(&p)));
+        }
+        (f, j)
+    }
+
+    /// Ankle Jacobian column of q1 for one leg.
+    fn leg_q1_column(&self, model: &Model, side: usize) -> Vector3<f64> {
+        let jt = model.landmarks.shank_joint[side];
+        let p = point_position(&self.data, jt, &model.landmarks.ankle[side]);
+        let s = &self.data.s[1];
+        s.v + s.w.cross(&p)
+    }
+
+    /// ∞-norm of the upper task equations in metres.
+    fn task_norm(&self, f: &VecT) -> f64 {
+        let mut r = 0.0f64;
+        for (k, v) in f.iter().enumerate() {
+            let scale = match k {
+                3 | 4 | 8 | 9 => self.half_paddle,
+                _ => 1.0,
+            };
+            r = r.max(v.abs() * scale);
+        }
+        r
+    }
+
+    /// Task equations, Jacobian, its explicit time derivative, criterion gradient and the
+    /// Lagrangian Hessian at `q` (placements in `data` must be those of `q`).
+    fn upper_system(
+        &self,
+        model: &Model,
+        data: &Data,
+        q: &VecQ,
+        lam: &VecT,
+        tasks: &Tasks,
+        hessian: bool,
+    ) -> UpperEval {
+        let lm = &model.landmarks;
+        let pm = tasks.paddle_middle();
+        let [_, u1, u2] = tasks.paddle_frame();
+        let mut f = VecT::zeros();
+        let mut j = MatTU::zeros();
+        let mut jt = MatTU::zeros();
+        let mut ft = VecT::zeros();
+        let mut w = MatUU::zeros();
+        for side in 0..2 {
+            let hj = lm.hand_joint[side];
+            let p = point_position(data, hj, &lm.paddle_middle[side]);
+            let x = data.o_r[hj] * lm.shaft_axis;
+            let r0 = 5 * side;
+            let e = p - pm.v;
+            for i in 0..3 {
+                f[r0 + i] = e[i];
+                ft[r0 + i] = -pm.d[i];
+            }
+            f[r0 + 3] = x.dot(&u1.v);
+            f[r0 + 4] = x.dot(&u2.v);
+            ft[r0 + 3] = x.dot(&u1.d);
+            ft[r0 + 4] = x.dot(&u2.d);
+            for &c in SIDE_COLS[side].iter() {
+                let k = UPPER[c];
+                let s = &data.s[k];
+                let jp = s.v + s.w.cross(&p);
+                let jx = s.w.cross(&x);
+                for i in 0..3 {
+                    j[(r0 + i, c)] = jp[i];
+                }
+                j[(r0 + 3, c)] = jx.dot(&u1.v);
+                j[(r0 + 4, c)] = jx.dot(&u2.v);
+                jt[(r0 + 3, c)] = jx.dot(&u1.d);
+                jt[(r0 + 4, c)] = jx.dot(&u2.d);
+            }
+            if hessian {
+                let mu = Vector3::new(lam[r0], lam[r0 + 1], lam[r0 + 2]);
+                let nu = u1.v * lam[r0 + 3] + u2.v * lam[r0 + 4];
+                let cols = &SIDE_COLS[side];
+                for (ia, &ca) in cols.iter().enumerate() {
+                    for &cb in cols.iter().skip(ia) {
+                        let (ka, kb) = (UPPER[ca], UPPER[cb]);
+                        let h = mu.dot(&point_hessian(data, ka, kb, &p))
+                            + nu.dot(&direction_hessian(data, ka, kb, &x));
+                        w[(ca, cb)] += h;
+                        if ca != cb {
+                            w[(cb, ca)] += h;
+                        }
+                    }
+                }
+            }
+        }
+        f[10] = q[1] - tasks.x[5].v;
+        f[11] = q[10] - tasks.x[6].v;
+        ft[10] = -tasks.x[5].d;
+        ft[11] = -tasks.x[6].d;
+        j[(10, 0)] = 1.0;
+        j[(11, 3)] = 1.0;
+        let mut g = VecU::zeros();
+        for (c, &k) in UPPER.iter().enumerate() {
+            g[c] = 2.0 * self.weight[k] * (q[k] - self.mid[k]);
+            w[(c, c)] += 2.0 * self.weight[k];
+        }
+        UpperEval { f, j, jt, ft, g, w }
+    }
+
+    /// Exact task bias b (second time derivative of f with ü = 0); `self.data` must hold the
+    /// q̈ = 0 recursion.
+    fn upper_bias(&self, model: &Model, tasks: &Tasks, q: &VecQ) -> VecT {
+        let lm = &model.landmarks;
+        let pm = tasks.paddle_middle();
+        let [_, u1, u2] = tasks.paddle_frame();
+        let d = &self.data;
+        let mut b = VecT::zeros();
+        for side in 0..2 {
+            let hj = lm.hand_joint[side];
+            let p = point_position(d, hj, &lm.paddle_middle[side]);
+            let x = d.o_r[hj] * lm.shaft_axis;
+            let r0 = 5 * side;
+            let acc = point_acceleration(d, hj, &p) - pm.dd;
+            for i in 0..3 {
+                b[r0 + i] = acc[i];
+            }
+            let om = d.v[hj].w;
+            let xd = om.cross(&x);
+            let xdd = d.a[hj].w.cross(&x) + om.cross(&xd);
+            for (r, u) in [(3, &u1), (4, &u2)] {
+                b[r0 + r] = u.dd.dot(&x) + 2.0 * u.d.dot(&xd) + u.v.dot(&xdd);
+            }
+        }
+        let _ = q;
+        b[10] = -tasks.x[5].dd;
+        b[11] = -tasks.x[6].dd;
+        b
+    }
+
+    /// Ψ(s) of the module header.
+    #[allow(clippy::too_many_arguments)]
+    fn psi(
+        &mut self,
+        model: &Model,
+        q: &VecQ,
+        qd: &VecQ,
+        lam: &VecT,
+        lam_d: &VecT,
+        tasks: &Tasks,
+        s: f64,
+        qd_u: &VecU,
+    ) -> VecU {
+        let qs = q + qd * s;
+        let ls = lam + lam_d * s;
+        let ts = tasks.shifted(s);
+        forward_placements(model, &mut self.scratch, &qs);
+        let ev = self.upper_system(model, &self.scratch, &qs, &ls, &ts, true);
+        ev.w * qd_u + ev.j.transpose() * lam_d + ev.jt.transpose() * ls
+    }
+
+    /// One step of the damped pseudo-inverse iteration with the null-space criterion (eq. 3).
+    fn damped_step(&self, ev: &UpperEval, q: &VecQ) -> VecU {
+        let d2 = self.params.damping.powi(2).max(1e-12);
+        let jjt = ev.j * ev.j.transpose();
+        let damped = jjt + MatTT::identity() * d2;
+        let lu = damped.lu();
+        let y = lu.solve(&(-ev.f)).unwrap_or_else(VecT::zeros);
+        let task_step = ev.j.transpose() * y;
+        // null-space step towards the criterion's minimum (its Newton step −(q − q̄)),
+        // projected with N = I − Jᵀ(JJᵀ + λ²)⁻¹J
+        let mut z = VecU::zeros();
+        for (c, &k) in UPPER.iter().enumerate() {
+            z[c] = if self.weight[k] > 0.0 {
+                -(q[k] - self.mid[k])
+            } else {
+                0.0
+            };
+        }
+        let jz = ev.j * z;
+        let proj = z - ev.j.transpose() * lu.solve(&jz).unwrap_or_else(VecT::zeros);
+        clamp_step(task_step + proj * 0.5, MAX_DAMPED_STEP)
+    }
+}
+
+type MatTT = SMatrix<f64, NT, NT>;
+
+/// The upper-body system at one configuration, exposed for verification: task equations f,
+/// their Jacobian J (12 × 16, columns in `UPPER` order), the explicit time derivative ∂ₜJ and
+/// ∂ₜf, the criterion gradient ∇H and the Lagrangian Hessian W = ∇²H + Σ λₖ ∇²fₖ.
+#[derive(Debug, Clone, Copy)]
+pub struct UpperSystem {
+    /// Task equations.
+    pub f: VecT,
+    /// Jacobian.
+    pub j: MatTU,
+    /// ∂J/∂t at fixed q.
+    pub jt: MatTU,
+    /// ∂f/∂t at fixed q.
+    pub ft: VecT,
+    /// ∇H.
+    pub g: VecU,
+    /// Lagrangian Hessian.
+    pub w: MatUU,
+}
+
+impl IkSolver {
+    /// Evaluates the upper-body system at `q` with multipliers `lam` (verification helper).
+    pub fn upper_system_at(&mut self, model: &Model, q: &VecQ, lam: &VecT, tasks: &Tasks) -> UpperSystem {
+        forward_placements(model, &mut self.scratch, q);
+        let e = self.upper_system(model, &self.scratch, q, lam, tasks, true);
+        UpperSystem { f: e.f, j: e.j, jt: e.jt, ft: e.ft, g: e.g, w: e.w }
+    }
+}
+
+fn kkt_matrix(w: &MatUU, j: &MatTU, mu: f64) -> MatK {
+    let mut k = MatK::zeros();
+    k.fixed_view_mut::<NU, NU>(0, 0).copy_from(w);
+    k.fixed_view_mut::<NU, NT>(0, NU).copy_from(&j.transpose());
+    k.fixed_view_mut::<NT, NU>(NU, 0).copy_from(j);
+    for r in 0..NT {
+        k[(NU + r, NU + r)] = -mu;
+    }
+    k
+}
+
+/// Smallest eigenvalue of the reduced Hessian Zᵀ W Z, Z = [−J_B⁻¹ J_N; I] a basis of the null
+/// space of J with the basic columns q1, q10 and the shoulder, elbow and pronation joints and
+/// the non-basic q8, q9 and the two wrists. NaN when J_B is singular.
+pub fn reduced_hessian_min_eig(j: &MatTU, w: &MatUU) -> f64 {
+    const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
+    const FREE: [usize; 4] = [1, 2, 9, 15];
+    let mut jb = MatTT::zeros();
+    let mut jn = SMatrix::<f64, NT, 4>::zeros();
+    for r in 0..NT {
+        for (c, &k) in BASIC.iter().enumerate() {
+            jb[(r, c)] = j[(r, k)];
+        }
+        for (c, &k) in FREE.iter().enumerate() {
+            jn[(r, c)] = j[(r, k)];
+        }
+    }
+    let Some(zb) = jb.lu().solve(&(-jn)) else {
+        return f64::NAN;
+    };
+    let mut z = SMatrix::<f64, NU, 4>::zeros();
+    for (c, &k) in FREE.iter().enumerate() {
+        z[(k, c)] = 1.0;
+    }
+    for (r, &k) in BASIC.iter().enumerate() {
+        for c in 0..4 {
+            z[(k, c)] = zb[(r, c)];
+        }
+    }
+    // generalised problem Zᵀ W Z v = μ Zᵀ Z v, reduced to standard form with the Cholesky
+    // factor of ZᵀZ (≥ I, always positive definite): the sign of μ is the inertia
+    let hr = z.transpose() * w * z;
+    let zz = z.transpose() * z;
+    let Some(ch) = zz.cholesky() else {
+        return f64::NAN;
+    };
+    let l = ch.l();
+    let Some(li) = l.try_inverse() else {
+        return f64::NAN;
+    };
+    let m = li * hr * li.transpose();
+    let m = (m + m.transpose()) * 0.5;
+    m.symmetric_eigenvalues().min()
+}
+
+fn least_squares_multipliers(j: &MatTU, g: &VecU) -> VecT {
+    // λ = −(J Jᵀ)⁻¹ J g minimises |g + Jᵀλ|
+    let jjt = j * j.transpose() + MatTT::identity() * 1e-14;
+    jjt.lu().solve(&(-(j * g))).unwrap_or_else(VecT::zeros)
+}
+
+fn clamp_step<const N: usize>(s: SVector<f64, N>, max: f64) -> SVector<f64, N> {
+    let m = s.amax();
+    if m > max && m.is_finite() {
+        s * (max / m)
+    } else if m.is_finite() {
+        s
+    } else {
+        SVector::zeros()
+    }
+}
+
+fn solve3(j: &nalgebra::Matrix3<f64>, rhs: &Vector3<f64>, damping: f64) -> Vector3<f64> {
+    j.lu().solve(rhs).unwrap_or_else(|| {
+        let d2 = damping.powi(2).max(1e-10);
+        let m = j * j.transpose() + nalgebra::Matrix3::identity() * d2;
+        j.transpose() * m.lu().solve(rhs).unwrap_or_else(Vector3::zeros)
+    })
+}

@@ -1,0 +1,339 @@
+//! The paddler–paddle–trolley kinematic tree (DESIGN §3), built once from parameters and never
+//! changed afterwards (the per-evaluation workspace lives in [`crate::algorithms::Data`]).
+//!
+//! Coordinates: the model's configuration vector has `NQ = 23` entries, index 0 the trolley
+//! translation q26 and index k = 1..22 the paddler's q_k. Joint k of the tree moves
+//! coordinate k, and every joint's parent has a lower index. Multi-axis anatomical joints are
+//! chains of revolute joints with massless intermediate frames (Cardan sequences: hip flexion
+//! then abduction; lumbar flexion, lateral bending, axial rotation; shoulder flexion,
+//! abduction, internal rotation; elbow flexion then pronation).
+//!
+//! Zero pose: the anatomical standing pose with every joint frame parallel to W (segments
+//! vertical, arms hanging, palms facing the thighs, thumbs forward). Axes (unit vectors in the
+//! joint frame) give positive flexion, abduction, internal rotation and pronation on both sides:
+//!   hip/shoulder flexion −y, knee +y, elbow flexion −y, trunk flexion +y;
+//!   abduction −x (right), +x (left); lateral bending +x (towards the right);
+//!   shoulder internal rotation and pronation +z (right), −z (left);
+//!   wrist flexion +x (right), −x (left); pelvis and thorax rotation +z.
+//! Grip: the paddle shaft crosses each hand at half the hand length from the wrist, offset
+//! towards the palm, along the hand's x axis (thumb side), with the paddle middle on the thumb
+//! side at the grip half-spacing. Hence the right hand's x axis points from the right tip to
+//! the middle (x_R = −d) and the left hand's from the middle to the left tip... reversed:
+//! x_L = +d, where d is the unit vector from the middle to the right tip.
+
+pub mod anthropometry;
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::error::SimError;
+use crate::params::Params;
+use crate::spatial::Inertia;
+
+pub use anthropometry::Anthropometry;
+
+/// Number of tree coordinates (q26 and q1..q22).
+pub const NQ: usize = 23;
+/// Number of joints of the tree (one per coordinate).
+pub const NJ: usize = NQ;
+/// Number of bodies of the kayaker–paddle–trolley tree.
+pub const NB: usize = 18;
+
+/// Coordinate index of the trolley translation q26.
+pub const Q_TROLLEY: usize = 0;
+/// Coordinate index of q_k (k = 1..22) is k.
+pub const fn qi(k: usize) -> usize {
+    k
+}
+
+/// Joint type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis.
+    Revolute,
+    /// Translation along the axis.
+    Prismatic,
+}
+
+/// One single-axis joint of the tree.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Joint {
+    /// Name (DESIGN §9 names for paddler joints).
+    pub name: &'static str,
+    /// Parent joint index, `None` for the world.
+    pub parent: Option<usize>,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Unit axis in the joint's own frame (equal to its axis in the parent frame).
+    pub axis: Vector3<f64>,
+    /// Rotation of the joint frame relative to the parent joint frame at q = 0.
+    pub placement_r: Matrix3<f64>,
+    /// Origin of the joint frame in the parent joint frame [m].
+    pub placement_p: Vector3<f64>,
+}
+
+/// One rigid body of the tree, attached to a joint frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    /// Name.
+    pub name: &'static str,
+    /// Joint frame that carries it.
+    pub joint: usize,
+    /// Inertia in the joint frame (CoM and central tensor in joint-frame axes).
+    pub inertia: Inertia,
+    /// Segment length [m] (0 for the trolley).
+    pub length: f64,
+}
+
+/// Points and directions fixed in body frames that the tasks and contacts use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Landmarks {
+    /// Joint index of each hand (and half-paddle), `[right, left]`.
+    pub hand_joint: [usize; 2],
+    /// Grip point in each hand frame [m].
+    pub grip: [Vector3<f64>; 2],
+    /// Paddle middle of each half-paddle, in the hand frame [m].
+    pub paddle_middle: [Vector3<f64>; 2],
+    /// Paddle tip of each half-paddle, in the hand frame [m].
+    pub tip: [Vector3<f64>; 2],
+    /// Shaft axis of each half-paddle in the hand frame (the hand's x axis).
+    pub shaft_axis: Vector3<f64>,
+    /// Joint index of each shank (and foot).
+    pub shank_joint: [usize; 2],
+    /// Ankle joint centre in the shank frame [m].
+    pub ankle: [Vector3<f64>; 2],
+    /// Footrest point (ankle target) in T [m].
+    pub footrest: [Vector3<f64>; 2],
+    /// Seat contact point S in the pelvis frame [m].
+    pub seat: Vector3<f64>,
+}
+
+/// The immutable model.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Joints in tree order (parent index < child index).
+    pub joints: [Joint; NJ],
+    /// The 18 bodies.
+    pub bodies: [Body; NB],
+    /// Combined inertia carried by each joint frame, in the joint frame.
+    pub joint_inertia: [Inertia; NJ],
+    /// `support[j]` has bit k set when joint k is joint j or one of its ancestors.
+    pub support: [u32; NJ],
+    /// Task and contact landmarks.
+    pub landmarks: Landmarks,
+    /// Anthropometry used.
+    pub anthropometry: Anthropometry,
+    /// Total mass of the paddler and paddle [kg].
+    pub paddler_mass: f64,
+    /// Trolley mass [kg].
+    pub trolley_mass: f64,
+    /// Gravity in W [m/s²].
+    pub gravity: Vector3<f64>,
+}
+
+/// Standard gravity [m/s²].
+pub const G: f64 = 9.81;
+
+fn rod_inertia(m: f64, length: f64, center: Vector3<f64>, axis: Vector3<f64>) -> Inertia {
+    // thin uniform rod: m L²/12 about any axis normal to it, 0 about its own axis
+    let i = m * length * length / 12.0;
+    Inertia {
+        m,
+        c: center,
+        ic: (Matrix3::identity() - axis * axis.transpose()) * i,
+    }
+}
+
+fn segment(m: f64, com: Vector3<f64>, moments: [f64; 3]) -> Inertia {
+    Inertia {
+        m,
+        c: com,
+        ic: Matrix3::from_diagonal(&Vector3::new(moments[0], moments[1], moments[2])),
+    }
+}
+
+impl Model {
+    /// Builds the model from validated parameters.
+    pub fn new(p: &Params) -> Result<Self, SimError> {
+        p.validate()?;
+        let g = &p.geometry;
+        let a = Anthropometry::new(&p.athlete);
+        let x = Vector3::x();
+        let y = Vector3::y();
+        let z = Vector3::z();
+        let zero = Vector3::zeros();
+        let id = Matrix3::identity();
+        let j = |name, parent, kind, axis: Vector3<f64>, pp: Vector3<f64>| Joint {
+            name,
+            parent,
+            kind,
+            axis,
+            placement_r: id,
+            placement_p: pp,
+        };
+        use JointKind::{Prismatic as P, Revolute as R};
+        let (lt, ua, fa, sh) = (
+            a.thigh.length,
+            a.upper_arm.length,
+            a.forearm.length,
+            a.shank.length,
+        );
+        let hw = g.hip_half_width;
+        let sw = g.shoulder_half_width;
+        let joints = [
+            j("trolleyPosition", None, P, x, zero),
+            j("pelvisRotation", Some(0), R, z, zero),
+            j("hipFlexionRight", Some(1), R, -y, Vector3::new(0.0, -hw, 0.0)),
+            j("hipAbductionRight", Some(2), R, -x, zero),
+            j("kneeFlexionRight", Some(3), R, y, Vector3::new(0.0, 0.0, -lt)),
+            j("hipFlexionLeft", Some(1), R, -y, Vector3::new(0.0, hw, 0.0)),
+            j("hipAbductionLeft", Some(5), R, x, zero),
+            j("kneeFlexionLeft", Some(6), R, y, Vector3::new(0.0, 0.0, -lt)),
+            j("thoraxFlexion", Some(1), R, y, Vector3::new(0.0, 0.0, g.lumbar_height)),
+            j("thoraxLateralBending", Some(8), R, x, zero),
+            j("thoraxRotation", Some(9), R, z, zero),
+            j(
+                "shoulderFlexionRight",
+                Some(10),
+                R,
+                -y,
+                Vector3::new(0.0, -sw, g.shoulder_height),
+            ),
+            j("shoulderAbductionRight", Some(11), R, -x, zero),
+            j("shoulderRotationRight", Some(12), R, z, zero),
+            j("elbowFlexionRight", Some(13), R, -y, Vector3::new(0.0, 0.0, -ua)),
+            j("forearmPronationRight", Some(14), R, z, zero),
+            j("wristFlexionRight", Some(15), R, x, Vector3::new(0.0, 0.0, -fa)),
+            j(
+                "shoulderFlexionLeft",
+                Some(10),
+                R,
+                -y,
+                Vector3::new(0.0, sw, g.shoulder_height),
+            ),
+            j("shoulderAbductionLeft", Some(17), R, x, zero),
+            j("shoulderRotationLeft", Some(18), R, -z, zero),
+            j("elbowFlexionLeft", Some(19), R, -y, Vector3::new(0.0, 0.0, -ua)),
+            j("forearmPronationLeft", Some(20), R, -z, zero),
+            j("wristFlexionLeft", Some(21), R, -x, Vector3::new(0.0, 0.0, -fa)),
+        ];
+
+        // bodies, inertia in their joint frame
+        let lo = &a.lower_trunk;
+        let mi = &a.middle_trunk;
+        let up = &a.upper_trunk;
+        let hd = &a.head;
+        let pelvis = segment(lo.mass, Vector3::new(0.0, 0.0, lo.length - lo.com), lo.moments);
+        let middle = segment(mi.mass, Vector3::new(0.0, 0.0, mi.length - mi.com), mi.moments);
+        let upper = segment(
+            up.mass,
+            Vector3::new(0.0, 0.0, mi.length + up.length - up.com),
+            up.moments,
+        );
+        let thorax = middle.add(&upper);
+        let head_base = g.shoulder_height + g.neck_height;
+        let head = segment(
+            hd.mass,
+            Vector3::new(0.0, 0.0, head_base + hd.length - hd.com),
+            hd.moments,
+        );
+        let thigh = segment(a.thigh.mass, Vector3::new(0.0, 0.0, -a.thigh.com), a.thigh.moments);
+        let shank = segment(a.shank.mass, Vector3::new(0.0, 0.0, -a.shank.com), a.shank.moments);
+        let ft = &a.foot;
+        // the foot's long axis is x: longitudinal moment about x, transverse about y,
+        // sagittal about z (see the model document)
+        let foot = segment(
+            ft.mass,
+            Vector3::new(g.heel_x + ft.com, 0.0, -sh + g.heel_z),
+            [ft.moments[2], ft.moments[1], ft.moments[0]],
+        );
+        let upper_arm = segment(
+            a.upper_arm.mass,
+            Vector3::new(0.0, 0.0, -a.upper_arm.com),
+            a.upper_arm.moments,
+        );
+        let forearm = segment(
+            a.forearm.mass,
+            Vector3::new(0.0, 0.0, -a.forearm.com),
+            a.forearm.moments,
+        );
+        let hand = segment(a.hand.mass, Vector3::new(0.0, 0.0, -a.hand.com), a.hand.moments);
+        let s = g.grip_half_spacing;
+        let half = 0.5 * g.paddle_length;
+        let grip_r = Vector3::new(0.0, g.grip_palm_offset, -0.5 * a.hand.length);
+        let grip_l = Vector3::new(0.0, -g.grip_palm_offset, -0.5 * a.hand.length);
+        let half_paddle = |grip: Vector3<f64>| {
+            rod_inertia(0.5 * g.paddle_mass, half, grip + x * (s - 0.5 * half), x)
+        };
+        let trolley = Inertia {
+            m: g.trolley_mass,
+            c: zero,
+            ic: Matrix3::zeros(),
+        };
+        let b = |name, joint, inertia: Inertia, length| Body {
+            name,
+            joint,
+            inertia,
+            length,
+        };
+        let bodies = [
+            b("trolley", 0, trolley, 0.0),
+            b("pelvis", 1, pelvis, lo.length),
+            b("thorax", 10, thorax, mi.length + up.length),
+            b("head", 10, head, hd.length),
+            b("thighRight", 3, thigh, a.thigh.length),
+            b("shankRight", 4, shank, a.shank.length),
+            b("footRight", 4, foot, ft.length),
+            b("thighLeft", 6, thigh, a.thigh.length),
+            b("shankLeft", 7, shank, a.shank.length),
+            b("footLeft", 7, foot, ft.length),
+            b("upperArmRight", 13, upper_arm, a.upper_arm.length),
+            b("forearmRight", 15, forearm, a.forearm.length),
+            b("handRight", 16, hand, a.hand.length),
+            b("halfPaddleRight", 16, half_paddle(grip_r), half),
+            b("upperArmLeft", 19, upper_arm, a.upper_arm.length),
+            b("forearmLeft", 21, forearm, a.forearm.length),
+            b("handLeft", 22, hand, a.hand.length),
+            b("halfPaddleLeft", 22, half_paddle(grip_l), half),
+        ];
+        let mut joint_inertia = [Inertia::zero(); NJ];
+        for body in &bodies {
+            joint_inertia[body.joint] = joint_inertia[body.joint].add(&body.inertia);
+        }
+        let mut support = [0u32; NJ];
+        for (k, jt) in joints.iter().enumerate() {
+            support[k] = (1 << k) | jt.parent.map_or(0, |pa| support[pa]);
+        }
+        let paddler_mass = bodies[1..].iter().map(|b| b.inertia.m).sum();
+        let landmarks = Landmarks {
+            hand_joint: [16, 22],
+            grip: [grip_r, grip_l],
+            paddle_middle: [grip_r + x * s, grip_l + x * s],
+            tip: [grip_r + x * (s - half), grip_l + x * (s - half)],
+            shaft_axis: x,
+            shank_joint: [4, 7],
+            ankle: [Vector3::new(0.0, 0.0, -sh); 2],
+            footrest: [
+                Vector3::new(g.footrest_x, -g.footrest_half_width, g.footrest_z),
+                Vector3::new(g.footrest_x, g.footrest_half_width, g.footrest_z),
+            ],
+            seat: Vector3::new(0.0, 0.0, g.seat_z),
+        };
+        Ok(Self {
+            joints,
+            bodies,
+            joint_inertia,
+            support,
+            landmarks,
+            anthropometry: a,
+            paddler_mass,
+            trolley_mass: g.trolley_mass,
+            gravity: Vector3::new(0.0, 0.0, -G),
+        })
+    }
+
+    /// True when joint `k` is joint `j` or one of its ancestors.
+    #[inline]
+    pub fn supports(&self, k: usize, j: usize) -> bool {
+        self.support[j] & (1 << k) != 0
+    }
+}

@@ -1,0 +1,205 @@
+//! Kinematic task sources (DESIGN §5): the seven task signals in the trolley frame T with their
+//! first and second time derivatives.
+//!
+//! Fourier source (the paper's eq. 2), β = Ω t, Ω = 2π / T_cycle, T_cycle = 120 / stroke rate:
+//!   x  = c1 + c2 cos β + c3 sin β + c4 cos 2β + c5 sin 2β
+//!   ẋ  = Ω (−c2 sin β + c3 cos β − 2 c4 sin 2β + 2 c5 cos 2β)
+//!   ẍ  = −Ω² (c2 cos β + c3 sin β + 4 c4 cos 2β + 4 c5 sin 2β)
+//! External source: a quadratic in τ = t − t_k from the last communication point t_k,
+//!   x(t) = x_k + ẋ_k τ + ẍ_k τ²/2,
+//! with the caller's derivatives or, where none are given, those of the differentiator in
+//! [`crate::simulation`].
+//!
+//! Task order: Px, Py, Pz [m], azimuth ψ, elevation θ, pelvis rotation q1, thorax rotation q10
+//! [rad]. The paddle direction from the middle to the right tip is
+//! d = (cos θ sin ψ, −cos θ cos ψ, sin θ).
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use crate::params::TaskParams;
+
+/// A value with its first and second time derivatives (second-order jet).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Jet {
+    /// Value.
+    pub v: f64,
+    /// First time derivative.
+    pub d: f64,
+    /// Second time derivative.
+    pub dd: f64,
+}
+
+impl Jet {
+    /// A jet from its three parts.
+    pub const fn new(v: f64, d: f64, dd: f64) -> Self {
+        Self { v, d, dd }
+    }
+    /// A constant.
+    pub const fn constant(v: f64) -> Self {
+        Self { v, d: 0.0, dd: 0.0 }
+    }
+    /// sin of a jet.
+    pub fn sin(self) -> Self {
+        let (s, c) = self.v.sin_cos();
+        Self::new(s, c * self.d, c * self.dd - s * self.d * self.d)
+    }
+    /// cos of a jet.
+    pub fn cos(self) -> Self {
+        let (s, c) = self.v.sin_cos();
+        Self::new(c, -s * self.d, -s * self.dd - c * self.d * self.d)
+    }
+    /// Product rule.
+    pub fn mul(self, o: Self) -> Self {
+        Self::new(
+            self.v * o.v,
+            self.d * o.v + self.v * o.d,
+            self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
+        )
+    }
+    /// Negation.
+    pub fn neg(self) -> Self {
+        Self::new(-self.v, -self.d, -self.dd)
+    }
+    /// The jet advanced by `s` seconds along its own Taylor expansion (second order).
+    pub fn shifted(self, s: f64) -> Self {
+        Self::new(
+            self.v + s * self.d + 0.5 * s * s * self.dd,
+            self.d + s * self.dd,
+            self.dd,
+        )
+    }
+    /// True when all three parts are finite.
+    pub fn is_finite(&self) -> bool {
+        self.v.is_finite() && self.d.is_finite() && self.dd.is_finite()
+    }
+}
+
+/// A 3-vector with its first and second time derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Jet3 {
+    /// Value.
+    pub v: Vector3<f64>,
+    /// First time derivative.
+    pub d: Vector3<f64>,
+    /// Second time derivative.
+    pub dd: Vector3<f64>,
+}
+
+impl Jet3 {
+    /// Builds from three scalar jets.
+    pub fn from_jets(x: Jet, y: Jet, z: Jet) -> Self {
+        Self {
+            v: Vector3::new(x.v, y.v, z.v),
+            d: Vector3::new(x.d, y.d, z.d),
+            dd: Vector3::new(x.dd, y.dd, z.dd),
+        }
+    }
+}
+
+/// The seven task signals at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Tasks {
+    /// Time [s].
+    pub t: f64,
+    /// The seven jets in task order.
+    pub x: [Jet; 7],
+}
+
+impl Tasks {
+    /// Paddle middle P in T with derivatives [m].
+    pub fn paddle_middle(&self) -> Jet3 {
+        Jet3::from_jets(self.x[0], self.x[1], self.x[2])
+    }
+    /// The orthonormal frame (d, u1, u2) of the paddle direction with derivatives:
+    /// d from the middle to the right tip, u1 = ∂d/∂ψ / cos θ (horizontal), u2 = ∂d/∂θ.
+    pub fn paddle_frame(&self) -> [Jet3; 3] {
+        let psi = self.x[3];
+        let th = self.x[4];
+        let (sp, cp, st, ct) = (psi.sin(), psi.cos(), th.sin(), th.cos());
+        let d = Jet3::from_jets(ct.mul(sp), ct.mul(cp).neg(), st);
+        let u1 = Jet3::from_jets(cp, sp, Jet::constant(0.0));
+        let u2 = Jet3::from_jets(st.mul(sp).neg(), st.mul(cp), ct);
+        [d, u1, u2]
+    }
+    /// Every value and derivative finite.
+    pub fn is_finite(&self) -> bool {
+        self.t.is_finite() && self.x.iter().all(Jet::is_finite)
+    }
+    /// The tasks advanced by `s` seconds along their second-order Taylor expansion.
+    pub fn shifted(&self, s: f64) -> Self {
+        let mut out = *self;
+        out.t += s;
+        for j in out.x.iter_mut() {
+            *j = j.shifted(s);
+        }
+        out
+    }
+}
+
+/// Fourier tasks of eq. 2 at time `t` [s].
+pub fn fourier(p: &TaskParams, t: f64) -> Tasks {
+    let omega = 2.0 * PI * p.stroke_rate / 120.0;
+    let b = omega * t;
+    let (s1, c1) = b.sin_cos();
+    let (s2, c2) = (2.0 * b).sin_cos();
+    let mut x = [Jet::default(); 7];
+    for (k, c) in p.coefficients.iter().enumerate() {
+        x[k] = Jet::new(
+            c[0] + c[1] * c1 + c[2] * s1 + c[3] * c2 + c[4] * s2,
+            omega * (-c[1] * s1 + c[2] * c1 - 2.0 * c[3] * s2 + 2.0 * c[4] * c2),
+            -omega * omega * (c[1] * c1 + c[2] * s1 + 4.0 * c[3] * c2 + 4.0 * c[4] * s2),
+        );
+    }
+    Tasks { t, x }
+}
+
+/// External tasks: the quadratic through the values and derivatives given at `t0`, at `t`.
+pub fn external(t0: f64, value: &[f64; 7], d1: &[f64; 7], d2: &[f64; 7], t: f64) -> Tasks {
+    let tau = t - t0;
+    let mut x = [Jet::default(); 7];
+    for k in 0..7 {
+        x[k] = Jet::new(value[k], d1[k], d2[k]).shifted(tau);
+    }
+    Tasks { t, x }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fourier_derivatives_match_finite_differences() {
+        let p = TaskParams::default();
+        let h = 1e-5;
+        for &t in &[0.0, 0.3, 0.77, 1.2] {
+            let (a, b, c) = (fourier(&p, t - h), fourier(&p, t), fourier(&p, t + h));
+            for k in 0..7 {
+                let d = (c.x[k].v - a.x[k].v) / (2.0 * h);
+                let dd = (c.x[k].d - a.x[k].d) / (2.0 * h);
+                assert!((d - b.x[k].d).abs() < 1e-7, "task {k} d");
+                assert!((dd - b.x[k].dd).abs() < 1e-5, "task {k} dd");
+            }
+        }
+    }
+
+    #[test]
+    fn paddle_frame_is_orthonormal_with_consistent_derivatives() {
+        let p = TaskParams::default();
+        let h = 1e-5;
+        let t = 0.41;
+        let f = fourier(&p, t).paddle_frame();
+        let fa = fourier(&p, t - h).paddle_frame();
+        let fb = fourier(&p, t + h).paddle_frame();
+        for i in 0..3 {
+            assert!((f[i].v.norm() - 1.0).abs() < 1e-14);
+            for j in 0..i {
+                assert!(f[i].v.dot(&f[j].v).abs() < 1e-14);
+            }
+            assert!(((fb[i].v - fa[i].v) / (2.0 * h) - f[i].d).norm() < 1e-7);
+            assert!(((fb[i].d - fa[i].d) / (2.0 * h) - f[i].dd).norm() < 1e-5);
+        }
+    }
+}
