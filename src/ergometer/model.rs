@@ -1,0 +1,348 @@
+//! The ergometer model: trolley, ropes, pulleys and shaft in one mode (DESIGN §7, the
+//! paper's eqs. 5–17).
+//!
+//! With b_i = 1 when pulley i drives the shaft (0 otherwise), each rope's tension is
+//!
+//! R τ_i = (I_i + b_i I29) φ̈_i − τE_i(N_i) − b_i τ29(ω),   φ̈_i = A_i + B_i q̈26,
+//!
+//! so τ_i = O_i + P_i q̈26 with O_i = ((I_i + b_i I29) A_i − τE_i − b_i τ29)/R and
+//! P_i = (I_i + b_i I29) B_i / R (eq. 14). The rope pulls its tip with −τ_i e_i. The
+//! x-momentum of trolley + paddler + paddle (eqs. 15–17) gives
+//!
+//! (M_tot + Σ_i P_i e_i,x) q̈26 = λ1 + F_friction − Σ_b m_b a_b,x − Σ_i O_i e_i,x,
+//!
+//! M_tot = trolley mass + paddler-and-paddle mass, Σ_b m_b a_b,x taken from the prescribed
+//! motion (`PaddlerMotion::mass_acc_x`). Σ P_i e_i,x = Σ (I_i + b_i I29) e_i,x² / R² ≥ 0:
+//! the pulley inertia reflected through the rope adds to the trolley's mass.
+//!
+//! Shaft: free, I29 ω̇ = τ29(ω); pulley i drives, ω = φ̇_i (the shaft is slaved to the
+//! pulley); stopped, ω = 0. The clutch torque the driving pulley transmits to the shaft is
+//! I29 φ̈_i − τ29(φ̇_i).
+//!
+//! Energy bookkeeping (exact in continuous time, checked by the tests): the ropes' power on
+//! the pulleys Σ τ_i R φ̇_i equals d/dt(½ I29 ω² + Σ ½ I_i φ̇_i² + Σ E_cord,i) plus the brake
+//! dissipation −τ29 ω ≥ 0. No impact occurs at a catch: ω is continuous (rigid rope, the
+//! acceleration jumps, the velocity does not).
+//!
+//! Frames: every vector here is in W (x forward towards the air brake, y to the paddler's
+//! left, z up); the prescribed paddler motion is given relative to T and shifted by the
+//! trolley translation (q26, 0, 0).
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::brake::{air_brake_torque, cord_energy, cord_torque};
+use super::modes::{BrakeMode, Indicators};
+use super::rope::{rope_kinematics, RopeKinematics};
+use super::trolley::{bungee_force, rail_friction};
+use crate::error::SimError;
+use crate::motion::{PaddlerMotion, LEFT, RIGHT};
+use crate::params::{ErgometerParams, InitialParams, Params, SolverParams};
+
+/// Integration state of the trolley and the air brake. A copy restores the integration
+/// bit-identically (the integrator keeps no other memory between `advance` calls).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ErgoState {
+    /// Time [s].
+    pub t: f64,
+    /// Trolley position q26 along W x [m].
+    pub q26: f64,
+    /// Trolley velocity q̇26 [m/s].
+    pub v26: f64,
+    /// Shaft angle q29 [rad].
+    pub q29: f64,
+    /// Shaft speed ω [rad/s]. In a driving mode it equals the driving pulley's φ̇_i at every
+    /// accepted step; when stopped it is 0.
+    pub omega: f64,
+    /// Freewheel mode.
+    pub mode: BrakeMode,
+    /// Number of mode switches since the start.
+    pub event_count: u64,
+    /// Reference rope lengths ℓ_i0 [m] (at the start), `[RIGHT, LEFT]`.
+    pub ell0: [f64; 2],
+    /// Reference pulley angles φ_i0 = 2π · cord_initial_turns [rad].
+    pub phi0: [f64; 2],
+    /// The integrator's proposal for its next internal step [s] (≤ 0: choose automatically).
+    pub h_next: f64,
+    /// Work done by each rope on its pulley since the start, ∫ τ_i R φ̇_i dt [J] (quadrature
+    /// states integrated with the trajectory).
+    pub rope_work: [f64; 2],
+    /// Energy dissipated by the air brake since the start, ∫ −τ29 ω dt [J].
+    pub brake_work: f64,
+}
+
+/// Everything an output needs about the ergometer at one instant, in W. Forces in N, torques
+/// in N·m, powers in W, energies in J.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ErgoEval {
+    /// Mode the quantities were computed in.
+    pub mode: BrakeMode,
+    /// Trolley acceleration q̈26 [m/s²].
+    pub trolley_acc: f64,
+    /// Bungee force on the trolley, x [N].
+    pub bungee_force: f64,
+    /// Rail friction force on the trolley, x [N].
+    pub friction_force: f64,
+    /// Paddle-tip positions in W (the trolley translation included) [m].
+    pub tip_position: [Vector3<f64>; 2],
+    /// Paddle-tip velocities in W [m/s].
+    pub tip_velocity: [Vector3<f64>; 2],
+    /// Rope lengths ℓ_i [m].
+    pub rope_length: [f64; 2],
+    /// Unit vectors e_i from each guide to its tip [-].
+    pub rope_dir: [Vector3<f64>; 2],
+    /// Pulley angles φ_i (q30, q31) [rad].
+    pub pulley_angle: [f64; 2],
+    /// Pulley speeds φ̇_i [rad/s].
+    pub pulley_speed: [f64; 2],
+    /// Pulley accelerations φ̈_i [rad/s²].
+    pub pulley_acc: [f64; 2],
+    /// Rope tensions τ_i [N] (negative: the rope would be slack).
+    pub tension: [f64; 2],
+    /// Rope force on each tip, −τ_i e_i [N].
+    pub tip_force: [Vector3<f64>; 2],
+    /// Shaft speed ω [rad/s].
+    pub shaft_speed: f64,
+    /// Shaft acceleration ω̇ [rad/s²].
+    pub shaft_acc: f64,
+    /// Air-brake torque on the shaft τ29 [N·m] (0 when stopped).
+    pub brake_torque: f64,
+    /// Power dissipated by the air brake, −τ29 ω [W] (≥ 0 for resisting coefficients).
+    pub brake_power: f64,
+    /// Power each rope delivers to its pulley, τ_i R φ̇_i [W].
+    pub rope_power: [f64; 2],
+    /// Return-cord torque τE on each pulley [N·m].
+    pub cord_torque: [f64; 2],
+    /// Torque the driving pulley transmits to the shaft, I29 φ̈_i − τ29 [N·m] (0 when no
+    /// pulley drives).
+    pub clutch_torque: f64,
+    /// Whether each rope's tension is negative.
+    pub slack: [bool; 2],
+    /// Kinetic energy of the shaft (flywheel + fan), ½ I29 ω² [J].
+    pub shaft_kinetic: f64,
+    /// Kinetic energy of each pulley, ½ I_i φ̇_i² [J].
+    pub pulley_kinetic: [f64; 2],
+    /// Potential energy of each return cord relative to φ_i0, −∫ τE dφ [J].
+    pub cord_energy: [f64; 2],
+}
+
+/// The ergometer model: parameters and the derived geometry, immutable once built.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ErgometerModel {
+    ergo: ErgometerParams,
+    initial: InitialParams,
+    solver: SolverParams,
+    guides: [Vector3<f64>; 2],
+    trolley_mass: f64,
+}
+
+impl ErgometerModel {
+    /// Builds the model from a parameter set (validated first).
+    pub fn new(params: &Params) -> Result<Self, SimError> {
+        params.validate()?;
+        let g = &params.geometry;
+        Ok(Self {
+            ergo: params.ergometer,
+            initial: params.initial,
+            solver: params.solver,
+            guides: [
+                Vector3::new(g.rope_guide_x, -g.rope_guide_half_width, g.rope_guide_z),
+                Vector3::new(g.rope_guide_x, g.rope_guide_half_width, g.rope_guide_z),
+            ],
+            trolley_mass: g.trolley_mass,
+        })
+    }
+
+    /// Ergometer parameters in force.
+    pub fn ergometer(&self) -> &ErgometerParams {
+        &self.ergo
+    }
+
+    /// Solver settings in force.
+    pub fn solver(&self) -> &SolverParams {
+        &self.solver
+    }
+
+    /// Rope guide point of side `i` in W [m].
+    pub fn guide(&self, i: usize) -> Vector3<f64> {
+        self.guides[i]
+    }
+
+    /// Trolley mass [kg].
+    pub fn trolley_mass(&self) -> f64 {
+        self.trolley_mass
+    }
+
+    /// Consistent initial state at `motion0.t` (DESIGN §7): ω(0) = max(ω0, φ̇_R(0), φ̇_L(0))
+    /// and the mode is the pulley that sets it (the right one on a tie), free if ω0 does,
+    /// stopped if all are ≤ 0. A driving pulley whose clutch torque would be negative (it
+    /// decelerates faster than the shaft coasts) lets go at once: the start is then free.
+    pub fn initial_state(&self, motion0: &PaddlerMotion) -> ErgoState {
+        let q26 = self.initial.trolley_position;
+        let phi0 = 2.0 * PI * self.ergo.cord_initial_turns;
+        let mut ell0 = [0.0; 2];
+        for (i, l) in ell0.iter_mut().enumerate() {
+            *l = (motion0.tip_pos[i] + Vector3::new(q26, 0.0, 0.0) - self.guides[i]).norm();
+        }
+        let omega0 = self.initial.shaft_speed;
+        let mut s = ErgoState {
+            t: motion0.t,
+            q26,
+            v26: self.initial.trolley_velocity,
+            q29: self.initial.shaft_angle,
+            omega: omega0,
+            mode: BrakeMode::Free,
+            event_count: 0,
+            ell0,
+            phi0: [phi0; 2],
+            h_next: self
+                .solver
+                .max_step
+                .min(0.01 * self.solver.tolerance.powf(0.2)),
+            rope_work: [0.0; 2],
+            brake_work: 0.0,
+        };
+        let speed = self.evaluate_core(&s, motion0).pulley_speed;
+        let best = if speed[LEFT] > speed[RIGHT] {
+            LEFT
+        } else {
+            RIGHT
+        };
+        if speed[best] > 0.0 && speed[best] >= omega0 {
+            s.mode = BrakeMode::driven_by(best);
+            s.omega = speed[best];
+            if self.evaluate_core(&s, motion0).clutch_torque < 0.0 {
+                s.mode = BrakeMode::Free;
+            }
+        } else if omega0 > 0.0 {
+            s.mode = BrakeMode::Free;
+        } else {
+            s.mode = BrakeMode::Stopped;
+            s.omega = 0.0;
+        }
+        s
+    }
+
+    /// Everything about the ergometer in state `s` with the paddler motion `m` (taken at
+    /// `s.t`), in the mode `s.mode`.
+    pub fn evaluate(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
+        let mut e = self.evaluate_core(s, m);
+        let p = &self.ergo;
+        for i in [RIGHT, LEFT] {
+            e.pulley_kinetic[i] = 0.5 * p.pulley_inertia * e.pulley_speed[i] * e.pulley_speed[i];
+            e.cord_energy[i] = cord_energy(p, e.pulley_angle[i], s.phi0[i]);
+        }
+        e.shaft_kinetic = 0.5 * p.shaft_inertia * e.shaft_speed * e.shaft_speed;
+        e
+    }
+
+    /// Switching indicators of the mode `s.mode` (see [`super::modes`]).
+    pub fn indicators(&self, s: &ErgoState, m: &PaddlerMotion) -> Indicators {
+        self.indicators_of(&self.evaluate_core(s, m))
+    }
+
+    /// Switching indicators from an evaluation (in the evaluation's mode).
+    pub fn indicators_of(&self, e: &ErgoEval) -> Indicators {
+        let clutch_scale = match e.mode.driving_pulley() {
+            Some(i) => {
+                self.ergo.shaft_inertia * e.pulley_acc[i].abs() + e.brake_torque.abs() + 1e-9
+            }
+            None => 1.0,
+        };
+        Indicators::new(
+            e.mode,
+            e.pulley_speed,
+            e.shaft_speed,
+            e.clutch_torque,
+            clutch_scale,
+        )
+    }
+
+    /// The dynamics without the energies (the integrator's right-hand side): energies are 0.
+    pub(crate) fn evaluate_core(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
+        let p = &self.ergo;
+        let r = p.pulley_radius;
+        let shift = Vector3::new(s.q26, 0.0, 0.0);
+        let vshift = Vector3::new(s.v26, 0.0, 0.0);
+        let tip_position = [m.tip_pos[RIGHT] + shift, m.tip_pos[LEFT] + shift];
+        let tip_velocity = [m.tip_vel[RIGHT] + vshift, m.tip_vel[LEFT] + vshift];
+        let kin: [RopeKinematics; 2] = [RIGHT, LEFT].map(|i| {
+            rope_kinematics(
+                &self.guides[i],
+                &tip_position[i],
+                &tip_velocity[i],
+                &m.tip_acc[i],
+                r,
+                s.phi0[i],
+                s.ell0[i],
+            )
+        });
+        let cord = [
+            cord_torque(p, kin[RIGHT].angle),
+            cord_torque(p, kin[LEFT].angle),
+        ];
+        let driver = s.mode.driving_pulley();
+        let (shaft_speed, brake_torque) = match s.mode {
+            BrakeMode::Free => (s.omega, air_brake_torque(p, s.omega)),
+            BrakeMode::RightDrives | BrakeMode::LeftDrives => {
+                let w = kin[driver.unwrap_or(RIGHT)].speed;
+                (w, air_brake_torque(p, w))
+            }
+            BrakeMode::Stopped => (0.0, 0.0),
+        };
+        // τ_i = O_i + P_i q̈26.
+        let mut o = [0.0; 2];
+        let mut pp = [0.0; 2];
+        for i in [RIGHT, LEFT] {
+            let drives = driver == Some(i);
+            let inertia = p.pulley_inertia + if drives { p.shaft_inertia } else { 0.0 };
+            let brake = if drives { brake_torque } else { 0.0 };
+            o[i] = (inertia * kin[i].acc_free - cord[i] - brake) / r;
+            pp[i] = inertia * kin[i].acc_gain / r;
+        }
+        let bungee = bungee_force(p, s.q26);
+        let friction = rail_friction(p, s.v26);
+        let ex = [kin[RIGHT].dir.x, kin[LEFT].dir.x];
+        let mass = self.trolley_mass + m.mass + pp[RIGHT] * ex[RIGHT] + pp[LEFT] * ex[LEFT];
+        let force = bungee + friction - m.mass_acc_x - o[RIGHT] * ex[RIGHT] - o[LEFT] * ex[LEFT];
+        let a26 = force / mass;
+        let pulley_acc = [RIGHT, LEFT].map(|i| kin[i].acc_free + kin[i].acc_gain * a26);
+        let tension = [RIGHT, LEFT].map(|i| o[i] + pp[i] * a26);
+        let (shaft_acc, clutch_torque) = match driver {
+            Some(i) => (
+                pulley_acc[i],
+                p.shaft_inertia * pulley_acc[i] - brake_torque,
+            ),
+            None if s.mode == BrakeMode::Free => (brake_torque / p.shaft_inertia, 0.0),
+            None => (0.0, 0.0),
+        };
+        ErgoEval {
+            mode: s.mode,
+            trolley_acc: a26,
+            bungee_force: bungee,
+            friction_force: friction,
+            tip_position,
+            tip_velocity,
+            rope_length: [kin[RIGHT].length, kin[LEFT].length],
+            rope_dir: [kin[RIGHT].dir, kin[LEFT].dir],
+            pulley_angle: [kin[RIGHT].angle, kin[LEFT].angle],
+            pulley_speed: [kin[RIGHT].speed, kin[LEFT].speed],
+            pulley_acc,
+            tension,
+            tip_force: [RIGHT, LEFT].map(|i| -tension[i] * kin[i].dir),
+            shaft_speed,
+            shaft_acc,
+            brake_torque,
+            brake_power: -brake_torque * shaft_speed,
+            rope_power: [RIGHT, LEFT].map(|i| tension[i] * r * kin[i].speed),
+            cord_torque: cord,
+            clutch_torque,
+            slack: [tension[RIGHT] < 0.0, tension[LEFT] < 0.0],
+            shaft_kinetic: 0.0,
+            pulley_kinetic: [0.0; 2],
+            cord_energy: [0.0; 2],
+        }
+    }
+}
