@@ -1,1 +1,69 @@
-fn main() {}
+//! Benchmarks of the kinematics (issue 2) and of one communication step (issue 3), reported
+//! as medians over repeated runs. `cargo bench` runs them; nothing is asserted.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use kayak_ergometer::algorithms::jacobian::{angular_jacobian, point_jacobian};
+use kayak_ergometer::algorithms::kinematics::{forward_placements, point_position};
+use kayak_ergometer::algorithms::Data;
+use kayak_ergometer::ik::IkSolver;
+use kayak_ergometer::model::{Model, NJ};
+use kayak_ergometer::paddler::motion_of;
+use kayak_ergometer::params::Params;
+use kayak_ergometer::tasks::fourier;
+use nalgebra::Vector3;
+
+/// Median time per call [µs] over `rounds` rounds of `batch` calls.
+fn median_us(rounds: usize, batch: usize, mut f: impl FnMut(usize)) -> f64 {
+    let mut samples = Vec::with_capacity(rounds);
+    let mut n = 0;
+    for _ in 0..rounds {
+        let t0 = Instant::now();
+        for _ in 0..batch {
+            f(n);
+            n += 1;
+        }
+        samples.push(t0.elapsed().as_secs_f64() * 1e6 / batch as f64);
+    }
+    samples.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    samples[rounds / 2]
+}
+
+fn main() {
+    let p = Params::default();
+    let model = Model::new(&p).unwrap();
+    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    ik.solve(&model, &fourier(&p.task, 0.0)).unwrap();
+    let dt = 1e-3;
+
+    let mut data = Data::new();
+    let q = ik.solve(&model, &fourier(&p.task, 0.0)).unwrap().q;
+    let fk = median_us(51, 2000, |_| {
+        forward_placements(&model, &mut data, black_box(&q));
+        let lm = &model.landmarks;
+        let mut cols = [Vector3::zeros(); NJ];
+        for s in 0..2 {
+            let j = lm.hand_joint[s];
+            let x = point_position(&data, j, &lm.tip[s]);
+            point_jacobian(&model, &data, j, &x, &mut cols);
+            angular_jacobian(&model, &data, j, &mut cols);
+        }
+        black_box(&cols);
+    });
+    println!("forward kinematics + tip Jacobians      median {fk:8.2} µs");
+
+    let solve = median_us(51, 200, |n| {
+        let k = ik.solve(&model, &fourier(&p.task, n as f64 * dt)).unwrap();
+        black_box(k.q);
+    });
+    println!("warm IK solve + rates (q, q̇, q̈)        median {solve:8.2} µs");
+
+    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    ik.solve(&model, &fourier(&p.task, 0.0)).unwrap();
+    let full = median_us(51, 200, |n| {
+        let k = ik.solve(&model, &fourier(&p.task, n as f64 * dt)).unwrap();
+        black_box(motion_of(&model, &mut ik, &k));
+    });
+    println!("full kinematic evaluation (+ tips, RNEA) median {full:8.2} µs");
+}

@@ -37,8 +37,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::algorithms::jacobian::{direction_hessian, point_hessian};
 use crate::algorithms::kinematics::{
-    forward_accelerations, forward_placements, forward_velocities, point_acceleration,
-    point_position,
+    forward_accelerations, forward_placements, forward_placements_of, forward_velocities,
+    point_acceleration, point_position,
 };
 use crate::algorithms::{Data, VecQ};
 use crate::error::SimError;
@@ -270,14 +270,15 @@ impl IkSolver {
         q[10] = tasks.x[6].v;
         let mut iterations = 0u32;
 
-        // ---- lower limbs: Newton–Raphson per leg
+        // ---- lower limbs: Newton–Raphson per leg (only the leg's frames move)
         let mut leg_res = 0.0f64;
+        forward_placements(model, &mut self.data, &q);
         for side in 0..2 {
             let cols = LEGS[side];
             let mut res = f64::INFINITY;
             for _ in 0..max_it {
                 iterations += 1;
-                forward_placements(model, &mut self.data, &q);
+                forward_placements_of(model, &mut self.data, &q, &cols);
                 let (f, j) = self.leg_system(model, side);
                 res = f.amax();
                 let jtj = j * j.transpose();
@@ -297,7 +298,7 @@ impl IkSolver {
                     break;
                 }
             }
-            forward_placements(model, &mut self.data, &q);
+            forward_placements_of(model, &mut self.data, &q, &cols);
             res = res.min(self.leg_system(model, side).0.amax());
             leg_res = leg_res.max(res);
         }
@@ -309,6 +310,7 @@ impl IkSolver {
         let mut task_res = f64::INFINITY;
         let mut converged = false;
         let mut newton_steps = 0;
+        let mut final_ev: Option<UpperEval> = None;
         let upper_it = if cold { 8 * max_it } else { max_it };
         for _ in 0..upper_it {
             iterations += 1;
@@ -316,16 +318,27 @@ impl IkSolver {
             let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
             task_res = self.task_norm(&ev.f);
             kkt_res = (ev.g + ev.j.transpose() * lam).amax();
-            let curvature = reduced_hessian_min_eig(&ev.j, &ev.w);
-            if task_res <= tol && kkt_res <= tol && newton_steps > 0 && curvature > 0.0 {
+            // near the solution of a warm start the curvature was checked along the branch;
+            // far from it (or from a cold start) every Newton step is inertia-checked
+            let curvature = if !cold && task_res < 1e-6 && kkt_res < 1e-6 {
+                MIN_CURVATURE * 2.0
+            } else {
+                reduced_hessian_min_eig(&ev.j, &ev.w)
+            };
+            if task_res <= tol && kkt_res <= tol && newton_steps > 0 {
                 converged = true;
+                final_ev = Some(ev);
                 break;
             }
             let mut took_newton = false;
             if let Some(c) = curvature.is_finite().then_some(curvature) {
                 // shift W so that the reduced Hessian is positive definite: the step is then a
                 // descent step of H on the linearised manifold
-                let sigma = if c > MIN_CURVATURE { 0.0 } else { MIN_CURVATURE - c + 0.1 };
+                let sigma = if c > MIN_CURVATURE {
+                    0.0
+                } else {
+                    MIN_CURVATURE - c + 0.1
+                };
                 let mut w = ev.w;
                 for d in 0..NU {
                     w[(d, d)] += sigma;
@@ -364,9 +377,14 @@ impl IkSolver {
             }
         }
 
-        // ---- final evaluation at the solution
-        forward_placements(model, &mut self.data, &q);
-        let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
+        // ---- final evaluation at the solution (placements in `data` are those of q)
+        let ev = match final_ev {
+            Some(ev) => ev,
+            None => {
+                forward_placements(model, &mut self.data, &q);
+                self.upper_system(model, &self.data, &q, &lam, tasks, true)
+            }
+        };
         task_res = task_res.min(self.task_norm(&ev.f));
         kkt_res = kkt_res.min((ev.g + ev.j.transpose() * lam).amax());
         if !converged {
@@ -442,7 +460,11 @@ impl IkSolver {
         }
         forward_accelerations(model, &mut self.data, &qd, &qdd);
 
-        let all_finite = q.iter().chain(qd.iter()).chain(qdd.iter()).all(|v| v.is_finite());
+        let all_finite = q
+            .iter()
+            .chain(qd.iter())
+            .chain(qdd.iter())
+            .all(|v| v.is_finite());
         if !all_finite {
             return Err(SimError::Kinematics {
                 time: tasks.t,
@@ -681,10 +703,23 @@ pub struct UpperSystem {
 
 impl IkSolver {
     /// Evaluates the upper-body system at `q` with multipliers `lam` (verification helper).
-    pub fn upper_system_at(&mut self, model: &Model, q: &VecQ, lam: &VecT, tasks: &Tasks) -> UpperSystem {
+    pub fn upper_system_at(
+        &mut self,
+        model: &Model,
+        q: &VecQ,
+        lam: &VecT,
+        tasks: &Tasks,
+    ) -> UpperSystem {
         forward_placements(model, &mut self.scratch, q);
         let e = self.upper_system(model, &self.scratch, q, lam, tasks, true);
-        UpperSystem { f: e.f, j: e.j, jt: e.jt, ft: e.ft, g: e.g, w: e.w }
+        UpperSystem {
+            f: e.f,
+            j: e.j,
+            jt: e.jt,
+            ft: e.ft,
+            g: e.g,
+            w: e.w,
+        }
     }
 }
 

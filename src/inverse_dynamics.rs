@@ -4,11 +4,12 @@
 //!    trolley must transmit to the paddler-and-paddle subtree: the six root equations.
 //! 2. The setting forces λ_b = (f_S, f_R, f_L) at the seat point S and the two ankle joint
 //!    centres satisfy C λ_b = F₁ with C = [[S]× [A_R]× [A_L]×; 1 1 1] (6 × 9). The paper's
-//!    weighted pseudo-inverse (eq. 19) takes the solution of least λ_bᵀ W λ_b:
-//!      λ_b = W⁻¹ Cᵀ (C W⁻¹ Cᵀ)⁻¹ F₁,
-//!    W diagonal, penalising the seat's fore-aft and lateral components.
+//!    weighted pseudo-inverse (eq. 19) takes the solution of least λ_bᵀ W λ_b,
+//!    λ_b = W⁻¹ Cᵀ (C W⁻¹ Cᵀ)⁻¹ F₁, W diagonal, penalising the seat's fore-aft and lateral
+//!    components.
 //! 3. A second RNEA with every external force (ropes, seat, feet) gives τ for q2..q22; the
 //!    upper loop is cut at the paddle middle (no force between the half-paddles).
+//!
 //! Checks: with the contacts included F₁ = 0, and the trolley's Newton equation
 //! m_T q̈26 = λ1 + F_f − (f_S + f_R + f_L)_x holds from the outputs alone.
 
@@ -81,7 +82,12 @@ pub fn inverse_dynamics(
                 c[(r, col)] = m[r];
                 c[(3 + r, col)] = e[r];
             }
-            winv[col] = 1.0 / if b == 0 { weights.seat[k] } else { weights.foot[k] };
+            winv[col] = 1.0
+                / if b == 0 {
+                    weights.seat[k]
+                } else {
+                    weights.foot[k]
+                };
         }
     }
     let cw = c * SMatrix::<f64, 9, 9>::from_diagonal(&winv);

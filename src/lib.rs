@@ -11,12 +11,16 @@
 //!
 //! The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
 #![deny(unsafe_code)]
+// Units are written in brackets ([m], [N·m]) in doc comments, not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
+// Index loops over the two sides (right, left) and task rows read as the equations do.
+#![allow(clippy::needless_range_loop)]
 
 pub mod algorithms;
 pub mod ergometer;
+pub mod error;
 #[allow(unsafe_code)]
 pub mod fmi2;
-pub mod error;
 pub mod ik;
 pub mod integrator;
 pub mod inverse_dynamics;

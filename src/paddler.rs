@@ -16,13 +16,18 @@ use crate::model::{Model, NJ};
 use crate::motion::{MotionSource, PaddlerMotion};
 use crate::params::TaskParams;
 use crate::spatial::Force;
-use crate::tasks::{external, fourier, Tasks};
+use crate::tasks::{external, fourier_with_phase, Tasks};
 
 /// Where the seven task signals come from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum TaskProvider {
-    /// Fourier series (eq. 2).
-    Fourier(TaskParams),
+    /// Fourier series (eq. 2) with the cycle phase β = Ω t + `phase0`.
+    Fourier {
+        /// Coefficients and stroke rate.
+        params: TaskParams,
+        /// Phase offset β0 [rad].
+        phase0: f64,
+    },
     /// The quadratic through the values and derivatives held at `t0`.
     External {
         /// Time the values refer to [s].
@@ -37,10 +42,18 @@ pub enum TaskProvider {
 }
 
 impl TaskProvider {
+    /// The Fourier source of `params` with zero phase offset.
+    pub fn fourier(params: TaskParams) -> Self {
+        TaskProvider::Fourier {
+            params,
+            phase0: 0.0,
+        }
+    }
+
     /// The task jets at time `t` [s].
     pub fn tasks(&self, t: f64) -> Tasks {
         match self {
-            TaskProvider::Fourier(p) => fourier(p, t),
+            TaskProvider::Fourier { params, phase0 } => fourier_with_phase(params, t, *phase0),
             TaskProvider::External { t0, value, d1, d2 } => external(*t0, value, d1, d2, t),
         }
     }
@@ -106,5 +119,182 @@ impl MotionSource for PaddlerSource<'_> {
         s.unconverged += u64::from(!k.converged);
         s.jumps += u64::from(k.jumped);
         Ok(motion_of(self.model, self.ik, &k))
+    }
+}
+
+/// The prescribed motion at one node, exact (from the IK), kept as plain data: tip
+/// kinematics and the x-kinematics of the paddler's centre of mass, all relative to T.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct MotionNode {
+    /// Time [s].
+    pub t: f64,
+    /// Tip positions [m], `[right, left]`.
+    pub tip_pos: [[f64; 3]; 2],
+    /// Tip velocities [m/s].
+    pub tip_vel: [[f64; 3]; 2],
+    /// Tip accelerations [m/s²].
+    pub tip_acc: [[f64; 3]; 2],
+    /// Paddler + paddle mass [kg].
+    pub mass: f64,
+    /// CoM x position [m].
+    pub com_x: f64,
+    /// CoM x velocity [m/s].
+    pub com_v: f64,
+    /// CoM x acceleration, Σ m a_x / m from the RNEA root row [m/s²].
+    pub com_a: f64,
+}
+
+impl MotionNode {
+    /// The node of a solved pose (the IK workspace holds its kinematics).
+    pub fn of(model: &Model, ik: &mut IkSolver, k: &Kinematics) -> (Self, PaddlerMotion) {
+        let m = motion_of(model, ik, k);
+        let (mass, c, v, _) = crate::algorithms::kinematics::center_of_mass(&ik.data, 1);
+        let node = Self {
+            t: m.t,
+            tip_pos: [m.tip_pos[0].into(), m.tip_pos[1].into()],
+            tip_vel: [m.tip_vel[0].into(), m.tip_vel[1].into()],
+            tip_acc: [m.tip_acc[0].into(), m.tip_acc[1].into()],
+            mass,
+            com_x: c.x,
+            com_v: v.x,
+            com_a: m.mass_acc_x / mass,
+        };
+        (node, m)
+    }
+
+    /// The node as a [`PaddlerMotion`].
+    pub fn motion(&self) -> PaddlerMotion {
+        PaddlerMotion {
+            t: self.t,
+            tip_pos: [self.tip_pos[0].into(), self.tip_pos[1].into()],
+            tip_vel: [self.tip_vel[0].into(), self.tip_vel[1].into()],
+            tip_acc: [self.tip_acc[0].into(), self.tip_acc[1].into()],
+            mass: self.mass,
+            mass_acc_x: self.mass * self.com_a,
+        }
+    }
+}
+
+/// Quintic Hermite interpolation on [0, h] of a function with value, first and second
+/// derivative given at both ends; returns value, first and second derivative at `s` ∈ [0, 1]
+/// (errors O(h⁶), O(h⁵), O(h⁴)).
+#[allow(clippy::too_many_arguments)]
+pub fn hermite5(
+    s: f64,
+    h: f64,
+    p0: f64,
+    v0: f64,
+    a0: f64,
+    p1: f64,
+    v1: f64,
+    a1: f64,
+) -> (f64, f64, f64) {
+    // p(s) = Σ c_k s^k with the six end conditions (derivatives in s: v·h, a·h²)
+    let (v0, v1, a0, a1) = (v0 * h, v1 * h, a0 * h * h, a1 * h * h);
+    let c0 = p0;
+    let c1 = v0;
+    let c2 = 0.5 * a0;
+    let d = p1 - (c0 + c1 + c2);
+    let e = v1 - (c1 + 2.0 * c2);
+    let f = a1 - 2.0 * c2;
+    let c3 = 10.0 * d - 4.0 * e + 0.5 * f;
+    let c4 = -15.0 * d + 7.0 * e - f;
+    let c5 = 6.0 * d - 3.0 * e + 0.5 * f;
+    let p = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
+    let dp = c1 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)));
+    let ddp = 2.0 * c2 + s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5));
+    (p, dp / h, ddp / (h * h))
+}
+
+/// The prescribed motion between two exact nodes, by quintic Hermite interpolation of the tip
+/// positions and of the CoM x position (its second derivative gives Σ m a_x). The IK is solved
+/// only at the nodes; between them the interpolation error (≈ (Ω h)⁴/384 relative on the
+/// accelerations for a harmonic of frequency Ω and nodes h apart: 1e-10 for h = 2 ms at the
+/// default stroke rate's second harmonic) stays far below the integrator tolerance.
+#[derive(Debug, Clone, Copy)]
+pub struct InterpolatedSource {
+    /// Node at the start of the interval.
+    pub a: MotionNode,
+    /// Node at the end of the interval.
+    pub b: MotionNode,
+}
+
+impl MotionSource for InterpolatedSource {
+    fn motion(&mut self, t: f64) -> Result<PaddlerMotion, SimError> {
+        let (a, b) = (&self.a, &self.b);
+        let h = b.t - a.t;
+        if !(t.is_finite() && h > 0.0) {
+            return Err(SimError::Integration {
+                time: t,
+                reason: "motion requested outside the kinematic nodes".into(),
+            });
+        }
+        if t == a.t {
+            return Ok(a.motion());
+        }
+        if t == b.t {
+            return Ok(b.motion());
+        }
+        let s = (t - a.t) / h;
+        let mut m = PaddlerMotion {
+            t,
+            tip_pos: [Vector3::zeros(); 2],
+            tip_vel: [Vector3::zeros(); 2],
+            tip_acc: [Vector3::zeros(); 2],
+            mass: a.mass,
+            mass_acc_x: 0.0,
+        };
+        for side in 0..2 {
+            for i in 0..3 {
+                let (p, v, acc) = hermite5(
+                    s,
+                    h,
+                    a.tip_pos[side][i],
+                    a.tip_vel[side][i],
+                    a.tip_acc[side][i],
+                    b.tip_pos[side][i],
+                    b.tip_vel[side][i],
+                    b.tip_acc[side][i],
+                );
+                m.tip_pos[side][i] = p;
+                m.tip_vel[side][i] = v;
+                m.tip_acc[side][i] = acc;
+            }
+        }
+        let (_, _, ca) = hermite5(s, h, a.com_x, a.com_v, a.com_a, b.com_x, b.com_v, b.com_a);
+        m.mass_acc_x = a.mass * ca;
+        Ok(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::hermite5;
+
+    #[test]
+    fn quintic_hermite_reproduces_quintics_and_end_conditions() {
+        let f = |x: f64| (1.0 + x * (0.3 + x * (-2.0 + x * (0.7 + x * (1.1 + 0.4 * x)))),);
+        let df = |x: f64| 0.3 + x * (-4.0 + x * (2.1 + x * (4.4 + 2.0 * x)));
+        let ddf = |x: f64| -4.0 + x * (4.2 + x * (13.2 + 8.0 * x));
+        let (t0, h) = (0.4, 0.7);
+        for k in 0..=10 {
+            let s = k as f64 / 10.0;
+            let x = t0 + s * h;
+            let (p, v, a) = hermite5(
+                s,
+                h,
+                f(t0).0,
+                df(t0),
+                ddf(t0),
+                f(t0 + h).0,
+                df(t0 + h),
+                ddf(t0 + h),
+            );
+            assert!(
+                (p - f(x).0).abs() < 1e-12
+                    && (v - df(x)).abs() < 1e-11
+                    && (a - ddf(x)).abs() < 1e-10
+            );
+        }
     }
 }

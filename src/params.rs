@@ -248,6 +248,9 @@ pub struct SolverParams {
     pub event_tolerance: f64,
     /// Largest internal step [s].
     pub max_step: f64,
+    /// Largest distance between two exact kinematic nodes inside a communication step [s]
+    /// (between nodes the prescribed motion is interpolated, see `paddler::InterpolatedSource`).
+    pub kinematics_step: f64,
 }
 
 /// Contact-force weights of the weighted pseudo-inverse, eq. 19 (DESIGN §8).
@@ -260,7 +263,7 @@ pub struct ContactParams {
 }
 
 /// The complete parameter set.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Params {
     /// Anthropometry.
     pub athlete: AthleteParams,
@@ -319,13 +322,13 @@ pub const DEFAULT_RANGES: [JointRange; N_PADDLER] = [
 
 /// Default Fourier coefficients (DESIGN §5), rows in `TASK_NAMES` order.
 pub const DEFAULT_COEFFICIENTS: [[f64; 5]; 7] = [
-    [0.35, 0.0, 0.0, 0.06, 0.0],  // Px
-    [0.0, 0.0, 0.08, 0.0, 0.0],   // Py
-    [0.42, 0.0, 0.0, 0.04, 0.0],  // Pz
-    [0.0, 0.60, 0.0, 0.0, 0.0],   // azimuth
+    [0.35, 0.0, 0.0, 0.06, 0.0],   // Px
+    [0.0, 0.0, 0.08, 0.0, 0.0],    // Py
+    [0.42, 0.0, 0.0, 0.04, 0.0],   // Pz
+    [0.0, 0.60, 0.0, 0.0, 0.0],    // azimuth
     [0.0, -0.20, -0.55, 0.0, 0.0], // elevation
-    [0.0, 0.17, 0.0, 0.0, 0.0],   // pelvis rotation
-    [0.0, 0.35, 0.0, 0.0, 0.0],   // thorax rotation
+    [0.0, 0.17, 0.0, 0.0, 0.0],    // pelvis rotation
+    [0.0, 0.35, 0.0, 0.0, 0.0],    // thorax rotation
 ];
 
 impl Default for AthleteParams {
@@ -432,6 +435,7 @@ impl Default for SolverParams {
             tolerance: 1e-6,
             event_tolerance: 1e-12,
             max_step: 0.01,
+            kinematics_step: 0.002,
         }
     }
 }
@@ -441,21 +445,6 @@ impl Default for ContactParams {
         Self {
             seat: [100.0, 100.0, 1.0],
             foot: [1.0, 1.0, 1.0],
-        }
-    }
-}
-
-impl Default for Params {
-    fn default() -> Self {
-        Self {
-            athlete: AthleteParams::default(),
-            geometry: GeometryParams::default(),
-            task: TaskParams::default(),
-            ik: IkParams::default(),
-            ergometer: ErgometerParams::default(),
-            initial: InitialParams::default(),
-            solver: SolverParams::default(),
-            contact: ContactParams::default(),
         }
     }
 }
@@ -606,6 +595,7 @@ impl Params {
         positive("solver.tolerance", s.tolerance)?;
         positive("solver.eventTolerance", s.event_tolerance)?;
         positive("solver.maxStep", s.max_step)?;
+        positive("solver.kinematicsStep", s.kinematics_step)?;
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             positive(&format!("contact.seat.weight.{axis}"), self.contact.seat[k])?;
             positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;

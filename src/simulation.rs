@@ -1,14 +1,37 @@
 //! The simulation API, with no FMI in it: build from parameters, step, read outputs,
 //! snapshot/restore, reset.
 //!
-//! NOTE: the body of this module is provisional while the kinematics and dynamics are being
-//! written; the signatures are the contract the FMI layer and the command-line tools use.
+//! One communication step [t, t + h]:
+//! 1. the task provider is fixed for the step (Fourier, or for the External source the
+//!    quadratic through the inputs held at t, with the caller's derivatives or the
+//!    differentiator's estimates);
+//! 2. the hybrid integrator advances the trolley and shaft to t + h, evaluating the
+//!    prescribed motion (IK + RNEA root row) wherever it needs it and locating every mode
+//!    switch;
+//! 3. at t + h the kinematics, the ergometer quantities and the inverse dynamics are
+//!    evaluated once more for the outputs.
+//!
+//! **Differentiator** (External source without derivatives): the derivatives at the newest
+//! sample t_k come from the quadratic through the last three samples (second-order backward
+//! differences on a non-uniform grid); with two samples the slope of the last interval and no
+//! curvature; with one sample zero. Derivatives supplied by the caller take precedence, per
+//! signal and per order, for the coming step only.
 
 use serde::{Deserialize, Serialize};
 
+use crate::algorithms::kinematics::center_of_mass;
+use crate::algorithms::{Data, VecQ};
+use crate::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::error::SimError;
+use crate::ik::{IkSolver, Kinematics, WarmStart};
+use crate::integrator::HybridIntegrator;
+use crate::inverse_dynamics::{inverse_dynamics, ContactForces};
+use crate::model::Model;
+use crate::motion::PaddlerMotion;
 use crate::outputs::Outputs;
-use crate::params::{Params, TASK_NAMES};
+use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
+use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
+use crate::tasks::cycle_frequency;
 
 /// Maximum number of mode switches reported by one `step` (more are counted in
 /// `StepInfo::switches_dropped`).
@@ -24,6 +47,27 @@ pub const WARN_ROPE_SLACK: u32 = 4;
 pub const WARN_SEAT_LIFT: u32 = 8;
 /// Warning bit: the trolley left the rail travel in this step.
 pub const WARN_RAIL: u32 = 16;
+
+/// Human-readable text of each warning bit.
+pub const WARNING_TEXT: [(u32, &str); 5] = [
+    (
+        WARN_TASK_UNREACHABLE,
+        "the kinematic task is unreachable: closest pose used, see diagnostics.taskResidual",
+    ),
+    (
+        WARN_IK_JUMP,
+        "inverse-kinematics branch jump (fold): the pose jumped to another solution branch",
+    ),
+    (
+        WARN_ROPE_SLACK,
+        "a rope tension is negative: the taut-rope assumption fails (diagnostics.ropeSlack)",
+    ),
+    (
+        WARN_SEAT_LIFT,
+        "the seat's vertical force is negative: the paddler would lift off the seat",
+    ),
+    (WARN_RAIL, "the trolley left its rail travel"),
+];
 
 /// One air-brake mode switch located inside a step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -49,6 +93,20 @@ pub struct StepInfo {
     pub warnings: u32,
 }
 
+impl StepInfo {
+    /// The valid mode switches.
+    pub fn switches(&self) -> &[ModeSwitch] {
+        &self.switches[..self.n_switches]
+    }
+    /// The texts of the warnings raised in this step.
+    pub fn warning_texts(&self) -> impl Iterator<Item = &'static str> + '_ {
+        WARNING_TEXT
+            .iter()
+            .filter(move |(bit, _)| self.warnings & bit != 0)
+            .map(|(_, t)| *t)
+    }
+}
+
 /// Task input values with optional time derivatives, for the External task source.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct TaskInputs {
@@ -64,25 +122,164 @@ pub struct TaskInputs {
     pub has_d2: [bool; 7],
 }
 
+/// The last three input samples of the External source (newest last).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct InputHistory {
+    /// Sample times [s].
+    pub t: [f64; 3],
+    /// Sample values.
+    pub x: [[f64; 7]; 3],
+    /// Number of valid samples (0..=3).
+    pub n: usize,
+}
+
+impl InputHistory {
+    /// Records the sample at `t` (replacing the newest one when `t` repeats).
+    pub fn push(&mut self, t: f64, x: &[f64; 7]) {
+        if self.n > 0 && self.t[2] == t {
+            self.x[2] = *x;
+            return;
+        }
+        self.t = [self.t[1], self.t[2], t];
+        self.x = [self.x[1], self.x[2], *x];
+        self.n = (self.n + 1).min(3);
+    }
+    /// Estimated first and second derivatives of signal `k` at the newest sample.
+    pub fn derivatives(&self, k: usize) -> (f64, f64) {
+        match self.n {
+            0 | 1 => (0.0, 0.0),
+            2 => {
+                let h = self.t[2] - self.t[1];
+                ((self.x[2][k] - self.x[1][k]) / h, 0.0)
+            }
+            _ => {
+                // quadratic through (t0, x0), (t1, x1), (t2, x2), differentiated at t2
+                let (t0, t1, t2) = (self.t[0], self.t[1], self.t[2]);
+                let (x0, x1, x2) = (self.x[0][k], self.x[1][k], self.x[2][k]);
+                let d01 = (x1 - x0) / (t1 - t0);
+                let d12 = (x2 - x1) / (t2 - t1);
+                let c = (d12 - d01) / (t2 - t0);
+                (d12 + c * (t2 - t1), 2.0 * c)
+            }
+        }
+    }
+}
+
 /// Complete, plain, serde-serialisable state of a simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
+    /// Format version of this structure.
+    pub version: u32,
     /// Parameters in force.
     pub params: Params,
-    /// Time [s].
-    pub time: f64,
-    /// Outputs at `time`.
+    /// Start time [s].
+    pub start_time: f64,
+    /// Inputs given at the start (External source).
+    pub initial_inputs: TaskInputs,
+    /// Trolley and air-brake state.
+    pub ergo: ErgoState,
+    /// IK warm start.
+    pub warm: WarmStart,
+    /// Task provider in force.
+    pub provider: TaskProvider,
+    /// Latest inputs.
+    pub inputs: TaskInputs,
+    /// Differentiator history.
+    pub history: InputHistory,
+    /// IK statistics.
+    pub stats: IkStats,
+    /// Excursion flags (unreachable, slack, seat lift, rail).
+    pub excursions: [bool; 4],
+    /// Exact prescribed motion at the current time (start node of the next step).
+    pub node: MotionNode,
+    /// Outputs at the current time.
     pub outputs: Outputs,
 }
+
+/// Version of [`Snapshot`].
+pub const SNAPSHOT_VERSION: u32 = 1;
 
 /// A running simulation.
 #[derive(Debug, Clone)]
 pub struct Simulation {
     params: Params,
+    model: Model,
+    ergo_model: ErgometerModel,
+    ik: IkSolver,
+    integrator: HybridIntegrator,
+    data: Data,
     start_time: f64,
-    time: f64,
+    initial_inputs: TaskInputs,
+    state: ErgoState,
+    provider: TaskProvider,
     inputs: TaskInputs,
+    history: InputHistory,
+    stats: IkStats,
+    excursions: [bool; 4],
+    node: MotionNode,
     outputs: Outputs,
+    /// The last evaluation, for callers that want more than `Outputs`.
+    last: Option<Evaluation>,
+}
+
+/// Everything computed at one output instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Kinematics relative to T.
+    pub kinematics: Kinematics,
+    /// Tip kinematics relative to T and the root row.
+    pub motion: PaddlerMotion,
+    /// Ergometer quantities.
+    pub ergo: ErgoEval,
+    /// Contact forces and torques.
+    pub contacts: ContactForces,
+}
+
+fn check_inputs(inputs: &TaskInputs) -> Result<(), SimError> {
+    for i in 0..7 {
+        for v in [inputs.value[i], inputs.d1[i], inputs.d2[i]] {
+            if !v.is_finite() {
+                return Err(SimError::InvalidInput {
+                    name: TASK_NAMES[i].into(),
+                    value: v,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Public name of the first parameter group that differs in a fixed (non-tunable) part.
+fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
+    let mut t = *b;
+    // copy the tunable parameters of b onto a's values: what remains must be equal
+    t.task.stroke_rate = a.task.stroke_rate;
+    t.task.coefficients = a.task.coefficients;
+    t.ergometer.brake_p0 = a.ergometer.brake_p0;
+    t.ergometer.brake_p1 = a.ergometer.brake_p1;
+    t.ergometer.brake_p2 = a.ergometer.brake_p2;
+    t.ergometer.bungee_a1 = a.ergometer.bungee_a1;
+    t.ergometer.bungee_a2 = a.ergometer.bungee_a2;
+    t.ergometer.bungee_a3 = a.ergometer.bungee_a3;
+    if t.athlete != a.athlete {
+        Some("athlete.*")
+    } else if t.geometry != a.geometry {
+        Some("geometry / paddle / rope / trolley parameters")
+    } else if t.task.source != a.task.source {
+        Some("task.source")
+    } else if t.ik != a.ik {
+        Some("ik.* / joint ranges")
+    } else if t.ergometer != a.ergometer {
+        Some("friction / cord / brake inertia and radius parameters")
+    } else if t.initial != a.initial {
+        Some("initial.*")
+    } else if t.solver != a.solver {
+        Some("solver.*")
+    } else if t.contact != a.contact {
+        Some("contact.*")
+    } else {
+        None
+    }
 }
 
 impl Simulation {
@@ -96,17 +293,39 @@ impl Simulation {
                 value: t0,
             });
         }
-        let outputs = Outputs {
-            time: t0,
-            ..Outputs::default()
-        };
-        Ok(Self {
+        let initial_inputs = inputs.copied().unwrap_or_default();
+        check_inputs(&initial_inputs)?;
+        let model = Model::new(&params)?;
+        let ergo_model = ErgometerModel::new(&params)?;
+        let ik = IkSolver::new(&model, &params.ik, params.geometry.paddle_length);
+        let mut sim = Self {
             params,
+            model,
+            ergo_model,
+            ik,
+            integrator: HybridIntegrator::new(),
+            data: Data::new(),
             start_time: t0,
-            time: t0,
-            inputs: inputs.copied().unwrap_or_default(),
-            outputs,
-        })
+            initial_inputs,
+            state: ErgoState::default(),
+            provider: TaskProvider::fourier(params.task),
+            inputs: initial_inputs,
+            history: InputHistory::default(),
+            stats: IkStats::default(),
+            excursions: [false; 4],
+            node: MotionNode::default(),
+            outputs: Outputs::default(),
+            last: None,
+        };
+        sim.state.t = t0;
+        sim.prepare_provider(t0);
+        let (k, node, m0) = sim.solve_node(t0)?;
+        sim.node = node;
+        sim.state = sim.ergo_model.initial_state(&m0);
+        sim.state.t = t0;
+        let mut info = StepInfo::default();
+        sim.evaluate_outputs(&k, &m0, &mut info)?;
+        Ok(sim)
     }
 
     /// Parameters in force.
@@ -114,48 +333,294 @@ impl Simulation {
         &self.params
     }
 
+    /// The model in use.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
     /// Current time [s].
     pub fn time(&self) -> f64 {
-        self.time
+        self.state.t
+    }
+
+    /// Trolley and air-brake state.
+    pub fn ergo_state(&self) -> &ErgoState {
+        &self.state
+    }
+
+    /// The full evaluation at the current time.
+    pub fn evaluation(&self) -> Option<&Evaluation> {
+        self.last.as_ref()
     }
 
     /// Replaces the parameters at a communication point. Only tunable parameters (stroke
     /// rate, task coefficients, brake p0..p2, bungee a1..a3) may differ from those in force;
-    /// any other change is refused with an error naming the parameter.
+    /// any other change is refused with an error naming the parameter, and nothing changes.
+    /// A new stroke rate keeps the cycle phase continuous.
     pub fn set_params(&mut self, params: Params) -> Result<(), SimError> {
         params.validate()?;
+        if let Some(name) = first_fixed_difference(&self.params, &params) {
+            return Err(SimError::InvalidParameter {
+                name: name.into(),
+                reason: "fixed after initialisation; only task.strokeRate, the task \
+                         coefficients, brake.p0..p2 and bungee.a1..a3 are tunable"
+                    .into(),
+            });
+        }
+        let ergo_model = ErgometerModel::new(&params)?;
+        let t = self.state.t;
+        if let TaskProvider::Fourier {
+            params: old,
+            phase0,
+        } = self.provider
+        {
+            let phase = cycle_frequency(&old) * t + phase0;
+            self.provider = TaskProvider::Fourier {
+                params: params.task,
+                phase0: phase - cycle_frequency(&params.task) * t,
+            };
+        }
         self.params = params;
+        self.ergo_model = ergo_model;
         Ok(())
     }
 
     /// Sets the task inputs (External source) for the coming step; non-finite values are
     /// refused with the input's name and nothing is changed.
     pub fn set_inputs(&mut self, inputs: &TaskInputs) -> Result<(), SimError> {
-        for i in 0..7 {
-            for v in [inputs.value[i], inputs.d1[i], inputs.d2[i]] {
-                if !v.is_finite() {
-                    return Err(SimError::InvalidInput {
-                        name: TASK_NAMES[i].into(),
-                        value: v,
-                    });
-                }
-            }
-        }
+        check_inputs(inputs)?;
         self.inputs = *inputs;
         Ok(())
+    }
+
+    /// The inputs in force.
+    pub fn inputs(&self) -> &TaskInputs {
+        &self.inputs
+    }
+
+    fn prepare_provider(&mut self, t: f64) {
+        if self.params.task.source != TaskSource::External {
+            if !matches!(self.provider, TaskProvider::Fourier { .. }) {
+                self.provider = TaskProvider::fourier(self.params.task);
+            }
+            return;
+        }
+        self.history.push(t, &self.inputs.value);
+        let mut d1 = [0.0; 7];
+        let mut d2 = [0.0; 7];
+        for k in 0..7 {
+            let (e1, e2) = self.history.derivatives(k);
+            d1[k] = if self.inputs.has_d1[k] {
+                self.inputs.d1[k]
+            } else {
+                e1
+            };
+            d2[k] = if self.inputs.has_d2[k] {
+                self.inputs.d2[k]
+            } else {
+                e2
+            };
+        }
+        self.provider = TaskProvider::External {
+            t0: t,
+            value: self.inputs.value,
+            d1,
+            d2,
+        };
     }
 
     /// Advances by one communication step `h` [s] > 0.
     pub fn step(&mut self, h: f64) -> Result<StepInfo, SimError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::Integration {
-                time: self.time,
+                time: self.state.t,
                 reason: format!("communication step must be finite and > 0, got {h}"),
             });
         }
-        self.time += h;
-        self.outputs.time = self.time;
-        Ok(StepInfo::default())
+        let t = self.state.t;
+        self.prepare_provider(t);
+        let before = self.stats;
+        let t_end = t + h;
+        let n_sub = (h / self.params.solver.kinematics_step).ceil().max(1.0) as usize;
+        let mut info = StepInfo::default();
+        let mut last = None;
+        for i in 1..=n_sub {
+            let tb = if i == n_sub {
+                t_end
+            } else {
+                t + h * i as f64 / n_sub as f64
+            };
+            let (k, node, m) = self.solve_node(tb)?;
+            let mut source = InterpolatedSource {
+                a: self.node,
+                b: node,
+            };
+            let report =
+                self.integrator
+                    .advance(&self.ergo_model, &mut self.state, &mut source, tb)?;
+            self.node = source.b;
+            for e in report.events() {
+                if info.n_switches < MAX_SWITCHES_PER_STEP {
+                    info.switches[info.n_switches] = ModeSwitch {
+                        time: e.time,
+                        from: e.from.code(),
+                        to: e.to.code(),
+                    };
+                    info.n_switches += 1;
+                } else {
+                    info.switches_dropped += 1;
+                }
+            }
+            info.switches_dropped += report.events_dropped as usize;
+            last = Some((k, m));
+        }
+        let (k, m) = last.expect("at least one kinematic node per step");
+        if self.stats.jumps > before.jumps {
+            info.warnings |= WARN_IK_JUMP;
+        }
+        let unreachable = self.stats.unconverged > before.unconverged;
+        if unreachable && !self.excursions[0] {
+            info.warnings |= WARN_TASK_UNREACHABLE;
+        }
+        self.excursions[0] = unreachable;
+        self.evaluate_outputs(&k, &m, &mut info)?;
+        Ok(info)
+    }
+
+    /// Exact kinematics at a node time: IK solve (statistics gathered), the node and the
+    /// motion.
+    fn solve_node(&mut self, t: f64) -> Result<(Kinematics, MotionNode, PaddlerMotion), SimError> {
+        let tk = self.provider.tasks(t);
+        let k = self.ik.solve(&self.model, &tk)?;
+        let s = &mut self.stats;
+        s.evaluations += 1;
+        s.max_residual = s.max_residual.max(k.residual);
+        s.unconverged += u64::from(!k.converged);
+        s.jumps += u64::from(k.jumped);
+        let (node, m) = MotionNode::of(&self.model, &mut self.ik, &k);
+        Ok((k, node, m))
+    }
+
+    /// Ergometer quantities and inverse dynamics at the current time, from the exact
+    /// kinematics `k` and motion `motion` solved at that time.
+    fn evaluate_outputs(
+        &mut self,
+        k: &Kinematics,
+        motion: &PaddlerMotion,
+        info: &mut StepInfo,
+    ) -> Result<(), SimError> {
+        let t = self.state.t;
+        let k = *k;
+        let motion = *motion;
+        let e = self.ergo_model.evaluate(&self.state, &motion);
+        let mut q = k.q;
+        let mut qd = k.qd;
+        let mut qdd = k.qdd;
+        q[0] = self.state.q26;
+        qd[0] = self.state.v26;
+        qdd[0] = e.trolley_acc;
+        let c = inverse_dynamics(
+            &self.model,
+            &mut self.data,
+            &q,
+            &qd,
+            &qdd,
+            &e.tip_force,
+            &self.params.contact,
+        );
+        let (_, com, _, _) = center_of_mass(&self.data, 1);
+        self.fill_outputs(&k, &motion, &e, &c, &q, &qd, &qdd, com);
+        let o = &self.outputs;
+        let all_finite = [
+            o.trolley_position,
+            o.trolley_velocity,
+            o.trolley_acceleration,
+            o.shaft_speed,
+            o.seat_force[2],
+            o.joint_power,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if !all_finite {
+            return Err(SimError::Integration {
+                time: t,
+                reason: "non-finite outputs".into(),
+            });
+        }
+        let flags = [
+            o.rope_slack,
+            o.seat_lift,
+            o.trolley_position < self.params.geometry.rail_min
+                || o.trolley_position > self.params.geometry.rail_max,
+        ];
+        for (n, (&now, bit)) in flags
+            .iter()
+            .zip([WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_RAIL])
+            .enumerate()
+        {
+            if now && !self.excursions[n + 1] {
+                info.warnings |= bit;
+            }
+            self.excursions[n + 1] = now;
+        }
+        self.last = Some(Evaluation {
+            kinematics: k,
+            motion,
+            ergo: e,
+            contacts: c,
+        });
+        Ok(())
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn fill_outputs(
+        &mut self,
+        k: &Kinematics,
+        m: &PaddlerMotion,
+        e: &ErgoEval,
+        c: &ContactForces,
+        q: &VecQ,
+        qd: &VecQ,
+        qdd: &VecQ,
+        com: nalgebra::Vector3<f64>,
+    ) {
+        let s = &self.state;
+        let o = &mut self.outputs;
+        o.time = s.t;
+        o.trolley_position = s.q26;
+        o.trolley_velocity = s.v26;
+        o.trolley_acceleration = qdd[0];
+        o.shaft_angle = s.q29;
+        o.shaft_speed = e.shaft_speed;
+        o.pulley_angle = e.pulley_angle;
+        o.pulley_speed = e.pulley_speed;
+        o.brake_mode = s.mode.code();
+        o.event_count = s.event_count.min(i32::MAX as u64) as i32;
+        o.bungee_force = e.bungee_force;
+        o.friction_force = e.friction_force;
+        o.rope_tension = e.tension;
+        for side in 0..2 {
+            o.tip_force[side] = e.tip_force[side].into();
+            o.foot_force[side] = c.foot[side].into();
+            let mut tip = m.tip_pos[side];
+            tip.x += s.q26;
+            o.tip_position[side] = tip.into();
+        }
+        o.seat_force = c.seat.into();
+        o.athlete_com = com.into();
+        for j in 0..N_PADDLER {
+            o.joint_angle[j] = q[j + 1];
+            o.joint_velocity[j] = qd[j + 1];
+            o.joint_acceleration[j] = qdd[j + 1];
+        }
+        o.joint_torque = c.torque;
+        o.rope_power = e.rope_power;
+        o.brake_power = e.brake_power;
+        o.joint_power = (0..c.torque.len()).map(|i| c.torque[i] * qd[i + 2]).sum();
+        o.task_residual = k.residual;
+        o.rope_slack = e.slack[0] || e.slack[1];
+        o.seat_lift = c.seat.z < 0.0;
+        o.ik_jumps = self.stats.jumps.min(i32::MAX as u64) as i32;
     }
 
     /// Outputs at the current time.
@@ -166,24 +631,53 @@ impl Simulation {
     /// Complete state as plain data.
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
+            version: SNAPSHOT_VERSION,
             params: self.params,
-            time: self.time,
+            start_time: self.start_time,
+            initial_inputs: self.initial_inputs,
+            ergo: self.state,
+            warm: *self.ik.warm_start(),
+            provider: self.provider,
+            inputs: self.inputs,
+            history: self.history,
+            stats: self.stats,
+            excursions: self.excursions,
+            node: self.node,
             outputs: self.outputs,
         }
     }
 
     /// Restores a state taken by `snapshot` (of a simulation with any parameters).
     pub fn restore(&mut self, s: &Snapshot) -> Result<(), SimError> {
+        if s.version != SNAPSHOT_VERSION {
+            return Err(SimError::State(format!(
+                "snapshot version {} is not supported (expected {SNAPSHOT_VERSION})",
+                s.version
+            )));
+        }
         s.params.validate()?;
-        self.params = s.params;
-        self.time = s.time;
+        if s.params != self.params {
+            let fresh = Self::new(s.params, s.start_time, Some(&s.initial_inputs))?;
+            *self = fresh;
+        }
+        self.start_time = s.start_time;
+        self.initial_inputs = s.initial_inputs;
+        self.state = s.ergo;
+        self.ik.set_warm_start(s.warm);
+        self.provider = s.provider;
+        self.inputs = s.inputs;
+        self.history = s.history;
+        self.stats = s.stats;
+        self.excursions = s.excursions;
+        self.node = s.node;
         self.outputs = s.outputs;
+        self.last = None;
         Ok(())
     }
 
     /// Back to the start time with the parameters in force.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        *self = Self::new(self.params, self.start_time, Some(&self.inputs))?;
+        *self = Self::new(self.params, self.start_time, Some(&self.initial_inputs))?;
         Ok(())
     }
 }

@@ -76,7 +76,10 @@ impl Force {
     }
     /// A pure force `f` [N] applied at the point `p` [m] (in W).
     pub fn at_point(f: &Vector3<f64>, p: &Vector3<f64>) -> Self {
-        Self { n: p.cross(f), f: *f }
+        Self {
+            n: p.cross(f),
+            f: *f,
+        }
     }
     /// Sum.
     pub fn add(&self, o: &Force) -> Self {

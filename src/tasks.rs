@@ -51,18 +51,6 @@ impl Jet {
         let (s, c) = self.v.sin_cos();
         Self::new(c, -s * self.d, -s * self.dd - c * self.d * self.d)
     }
-    /// Product rule.
-    pub fn mul(self, o: Self) -> Self {
-        Self::new(
-            self.v * o.v,
-            self.d * o.v + self.v * o.d,
-            self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
-        )
-    }
-    /// Negation.
-    pub fn neg(self) -> Self {
-        Self::new(-self.v, -self.d, -self.dd)
-    }
     /// The jet advanced by `s` seconds along its own Taylor expansion (second order).
     pub fn shifted(self, s: f64) -> Self {
         Self::new(
@@ -74,6 +62,25 @@ impl Jet {
     /// True when all three parts are finite.
     pub fn is_finite(&self) -> bool {
         self.v.is_finite() && self.d.is_finite() && self.dd.is_finite()
+    }
+}
+
+impl std::ops::Mul for Jet {
+    type Output = Jet;
+    /// Product rule.
+    fn mul(self, o: Self) -> Self {
+        Self::new(
+            self.v * o.v,
+            self.d * o.v + self.v * o.d,
+            self.dd * o.v + 2.0 * self.d * o.d + self.v * o.dd,
+        )
+    }
+}
+
+impl std::ops::Neg for Jet {
+    type Output = Jet;
+    fn neg(self) -> Self {
+        Self::new(-self.v, -self.d, -self.dd)
     }
 }
 
@@ -119,9 +126,9 @@ impl Tasks {
         let psi = self.x[3];
         let th = self.x[4];
         let (sp, cp, st, ct) = (psi.sin(), psi.cos(), th.sin(), th.cos());
-        let d = Jet3::from_jets(ct.mul(sp), ct.mul(cp).neg(), st);
+        let d = Jet3::from_jets(ct * sp, -(ct * cp), st);
         let u1 = Jet3::from_jets(cp, sp, Jet::constant(0.0));
-        let u2 = Jet3::from_jets(st.mul(sp).neg(), st.mul(cp), ct);
+        let u2 = Jet3::from_jets(-(st * sp), st * cp, ct);
         [d, u1, u2]
     }
     /// Every value and derivative finite.
@@ -141,8 +148,19 @@ impl Tasks {
 
 /// Fourier tasks of eq. 2 at time `t` [s].
 pub fn fourier(p: &TaskParams, t: f64) -> Tasks {
-    let omega = 2.0 * PI * p.stroke_rate / 120.0;
-    let b = omega * t;
+    fourier_with_phase(p, t, 0.0)
+}
+
+/// Angular frequency of the paddling cycle Ω = 2π · rate / 120 [rad/s].
+pub fn cycle_frequency(p: &TaskParams) -> f64 {
+    2.0 * PI * p.stroke_rate / 120.0
+}
+
+/// Fourier tasks with the cycle phase β = Ω t + β0 (β0 [rad] keeps the phase continuous when
+/// the stroke rate is changed during a run).
+pub fn fourier_with_phase(p: &TaskParams, t: f64, phase0: f64) -> Tasks {
+    let omega = cycle_frequency(p);
+    let b = omega * t + phase0;
     let (s1, c1) = b.sin_cos();
     let (s2, c2) = (2.0 * b).sin_cos();
     let mut x = [Jet::default(); 7];

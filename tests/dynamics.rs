@@ -35,7 +35,10 @@ fn crba_equals_mass_matrix_rebuilt_from_rnea_and_is_spd() {
             rnea(&model, &mut data, &q, &zero, &e, &none);
             let col = data.tau - g;
             for i in 0..NQ {
-                assert!((col[i] - m[(i, j)]).abs() < 1e-10 * scale.max(1.0), "M({i},{j})");
+                assert!(
+                    (col[i] - m[(i, j)]).abs() < 1e-10 * scale.max(1.0),
+                    "M({i},{j})"
+                );
             }
         }
         assert!((m - m.transpose()).amax() < 1e-12);
@@ -70,7 +73,10 @@ fn rnea_gravity_and_coriolis_terms_match_energy_derivative() {
         rnea(&model, &mut data, &q, &qd, &qdd, &none);
         let power = qd.dot(&data.tau);
         let de = (ep - em) / (2.0 * h);
-        assert!((de - power).abs() < 1e-6 * power.abs().max(1.0), "{de} vs {power}");
+        assert!(
+            (de - power).abs() < 1e-6 * power.abs().max(1.0),
+            "{de} vs {power}"
+        );
     }
 }
 
@@ -79,7 +85,7 @@ fn trolley_row_of_rnea_is_paddler_mass_times_com_acceleration() {
     let p = Params::default();
     let model = Model::new(&p).unwrap();
     let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
-    let tasks = TaskProvider::Fourier(p.task);
+    let tasks = TaskProvider::fourier(p.task);
     let mut data = Data::new();
     let mut fd_ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
     let mut com_x = |t: f64| {

@@ -34,7 +34,11 @@ fn default_motion_residual_stationarity_periodicity_and_cold_start() {
         let k = solve_at(&p, &m, &mut ik, t);
         assert!(k.converged && !k.jumped, "t = {t}");
         assert!(k.residual < 1e-10, "residual {} at t = {t}", k.residual);
-        assert!(k.projected_gradient < 1e-8, "projected gradient {} at {t}", k.projected_gradient);
+        assert!(
+            k.projected_gradient < 1e-8,
+            "projected gradient {} at {t}",
+            k.projected_gradient
+        );
         assert!(k.reduced_hessian_min > 0.0, "a minimum of H, not a saddle");
         worst.0 = worst.0.max(k.residual);
         worst.1 = worst.1.max(k.projected_gradient);
@@ -55,7 +59,11 @@ fn default_motion_residual_stationarity_periodicity_and_cold_start() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 2 * n / 3, "every instant after the first cycle is compared");
+    assert_eq!(
+        checked,
+        2 * n / 3,
+        "every instant after the first cycle is compared"
+    );
     println!(
         "worst residual {:e}, projected gradient {:e}, cold-warm {:e}, periodicity {:e}",
         worst.0, worst.1, worst.2, worst.3
@@ -88,8 +96,12 @@ fn task_identities(m: &Model, ik: &IkSolver, k: &Kinematics) -> (f64, f64) {
         ev = ev.max(point_velocity(d, sj, &a).amax());
         ea = ea.max(point_acceleration(d, sj, &a).amax());
     }
-    ev = ev.max((k.qd[1] - k.tasks.x[5].d).abs()).max((k.qd[10] - k.tasks.x[6].d).abs());
-    ea = ea.max((k.qdd[1] - k.tasks.x[5].dd).abs()).max((k.qdd[10] - k.tasks.x[6].dd).abs());
+    ev = ev
+        .max((k.qd[1] - k.tasks.x[5].d).abs())
+        .max((k.qd[10] - k.tasks.x[6].d).abs());
+    ea = ea
+        .max((k.qdd[1] - k.tasks.x[5].dd).abs())
+        .max((k.qdd[10] - k.tasks.x[6].dd).abs());
     (ev, ea)
 }
 
@@ -139,7 +151,11 @@ fn default_motion_stays_in_joint_ranges() {
         let k = solve_at(&p, &m, &mut ik, period * s as f64 / 100.0);
         for j in 1..NQ {
             let r = p.ik.ranges[j - 1];
-            assert!(k.q[j] >= r.min && k.q[j] <= r.max, "q{j} = {} out of range", k.q[j]);
+            assert!(
+                k.q[j] >= r.min && k.q[j] <= r.max,
+                "q{j} = {} out of range",
+                k.q[j]
+            );
         }
     }
 }
@@ -153,7 +169,12 @@ fn unreachable_task_gives_closest_finite_pose_and_a_residual() {
     let k = ik.solve(&m, &tasks).unwrap();
     assert!(!k.converged);
     assert!(k.residual > 0.1, "residual {}", k.residual);
-    assert!(k.q.iter().chain(k.qd.iter()).chain(k.qdd.iter()).all(|v| v.is_finite()));
+    assert!(k
+        .q
+        .iter()
+        .chain(k.qd.iter())
+        .chain(k.qdd.iter())
+        .all(|v| v.is_finite()));
     // back to a reachable task: recovers
     let k = solve_at(&p, &m, &mut ik, 0.02);
     assert!(k.residual < 1e-10 || !k.converged);

@@ -36,5 +36,9 @@ fn warm_started_solve_does_not_allocate() {
         assert!(k.converged);
     }
     let after = ALLOCS.load(Ordering::SeqCst);
-    assert_eq!(after - before, 0, "heap allocations inside warm-started solves");
+    assert_eq!(
+        after - before,
+        0,
+        "heap allocations inside warm-started solves"
+    );
 }

@@ -32,7 +32,11 @@ fn rel_err(a: f64, b: f64, scale: f64) -> f64 {
 
 /// Rotation vector of R (log map), small angles.
 fn log_so3(r: &Matrix3<f64>) -> Vector3<f64> {
-    let w = Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
+    let w = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
     let s = w.norm();
     if s < 1e-300 {
         return w;
@@ -68,11 +72,17 @@ fn point_and_angular_jacobians_match_finite_differences() {
                 qm[k] -= h;
                 forward_placements(&model, &mut dp, &qp);
                 forward_placements(&model, &mut dm, &qm);
-                let fd = (point_position(&dp, j, &local) - point_position(&dm, j, &local)) / (2.0 * h);
+                let fd =
+                    (point_position(&dp, j, &local) - point_position(&dm, j, &local)) / (2.0 * h);
                 let wfd = log_so3(&(dp.o_r[j] * dm.o_r[j].transpose())) / (2.0 * h);
                 for i in 0..3 {
                     let e = rel_err(fd[i], jl[k][i], scale);
-                    assert!(e < 1e-6, "linear J joint {j} col {k}: fd {} an {}", fd[i], jl[k][i]);
+                    assert!(
+                        e < 1e-6,
+                        "linear J joint {j} col {k}: fd {} an {}",
+                        fd[i],
+                        jl[k][i]
+                    );
                     let e2 = rel_err(wfd[i], ja[k][i], 1.0);
                     assert!(e2 < 1e-6, "angular J joint {j} col {k}");
                     worst = worst.max(e).max(e2);
@@ -105,9 +115,13 @@ fn task_jacobian_and_lagrangian_hessian_match_finite_differences() {
             let sp = ik.upper_system_at(&model, &qp, &lam, &tasks);
             let sm = ik.upper_system_at(&model, &qm, &lam, &tasks);
             let dj = (sp.f - sm.f) / (2.0 * h);
-            let dw = ((sp.g + sp.j.transpose() * lam) - (sm.g + sm.j.transpose() * lam)) / (2.0 * h);
+            let dw =
+                ((sp.g + sp.j.transpose() * lam) - (sm.g + sm.j.transpose() * lam)) / (2.0 * h);
             for r in 0..12 {
-                assert!(rel_err(dj[r], s0.j[(r, c)], jscale) < 1e-6, "task J ({r},{c})");
+                assert!(
+                    rel_err(dj[r], s0.j[(r, c)], jscale) < 1e-6,
+                    "task J ({r},{c})"
+                );
             }
             for r in 0..NU {
                 assert!(rel_err(dw[r], s0.w[(r, c)], wscale) < 1e-6, "W ({r},{c})");
@@ -150,7 +164,10 @@ fn bias_acceleration_is_the_derivative_of_jacobian_times_velocity() {
             let vp = point_velocity(&dp, j, &point_position(&dp, j, &local));
             let vm = point_velocity(&dm, j, &point_position(&dm, j, &local));
             let fd = (vp - vm) / (2.0 * h);
-            assert!((fd - a).amax() < 1e-6 * a.amax().max(1.0), "joint {j}: {fd} vs {a}");
+            assert!(
+                (fd - a).amax() < 1e-6 * a.amax().max(1.0),
+                "joint {j}: {fd} vs {a}"
+            );
         }
     }
 }
@@ -162,7 +179,8 @@ fn anthropometry_masses_sum_and_thorax_parallel_axis() {
         p.athlete.female = female;
         p.athlete.mass = 68.0;
         let model = Model::new(&p).unwrap();
-        let seg: f64 = model.bodies[1..].iter().map(|b| b.inertia.m).sum::<f64>() - p.geometry.paddle_mass;
+        let seg: f64 =
+            model.bodies[1..].iter().map(|b| b.inertia.m).sum::<f64>() - p.geometry.paddle_mass;
         assert!((seg - 68.0).abs() < 1e-12, "segments sum to {seg}");
         // thorax = middle + upper trunk, recomputed here from the table fractions
         let a = Anthropometry::new(&p.athlete);
@@ -171,10 +189,21 @@ fn anthropometry_masses_sum_and_thorax_parallel_axis() {
         let zu = mi.length + up.length - up.com;
         let m = mi.mass + up.mass;
         let zc = (mi.mass * zm + up.mass * zu) / m;
-        let ixx = mi.moments[0] + mi.mass * (zm - zc).powi(2) + up.moments[0] + up.mass * (zu - zc).powi(2);
-        let iyy = mi.moments[1] + mi.mass * (zm - zc).powi(2) + up.moments[1] + up.mass * (zu - zc).powi(2);
+        let ixx = mi.moments[0]
+            + mi.mass * (zm - zc).powi(2)
+            + up.moments[0]
+            + up.mass * (zu - zc).powi(2);
+        let iyy = mi.moments[1]
+            + mi.mass * (zm - zc).powi(2)
+            + up.moments[1]
+            + up.mass * (zu - zc).powi(2);
         let izz = mi.moments[2] + up.moments[2];
-        let th = model.bodies.iter().find(|b| b.name == "thorax").unwrap().inertia;
+        let th = model
+            .bodies
+            .iter()
+            .find(|b| b.name == "thorax")
+            .unwrap()
+            .inertia;
         assert!((th.m - m).abs() < 1e-12);
         assert!((th.c.z - zc).abs() < 1e-12);
         assert!((th.ic[(0, 0)] - ixx).abs() < 1e-12);
@@ -182,7 +211,11 @@ fn anthropometry_masses_sum_and_thorax_parallel_axis() {
         assert!((th.ic[(2, 2)] - izz).abs() < 1e-12);
         // de Leva male thigh: 14.16 % of body mass (the male column sums to 100 %)
         if !female {
-            let thigh = model.bodies.iter().find(|b| b.name == "thighRight").unwrap();
+            let thigh = model
+                .bodies
+                .iter()
+                .find(|b| b.name == "thighRight")
+                .unwrap();
             assert!((thigh.inertia.m - 0.1416 * 68.0).abs() < 1e-12);
             assert!((thigh.length - 0.4222 * 1.80 / 1.741).abs() < 1e-12);
         }

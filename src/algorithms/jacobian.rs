@@ -14,7 +14,13 @@ use crate::model::{JointKind, Model, NJ};
 
 /// Linear Jacobian columns of the point `p` (in W) carried by joint frame `j`; columns of
 /// joints not supporting `j` are zero.
-pub fn point_jacobian(model: &Model, data: &Data, j: usize, p: &Vector3<f64>, out: &mut [Vector3<f64>; NJ]) {
+pub fn point_jacobian(
+    model: &Model,
+    data: &Data,
+    j: usize,
+    p: &Vector3<f64>,
+    out: &mut [Vector3<f64>; NJ],
+) {
     for (k, col) in out.iter_mut().enumerate() {
         *col = if model.supports(k, j) {
             let s = &data.s[k];

@@ -16,6 +16,19 @@ use crate::spatial::{axis_angle, Motion};
 /// Placements and motion subspaces for configuration `q`.
 pub fn forward_placements(model: &Model, data: &mut Data, q: &VecQ) {
     for i in 0..NJ {
+        place_joint(model, data, q, i);
+    }
+}
+
+/// Placements of the listed joints only (in tree order; their ancestors must be current).
+pub fn forward_placements_of(model: &Model, data: &mut Data, q: &VecQ, joints: &[usize]) {
+    for &i in joints {
+        place_joint(model, data, q, i);
+    }
+}
+
+fn place_joint(model: &Model, data: &mut Data, q: &VecQ, i: usize) {
+    {
         let jt = &model.joints[i];
         let (pr, pp) = match jt.parent {
             Some(p) => (data.o_r[p], data.o_p[p]),
@@ -44,9 +57,7 @@ pub fn forward_placements(model: &Model, data: &mut Data, q: &VecQ) {
 /// Spatial velocities for joint rates `qd` (placements must be current).
 pub fn forward_velocities(model: &Model, data: &mut Data, qd: &VecQ) {
     for i in 0..NJ {
-        let vp = model.joints[i]
-            .parent
-            .map_or(Motion::zero(), |p| data.v[p]);
+        let vp = model.joints[i].parent.map_or(Motion::zero(), |p| data.v[p]);
         data.v[i] = vp.add(&data.s[i].scale(qd[i]));
     }
 }
@@ -54,9 +65,7 @@ pub fn forward_velocities(model: &Model, data: &mut Data, qd: &VecQ) {
 /// Spatial accelerations for joint accelerations `qdd` (velocities must be current).
 pub fn forward_accelerations(model: &Model, data: &mut Data, qd: &VecQ, qdd: &VecQ) {
     for i in 0..NJ {
-        let ap = model.joints[i]
-            .parent
-            .map_or(Motion::zero(), |p| data.a[p]);
+        let ap = model.joints[i].parent.map_or(Motion::zero(), |p| data.a[p]);
         let sqd = data.s[i].scale(qd[i]);
         data.a[i] = ap
             .add(&data.s[i].scale(qdd[i]))

@@ -125,7 +125,13 @@ impl Anthropometry {
         let total: f64 = rows
             .iter()
             .enumerate()
-            .map(|(k, r)| if k < 4 { r.mass_fraction } else { 2.0 * r.mass_fraction })
+            .map(|(k, r)| {
+                if k < 4 {
+                    r.mass_fraction
+                } else {
+                    2.0 * r.mass_fraction
+                }
+            })
             .sum();
         let l = &a.lengths;
         let overrides = [

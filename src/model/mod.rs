@@ -182,13 +182,37 @@ impl Model {
         let joints = [
             j("trolleyPosition", None, P, x, zero),
             j("pelvisRotation", Some(0), R, z, zero),
-            j("hipFlexionRight", Some(1), R, -y, Vector3::new(0.0, -hw, 0.0)),
+            j(
+                "hipFlexionRight",
+                Some(1),
+                R,
+                -y,
+                Vector3::new(0.0, -hw, 0.0),
+            ),
             j("hipAbductionRight", Some(2), R, -x, zero),
-            j("kneeFlexionRight", Some(3), R, y, Vector3::new(0.0, 0.0, -lt)),
+            j(
+                "kneeFlexionRight",
+                Some(3),
+                R,
+                y,
+                Vector3::new(0.0, 0.0, -lt),
+            ),
             j("hipFlexionLeft", Some(1), R, -y, Vector3::new(0.0, hw, 0.0)),
             j("hipAbductionLeft", Some(5), R, x, zero),
-            j("kneeFlexionLeft", Some(6), R, y, Vector3::new(0.0, 0.0, -lt)),
-            j("thoraxFlexion", Some(1), R, y, Vector3::new(0.0, 0.0, g.lumbar_height)),
+            j(
+                "kneeFlexionLeft",
+                Some(6),
+                R,
+                y,
+                Vector3::new(0.0, 0.0, -lt),
+            ),
+            j(
+                "thoraxFlexion",
+                Some(1),
+                R,
+                y,
+                Vector3::new(0.0, 0.0, g.lumbar_height),
+            ),
             j("thoraxLateralBending", Some(8), R, x, zero),
             j("thoraxRotation", Some(9), R, z, zero),
             j(
@@ -200,9 +224,21 @@ impl Model {
             ),
             j("shoulderAbductionRight", Some(11), R, -x, zero),
             j("shoulderRotationRight", Some(12), R, z, zero),
-            j("elbowFlexionRight", Some(13), R, -y, Vector3::new(0.0, 0.0, -ua)),
+            j(
+                "elbowFlexionRight",
+                Some(13),
+                R,
+                -y,
+                Vector3::new(0.0, 0.0, -ua),
+            ),
             j("forearmPronationRight", Some(14), R, z, zero),
-            j("wristFlexionRight", Some(15), R, x, Vector3::new(0.0, 0.0, -fa)),
+            j(
+                "wristFlexionRight",
+                Some(15),
+                R,
+                x,
+                Vector3::new(0.0, 0.0, -fa),
+            ),
             j(
                 "shoulderFlexionLeft",
                 Some(10),
@@ -212,9 +248,21 @@ impl Model {
             ),
             j("shoulderAbductionLeft", Some(17), R, x, zero),
             j("shoulderRotationLeft", Some(18), R, -z, zero),
-            j("elbowFlexionLeft", Some(19), R, -y, Vector3::new(0.0, 0.0, -ua)),
+            j(
+                "elbowFlexionLeft",
+                Some(19),
+                R,
+                -y,
+                Vector3::new(0.0, 0.0, -ua),
+            ),
             j("forearmPronationLeft", Some(20), R, -z, zero),
-            j("wristFlexionLeft", Some(21), R, -x, Vector3::new(0.0, 0.0, -fa)),
+            j(
+                "wristFlexionLeft",
+                Some(21),
+                R,
+                -x,
+                Vector3::new(0.0, 0.0, -fa),
+            ),
         ];
 
         // bodies, inertia in their joint frame
@@ -222,8 +270,16 @@ impl Model {
         let mi = &a.middle_trunk;
         let up = &a.upper_trunk;
         let hd = &a.head;
-        let pelvis = segment(lo.mass, Vector3::new(0.0, 0.0, lo.length - lo.com), lo.moments);
-        let middle = segment(mi.mass, Vector3::new(0.0, 0.0, mi.length - mi.com), mi.moments);
+        let pelvis = segment(
+            lo.mass,
+            Vector3::new(0.0, 0.0, lo.length - lo.com),
+            lo.moments,
+        );
+        let middle = segment(
+            mi.mass,
+            Vector3::new(0.0, 0.0, mi.length - mi.com),
+            mi.moments,
+        );
         let upper = segment(
             up.mass,
             Vector3::new(0.0, 0.0, mi.length + up.length - up.com),
@@ -236,8 +292,16 @@ impl Model {
             Vector3::new(0.0, 0.0, head_base + hd.length - hd.com),
             hd.moments,
         );
-        let thigh = segment(a.thigh.mass, Vector3::new(0.0, 0.0, -a.thigh.com), a.thigh.moments);
-        let shank = segment(a.shank.mass, Vector3::new(0.0, 0.0, -a.shank.com), a.shank.moments);
+        let thigh = segment(
+            a.thigh.mass,
+            Vector3::new(0.0, 0.0, -a.thigh.com),
+            a.thigh.moments,
+        );
+        let shank = segment(
+            a.shank.mass,
+            Vector3::new(0.0, 0.0, -a.shank.com),
+            a.shank.moments,
+        );
         let ft = &a.foot;
         // the foot's long axis is x: longitudinal moment about x, transverse about y,
         // sagittal about z (see the model document)
@@ -256,7 +320,11 @@ impl Model {
             Vector3::new(0.0, 0.0, -a.forearm.com),
             a.forearm.moments,
         );
-        let hand = segment(a.hand.mass, Vector3::new(0.0, 0.0, -a.hand.com), a.hand.moments);
+        let hand = segment(
+            a.hand.mass,
+            Vector3::new(0.0, 0.0, -a.hand.com),
+            a.hand.moments,
+        );
         let s = g.grip_half_spacing;
         let half = 0.5 * g.paddle_length;
         let grip_r = Vector3::new(0.0, g.grip_palm_offset, -0.5 * a.hand.length);

@@ -1,0 +1,198 @@
+//! The `Simulation` API (issue 3): balances checked from the outputs alone, state snapshot
+//! and restore, reset, parameter validation, External task source, slack detection.
+
+use kayak_ergometer::params::{Params, TaskSource};
+use kayak_ergometer::simulation::{Simulation, TaskInputs, WARN_ROPE_SLACK};
+use kayak_ergometer::tasks::fourier;
+use kayak_ergometer::Outputs;
+
+fn run(sim: &mut Simulation, n: usize, h: f64) -> Vec<Outputs> {
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        sim.step(h).unwrap();
+        out.push(*sim.outputs());
+    }
+    out
+}
+
+#[test]
+fn newton_equations_hold_from_the_outputs_alone() {
+    let p = Params::default();
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    let h = 1e-3;
+    let out = run(&mut sim, 1500, h);
+    let m_t = p.geometry.trolley_mass;
+    let m_p = sim.model().paddler_mass;
+    let (mut worst_t, mut worst_p, mut worst_root): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for i in 2..out.len() - 2 {
+        let o = &out[i];
+        // trolley: m_T q̈26 = λ1 + F_f − (seat + feet)_x (the paddler pushes back)
+        let contacts_x = o.seat_force[0] + o.foot_force[0][0] + o.foot_force[1][0];
+        let lhs = m_t * o.trolley_acceleration;
+        let rhs = o.bungee_force + o.friction_force - contacts_x;
+        let scale = [
+            lhs,
+            o.bungee_force,
+            contacts_x,
+            o.tip_force[0][0],
+            o.tip_force[1][0],
+        ]
+        .iter()
+        .fold(0.0f64, |a, b| a.max(b.abs()));
+        let r = (lhs - rhs).abs() / scale;
+        assert!(r < 1e-6, "trolley Newton residual {r} at t = {}", o.time);
+        worst_t = worst_t.max(r);
+        // paddler: total external x-force = m × CoM x-acceleration (central difference of
+        // the CoM output). q̈26 jumps
+        // at a mode switch, so points whose difference stencil contains one are skipped.
+        if out[i + 2].event_count != out[i - 2].event_count {
+            continue;
+        }
+        let fx = contacts_x + o.tip_force[0][0] + o.tip_force[1][0];
+        let x = |k: usize| out[k].athlete_com[0];
+        // fourth-order central difference, error h⁴ x⁽⁶⁾/90
+        let acc = (-x(i + 2) + 16.0 * x(i + 1) - 30.0 * x(i) + 16.0 * x(i - 1) - x(i - 2))
+            / (12.0 * h * h);
+        let r = (fx - m_p * acc).abs() / scale;
+        assert!(r < 1e-4, "paddler Newton residual {r} at t = {}", o.time);
+        worst_p = worst_p.max(r);
+    }
+    // six root equations after the contacts, and no yaw moment left for the seat
+    let e = sim.evaluation().unwrap();
+    worst_root = worst_root.max(e.contacts.root_residual);
+    assert!(
+        e.contacts.root_residual < 1e-9,
+        "root residual {}",
+        e.contacts.root_residual
+    );
+    assert!(e.contacts.pelvis_torque.abs() < 1e-9);
+    println!("trolley {worst_t:e}, paddler {worst_p:e}, root {worst_root:e}");
+}
+
+#[test]
+fn snapshot_restore_continues_bit_identically_and_reset_replays() {
+    let p = Params::default();
+    let mut a = Simulation::new(p, 0.0, None).unwrap();
+    run(&mut a, 400, 1e-3);
+    let snap = a.snapshot();
+    let text = serde_json::to_string(&snap).unwrap();
+    let after_a = run(&mut a, 400, 1e-3);
+    let mut b = Simulation::new(p, 0.0, None).unwrap();
+    b.restore(&serde_json::from_str(&text).unwrap()).unwrap();
+    let after_b = run(&mut b, 400, 1e-3);
+    for (x, y) in after_a.iter().zip(&after_b) {
+        assert_eq!(
+            serde_json::to_string(x).unwrap(),
+            serde_json::to_string(y).unwrap()
+        );
+    }
+    // reset replays the run from the start
+    let first = {
+        let mut c = Simulation::new(p, 0.0, None).unwrap();
+        run(&mut c, 300, 1e-3)
+    };
+    a.reset().unwrap();
+    assert_eq!(a.time(), 0.0);
+    let again = run(&mut a, 300, 1e-3);
+    assert_eq!(first, again);
+}
+
+#[test]
+fn invalid_parameters_are_refused_with_their_name() {
+    type Mutation = Box<dyn Fn(&mut Params)>;
+    let cases: Vec<(&str, Mutation)> = vec![
+        ("athlete.mass", Box::new(|p| p.athlete.mass = f64::NAN)),
+        ("athlete.mass", Box::new(|p| p.athlete.mass = -70.0)),
+        ("trolley.mass", Box::new(|p| p.geometry.trolley_mass = 0.0)),
+        (
+            "brake.shaft.inertia",
+            Box::new(|p| p.ergometer.shaft_inertia = -0.01),
+        ),
+        (
+            "brake.pulley.inertia",
+            Box::new(|p| p.ergometer.pulley_inertia = 0.0),
+        ),
+        (
+            "brake.pulleyRadius",
+            Box::new(|p| p.ergometer.pulley_radius = f64::INFINITY),
+        ),
+        ("paddle.mass", Box::new(|p| p.geometry.paddle_mass = 0.0)),
+    ];
+    for (name, set) in cases {
+        let mut p = Params::default();
+        set(&mut p);
+        let e = Simulation::new(p, 0.0, None).unwrap_err().to_string();
+        assert!(e.contains(name), "{name}: {e}");
+    }
+    // a fixed parameter cannot change during a run; a tunable one can
+    let mut sim = Simulation::new(Params::default(), 0.0, None).unwrap();
+    sim.step(1e-3).unwrap();
+    let mut p = *sim.params();
+    p.geometry.trolley_mass = 30.0;
+    assert!(sim.set_params(p).is_err());
+    let mut p = *sim.params();
+    p.ergometer.brake_p2 = -3e-3;
+    p.task.stroke_rate = 100.0;
+    sim.set_params(p).unwrap();
+    sim.step(1e-3).unwrap();
+    assert!(sim.outputs().trolley_position.is_finite());
+    // NaN step size or inputs are refused and nothing is lost
+    assert!(sim.step(f64::NAN).is_err());
+    let mut bad = TaskInputs::default();
+    bad.value[2] = f64::NAN;
+    let e = sim.set_inputs(&bad).unwrap_err().to_string();
+    assert!(e.contains("task.paddle.z"), "{e}");
+    sim.step(1e-3).unwrap();
+}
+
+#[test]
+fn external_source_with_exact_derivatives_reproduces_the_fourier_run() {
+    let p = Params::default();
+    let mut f = Simulation::new(p, 0.0, None).unwrap();
+    let mut pe = p;
+    pe.task.source = TaskSource::External;
+    let inputs_at = |t: f64| {
+        let tk = fourier(&p.task, t);
+        let mut i = TaskInputs::default();
+        for k in 0..7 {
+            i.value[k] = tk.x[k].v;
+            i.d1[k] = tk.x[k].d;
+            i.d2[k] = tk.x[k].dd;
+            i.has_d1[k] = true;
+            i.has_d2[k] = true;
+        }
+        i
+    };
+    let mut e = Simulation::new(pe, 0.0, Some(&inputs_at(0.0))).unwrap();
+    let h = 1e-3;
+    let mut worst: f64 = 0.0;
+    for s in 1..=2000 {
+        e.set_inputs(&inputs_at(e.time())).unwrap();
+        e.step(h).unwrap();
+        f.step(h).unwrap();
+        let d = (e.outputs().trolley_position - f.outputs().trolley_position).abs();
+        worst = worst.max(d);
+        let _ = s;
+    }
+    // the quadratic over each 1 ms step differs from the series by ~x⃛h³/6 ≈ 1e-9
+    assert!(worst < 1e-6, "trolley positions differ by {worst} m");
+    println!("External vs Fourier: largest trolley difference {worst:e} m");
+}
+
+#[test]
+fn a_rope_without_return_cord_goes_slack_and_is_flagged() {
+    let mut p = Params::default();
+    p.ergometer.cord_k1 = 0.0;
+    p.ergometer.cord_k2 = 0.0;
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    let mut warned = false;
+    let mut flagged = false;
+    for _ in 0..1500 {
+        let info = sim.step(1e-3).unwrap();
+        warned |= info.warnings & WARN_ROPE_SLACK != 0;
+        flagged |= sim.outputs().rope_slack;
+        let o = sim.outputs();
+        assert!(o.trolley_position.is_finite() && o.rope_tension.iter().all(|v| v.is_finite()));
+    }
+    assert!(flagged && warned);
+}
