@@ -17,6 +17,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod algorithms;
+pub mod biomod;
 pub mod ergometer;
 pub mod error;
 #[allow(unsafe_code)]

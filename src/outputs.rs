@@ -13,8 +13,35 @@ use crate::params::N_PADDLER;
 /// the contact forces).
 pub const N_TORQUES: usize = N_PADDLER - 1;
 
+/// Number of anatomical and paddle landmarks reported for drawing the paddler.
+pub const N_POINTS: usize = 20;
+
+/// Names of the landmark outputs `point.NAME.{x,y,z}` (W, m), in `Outputs::points` order.
+pub const POINT_NAMES: [&str; N_POINTS] = [
+    "seat",
+    "hipRight",
+    "kneeRight",
+    "ankleRight",
+    "hipLeft",
+    "kneeLeft",
+    "ankleLeft",
+    "lumbar",
+    "neck",
+    "headTop",
+    "shoulderRight",
+    "elbowRight",
+    "wristRight",
+    "gripRight",
+    "shoulderLeft",
+    "elbowLeft",
+    "wristLeft",
+    "gripLeft",
+    "paddleMiddle",
+    "trolley",
+];
+
 /// Every output of the simulation at one instant.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// Time [s].
     pub time: f64,
@@ -52,6 +79,9 @@ pub struct Outputs {
     pub tip_position: [[f64; 3]; 2],
     /// Centre of mass of the paddler and paddle, W [m].
     pub athlete_com: [f64; 3],
+    /// Landmarks of `POINT_NAMES`, W [m] (joint centres, grips, paddle middle, trolley
+    /// origin), for drawing the paddler.
+    pub points: [[f64; 3]; N_POINTS],
     /// Joint angles q1..q22 [rad].
     pub joint_angle: [f64; N_PADDLER],
     /// Joint velocities [rad/s].
@@ -74,4 +104,41 @@ pub struct Outputs {
     pub seat_lift: bool,
     /// Number of inverse-kinematics branch jumps (folds) detected since the start.
     pub ik_jumps: i32,
+}
+
+impl Default for Outputs {
+    fn default() -> Self {
+        Self {
+            time: 0.0,
+            trolley_position: 0.0,
+            trolley_velocity: 0.0,
+            trolley_acceleration: 0.0,
+            shaft_angle: 0.0,
+            shaft_speed: 0.0,
+            pulley_angle: [0.0; 2],
+            pulley_speed: [0.0; 2],
+            brake_mode: 0,
+            event_count: 0,
+            bungee_force: 0.0,
+            friction_force: 0.0,
+            rope_tension: [0.0; 2],
+            tip_force: [[0.0; 3]; 2],
+            seat_force: [0.0; 3],
+            foot_force: [[0.0; 3]; 2],
+            tip_position: [[0.0; 3]; 2],
+            athlete_com: [0.0; 3],
+            points: [[0.0; 3]; N_POINTS],
+            joint_angle: [0.0; N_PADDLER],
+            joint_velocity: [0.0; N_PADDLER],
+            joint_acceleration: [0.0; N_PADDLER],
+            joint_torque: [0.0; N_TORQUES],
+            rope_power: [0.0; 2],
+            brake_power: 0.0,
+            joint_power: 0.0,
+            task_residual: 0.0,
+            rope_slack: false,
+            seat_lift: false,
+            ik_jumps: 0,
+        }
+    }
 }

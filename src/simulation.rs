@@ -282,6 +282,45 @@ fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
     }
 }
 
+/// Landmarks of [`crate::outputs::POINT_NAMES`] in W from the placements in `d`.
+pub fn landmark_points(model: &Model, d: &Data) -> [[f64; 3]; crate::outputs::N_POINTS] {
+    use crate::algorithms::kinematics::point_position;
+    use nalgebra::Vector3;
+    let lm = &model.landmarks;
+    let a = &model.anthropometry;
+    let g = &model.joints;
+    let origin = |j: usize| d.o_p[j];
+    let neck = (origin(11) + origin(17)) * 0.5;
+    let head_top_local = Vector3::new(
+        0.0,
+        0.0,
+        g[11].placement_p.z + model.head_offset + a.head.length,
+    );
+    let pts: [Vector3<f64>; crate::outputs::N_POINTS] = [
+        point_position(d, 1, &lm.seat),
+        origin(2),
+        origin(4),
+        point_position(d, 4, &lm.ankle[0]),
+        origin(5),
+        origin(7),
+        point_position(d, 7, &lm.ankle[1]),
+        origin(8),
+        neck,
+        point_position(d, 10, &head_top_local),
+        origin(11),
+        origin(14),
+        origin(16),
+        point_position(d, 16, &lm.grip[0]),
+        origin(17),
+        origin(20),
+        origin(22),
+        point_position(d, 22, &lm.grip[1]),
+        point_position(d, 16, &lm.paddle_middle[0]),
+        origin(0),
+    ];
+    pts.map(|p| p.into())
+}
+
 impl Simulation {
     /// Builds a simulation at start time `t0` [s] with validated parameters and, for the
     /// External task source, the initial task inputs.
@@ -608,6 +647,7 @@ impl Simulation {
         }
         o.seat_force = c.seat.into();
         o.athlete_com = com.into();
+        o.points = landmark_points(&self.model, &self.data);
         for j in 0..N_PADDLER {
             o.joint_angle[j] = q[j + 1];
             o.joint_velocity[j] = qd[j + 1];

@@ -128,6 +128,8 @@ pub struct Model {
     pub trolley_mass: f64,
     /// Gravity in W [m/s²].
     pub gravity: Vector3<f64>,
+    /// Height of the head's base (MIDG) above the shoulder line [m].
+    pub head_offset: f64,
 }
 
 /// Standard gravity [m/s²].
@@ -396,6 +398,7 @@ impl Model {
             paddler_mass,
             trolley_mass: g.trolley_mass,
             gravity: Vector3::new(0.0, 0.0, -G),
+            head_offset: g.neck_height,
         })
     }
 
