@@ -318,53 +318,38 @@ impl IkSolver {
             let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
             task_res = self.task_norm(&ev.f);
             kkt_res = (ev.g + ev.j.transpose() * lam).amax();
-            // near the solution of a warm start the curvature was checked along the branch;
-            // far from it (or from a cold start) every Newton step is inertia-checked
-            let curvature = if !cold && task_res < 1e-6 && kkt_res < 1e-6 {
-                MIN_CURVATURE * 2.0
-            } else {
-                reduced_hessian_min_eig(&ev.j, &ev.w)
-            };
             if task_res <= tol && kkt_res <= tol && newton_steps > 0 {
                 converged = true;
                 final_ev = Some(ev);
                 break;
             }
             let mut took_newton = false;
-            if let Some(c) = curvature.is_finite().then_some(curvature) {
-                // shift W so that the reduced Hessian is positive definite: the step is then a
-                // descent step of H on the linearised manifold
-                let sigma = if c > MIN_CURVATURE {
-                    0.0
-                } else {
-                    MIN_CURVATURE - c + 0.1
-                };
-                let mut w = ev.w;
-                for d in 0..NU {
-                    w[(d, d)] += sigma;
+            if let Some(mut ns) = NullSpaceKkt::new(&ev.j, &ev.w) {
+                // shift W until the reduced Hessian is positive definite: the step is then a
+                // descent step of H on the linearised manifold (a minimum, never a saddle)
+                let mut sigma = 0.0;
+                if !ns.positive_definite(MIN_CURVATURE) {
+                    sigma = MIN_CURVATURE - ns.min_eig() + 0.1;
+                    let mut w = ev.w;
+                    for d in 0..NU {
+                        w[(d, d)] += sigma;
+                    }
+                    ns = NullSpaceKkt::new(&ev.j, &w).unwrap_or(ns);
                 }
-                let k = kkt_matrix(&w, &ev.j, 0.0);
-                let mut rhs = VecK::zeros();
-                rhs.fixed_rows_mut::<NU>(0).copy_from(&(-ev.g));
-                rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-ev.f));
-                if let Some(z) = k.lu().solve(&rhs) {
-                    if z.iter().all(|v| v.is_finite()) {
-                        let dq = z.fixed_rows::<NU>(0).into_owned();
-                        let big = dq.amax();
-                        let alpha = if big > MAX_NEWTON_STEP {
-                            MAX_NEWTON_STEP / big
-                        } else {
-                            1.0
-                        };
-                        for (c, &kq) in UPPER.iter().enumerate() {
-                            q[kq] += alpha * dq[c];
-                        }
-                        let lam_new = z.fixed_rows::<NT>(NU).into_owned();
-                        lam += (lam_new - lam) * alpha;
-                        took_newton = true;
-                        if alpha == 1.0 && sigma == 0.0 {
-                            newton_steps += 1;
-                        }
+                if let Some((dq, lam_new)) = ns.solve(&(-ev.g), &(-ev.f)) {
+                    let big = dq.amax();
+                    let alpha = if big > MAX_NEWTON_STEP {
+                        MAX_NEWTON_STEP / big
+                    } else {
+                        1.0
+                    };
+                    for (c, &kq) in UPPER.iter().enumerate() {
+                        q[kq] += alpha * dq[c];
+                    }
+                    lam += (lam_new - lam) * alpha;
+                    took_newton = true;
+                    if alpha == 1.0 && sigma == 0.0 {
+                        newton_steps += 1;
                     }
                 }
             }
@@ -396,24 +381,33 @@ impl IkSolver {
         } else {
             self.params.damping.powi(2).max(1e-10)
         };
-        let kkt = kkt_matrix(&ev.w, &ev.j, mu).lu();
+        let null_space = if converged {
+            NullSpaceKkt::new(&ev.j, &ev.w)
+        } else {
+            None
+        };
+        let reduced_hessian_min = match &null_space {
+            Some(ns) => ns.min_eig(),
+            None => reduced_hessian_min_eig(&ev.j, &ev.w),
+        };
+        let kkt = match null_space {
+            Some(ns) => Kkt::NullSpace(ns),
+            None => Kkt::Full(kkt_matrix(&ev.w, &ev.j, mu).lu()),
+        };
 
         // ---- velocities
         let mut qd = VecQ::zeros();
         qd[1] = tasks.x[5].d;
         qd[10] = tasks.x[6].d;
-        let mut rhs = VecK::zeros();
-        rhs.fixed_rows_mut::<NU>(0)
-            .copy_from(&(-(ev.jt.transpose() * lam)));
-        rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-ev.ft));
-        let z = kkt.solve(&rhs).ok_or_else(|| SimError::Kinematics {
-            time: tasks.t,
-            reason: "singular KKT matrix".into(),
-        })?;
+        let (v, lam_d) = kkt
+            .solve(&(-(ev.jt.transpose() * lam)), &(-ev.ft))
+            .ok_or_else(|| SimError::Kinematics {
+                time: tasks.t,
+                reason: "singular KKT matrix".into(),
+            })?;
         for (c, &kq) in UPPER.iter().enumerate() {
-            qd[kq] = z[c];
+            qd[kq] = v[c];
         }
-        let lam_d = z.fixed_rows::<NT>(NU).into_owned();
         for side in 0..2 {
             let (_, j) = self.leg_system(model, side);
             let col_q1 = self.leg_q1_column(model, side);
@@ -435,16 +429,15 @@ impl IkSolver {
         let psi_p = self.psi(model, &q, &qd, &lam, &lam_d, tasks, PSI_STEP, &qd_u);
         let psi_m = self.psi(model, &q, &qd, &lam, &lam_d, tasks, -PSI_STEP, &qd_u);
         let dpsi = (psi_p - psi_m) / (2.0 * PSI_STEP);
-        let mut rhs = VecK::zeros();
-        rhs.fixed_rows_mut::<NU>(0).copy_from(&(-dpsi));
-        rhs.fixed_rows_mut::<NT>(NU).copy_from(&(-b));
-        let z = kkt.solve(&rhs).ok_or_else(|| SimError::Kinematics {
-            time: tasks.t,
-            reason: "singular KKT matrix".into(),
-        })?;
+        let (a, _) = kkt
+            .solve(&(-dpsi), &(-b))
+            .ok_or_else(|| SimError::Kinematics {
+                time: tasks.t,
+                reason: "singular KKT matrix".into(),
+            })?;
         let mut qdd = VecQ::zeros();
         for (c, &kq) in UPPER.iter().enumerate() {
-            qdd[kq] = z[c];
+            qdd[kq] = a[c];
         }
         for side in 0..2 {
             // J q̈_leg = −(bias + J_q1 q̈1), bias from the q̈ = 0 recursion still in `data`
@@ -487,7 +480,7 @@ impl IkSolver {
             qdd,
             residual: task_res.max(leg_res),
             projected_gradient: kkt_res,
-            reduced_hessian_min: reduced_hessian_min_eig(&ev.j, &ev.w),
+            reduced_hessian_min,
             iterations,
             converged,
             jumped: false,
@@ -719,6 +712,127 @@ impl IkSolver {
             ft: e.ft,
             g: e.g,
             w: e.w,
+        }
+    }
+}
+
+/// Basic columns (q1, q10, shoulders, elbows, pronations) of the null-space partition of J.
+const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
+/// Non-basic columns (q8, q9, the wrists): the null-space coordinates.
+const FREE: [usize; NU - NT] = [1, 2, 9, 15];
+type MatZ = SMatrix<f64, NU, { NU - NT }>;
+type MatR = SMatrix<f64, { NU - NT }, { NU - NT }>;
+
+/// The KKT system [W Jᵀ; J 0] solved by the null-space method: J = [J_B J_N] with J_B
+/// invertible, Z = [−J_B⁻¹ J_N; I] a basis of ker J, and the reduced Hessian Zᵀ W Z (4 × 4),
+/// whose Cholesky factorisation also tells the inertia (positive definite ⇔ a minimum).
+struct NullSpaceKkt {
+    jb_inv: MatTT,
+    z: MatZ,
+    w: MatUU,
+    hr: MatR,
+    hr_chol: Option<nalgebra::Cholesky<f64, nalgebra::Const<{ NU - NT }>>>,
+}
+
+impl NullSpaceKkt {
+    fn new(j: &MatTU, w: &MatUU) -> Option<Self> {
+        let mut jb = MatTT::zeros();
+        let mut jn = SMatrix::<f64, NT, { NU - NT }>::zeros();
+        for r in 0..NT {
+            for (c, &k) in BASIC.iter().enumerate() {
+                jb[(r, c)] = j[(r, k)];
+            }
+            for (c, &k) in FREE.iter().enumerate() {
+                jn[(r, c)] = j[(r, k)];
+            }
+        }
+        let jb_inv = jb.lu().try_inverse()?;
+        let zb = -(jb_inv * jn);
+        let mut z = MatZ::zeros();
+        for (c, &k) in FREE.iter().enumerate() {
+            z[(k, c)] = 1.0;
+        }
+        for (r, &k) in BASIC.iter().enumerate() {
+            for c in 0..NU - NT {
+                z[(k, c)] = zb[(r, c)];
+            }
+        }
+        let hr = z.transpose() * w * z;
+        let hr_chol = hr.cholesky();
+        Some(Self {
+            jb_inv,
+            z,
+            w: *w,
+            hr,
+            hr_chol,
+        })
+    }
+
+    /// Whether Zᵀ W Z is positive definite with every pivot above `min` (relative to ZᵀZ).
+    fn positive_definite(&self, min: f64) -> bool {
+        self.hr_chol.is_some() && self.min_eig() > min
+    }
+
+    /// Smallest eigenvalue of Zᵀ W Z relative to the metric ZᵀZ (the generalised problem
+    /// reduced to standard form by the Cholesky factor of ZᵀZ ≥ I).
+    fn min_eig(&self) -> f64 {
+        let zz = self.z.transpose() * self.z;
+        let Some(ch) = zz.cholesky() else {
+            return f64::NAN;
+        };
+        let Some(li) = ch.l().try_inverse() else {
+            return f64::NAN;
+        };
+        let m = li * self.hr * li.transpose();
+        ((m + m.transpose()) * 0.5).symmetric_eigenvalues().min()
+    }
+
+    /// Solves W x + Jᵀ μ = r1, J x = r2.
+    fn solve(&self, r1: &VecU, r2: &VecT) -> Option<(VecU, VecT)> {
+        let xb = self.jb_inv * r2;
+        let mut xp = VecU::zeros();
+        for (r, &k) in BASIC.iter().enumerate() {
+            xp[k] = xb[r];
+        }
+        let rhs = self.z.transpose() * (r1 - self.w * xp);
+        let y = match &self.hr_chol {
+            Some(ch) => ch.solve(&rhs),
+            None => self.hr.lu().solve(&rhs)?,
+        };
+        let x = xp + self.z * y;
+        let res = r1 - self.w * x;
+        let mut rb = VecT::zeros();
+        for (r, &k) in BASIC.iter().enumerate() {
+            rb[r] = res[k];
+        }
+        let mu = self.jb_inv.transpose() * rb;
+        (x.iter().chain(mu.iter()).all(|v| v.is_finite())).then_some((x, mu))
+    }
+}
+
+/// The factorised KKT system used for the rates (on the stack: no allocation).
+#[allow(clippy::large_enum_variant)]
+enum Kkt {
+    /// Null-space method (converged, J_B invertible).
+    NullSpace(NullSpaceKkt),
+    /// Full LU of the (possibly regularised) KKT matrix.
+    Full(nalgebra::LU<f64, nalgebra::Const<NK>, nalgebra::Const<NK>>),
+}
+
+impl Kkt {
+    fn solve(&self, r1: &VecU, r2: &VecT) -> Option<(VecU, VecT)> {
+        match self {
+            Kkt::NullSpace(ns) => ns.solve(r1, r2),
+            Kkt::Full(lu) => {
+                let mut rhs = VecK::zeros();
+                rhs.fixed_rows_mut::<NU>(0).copy_from(r1);
+                rhs.fixed_rows_mut::<NT>(NU).copy_from(r2);
+                let z = lu.solve(&rhs)?;
+                Some((
+                    z.fixed_rows::<NU>(0).into_owned(),
+                    z.fixed_rows::<NT>(NU).into_owned(),
+                ))
+            }
         }
     }
 }

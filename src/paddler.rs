@@ -148,7 +148,7 @@ impl MotionNode {
     /// The node of a solved pose (the IK workspace holds its kinematics).
     pub fn of(model: &Model, ik: &mut IkSolver, k: &Kinematics) -> (Self, PaddlerMotion) {
         let m = motion_of(model, ik, k);
-        let (mass, c, v, _) = crate::algorithms::kinematics::center_of_mass(&ik.data, 1);
+        let (mass, c, v, _) = crate::algorithms::kinematics::center_of_mass(model, &ik.data, 1);
         let node = Self {
             t: m.t,
             tip_pos: [m.tip_pos[0].into(), m.tip_pos[1].into()],

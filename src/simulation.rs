@@ -567,7 +567,7 @@ impl Simulation {
             &e.tip_force,
             &self.params.contact,
         );
-        let (_, com, _, _) = center_of_mass(&self.data, 1);
+        let (_, com, _, _) = center_of_mass(&self.model, &self.data, 1);
         self.fill_outputs(&k, &motion, &e, &c, &q, &qd, &qdd, com);
         let o = &self.outputs;
         let all_finite = [

@@ -65,7 +65,7 @@ fn rnea_gravity_and_coriolis_terms_match_energy_derivative() {
             crba(&model, &mut data, q);
             let ke = 0.5 * (qd.transpose() * data.mass * qd)[0];
             forward_placements(&model, &mut data, q);
-            let (m, c, _, _) = center_of_mass(&data, 0);
+            let (m, c, _, _) = center_of_mass(&model, &data, 0);
             ke + m * 9.81 * c.z
         };
         let ep = energy(&(q + qd * h + qdd * (0.5 * h * h)), &(qd + qdd * h));
@@ -91,7 +91,7 @@ fn trolley_row_of_rnea_is_paddler_mass_times_com_acceleration() {
     let mut com_x = |t: f64| {
         let k = fd_ik.solve(&model, &tasks.tasks(t)).unwrap();
         forward_placements(&model, &mut data, &k.q);
-        let (m, c, _, _) = center_of_mass(&data, 1);
+        let (m, c, _, _) = center_of_mass(&model, &data, 1);
         (m, c.x)
     };
     let mut worst: f64 = 0.0;

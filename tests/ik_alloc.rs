@@ -11,13 +11,26 @@ use kayak_ergometer::tasks::fourier;
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    // only the test's own thread is counted (the harness allocates on its own threads)
+    static ARMED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::SeqCst);
+        }
         System.alloc(l)
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new_size: usize) -> *mut u8 {
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::SeqCst);
+        }
+        System.realloc(p, l, new_size)
     }
 }
 
@@ -30,12 +43,14 @@ fn warm_started_solve_does_not_allocate() {
     let m = Model::new(&p).unwrap();
     let mut ik = IkSolver::new(&m, &p.ik, p.geometry.paddle_length);
     ik.solve(&m, &fourier(&p.task, 0.0)).unwrap();
+    ARMED.with(|a| a.set(true));
     let before = ALLOCS.load(Ordering::SeqCst);
     for s in 1..200 {
         let k = ik.solve(&m, &fourier(&p.task, s as f64 * 1e-3)).unwrap();
         assert!(k.converged);
     }
     let after = ALLOCS.load(Ordering::SeqCst);
+    ARMED.with(|a| a.set(false));
     assert_eq!(
         after - before,
         0,

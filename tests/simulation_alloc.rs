@@ -9,13 +9,26 @@ use kayak_ergometer::simulation::Simulation;
 struct Counting;
 static ALLOCS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    // only the test's own thread is counted (the harness allocates on its own threads)
+    static ARMED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::SeqCst);
+        }
         System.alloc(l)
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new_size: usize) -> *mut u8 {
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::SeqCst);
+        }
+        System.realloc(p, l, new_size)
     }
 }
 
@@ -28,12 +41,14 @@ fn step_does_not_allocate_after_warm_up() {
     for _ in 0..50 {
         sim.step(1e-3).unwrap();
     }
+    ARMED.with(|a| a.set(true));
     let before = ALLOCS.load(Ordering::SeqCst);
     let mut events = 0;
     for _ in 0..1500 {
         events += sim.step(1e-3).unwrap().n_switches;
     }
     let after = ALLOCS.load(Ordering::SeqCst);
+    ARMED.with(|a| a.set(false));
     assert!(events > 0, "the run crossed mode switches");
     assert_eq!(after - before, 0, "allocations inside step");
 }

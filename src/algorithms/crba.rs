@@ -10,6 +10,7 @@ use crate::model::{Model, NJ};
 /// Mass matrix of configuration `q`, written to `data.mass`.
 pub fn crba(model: &Model, data: &mut Data, q: &VecQ) {
     forward_placements(model, data, q);
+    super::kinematics::world_inertias(model, data);
     data.composite = data.inertia;
     for i in (0..NJ).rev() {
         if let Some(p) = model.joints[i].parent {

@@ -50,7 +50,6 @@ fn place_joint(model: &Model, data: &mut Data, q: &VecQ, i: usize) {
         }
         data.o_p[i] = origin;
         data.axis[i] = axis_w;
-        data.inertia[i] = model.joint_inertia[i].transformed(&data.o_r[i], &origin);
     }
 }
 
@@ -97,9 +96,19 @@ pub fn point_acceleration(data: &Data, j: usize, p: &Vector3<f64>) -> Vector3<f6
     a.v + a.w.cross(p) + v.w.cross(&v.point_velocity(p))
 }
 
+/// Inertias of the joint frames expressed in W (`data.inertia`), for the dynamics
+/// (placements must be current).
+pub fn world_inertias(model: &Model, data: &mut Data) {
+    for i in 0..NJ {
+        data.inertia[i] = model.joint_inertia[i].transformed(&data.o_r[i], &data.o_p[i]);
+    }
+}
+
 /// Total mass, centre of mass, its velocity and acceleration in W of the bodies carried by
-/// joints `first..NJ` (the paddler and paddle for `first = 1`) [kg, m, m/s, m/s²].
+/// joints `first..NJ` (the paddler and paddle for `first = 1`) [kg, m, m/s, m/s²]
+/// (velocities and accelerations as current in `data`).
 pub fn center_of_mass(
+    model: &Model,
     data: &Data,
     first: usize,
 ) -> (f64, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
@@ -108,14 +117,15 @@ pub fn center_of_mass(
     let mut v = Vector3::zeros();
     let mut a = Vector3::zeros();
     for i in first..NJ {
-        let bi = &data.inertia[i];
+        let bi = &model.joint_inertia[i];
         if bi.m == 0.0 {
             continue;
         }
+        let ci = point_position(data, i, &bi.c);
         m += bi.m;
-        c += bi.c * bi.m;
-        v += point_velocity(data, i, &bi.c) * bi.m;
-        a += point_acceleration(data, i, &bi.c) * bi.m;
+        c += ci * bi.m;
+        v += point_velocity(data, i, &ci) * bi.m;
+        a += point_acceleration(data, i, &ci) * bi.m;
     }
     (m, c / m, v / m, a / m)
 }

@@ -24,6 +24,7 @@ pub fn rnea(model: &Model, data: &mut Data, q: &VecQ, qd: &VecQ, qdd: &VecQ, fex
 /// accelerations of the same q, q̇, q̈).
 pub fn rnea_from_kinematics(model: &Model, data: &mut Data, qd: &VecQ, fext: &[Force; NJ]) {
     let _ = qd;
+    super::kinematics::world_inertias(model, data);
     let up = Motion::new(nalgebra::Vector3::zeros(), -model.gravity);
     for i in 0..NJ {
         let inertia = &data.inertia[i];
