@@ -7,10 +7,14 @@ use std::time::Instant;
 use kayak_ergometer::algorithms::jacobian::{angular_jacobian, point_jacobian};
 use kayak_ergometer::algorithms::kinematics::{forward_placements, point_position};
 use kayak_ergometer::algorithms::Data;
+use kayak_ergometer::ergometer::ErgometerModel;
 use kayak_ergometer::ik::IkSolver;
+use kayak_ergometer::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_dynamics::inverse_dynamics;
 use kayak_ergometer::model::{Model, NJ};
-use kayak_ergometer::paddler::motion_of;
+use kayak_ergometer::paddler::{motion_of, InterpolatedSource, MotionNode};
 use kayak_ergometer::params::Params;
+use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::tasks::fourier;
 use nalgebra::Vector3;
 
@@ -66,4 +70,56 @@ fn main() {
         black_box(motion_of(&model, &mut ik, &k));
     });
     println!("full kinematic evaluation (+ tips, RNEA) median {full:8.2} µs");
+
+    // one 1 ms communication step of the default scenario with all outputs, and its split
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    for _ in 0..100 {
+        sim.step(1e-3).unwrap();
+    }
+    let step = median_us(51, 100, |_| {
+        black_box(sim.step(1e-3).unwrap());
+        black_box(sim.outputs());
+    });
+    println!(
+        "Simulation::step(1 ms), all outputs      median {step:8.2} µs  ({:.0}x real time)",
+        1000.0 / step
+    );
+
+    let ergo = ErgometerModel::new(&p).unwrap();
+    let mut integ = HybridIntegrator::new();
+    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    let k0 = ik.solve(&model, &fourier(&p.task, 0.5)).unwrap();
+    let (a, _) = MotionNode::of(&model, &mut ik, &k0);
+    let k1 = ik.solve(&model, &fourier(&p.task, 0.501)).unwrap();
+    let (b, _) = MotionNode::of(&model, &mut ik, &k1);
+    let mut src = InterpolatedSource { a, b };
+    let s0 = {
+        let mut s = ergo.initial_state(&a.motion());
+        s.t = a.t;
+        s
+    };
+    let dynamics = median_us(51, 200, |_| {
+        let mut s = s0;
+        black_box(integ.advance(&ergo, &mut s, &mut src, b.t).unwrap());
+    });
+    println!("  split: trolley/brake integration (1 ms) median {dynamics:8.2} µs");
+    let e = ergo.evaluate(&s0, &b.motion());
+    let mut q = k1.q;
+    q[0] = 0.4;
+    let mut qdd = k1.qdd;
+    qdd[0] = e.trolley_acc;
+    let mut data = Data::new();
+    let id = median_us(51, 500, |_| {
+        black_box(inverse_dynamics(
+            &model,
+            &mut data,
+            &q,
+            &k1.qd,
+            &qdd,
+            &e.tip_force,
+            &p.contact,
+        ));
+    });
+    println!("  split: inverse dynamics                 median {id:8.2} µs");
+    println!("  split: kinematics (one IK node)         median {full:8.2} µs (above)");
 }

@@ -56,6 +56,8 @@ pub const NK: usize = NU + NT;
 pub const UPPER: [usize; NU] = [1, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
 /// Model coordinates of each leg (hip flexion, hip abduction, knee flexion).
 pub const LEGS: [[usize; 3]; 2] = [[2, 3, 4], [5, 6, 7]];
+/// Joints moved by the upper-body iteration (q1 and q10 are pinned, the legs are solved).
+const UPPER_CHAIN: [usize; 15] = [8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
 /// Upper-coordinate indices (into `UPPER`) supporting each hand: q1, q8, q9, q10, the arm.
 const SIDE_COLS: [[usize; 10]; 2] = [
     [0, 1, 2, 3, 4, 5, 6, 7, 8, 9],
@@ -314,7 +316,7 @@ impl IkSolver {
         let upper_it = if cold { 8 * max_it } else { max_it };
         for _ in 0..upper_it {
             iterations += 1;
-            forward_placements(model, &mut self.data, &q);
+            forward_placements_of(model, &mut self.data, &q, &UPPER_CHAIN);
             let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
             task_res = self.task_norm(&ev.f);
             kkt_res = (ev.g + ev.j.transpose() * lam).amax();
@@ -366,7 +368,7 @@ impl IkSolver {
         let ev = match final_ev {
             Some(ev) => ev,
             None => {
-                forward_placements(model, &mut self.data, &q);
+                forward_placements_of(model, &mut self.data, &q, &UPPER_CHAIN);
                 self.upper_system(model, &self.data, &q, &lam, tasks, true)
             }
         };
@@ -644,7 +646,7 @@ impl IkSolver {
         let qs = q + qd * s;
         let ls = lam + lam_d * s;
         let ts = tasks.shifted(s);
-        forward_placements(model, &mut self.scratch, &qs);
+        forward_placements_of(model, &mut self.scratch, &qs, &UPPER);
         let ev = self.upper_system(model, &self.scratch, &qs, &ls, &ts, true);
         ev.w * qd_u + ev.j.transpose() * lam_d + ev.jt.transpose() * ls
     }
