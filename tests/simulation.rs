@@ -196,3 +196,38 @@ fn a_rope_without_return_cord_goes_slack_and_is_flagged() {
     }
     assert!(flagged && warned);
 }
+
+#[test]
+fn energy_of_the_air_brake_balances_over_a_cycle_of_the_default_motion() {
+    // Σ rope work on the pulleys = Δ(shaft + pulley kinetic energy) + brake dissipation
+    // + Δ(return-cord energy), with the IK-driven motion of the default scenario
+    let p = Params::default();
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    let h = 1e-3;
+    let energy = |sim: &Simulation| {
+        let e = sim.evaluation().unwrap().ergo;
+        let s = sim.ergo_state();
+        let stored = e.shaft_kinetic
+            + e.pulley_kinetic.iter().sum::<f64>()
+            + e.cord_energy.iter().sum::<f64>();
+        (s.rope_work.iter().sum::<f64>(), s.brake_work, stored)
+    };
+    for _ in 0..2000 {
+        sim.step(h).unwrap();
+    }
+    let (w0, b0, e0) = energy(&sim);
+    let t_end = sim.time() + p.cycle_period();
+    while sim.time() < t_end - 1e-12 {
+        sim.step(h.min(t_end - sim.time())).unwrap();
+    }
+    let (w1, b1, e1) = energy(&sim);
+    let rope = w1 - w0;
+    let rhs = (b1 - b0) + (e1 - e0);
+    let r = (rope - rhs).abs() / rope.abs();
+    println!(
+        "cycle rope work {rope:.4} J, brake {:.4} J, residual {r:e}",
+        b1 - b0
+    );
+    assert!(rope > 100.0);
+    assert!(r < 1e-4, "energy residual {r}");
+}
