@@ -541,9 +541,12 @@ impl Params {
         }
         let t = &self.task;
         positive("task.strokeRate", t.stroke_rate)?;
+        // names are built only for an error: validation must not allocate when it passes
         for (i, row) in t.coefficients.iter().enumerate() {
             for (k, c) in row.iter().enumerate() {
-                finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
+                if !c.is_finite() {
+                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
+                }
             }
         }
         let ik = &self.ik;
@@ -557,8 +560,12 @@ impl Params {
         }
         positive("ik.jumpThreshold", ik.jump_threshold)?;
         for (i, r) in ik.ranges.iter().enumerate() {
-            finite(&format!("joint.{}.min", JOINT_NAMES[i]), r.min)?;
-            finite(&format!("joint.{}.max", JOINT_NAMES[i]), r.max)?;
+            if !r.min.is_finite() {
+                finite(&format!("joint.{}.min", JOINT_NAMES[i]), r.min)?;
+            }
+            if !r.max.is_finite() {
+                finite(&format!("joint.{}.max", JOINT_NAMES[i]), r.max)?;
+            }
             if r.max <= r.min {
                 return Err(SimError::InvalidParameter {
                     name: format!("joint.{}.max", JOINT_NAMES[i]),
@@ -597,8 +604,12 @@ impl Params {
         positive("solver.maxStep", s.max_step)?;
         positive("solver.kinematicsStep", s.kinematics_step)?;
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            positive(&format!("contact.seat.weight.{axis}"), self.contact.seat[k])?;
-            positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;
+            if !(self.contact.seat[k].is_finite() && self.contact.seat[k] > 0.0) {
+                positive(&format!("contact.seat.weight.{axis}"), self.contact.seat[k])?;
+            }
+            if !(self.contact.foot[k].is_finite() && self.contact.foot[k] > 0.0) {
+                positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;
+            }
         }
         Ok(())
     }

@@ -1,1 +1,1925 @@
-//! The single variable table: value references, names, causality, variability, units.
+//! The single variable table of the FMU: names, value references, types, causality,
+//! variability, initial, start values, units, descriptions and the accessors into
+//! [`Params`], [`TaskInputs`] and [`Outputs`].
+//!
+//! Everything public about the FMU's variables comes from [`table`]:
+//! - the get/set dispatch of the FMI layer ([`crate::fmi2`]) looks value references up here
+//!   and calls the entry's accessor (plain function pointers with an index: no allocation);
+//! - `modelDescription.xml` ([`model_description_xml`]) is written from it with quick-xml,
+//!   including the unit definitions and the ModelStructure;
+//! - the GUID ([`guid`]) is a 128-bit FNV-1a hash of that XML written with an empty GUID;
+//! - the HTML documentation page ([`documentation_html`]);
+//! - the native CSV output of the command-line tools ([`output_names`], [`output_values`]).
+//!
+//! Value references are unique across types and grouped: inputs from 1, parameters from
+//! 1000, outputs from 5000, and within those by topic (athlete 1000, geometry 1100, tasks
+//! 1200, IK and joint ranges 1300, ergometer 1400, initial state 1500, solver 1600, contact
+//! weights 1700; trolley and brake 5000, forces 5100, tips and centre of mass 5200,
+//! landmarks 5300, joints 5400, power 5600, diagnostics 5700), each group numbered in table
+//! order, so that adding a variable to one group leaves the others' references unchanged. The table is built once per
+//! process on first use (a lazily initialised, afterwards immutable `OnceLock`).
+//!
+//! Public names follow DESIGN §9 (`variableNamingConvention="structured"`); the parameter
+//! names are exactly those that [`Params::validate`] uses in its error messages, so an error
+//! names the FMU variable to fix.
+
+use std::fmt::Write as _;
+use std::io;
+use std::sync::OnceLock;
+
+use quick_xml::events::{BytesDecl, BytesText, Event};
+use quick_xml::Writer;
+
+use crate::outputs::{Outputs, POINT_NAMES};
+use crate::params::{Params, TaskSource, JOINT_NAMES, TASK_NAMES};
+use crate::simulation::TaskInputs;
+
+/// The FMU's model identifier (name of the shared library and of the `.fmu`).
+pub const MODEL_IDENTIFIER: &str = "KayakErgometer";
+/// The FMU's model name.
+pub const MODEL_NAME: &str = "KayakErgometer";
+/// Log categories declared in modelDescription.xml, in index order (see [`crate::fmi2`]).
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    (
+        "logEvents",
+        "Air-brake mode switches located inside fmi2DoStep (time, modes)",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks",
+    ),
+    (
+        "logStatusError",
+        "Errors: illegal calls, invalid values, failed steps (always reported)",
+    ),
+    ("logAll", "A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"),
+];
+/// Default experiment: start time [s].
+pub const DEFAULT_START_TIME: f64 = 0.0;
+/// Default experiment: stop time [s].
+pub const DEFAULT_STOP_TIME: f64 = 10.0;
+/// Default experiment: communication step size [s].
+pub const DEFAULT_STEP_SIZE: f64 = 0.001;
+/// Default experiment: tolerance [-].
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// First value reference of the inputs.
+pub const VR_INPUT_BASE: u32 = 1;
+/// First value reference of the parameters.
+pub const VR_PARAMETER_BASE: u32 = 1000;
+/// First value reference of the outputs.
+pub const VR_OUTPUT_BASE: u32 = 5000;
+
+/// FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    /// fmi2Real (f64).
+    Real,
+    /// fmi2Integer (i32).
+    Integer,
+    /// fmi2Boolean.
+    Boolean,
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// A parameter (set before initialisation; tunable ones also at communication points).
+    Parameter,
+    /// An input (the seven task signals).
+    Input,
+    /// An output.
+    Output,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialisation.
+    Fixed,
+    /// Changeable at communication points.
+    Tunable,
+    /// Discrete-time (changes only at events or communication points).
+    Discrete,
+    /// Continuous-time.
+    Continuous,
+}
+
+/// FMI `initial` attribute (absent for inputs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is used.
+    Exact,
+    /// Computed by the FMU during initialisation.
+    Calculated,
+}
+
+/// How an entry reads and writes its value. Accessors are plain function pointers called
+/// with the entry's index (an array slot, a task number, a coefficient number…).
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// Task input `index` of [`TaskInputs::value`].
+    Input(usize),
+    /// A Real parameter.
+    ParamReal(fn(&Params, usize) -> f64, fn(&mut Params, usize, f64)),
+    /// An Integer parameter; the setter refuses out-of-range values with a reason.
+    ParamInteger(
+        fn(&Params, usize) -> i32,
+        fn(&mut Params, usize, i32) -> Result<(), &'static str>,
+    ),
+    /// A Boolean parameter.
+    ParamBoolean(fn(&Params, usize) -> bool, fn(&mut Params, usize, bool)),
+    /// A Real output.
+    OutReal(fn(&Outputs, usize) -> f64),
+    /// An Integer output.
+    OutInteger(fn(&Outputs, usize) -> i32),
+    /// A Boolean output.
+    OutBoolean(fn(&Outputs, usize) -> bool),
+}
+
+impl std::fmt::Debug for Access {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            Access::Input(_) => "Input",
+            Access::ParamReal(..) => "ParamReal",
+            Access::ParamInteger(..) => "ParamInteger",
+            Access::ParamBoolean(..) => "ParamBoolean",
+            Access::OutReal(_) => "OutReal",
+            Access::OutInteger(_) => "OutInteger",
+            Access::OutBoolean(_) => "OutBoolean",
+        };
+        f.write_str(s)
+    }
+}
+
+/// A start value as declared in modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// No start value (outputs with initial="calculated").
+    None,
+    /// A Real start value.
+    Real(f64),
+    /// An Integer start value.
+    Integer(i32),
+    /// A Boolean start value.
+    Boolean(bool),
+}
+
+/// One scalar variable of the FMU.
+#[derive(Debug, Clone)]
+pub struct Variable {
+    /// Public (structured) name.
+    pub name: String,
+    /// Value reference (unique across types).
+    pub vr: u32,
+    /// Base type.
+    pub var_type: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial` attribute (None for inputs).
+    pub initial: Option<Initial>,
+    /// Start value.
+    pub start: Start,
+    /// Unit (one of [`UNITS`]) for Reals.
+    pub unit: Option<&'static str>,
+    /// Display unit (`deg` for angles).
+    pub display_unit: Option<&'static str>,
+    /// Smallest allowed value (Integer parameters).
+    pub min: Option<i32>,
+    /// Largest allowed value (Integer parameters).
+    pub max: Option<i32>,
+    /// Human-readable description.
+    pub description: String,
+    /// Accessor.
+    pub access: Access,
+    /// Index passed to the accessor.
+    pub index: usize,
+    /// Value reference of the output holding this output's first time derivative (served by
+    /// fmi2GetRealOutputDerivatives, order 1).
+    pub derivative_vr: Option<u32>,
+}
+
+impl Variable {
+    /// Whether the variable may be set at a communication point (inputs, tunable parameters).
+    pub fn settable_when_running(&self) -> bool {
+        matches!(self.causality, Causality::Input)
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+/// A unit declared in UnitDefinitions: name, SI base-unit exponents
+/// (kg, m, s, rad) and factor to the base units, and an optional display unit (name, factor).
+pub struct UnitDef {
+    /// Unit name as used in the `unit` attribute.
+    pub name: &'static str,
+    /// Exponent of kg.
+    pub kg: i32,
+    /// Exponent of m.
+    pub m: i32,
+    /// Exponent of s.
+    pub s: i32,
+    /// Exponent of rad.
+    pub rad: i32,
+    /// Factor to the base units (value_in_base = factor · value).
+    pub factor: f64,
+    /// Display unit: name and factor (display = factor · value).
+    pub display: Option<(&'static str, f64)>,
+}
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Every unit used by the table.
+pub const UNITS: [UnitDef; 20] = [
+    unit("s", 0, 0, 1, 0, 1.0, None),
+    unit("1/min", 0, 0, -1, 0, 1.0 / 60.0, None),
+    unit("m", 0, 1, 0, 0, 1.0, None),
+    unit("m/s", 0, 1, -1, 0, 1.0, None),
+    unit("m/s2", 0, 1, -2, 0, 1.0, None),
+    unit("rad", 0, 0, 0, 1, 1.0, Some(("deg", DEG))),
+    unit("rad/s", 0, 0, -1, 1, 1.0, Some(("deg/s", DEG))),
+    unit("rad/s2", 0, 0, -2, 1, 1.0, Some(("deg/s2", DEG))),
+    unit("kg", 1, 0, 0, 0, 1.0, None),
+    unit("kg.m2", 1, 2, 0, 0, 1.0, None),
+    unit("N", 1, 1, -2, 0, 1.0, None),
+    unit("N/m", 1, 0, -2, 0, 1.0, None),
+    unit("N/m2", 1, -1, -2, 0, 1.0, None),
+    unit("N/m3", 1, -2, -2, 0, 1.0, None),
+    unit("N.s/m", 1, 0, -1, 0, 1.0, None),
+    unit("N.m", 1, 2, -2, 0, 1.0, None),
+    unit("N.m.s", 1, 2, -1, 0, 1.0, None),
+    unit("N.m.s2", 1, 2, 0, 0, 1.0, None),
+    unit("W", 1, 2, -3, 0, 1.0, None),
+    unit("rev", 0, 0, 0, 1, 2.0 * std::f64::consts::PI, None),
+];
+
+const fn unit(
+    name: &'static str,
+    kg: i32,
+    m: i32,
+    s: i32,
+    rad: i32,
+    factor: f64,
+    display: Option<(&'static str, f64)>,
+) -> UnitDef {
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        rad,
+        factor,
+        display,
+    }
+}
+
+/// The variable table (built once, then immutable), in modelDescription order.
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
+/// The entry with value reference `vr`, by binary search (value references increase along
+/// the table).
+pub fn lookup(vr: u32) -> Option<&'static Variable> {
+    let t = table();
+    t.binary_search_by_key(&vr, |v| v.vr).ok().map(|i| &t[i])
+}
+
+/// The entry named `name`.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    table().iter().find(|v| v.name == name)
+}
+
+/// 1-based index of the variable in the ModelVariables list.
+pub fn index_of(vr: u32) -> Option<usize> {
+    let t = table();
+    t.binary_search_by_key(&vr, |v| v.vr).ok().map(|i| i + 1)
+}
+
+/// The output variables, in table order.
+pub fn outputs() -> impl Iterator<Item = &'static Variable> {
+    table().iter().filter(|v| v.causality == Causality::Output)
+}
+
+/// Names of the outputs in table order: the columns after `time` of the native CSV output.
+pub fn output_names() -> impl Iterator<Item = &'static str> {
+    outputs().map(|v| v.name.as_str())
+}
+
+/// Number of outputs.
+pub fn n_outputs() -> usize {
+    outputs().count()
+}
+
+/// Writes every output value of `o` in table order into `buf` (Integer and Boolean as f64:
+/// true = 1); stops at the shorter of the two.
+pub fn output_values(o: &Outputs, buf: &mut [f64]) {
+    for (slot, v) in buf.iter_mut().zip(outputs()) {
+        *slot = match v.access {
+            Access::OutReal(g) => g(o, v.index),
+            Access::OutInteger(g) => f64::from(g(o, v.index)),
+            Access::OutBoolean(g) => {
+                if g(o, v.index) {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            _ => f64::NAN,
+        };
+    }
+}
+
+/// Start values of the seven task inputs: the default Fourier tasks at t = 0
+/// (c1 + c2 + c4), so that switching `task.source` to External with constant inputs starts
+/// from the same pose.
+pub fn default_inputs() -> TaskInputs {
+    let p = Params::default();
+    let mut inputs = TaskInputs::default();
+    for (i, c) in p.task.coefficients.iter().enumerate() {
+        inputs.value[i] = c[0] + c[1] + c[3];
+    }
+    inputs
+}
+
+/// Reads the Real value of `v` from the parameters, inputs or outputs.
+pub fn get_real(v: &Variable, p: &Params, inputs: &TaskInputs, o: Option<&Outputs>) -> Option<f64> {
+    match v.access {
+        Access::Input(i) => Some(inputs.value[i]),
+        Access::ParamReal(g, _) => Some(g(p, v.index)),
+        Access::OutReal(g) => o.map(|o| g(o, v.index)),
+        _ => None,
+    }
+}
+
+// ----------------------------------------------------------------------------------------
+// Table construction.
+
+struct Builder {
+    vars: Vec<Variable>,
+    next_vr: u32,
+}
+
+impl Builder {
+    fn push(&mut self, v: Variable) {
+        self.vars.push(v);
+    }
+
+    /// Starts a group of value references at `base` (groups keep the value references of
+    /// later groups stable when a variable is added to an earlier one).
+    fn group(&mut self, base: u32) {
+        assert!(
+            base >= self.next_vr,
+            "value-reference group {base} overlaps the previous one"
+        );
+        self.next_vr = base;
+    }
+
+    fn take_vr(&mut self) -> u32 {
+        let vr = self.next_vr;
+        self.next_vr += 1;
+        vr
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn param_real(
+        &mut self,
+        name: &str,
+        unit: Option<&'static str>,
+        tunable: bool,
+        description: &str,
+        get: fn(&Params, usize) -> f64,
+        set: fn(&mut Params, usize, f64),
+        index: usize,
+    ) {
+        let vr = self.take_vr();
+        let d = Params::default();
+        let display_unit = display_for(unit);
+        self.push(Variable {
+            name: name.to_string(),
+            vr,
+            var_type: VarType::Real,
+            causality: Causality::Parameter,
+            variability: if tunable {
+                Variability::Tunable
+            } else {
+                Variability::Fixed
+            },
+            initial: Some(Initial::Exact),
+            start: Start::Real(get(&d, index)),
+            unit,
+            display_unit,
+            min: None,
+            max: None,
+            description: description.to_string(),
+            access: Access::ParamReal(get, set),
+            index,
+            derivative_vr: None,
+        });
+    }
+
+    fn output(
+        &mut self,
+        name: &str,
+        var_type: VarType,
+        unit: Option<&'static str>,
+        description: &str,
+        access: Access,
+        index: usize,
+    ) -> u32 {
+        let vr = self.take_vr();
+        self.push(Variable {
+            name: name.to_string(),
+            vr,
+            var_type,
+            causality: Causality::Output,
+            variability: if var_type == VarType::Real {
+                Variability::Continuous
+            } else {
+                Variability::Discrete
+            },
+            initial: Some(Initial::Calculated),
+            start: Start::None,
+            unit,
+            display_unit: display_for(unit),
+            min: None,
+            max: None,
+            description: description.to_string(),
+            access,
+            index,
+            derivative_vr: None,
+        });
+        vr
+    }
+
+    fn out_real(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        description: &str,
+        get: fn(&Outputs, usize) -> f64,
+        index: usize,
+    ) -> u32 {
+        self.output(
+            name,
+            VarType::Real,
+            Some(unit),
+            description,
+            Access::OutReal(get),
+            index,
+        )
+    }
+
+    /// Declares that output `of` has its first derivative in output `d`.
+    fn derivative(&mut self, of: u32, d: u32) {
+        if let Some(v) = self.vars.iter_mut().find(|v| v.vr == of) {
+            v.derivative_vr = Some(d);
+        }
+    }
+}
+
+fn display_for(unit: Option<&'static str>) -> Option<&'static str> {
+    unit.and_then(|u| UNITS.iter().find(|d| d.name == u))
+        .and_then(|d| d.display.map(|x| x.0))
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+const SIDES: [&str; 2] = ["Right", "Left"];
+
+/// Unit of the task signal `i` (the first three are positions).
+fn task_unit(i: usize) -> &'static str {
+    if i < 3 {
+        "m"
+    } else {
+        "rad"
+    }
+}
+
+const TASK_DESCRIPTIONS: [&str; 7] = [
+    "Paddle middle position x in the trolley frame T",
+    "Paddle middle position y in the trolley frame T",
+    "Paddle middle position z in the trolley frame T",
+    "Paddle azimuth psi (positive: right tip forward)",
+    "Paddle elevation theta (positive: right tip up)",
+    "Pelvis axial rotation q1 (positive about +z)",
+    "Thorax axial rotation q10 (positive about +z)",
+];
+
+const LENGTH_NAMES: [(&str, &str); 10] = [
+    ("head", "Head length VERT-MIDG"),
+    ("upperTrunk", "Upper trunk length SUPR-XYPH"),
+    ("middleTrunk", "Middle trunk length XYPH-OMPH"),
+    ("lowerTrunk", "Lower trunk (pelvis) length OMPH-MIDH"),
+    ("upperArm", "Upper arm length SJC-EJC"),
+    ("forearm", "Forearm length EJC-WJC"),
+    ("hand", "Hand length WJC-MET3"),
+    ("thigh", "Thigh length HJC-KJC"),
+    ("shank", "Shank length KJC-LMAL"),
+    ("foot", "Foot length HEEL-TTIP"),
+];
+
+fn length(p: &Params, i: usize) -> f64 {
+    let l = &p.athlete.lengths;
+    [
+        l.head,
+        l.upper_trunk,
+        l.middle_trunk,
+        l.lower_trunk,
+        l.upper_arm,
+        l.forearm,
+        l.hand,
+        l.thigh,
+        l.shank,
+        l.foot,
+    ][i]
+}
+
+fn length_mut(p: &mut Params, i: usize) -> &mut f64 {
+    let l = &mut p.athlete.lengths;
+    match i {
+        0 => &mut l.head,
+        1 => &mut l.upper_trunk,
+        2 => &mut l.middle_trunk,
+        3 => &mut l.lower_trunk,
+        4 => &mut l.upper_arm,
+        5 => &mut l.forearm,
+        6 => &mut l.hand,
+        7 => &mut l.thigh,
+        8 => &mut l.shank,
+        _ => &mut l.foot,
+    }
+}
+
+/// Declares a scalar Real parameter stored in the `Params` field path `$f`.
+macro_rules! pf {
+    ($b:expr, $name:expr, $unit:expr, $tunable:expr, $desc:expr, $($f:ident).+) => {
+        $b.param_real($name, $unit, $tunable, $desc, |p, _| p.$($f).+, |p, _, v| p.$($f).+ = v, 0)
+    };
+}
+
+fn build_table() -> Vec<Variable> {
+    let mut b = Builder {
+        vars: Vec::with_capacity(512),
+        next_vr: VR_INPUT_BASE,
+    };
+    let defaults = default_inputs();
+
+    // --- inputs
+    for (i, name) in TASK_NAMES.iter().enumerate() {
+        let vr = b.take_vr();
+        let unit = Some(task_unit(i));
+        b.push(Variable {
+            name: name.to_string(),
+            vr,
+            var_type: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            start: Start::Real(defaults.value[i]),
+            unit,
+            display_unit: display_for(unit),
+            min: None,
+            max: None,
+            description: format!(
+                "{} (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)",
+                TASK_DESCRIPTIONS[i]
+            ),
+            access: Access::Input(i),
+            index: i,
+            derivative_vr: None,
+        });
+    }
+
+    // --- parameters
+    b.group(VR_PARAMETER_BASE);
+    b.param_real(
+        "athlete.mass",
+        Some("kg"),
+        false,
+        "Body mass (de Leva 1996 segment masses scale with it)",
+        |p, _| p.athlete.mass,
+        |p, _, v| p.athlete.mass = v,
+        0,
+    );
+    b.param_real(
+        "athlete.stature",
+        Some("m"),
+        false,
+        "Stature (de Leva segment lengths scale with stature / reference stature)",
+        |p, _| p.athlete.stature,
+        |p, _, v| p.athlete.stature = v,
+        0,
+    );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "athlete.female".into(),
+            vr,
+            var_type: VarType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Boolean(Params::default().athlete.female),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Sex selecting the de Leva column (false: male)".into(),
+            access: Access::ParamBoolean(|p, _| p.athlete.female, |p, _, v| p.athlete.female = v),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
+    for (i, (n, d)) in LENGTH_NAMES.iter().enumerate() {
+        b.param_real(
+            &format!("athlete.length.{n}"),
+            Some("m"),
+            false,
+            &format!("{d} (0: de Leva mean length scaled by stature)"),
+            length,
+            |p, i, v| *length_mut(p, i) = v,
+            i,
+        );
+    }
+    b.group(1100);
+    pf!(
+        b,
+        "geometry.hipHalfWidth",
+        Some("m"),
+        false,
+        "Half distance between the hip joint centres (pelvis frame y)",
+        geometry.hip_half_width
+    );
+    pf!(
+        b,
+        "geometry.lumbarHeight",
+        Some("m"),
+        false,
+        "Height of the lumbar joint above the mid-hip point (pelvis frame z)",
+        geometry.lumbar_height
+    );
+    pf!(
+        b,
+        "geometry.shoulderHalfWidth",
+        Some("m"),
+        false,
+        "Half distance between the shoulder joint centres (thorax frame y)",
+        geometry.shoulder_half_width
+    );
+    pf!(
+        b,
+        "geometry.shoulderHeight",
+        Some("m"),
+        false,
+        "Height of the shoulder joint centres above the lumbar joint (thorax frame z)",
+        geometry.shoulder_height
+    );
+    pf!(
+        b,
+        "geometry.neckHeight",
+        Some("m"),
+        false,
+        "Height of the neck base (head MIDG point) above the shoulder line",
+        geometry.neck_height
+    );
+    pf!(
+        b,
+        "geometry.seatZ",
+        Some("m"),
+        false,
+        "Seat contact point S below the mid-hip point (pelvis frame z, negative down)",
+        geometry.seat_z
+    );
+    pf!(
+        b,
+        "geometry.footrest.x",
+        Some("m"),
+        false,
+        "Footrest: ankle joint centre x in T",
+        geometry.footrest_x
+    );
+    pf!(
+        b,
+        "geometry.footrest.halfWidth",
+        Some("m"),
+        false,
+        "Footrest: ankle joint centre |y| in T",
+        geometry.footrest_half_width
+    );
+    pf!(
+        b,
+        "geometry.footrest.z",
+        Some("m"),
+        false,
+        "Footrest: ankle joint centre z in T",
+        geometry.footrest_z
+    );
+    pf!(
+        b,
+        "geometry.heelX",
+        Some("m"),
+        false,
+        "Heel position relative to the ankle joint centre along the foot (negative: behind)",
+        geometry.heel_x
+    );
+    pf!(
+        b,
+        "geometry.heelZ",
+        Some("m"),
+        false,
+        "Heel position below the ankle joint centre (negative: below)",
+        geometry.heel_z
+    );
+    pf!(
+        b,
+        "paddle.length",
+        Some("m"),
+        false,
+        "Paddle tip-to-tip length (Begon's thesis Tab 2.1)",
+        geometry.paddle_length
+    );
+    pf!(
+        b,
+        "paddle.gripHalfSpacing",
+        Some("m"),
+        false,
+        "Distance of each grip from the paddle middle",
+        geometry.grip_half_spacing
+    );
+    pf!(
+        b,
+        "paddle.gripPalmOffset",
+        Some("m"),
+        false,
+        "Offset of the paddle shaft from the hand's long axis towards the palm",
+        geometry.grip_palm_offset
+    );
+    pf!(
+        b,
+        "paddle.mass",
+        Some("kg"),
+        false,
+        "Paddle mass, split evenly between the half-paddles (uniform rods)",
+        geometry.paddle_mass
+    );
+    pf!(
+        b,
+        "rope.guide.x",
+        Some("m"),
+        false,
+        "Rope guide (pulley exit) point x in W",
+        geometry.rope_guide_x
+    );
+    pf!(
+        b,
+        "rope.guide.halfWidth",
+        Some("m"),
+        false,
+        "Rope guide |y| in W (right guide at -y)",
+        geometry.rope_guide_half_width
+    );
+    pf!(
+        b,
+        "rope.guide.z",
+        Some("m"),
+        false,
+        "Rope guide z in W",
+        geometry.rope_guide_z
+    );
+    pf!(
+        b,
+        "trolley.mass",
+        Some("kg"),
+        false,
+        "Trolley (seat + footrest) mass",
+        geometry.trolley_mass
+    );
+    pf!(
+        b,
+        "trolley.railMin",
+        Some("m"),
+        false,
+        "Rail travel: lowest trolley position (a warning is logged outside)",
+        geometry.rail_min
+    );
+    pf!(
+        b,
+        "trolley.railMax",
+        Some("m"),
+        false,
+        "Rail travel: highest trolley position",
+        geometry.rail_max
+    );
+    b.group(1200);
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "task.source".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().task.source as i32),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "Task source: 0 Fourier series of eq. 2 (task.*.c1..c5), 1 External (the seven task inputs)".into(),
+            access: Access::ParamInteger(
+                |p, _| p.task.source as i32,
+                |p, _, v| {
+                    p.task.source = match v {
+                        0 => TaskSource::Fourier,
+                        1 => TaskSource::External,
+                        _ => return Err("must be 0 (Fourier) or 1 (External)"),
+                    };
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
+    b.param_real(
+        "task.strokeRate",
+        Some("1/min"),
+        true,
+        "Stroke rate in strokes per minute; one cycle (right + left stroke) lasts 120 / rate seconds",
+        |p, _| p.task.stroke_rate,
+        |p, _, v| p.task.stroke_rate = v,
+        0,
+    );
+    for (i, task) in TASK_NAMES.iter().enumerate() {
+        for k in 0..5 {
+            let term = [
+                "constant",
+                "cos(beta)",
+                "sin(beta)",
+                "cos(2 beta)",
+                "sin(2 beta)",
+            ][k];
+            b.param_real(
+                &format!("{task}.c{}", k + 1),
+                Some(task_unit(i)),
+                true,
+                &format!("Fourier coefficient c{} ({term}) of {task} (eq. 2)", k + 1),
+                |p, j| p.task.coefficients[j / 5][j % 5],
+                |p, j, v| p.task.coefficients[j / 5][j % 5] = v,
+                5 * i + k,
+            );
+        }
+    }
+    b.group(1300);
+    b.param_real(
+        "ik.damping",
+        None,
+        false,
+        "Damping lambda of the upper-limb damped pseudo-inverse",
+        |p, _| p.ik.damping,
+        |p, _, v| p.ik.damping = v,
+        0,
+    );
+    b.param_real(
+        "ik.tolerance",
+        Some("m"),
+        false,
+        "Inverse-kinematics convergence tolerance on the task residual and projected gradient",
+        |p, _| p.ik.tolerance,
+        |p, _, v| p.ik.tolerance = v,
+        0,
+    );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "ik.maxIterations".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().ik.max_iterations as i32),
+            unit: None,
+            display_unit: None,
+            min: Some(1),
+            max: None,
+            description: "Maximum iterations per inverse-kinematics solve".into(),
+            access: Access::ParamInteger(
+                |p, _| i32::try_from(p.ik.max_iterations).unwrap_or(i32::MAX),
+                |p, _, v| {
+                    if v < 1 {
+                        return Err("must be at least 1");
+                    }
+                    p.ik.max_iterations = v as u32;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
+    b.param_real(
+        "ik.jumpThreshold",
+        Some("rad"),
+        false,
+        "A converged joint step beyond this, relative to the warm-start prediction, counts as a branch jump",
+        |p, _| p.ik.jump_threshold,
+        |p, _, v| p.ik.jump_threshold = v,
+        0,
+    );
+    for (j, name) in JOINT_NAMES.iter().enumerate() {
+        b.param_real(
+            &format!("joint.{name}.min"),
+            Some("rad"),
+            false,
+            &format!("Lower limit of the {name} joint range (null-space criterion H)"),
+            |p, j| p.ik.ranges[j].min,
+            |p, j, v| p.ik.ranges[j].min = v,
+            j,
+        );
+        b.param_real(
+            &format!("joint.{name}.max"),
+            Some("rad"),
+            false,
+            &format!("Upper limit of the {name} joint range"),
+            |p, j| p.ik.ranges[j].max,
+            |p, j, v| p.ik.ranges[j].max = v,
+            j,
+        );
+    }
+    b.group(1400);
+    pf!(
+        b,
+        "bungee.a1",
+        Some("N/m"),
+        true,
+        "Bungee force eq. 4, linear coefficient a1 (force on the trolley for q26 > 0)",
+        ergometer.bungee_a1
+    );
+    pf!(
+        b,
+        "bungee.a2",
+        Some("N/m2"),
+        true,
+        "Bungee force eq. 4, quadratic coefficient a2",
+        ergometer.bungee_a2
+    );
+    pf!(
+        b,
+        "bungee.a3",
+        Some("N/m3"),
+        true,
+        "Bungee force eq. 4, cubic coefficient a3",
+        ergometer.bungee_a3
+    );
+    pf!(
+        b,
+        "friction.coulomb",
+        Some("N"),
+        false,
+        "Coulomb rail friction F_c (0: the paper's frictionless model)",
+        ergometer.friction_coulomb
+    );
+    pf!(
+        b,
+        "friction.viscous",
+        Some("N.s/m"),
+        false,
+        "Viscous rail friction c",
+        ergometer.friction_viscous
+    );
+    pf!(
+        b,
+        "friction.speed",
+        Some("m/s"),
+        false,
+        "Coulomb friction regularisation speed v_s",
+        ergometer.friction_speed
+    );
+    pf!(
+        b,
+        "cord.k1",
+        Some("N.m"),
+        false,
+        "Return-cord torque eq. 8, first Gaussian amplitude k1",
+        ergometer.cord_k1
+    );
+    pf!(
+        b,
+        "cord.n1",
+        Some("rev"),
+        false,
+        "Return-cord torque, first Gaussian centre n1 [turns]",
+        ergometer.cord_n1
+    );
+    pf!(
+        b,
+        "cord.w1",
+        Some("rev"),
+        false,
+        "Return-cord torque, first Gaussian width w1 [turns]",
+        ergometer.cord_w1
+    );
+    pf!(
+        b,
+        "cord.k2",
+        Some("N.m"),
+        false,
+        "Return-cord torque, second Gaussian amplitude k2",
+        ergometer.cord_k2
+    );
+    pf!(
+        b,
+        "cord.n2",
+        Some("rev"),
+        false,
+        "Return-cord torque, second Gaussian centre n2 [turns]",
+        ergometer.cord_n2
+    );
+    pf!(
+        b,
+        "cord.w2",
+        Some("rev"),
+        false,
+        "Return-cord torque, second Gaussian width w2 [turns]",
+        ergometer.cord_w2
+    );
+    pf!(
+        b,
+        "cord.initialTurns",
+        Some("rev"),
+        false,
+        "Cord turns on each pulley at the start [turns]",
+        ergometer.cord_initial_turns
+    );
+    pf!(
+        b,
+        "brake.p0",
+        Some("N.m"),
+        true,
+        "Air-brake torque eq. 9, constant term p0 (negative: resisting)",
+        ergometer.brake_p0
+    );
+    pf!(
+        b,
+        "brake.p1",
+        Some("N.m.s"),
+        true,
+        "Air-brake torque eq. 9, linear term p1",
+        ergometer.brake_p1
+    );
+    pf!(
+        b,
+        "brake.p2",
+        Some("N.m.s2"),
+        true,
+        "Air-brake torque eq. 9, quadratic term p2",
+        ergometer.brake_p2
+    );
+    pf!(
+        b,
+        "brake.shaft.inertia",
+        Some("kg.m2"),
+        false,
+        "Flywheel + fan inertia about the shaft I29",
+        ergometer.shaft_inertia
+    );
+    pf!(
+        b,
+        "brake.pulley.inertia",
+        Some("kg.m2"),
+        false,
+        "Inertia of each rope pulley I30 = I31",
+        ergometer.pulley_inertia
+    );
+    pf!(
+        b,
+        "brake.pulleyRadius",
+        Some("m"),
+        false,
+        "Radius of each rope pulley R30 = R31",
+        ergometer.pulley_radius
+    );
+    b.group(1500);
+    pf!(
+        b,
+        "initial.trolley.position",
+        Some("m"),
+        false,
+        "Trolley position q26 at the start time",
+        initial.trolley_position
+    );
+    pf!(
+        b,
+        "initial.trolley.velocity",
+        Some("m/s"),
+        false,
+        "Trolley velocity at the start time",
+        initial.trolley_velocity
+    );
+    pf!(
+        b,
+        "initial.shaft.angle",
+        Some("rad"),
+        false,
+        "Shaft angle q29 at the start time",
+        initial.shaft_angle
+    );
+    pf!(
+        b,
+        "initial.shaft.speed",
+        Some("rad/s"),
+        false,
+        "Requested shaft speed at the start (raised to the fastest paying-out pulley)",
+        initial.shaft_speed
+    );
+    b.group(1600);
+    pf!(b, "solver.tolerance", None, false, "Local error tolerance of the embedded Runge-Kutta method (set by fmi2SetupExperiment when toleranceDefined)", solver.tolerance);
+    pf!(
+        b,
+        "solver.eventTolerance",
+        Some("s"),
+        false,
+        "Time tolerance of the mode-switch event location",
+        solver.event_tolerance
+    );
+    pf!(
+        b,
+        "solver.maxStep",
+        Some("s"),
+        false,
+        "Largest internal integration step",
+        solver.max_step
+    );
+    pf!(
+        b,
+        "solver.kinematicsStep",
+        Some("s"),
+        false,
+        "Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)",
+        solver.kinematics_step
+    );
+    b.group(1700);
+    for (k, axis) in AXES.iter().enumerate() {
+        b.param_real(
+            &format!("contact.seat.weight.{axis}"),
+            None,
+            false,
+            &format!(
+                "Weight of the seat force {axis} component in the weighted pseudo-inverse (eq. 19)"
+            ),
+            |p, k| p.contact.seat[k],
+            |p, k, v| p.contact.seat[k] = v,
+            k,
+        );
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.param_real(
+            &format!("contact.foot.weight.{axis}"),
+            None,
+            false,
+            &format!("Weight of each foot force {axis} component in the weighted pseudo-inverse (eq. 19)"),
+            |p, k| p.contact.foot[k],
+            |p, k, v| p.contact.foot[k] = v,
+            k,
+        );
+    }
+
+    // --- outputs
+    b.group(VR_OUTPUT_BASE);
+    let x = b.out_real(
+        "trolley.position",
+        "m",
+        "Trolley position q26 (0: bungee unstretched)",
+        |o, _| o.trolley_position,
+        0,
+    );
+    let v = b.out_real(
+        "trolley.velocity",
+        "m/s",
+        "Trolley velocity",
+        |o, _| o.trolley_velocity,
+        0,
+    );
+    let a = b.out_real(
+        "trolley.acceleration",
+        "m/s2",
+        "Trolley acceleration",
+        |o, _| o.trolley_acceleration,
+        0,
+    );
+    b.derivative(x, v);
+    b.derivative(v, a);
+    let sa = b.out_real(
+        "brake.shaft.angle",
+        "rad",
+        "Air-brake shaft angle q29",
+        |o, _| o.shaft_angle,
+        0,
+    );
+    let ss = b.out_real(
+        "brake.shaft.speed",
+        "rad/s",
+        "Air-brake shaft speed omega",
+        |o, _| o.shaft_speed,
+        0,
+    );
+    b.derivative(sa, ss);
+    for (s, side) in SIDES.iter().enumerate() {
+        let pa = b.out_real(
+            &format!("brake.pulley{side}.angle"),
+            "rad",
+            &format!("{side} rope pulley angle"),
+            |o, s| o.pulley_angle[s],
+            s,
+        );
+        let ps = b.out_real(
+            &format!("brake.pulley{side}.speed"),
+            "rad/s",
+            &format!("{side} rope pulley speed"),
+            |o, s| o.pulley_speed[s],
+            s,
+        );
+        b.derivative(pa, ps);
+    }
+    b.output(
+        "brake.mode",
+        VarType::Integer,
+        None,
+        "Freewheel mode: 0 free, 1 right pulley drives, 2 left pulley drives, 3 shaft stopped",
+        Access::OutInteger(|o, _| o.brake_mode),
+        0,
+    );
+    b.output(
+        "brake.eventCount",
+        VarType::Integer,
+        None,
+        "Number of air-brake mode switches since the start",
+        Access::OutInteger(|o, _| o.event_count),
+        0,
+    );
+    b.group(5100);
+    b.out_real(
+        "force.bungee",
+        "N",
+        "Bungee force on the trolley, x",
+        |o, _| o.bungee_force,
+        0,
+    );
+    b.out_real(
+        "force.friction",
+        "N",
+        "Rail friction force on the trolley, x",
+        |o, _| o.friction_force,
+        0,
+    );
+    for (s, side) in SIDES.iter().enumerate() {
+        b.out_real(
+            &format!("force.rope{side}.tension"),
+            "N",
+            &format!("{side} rope tension (negative: the taut-rope assumption fails)"),
+            |o, s| o.rope_tension[s],
+            s,
+        );
+    }
+    for (s, side) in SIDES.iter().enumerate() {
+        for (k, axis) in AXES.iter().enumerate() {
+            b.out_real(
+                &format!("force.tip{side}.{axis}"),
+                "N",
+                &format!(
+                    "Rope force on the {} paddle tip, {axis} in W",
+                    side.to_lowercase()
+                ),
+                |o, i| o.tip_force[i / 3][i % 3],
+                3 * s + k,
+            );
+        }
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.out_real(
+            &format!("force.seat.{axis}"),
+            "N",
+            &format!("Seat force on the pelvis at the seat point S, {axis} in W"),
+            |o, k| o.seat_force[k],
+            k,
+        );
+    }
+    for (s, side) in SIDES.iter().enumerate() {
+        for (k, axis) in AXES.iter().enumerate() {
+            b.out_real(
+                &format!("force.foot{side}.{axis}"),
+                "N",
+                &format!(
+                    "Footrest force on the {} foot at the ankle joint centre, {axis} in W (depends on the contact weights)",
+                    side.to_lowercase()
+                ),
+                |o, i| o.foot_force[i / 3][i % 3],
+                3 * s + k,
+            );
+        }
+    }
+    b.group(5200);
+    for (s, side) in SIDES.iter().enumerate() {
+        for (k, axis) in AXES.iter().enumerate() {
+            b.out_real(
+                &format!("tip.{}.{axis}", side.to_lowercase()),
+                "m",
+                &format!("{side} paddle-tip position, {axis} in W"),
+                |o, i| o.tip_position[i / 3][i % 3],
+                3 * s + k,
+            );
+        }
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.out_real(
+            &format!("athlete.com.{axis}"),
+            "m",
+            &format!("Centre of mass of the paddler and paddle, {axis} in W"),
+            |o, k| o.athlete_com[k],
+            k,
+        );
+    }
+    b.group(5300);
+    for (p, point) in POINT_NAMES.iter().enumerate() {
+        for (k, axis) in AXES.iter().enumerate() {
+            b.out_real(
+                &format!("point.{point}.{axis}"),
+                "m",
+                &format!("Landmark {point} (for drawing the paddler), {axis} in W"),
+                |o, i| o.points[i / 3][i % 3],
+                3 * p + k,
+            );
+        }
+    }
+    b.group(5400);
+    for (j, name) in JOINT_NAMES.iter().enumerate() {
+        let q = b.out_real(
+            &format!("joint.{name}.angle"),
+            "rad",
+            &format!("Joint angle q{} ({name})", j + 1),
+            |o, j| o.joint_angle[j],
+            j,
+        );
+        let qd = b.out_real(
+            &format!("joint.{name}.velocity"),
+            "rad/s",
+            &format!("Joint velocity of q{} ({name})", j + 1),
+            |o, j| o.joint_velocity[j],
+            j,
+        );
+        let qdd = b.out_real(
+            &format!("joint.{name}.acceleration"),
+            "rad/s2",
+            &format!("Joint acceleration of q{} ({name})", j + 1),
+            |o, j| o.joint_acceleration[j],
+            j,
+        );
+        b.derivative(q, qd);
+        b.derivative(qd, qdd);
+        if j > 0 {
+            b.out_real(
+                &format!("joint.{name}.torque"),
+                "N.m",
+                &format!(
+                    "Joint torque of q{} ({name}), recursive Newton-Euler",
+                    j + 1
+                ),
+                |o, j| o.joint_torque[j - 1],
+                j,
+            );
+        }
+    }
+    b.group(5600);
+    for (s, side) in SIDES.iter().enumerate() {
+        b.out_real(
+            &format!("power.rope{side}"),
+            "W",
+            &format!(
+                "Power delivered by the {} rope to its pulley",
+                side.to_lowercase()
+            ),
+            |o, s| o.rope_power[s],
+            s,
+        );
+    }
+    b.out_real(
+        "power.brake",
+        "W",
+        "Power dissipated by the air brake (>= 0)",
+        |o, _| o.brake_power,
+        0,
+    );
+    b.out_real(
+        "power.joints",
+        "W",
+        "Net mechanical power of the joint torques",
+        |o, _| o.joint_power,
+        0,
+    );
+    b.group(5700);
+    b.out_real(
+        "diagnostics.taskResidual",
+        "m",
+        "Norm of the inverse-kinematics task residual",
+        |o, _| o.task_residual,
+        0,
+    );
+    b.output(
+        "diagnostics.ropeSlack",
+        VarType::Boolean,
+        None,
+        "True while a rope tension is negative (taut-rope assumption fails)",
+        Access::OutBoolean(|o, _| o.rope_slack),
+        0,
+    );
+    b.output(
+        "diagnostics.seatLift",
+        VarType::Boolean,
+        None,
+        "True while the seat's vertical force is negative (the unilateral seat would lift off)",
+        Access::OutBoolean(|o, _| o.seat_lift),
+        0,
+    );
+    b.output(
+        "diagnostics.ikJumps",
+        VarType::Integer,
+        None,
+        "Number of inverse-kinematics branch jumps (folds) detected since the start",
+        Access::OutInteger(|o, _| o.ik_jumps),
+        0,
+    );
+    debug_assert!(b.next_vr > VR_OUTPUT_BASE);
+    b.vars
+}
+
+// ----------------------------------------------------------------------------------------
+// modelDescription.xml, GUID, documentation.
+
+fn fmt_f64(v: f64) -> String {
+    // Debug gives the shortest representation that round-trips, e.g. "0.35", "1e-12".
+    format!("{v:?}")
+}
+
+fn bool_str(b: bool) -> &'static str {
+    if b {
+        "true"
+    } else {
+        "false"
+    }
+}
+
+/// The modelDescription.xml text with the given GUID.
+pub fn model_description_with_guid(guid: &str) -> String {
+    write_model_description(guid).expect("writing XML into a Vec cannot fail")
+}
+
+/// The GUID: a 128-bit FNV-1a hash of modelDescription.xml written with an empty GUID,
+/// formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| {
+        let h = fnv1a_128(model_description_with_guid("").as_bytes());
+        let s = format!("{h:032x}");
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &s[0..8],
+            &s[8..12],
+            &s[12..16],
+            &s[16..20],
+            &s[20..32]
+        )
+    })
+}
+
+/// The complete modelDescription.xml (with the GUID).
+pub fn model_description_xml() -> String {
+    model_description_with_guid(guid())
+}
+
+/// 128-bit FNV-1a.
+pub fn fnv1a_128(data: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for &b in data {
+        h ^= u128::from(b);
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+fn write_model_description(guid: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let description = "Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon & Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics";
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", MODEL_NAME),
+            ("guid", guid),
+            ("description", description),
+            (
+                "generationTool",
+                concat!("kayak_ergometer ", env!("CARGO_PKG_VERSION")),
+            ),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "true"),
+                    ("maxOutputDerivativeOrder", "1"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            w.create_element("UnitDefinitions")
+                .write_inner_content(|w| {
+                    for u in UNITS.iter() {
+                        w.create_element("Unit")
+                            .with_attribute(("name", u.name))
+                            .write_inner_content(|w| {
+                                let mut e = w.create_element("BaseUnit");
+                                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+                                let strs: Vec<(String, String)> = exps
+                                    .iter()
+                                    .filter(|(_, x)| *x != 0)
+                                    .map(|(n, x)| (n.to_string(), x.to_string()))
+                                    .collect();
+                                for (n, x) in &strs {
+                                    e = e.with_attribute((n.as_str(), x.as_str()));
+                                }
+                                let f = fmt_f64(u.factor);
+                                if u.factor != 1.0 {
+                                    e = e.with_attribute(("factor", f.as_str()));
+                                }
+                                e.write_empty()?;
+                                if let Some((dn, df)) = u.display {
+                                    let f = fmt_f64(df);
+                                    w.create_element("DisplayUnit")
+                                        .with_attributes([("name", dn), ("factor", f.as_str())])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (n, d) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", n), ("description", d)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            let (t0, t1, h, tol) = (
+                fmt_f64(DEFAULT_START_TIME),
+                fmt_f64(DEFAULT_STOP_TIME),
+                fmt_f64(DEFAULT_STEP_SIZE),
+                fmt_f64(DEFAULT_TOLERANCE),
+            );
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", t0.as_str()),
+                    ("stopTime", t1.as_str()),
+                    ("tolerance", tol.as_str()),
+                    ("stepSize", h.as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (i, v) in table().iter().enumerate() {
+                        w.write_event(Event::Comment(BytesText::new(&format!(
+                            " Index {} ",
+                            i + 1
+                        ))))?;
+                        write_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    let input_indices: Vec<String> = table()
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Input)
+                        .map(|(i, _)| (i + 1).to_string())
+                        .collect();
+                    let deps = input_indices.join(" ");
+                    let kinds = vec!["dependent"; input_indices.len()].join(" ");
+                    let outs: Vec<usize> = table()
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Output)
+                        .map(|(i, _)| i + 1)
+                        .collect();
+                    w.create_element("Outputs").write_inner_content(|w| {
+                        for i in &outs {
+                            let idx = i.to_string();
+                            w.create_element("Unknown")
+                                .with_attributes([
+                                    ("index", idx.as_str()),
+                                    ("dependencies", deps.as_str()),
+                                    ("dependenciesKind", kinds.as_str()),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    // Initial values depend on the inputs and on (nearly) every parameter:
+                    // no dependencies attribute = depends on all knowns.
+                    w.create_element("InitialUnknowns")
+                        .write_inner_content(|w| {
+                            for (i, v) in table().iter().enumerate() {
+                                if v.causality == Causality::Output
+                                    && v.initial == Some(Initial::Calculated)
+                                {
+                                    let idx = (i + 1).to_string();
+                                    w.create_element("Unknown")
+                                        .with_attribute(("index", idx.as_str()))
+                                        .write_empty()?;
+                                }
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    s.push('\n');
+    Ok(s)
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut attrs: Vec<(&str, &str)> = vec![
+        ("name", v.name.as_str()),
+        ("valueReference", vr.as_str()),
+        ("description", v.description.as_str()),
+        (
+            "causality",
+            match v.causality {
+                Causality::Parameter => "parameter",
+                Causality::Input => "input",
+                Causality::Output => "output",
+            },
+        ),
+        (
+            "variability",
+            match v.variability {
+                Variability::Fixed => "fixed",
+                Variability::Tunable => "tunable",
+                Variability::Discrete => "discrete",
+                Variability::Continuous => "continuous",
+            },
+        ),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push((
+            "initial",
+            match i {
+                Initial::Exact => "exact",
+                Initial::Calculated => "calculated",
+            },
+        ));
+    }
+    let start = match v.start {
+        Start::None => None,
+        Start::Real(x) => Some(fmt_f64(x)),
+        Start::Integer(x) => Some(x.to_string()),
+        Start::Boolean(x) => Some(bool_str(x).to_string()),
+    };
+    let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
+    w.create_element("ScalarVariable")
+        .with_attributes(attrs)
+        .write_inner_content(|w| {
+            let tag = match v.var_type {
+                VarType::Real => "Real",
+                VarType::Integer => "Integer",
+                VarType::Boolean => "Boolean",
+            };
+            let mut e = w.create_element(tag);
+            if let Some(u) = v.unit {
+                e = e.with_attribute(("unit", u));
+            }
+            if let Some(d) = v.display_unit {
+                e = e.with_attribute(("displayUnit", d));
+            }
+            if let Some(m) = &min {
+                e = e.with_attribute(("min", m.as_str()));
+            }
+            if let Some(m) = &max {
+                e = e.with_attribute(("max", m.as_str()));
+            }
+            if let Some(s) = &start {
+                e = e.with_attribute(("start", s.as_str()));
+            }
+            e.write_empty()?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The FMU's documentation page (documentation/index.html), generated from the table.
+pub fn documentation_html() -> String {
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{MODEL_NAME} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 0.9em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+th {{ background: #eee; }}
+code {{ font-size: 0.95em; }}
+</style>
+</head>
+<body>
+<h1>{MODEL_NAME}: paddling on a kayak ergometer</h1>
+<p><img src="../model.png" alt="Schematic of the kayak ergometer" style="max-width: 100%"></p>
+<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>) after Begon &amp; Sardain,
+"Simulation of Paddling on Ergometer". A kayaker sits on a trolley (seat + footrest) that slides
+fore-aft on the ergometer's rail, held back by a bungee cord. Two ropes run from the paddle tips
+to two pulleys that drive an air-brake flywheel through freewheels. The paddler's motion is
+prescribed by seven kinematic tasks (paddle middle position, paddle azimuth and elevation,
+pelvis and thorax axial rotation), either as the paper's Fourier series (parameter
+<code>task.source</code> = 0) or as FMU inputs (<code>task.source</code> = 1). The FMU computes
+the joint angles by inverse kinematics, the trolley and air-brake motion by forward dynamics
+(freewheel mode switches are located as internal events inside <code>fmi2DoStep</code>) and the
+contact forces and joint torques by inverse dynamics.</p>
+<h2>Conventions</h2>
+<ul>
+<li>SI units; angles in rad (display unit deg).</li>
+<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
+kinematic tasks are expressed in the trolley frame T (parallel to W, origin at the seat point).</li>
+<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
+except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
+<li>The per-foot forces and the leg torques depend on the contact weights
+(<code>contact.*</code>): the weighted pseudo-inverse of the paper's eq. 19 does not reproduce
+measured forces (as the paper itself reports). The seat's vertical force, the sum of the foot
+forces and the torques q8&ndash;q22 do not depend on them. A negative seat vertical force is
+reported by <code>diagnostics.seatLift</code>.</li>
+</ul>
+<h2>Capabilities</h2>
+<ul>
+<li>Variable communication step size; input derivatives of order 1 and 2 through
+<code>fmi2SetRealInputDerivatives</code> (used for the coming step only; without them the FMU
+estimates the derivatives from the input history).</li>
+<li><code>fmi2GetRealOutputDerivatives</code> (order 1) for the outputs whose derivative is
+also an output (marked below).</li>
+<li>FMU state get/set/free and serialisation (versioned, portable byte format);
+<code>fmi2Reset</code>.</li>
+<li>Log categories: {cats}.</li>
+<li>Tunable parameters (settable at communication points): <code>task.strokeRate</code>, the 35
+Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li>
+</ul>
+<h2>Variables</h2>
+<table>
+<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
+"#,
+        guid = guid(),
+        cats = LOG_CATEGORIES
+            .iter()
+            .map(|c| format!("<code>{}</code>", c.0))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    for (i, v) in table().iter().enumerate() {
+        let start = match v.start {
+            Start::None => String::new(),
+            Start::Real(x) => fmt_f64(x),
+            Start::Integer(x) => x.to_string(),
+            Start::Boolean(x) => bool_str(x).to_string(),
+        };
+        let mut desc = html_escape(&v.description);
+        if let Some(d) = v.derivative_vr.and_then(lookup) {
+            let _ = write!(
+                desc,
+                " (time derivative: <code>{}</code>, also via fmi2GetRealOutputDerivatives)",
+                html_escape(&d.name)
+            );
+        }
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            i + 1,
+            html_escape(&v.name),
+            v.vr,
+            v.var_type,
+            v.causality,
+            v.variability,
+            start,
+            v.unit.unwrap_or(""),
+            desc
+        );
+    }
+    h.push_str("</table>\n</body>\n</html>\n");
+    h
+}
+
+/// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";
+/// Integers as whole numbers; Booleans as true/false/1/0), for the command-line tools. The set
+/// is not validated as a whole here: [`Params::validate`] does that when the simulation is
+/// built, naming the offending parameter.
+pub fn set_parameter_by_name(p: &mut Params, name: &str, value: &str) -> Result<(), String> {
+    let Some(v) = by_name(name) else {
+        let last = name.rsplit('.').next().unwrap_or(name).to_lowercase();
+        let close: Vec<&str> = table()
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .map(|v| v.name.as_str())
+            .filter(|n| n.to_lowercase().contains(&last))
+            .take(8)
+            .collect();
+        return Err(if close.is_empty() {
+            format!("unknown parameter '{name}'")
+        } else {
+            format!(
+                "unknown parameter '{name}'; did you mean {}?",
+                close.join(", ")
+            )
+        });
+    };
+    let bad = |what: &str| format!("{name}: '{value}' is not {what}");
+    match v.access {
+        Access::ParamReal(_, set) => {
+            let x: f64 = value.parse().map_err(|_| bad("a number"))?;
+            if !x.is_finite() {
+                return Err(bad("finite"));
+            }
+            set(p, v.index, x);
+        }
+        Access::ParamInteger(_, set) => {
+            let x: i32 = value.parse().map_err(|_| bad("a whole number"))?;
+            set(p, v.index, x).map_err(|r| format!("{name}: {r}"))?;
+        }
+        Access::ParamBoolean(_, set) => {
+            let x = match value {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return Err(bad("true or false")),
+            };
+            set(p, v.index, x);
+        }
+        _ => return Err(format!("'{name}' is not a parameter")),
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_increase_and_names_are_unique() {
+        let t = table();
+        for w in t.windows(2) {
+            assert!(w[0].vr < w[1].vr, "{} / {}", w[0].name, w[1].name);
+        }
+        let mut names: Vec<&str> = t.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        let n = names.len();
+        names.dedup();
+        assert_eq!(n, names.len());
+    }
+
+    #[test]
+    fn guid_has_the_expected_shape() {
+        let g = guid();
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+    }
+
+    #[test]
+    fn fnv1a_128_known_value() {
+        // FNV-1a 128 of the empty string is the offset basis.
+        assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
+        // FNV-1a 128 of "a" (published test vector).
+        assert_eq!(fnv1a_128(b"a"), 0xd228cb696f1a8caf78912b704e4a8964);
+    }
+}

@@ -1,1 +1,780 @@
 //! The FMI 2.0 Co-Simulation C ABI: the only module with `unsafe` code.
+//!
+//! Every function of the FMI 2.0 common and Co-Simulation API is exported unmangled with its
+//! exact C signature (`fmi2Functions.h`), so the cdylib `libkayak_ergometer.so`, renamed
+//! `KayakErgometer.so`, is the FMU's binary. The physics ([`crate::simulation`]) knows
+//! nothing of FMI; this module maps its API to the FMI state machine, statuses and logs:
+//!
+//! - [`types`]: the C types; [`boundary`]: the panic boundary; [`uri`]: the resource URI;
+//!   [`instance`]: one instance (state machine, logger, get/set, stepping, FMU state);
+//!   [`state`]: the FMU-state byte format.
+//! - Each exported body runs behind one panic boundary ([`boundary::guard`]): a panic becomes
+//!   fmi2Fatal (NULL for fmi2Instantiate), its message goes to the logger, the instance moves
+//!   to the Fatal state (every later call but fmi2FreeInstance returns fmi2Error), and nothing
+//!   unwinds into C or is printed to stderr.
+//! - Pointers are checked before use: a NULL or foreign `fmi2Component` gives fmi2Error
+//!   (nothing can be logged without an instance); NULL arrays with a non-zero length, and
+//!   NULL output pointers, give fmi2Error with a log line; `fmi2FreeInstance(NULL)` is a no-op.
+//! - Illegal calls for the current state (the standard's table, see [`instance::allowed`])
+//!   return fmi2Error with a log line naming the function and the state, and change nothing.
+//! - Logging: errors are always passed to the logger (the standard allows it, and a master
+//!   that switched logging off still learns why a call failed); other messages only when
+//!   logging is on and their category is enabled: `logEvents` (mode switches),
+//!   `logStatusWarning` (warnings, fallbacks, discarded status queries), `logAll` (a trace of
+//!   the main calls). fmi2SetDebugLogging with no category names, or naming `logAll`,
+//!   switches every category; otherwise the named ones. All categories are on after
+//!   fmi2Instantiate (so `loggingOn` alone decides) and again after fmi2Reset. The message
+//!   is always passed as the argument of a `"%s"` format.
+//! - The instance is built at fmi2Instantiate from the default parameter set read from
+//!   `resources/parameters.json` (serde JSON of [`crate::Params`]); a NULL or unparsable
+//!   resource location, or a missing or invalid file, falls back to `Params::default()` with
+//!   a warning.
+//! - fmi2GetDirectionalDerivative returns fmi2Error (providesDirectionalDerivative=false);
+//!   fmi2CancelStep returns fmi2Error (steps are synchronous, there is never a step in
+//!   progress). The memory callbacks are not used (canNotUseMemoryManagementFunctions).
+//!
+//! Threads: instances share no mutable state (the only process-wide items are the read-only
+//! variable table and GUID, built once, and the chaining panic hook of [`boundary`]), so
+//! different instances may run on different threads; one instance must not be called from
+//! two threads at once (as the standard requires).
+//!
+//! # Safety
+//!
+//! All exported functions are `unsafe extern "C"`: their callers (FMI masters) must pass
+//! pointers as the FMI 2.0 standard requires: an `fmi2Component` returned by fmi2Instantiate
+//! and not yet freed, arrays of at least the given length, NUL-terminated strings, and FMU
+//! states returned by this FMU and not yet freed. NULL pointers are detected and refused.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+pub mod boundary;
+pub mod instance;
+pub mod state;
+pub mod types;
+pub mod uri;
+
+use std::ffi::{CStr, CString};
+use std::fmt;
+use std::ptr;
+
+use instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
+use state::{FmuState, STATE_MAGIC};
+pub use types::*;
+
+use crate::params::Params;
+use crate::variables;
+
+// ---------------------------------------------------------------------------- helpers
+
+/// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance.
+unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
+    let p = c as *mut Instance;
+    if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
+        return None;
+    }
+    Some(p)
+}
+
+/// The live FMU state behind `s`.
+unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
+    let p = s as *mut FmuState;
+    if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
+        return None;
+    }
+    Some(&mut *p)
+}
+
+/// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
+/// a misaligned pointer.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null()
+        || !p.is_aligned()
+        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+/// A mutable slice of `n` elements at `p`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null()
+        || !p.is_aligned()
+        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+/// Runs `f` on the instance behind `c` inside the panic boundary.
+unsafe fn call(
+    c: fmi2Component,
+    func: &str,
+    f: impl FnOnce(&mut Instance) -> fmi2Status,
+) -> fmi2Status {
+    let Some(p) = live(c) else {
+        return fmi2Error;
+    };
+    // SAFETY: `p` is a live instance (checked above); the master calls one instance from one
+    // thread at a time, so this is the only reference.
+    match boundary::guard(|| f(unsafe { &mut *p })) {
+        Ok(s) => s,
+        Err(msg) => {
+            let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
+            fmi2Fatal
+        }
+    }
+}
+
+/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi2Error.
+fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
+    inst.logger.error(format_args!(
+        "{func}: the argument {what} is NULL (or misaligned)"
+    ));
+    fmi2Error
+}
+
+unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        CStr::from_ptr(s).to_str().ok()
+    }
+}
+
+// ---------------------------------------------------------------------------- common API
+
+/// `const char* fmi2GetTypesPlatform(void)`: `"default"`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+    c"default".as_ptr()
+}
+
+/// `const char* fmi2GetVersion(void)`: `"2.0"`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+    c"2.0".as_ptr()
+}
+
+/// fmi2SetDebugLogging: with `nCategories == 0` `loggingOn` applies to every category;
+/// otherwise to the named ones (unknown names: fmi2Error, nothing changed).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    call(c, F, |inst| {
+        let Some(cats) = slice(categories, nCategories) else {
+            return null_arg(inst, F, "categories");
+        };
+        inst.set_debug_logging(
+            loggingOn != fmi2False,
+            cats.iter().map(|p| unsafe { c_str(*p) }),
+        )
+    })
+}
+
+fn load_defaults(logger: &Logger, location: Option<&str>) -> Params {
+    const F: &str = "fmi2Instantiate";
+    let warn = |args: fmt::Arguments<'_>| {
+        logger.warning(format_args!(
+            "{F}: {args}; using the built-in default parameters"
+        ));
+        Params::default()
+    };
+    let Some(location) = location else {
+        return warn(format_args!("fmuResourceLocation is NULL or not UTF-8"));
+    };
+    let Some(dir) = uri::resource_dir(location) else {
+        return warn(format_args!(
+            "fmuResourceLocation \"{location}\" is not a local file URI"
+        ));
+    };
+    let file = dir.join("parameters.json");
+    let text = match std::fs::read_to_string(&file) {
+        Ok(t) => t,
+        Err(e) => return warn(format_args!("cannot read {}: {e}", file.display())),
+    };
+    let params: Params = match serde_json::from_str(&text) {
+        Ok(p) => p,
+        Err(e) => return warn(format_args!("cannot parse {}: {e}", file.display())),
+    };
+    if let Err(e) = params.validate() {
+        return warn(format_args!("{} is invalid: {e}", file.display()));
+    }
+    logger.log(
+        fmi2OK,
+        Category::All,
+        format_args!("{F}: default parameters read from {}", file.display()),
+    );
+    params
+}
+
+/// fmi2Instantiate: Co-Simulation only; checks the GUID; copies the name and callbacks;
+/// reads the default parameters from the resources. NULL on failure (logged when possible).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    const F: &str = "fmi2Instantiate";
+    if functions.is_null() || !functions.is_aligned() {
+        return ptr::null_mut();
+    }
+    let r = boundary::guard(|| {
+        // SAFETY: checked non-NULL and aligned; the struct is copied.
+        let callbacks = unsafe { *functions };
+        let name = if instanceName.is_null() {
+            None
+        } else {
+            Some(CString::from(unsafe { CStr::from_ptr(instanceName) }))
+        };
+        let logger = Logger::new(
+            callbacks,
+            name.clone().unwrap_or_default(),
+            loggingOn != fmi2False,
+        );
+        if name.is_none() {
+            logger.error(format_args!("{F}: instanceName is NULL"));
+            return ptr::null_mut();
+        }
+        if fmuType != fmi2CoSimulation {
+            logger.error(format_args!(
+                "{F}: fmuType {fmuType} is not supported: this FMU provides Co-Simulation (fmi2CoSimulation = 1) only, not Model Exchange"
+            ));
+            return ptr::null_mut();
+        }
+        let expected = variables::guid();
+        match unsafe { c_str(fmuGUID) } {
+            Some(g) if g == expected => {}
+            Some(g) => {
+                logger.error(format_args!(
+                    "{F}: GUID {g} does not match the FMU's GUID {expected}"
+                ));
+                return ptr::null_mut();
+            }
+            None => {
+                logger.error(format_args!("{F}: fmuGUID is NULL or not UTF-8"));
+                return ptr::null_mut();
+            }
+        }
+        let defaults = load_defaults(&logger, unsafe { c_str(fmuResourceLocation) });
+        Box::into_raw(Box::new(Instance::new(logger, defaults))) as fmi2Component
+    });
+    r.unwrap_or(ptr::null_mut())
+}
+
+/// fmi2FreeInstance: frees the instance (any state, also Fatal); NULL is a no-op.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let Some(p) = live(c) else {
+        return;
+    };
+    let _ = boundary::guard(|| unsafe {
+        (*p).magic = 0;
+        drop(Box::from_raw(p));
+    });
+}
+
+/// fmi2SetupExperiment: tolerance (→ `solver.tolerance` when defined), start and stop time.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(
+            (toleranceDefined != fmi2False).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != fmi2False).then_some(stopTime),
+        )
+    })
+}
+
+/// fmi2EnterInitializationMode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode()
+    })
+}
+
+/// fmi2ExitInitializationMode: builds the simulation; an invalid parameter set gives
+/// fmi2Error naming the parameter (the instance stays in InitializationMode).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
+}
+
+/// fmi2Terminate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Terminate", |inst| inst.terminate())
+}
+
+/// fmi2Reset: back to the state right after fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Reset", |inst| inst.reset())
+}
+
+macro_rules! getter {
+    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $t,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            call(c, F, |inst| {
+                let Some(vr) = slice(vr, nvr) else {
+                    return null_arg(inst, F, "vr");
+                };
+                let Some(value) = slice_mut(value, nvr) else {
+                    return null_arg(inst, F, "value");
+                };
+                inst.$method(vr, value)
+            })
+        }
+    };
+}
+
+macro_rules! setter {
+    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident) => {
+        $(#[$doc])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $t,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            call(c, F, |inst| {
+                let Some(vr) = slice(vr, nvr) else {
+                    return null_arg(inst, F, "vr");
+                };
+                let Some(value) = slice(value, nvr) else {
+                    return null_arg(inst, F, "value");
+                };
+                inst.$method(vr, value)
+            })
+        }
+    };
+}
+
+getter!(
+    /// fmi2GetReal: parameters and inputs (any state of the table), outputs (from
+    /// InitializationMode on; there from a provisional simulation).
+    fmi2GetReal, fmi2Real, get_real
+);
+getter!(
+    /// fmi2GetInteger.
+    fmi2GetInteger, fmi2Integer, get_integer
+);
+getter!(
+    /// fmi2GetBoolean.
+    fmi2GetBoolean, fmi2Boolean, get_boolean
+);
+setter!(
+    /// fmi2SetReal: all or nothing; non-finite values, fixed parameters after
+    /// initialisation and values refused by `Params::validate` give fmi2Error.
+    fmi2SetReal, fmi2Real, set_real
+);
+setter!(
+    /// fmi2SetInteger.
+    fmi2SetInteger, fmi2Integer, set_integer
+);
+setter!(
+    /// fmi2SetBoolean.
+    fmi2SetBoolean, fmi2Boolean, set_boolean
+);
+
+/// fmi2GetString: the FMU has no String variables (any value reference is unknown).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    call(c, F, |inst| {
+        let (Some(vr), Some(_)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+            return null_arg(inst, F, "vr or value");
+        };
+        inst.no_strings(F, vr, allowed::GET)
+    })
+}
+
+/// fmi2SetString: the FMU has no String variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    call(c, F, |inst| {
+        let (Some(vr), Some(_)) = (slice(vr, nvr), slice(value, nvr)) else {
+            return null_arg(inst, F, "vr or value");
+        };
+        inst.no_strings(F, vr, allowed::SET)
+    })
+}
+
+/// fmi2GetFMUstate: saves the complete instance state (a new state if `*FMUstate` is NULL,
+/// otherwise overwrites the given one).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    call(c, F, |inst| {
+        if FMUstate.is_null() || !FMUstate.is_aligned() {
+            return null_arg(inst, F, "FMUstate");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let saved = inst.save();
+        let current = unsafe { *FMUstate };
+        if current.is_null() {
+            unsafe { *FMUstate = Box::into_raw(Box::new(FmuState::new(saved))) as fmi2FMUstate };
+        } else {
+            let Some(s) = (unsafe { live_state(current) }) else {
+                inst.logger.error(format_args!(
+                    "{F}: *FMUstate is not an FMU state of this FMU"
+                ));
+                return fmi2Error;
+            };
+            s.saved = saved;
+            s.bytes = None;
+        }
+        fmi2OK
+    })
+}
+
+/// fmi2SetFMUstate: restores a state saved by this FMU (any instance or, after
+/// deserialisation, any process).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    call(c, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUstate) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUstate is NULL or not an FMU state of this FMU"
+            ));
+            return fmi2Error;
+        };
+        match inst.restore(F, &s.saved) {
+            Ok(()) => fmi2OK,
+            Err(st) => st,
+        }
+    })
+}
+
+/// fmi2FreeFMUstate: frees `*FMUstate` and sets it to NULL (a NULL `*FMUstate` is a no-op).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    call(c, F, |inst| {
+        if FMUstate.is_null() || !FMUstate.is_aligned() {
+            return null_arg(inst, F, "FMUstate");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let current = unsafe { *FMUstate };
+        if current.is_null() {
+            return fmi2OK;
+        }
+        let Some(s) = (unsafe { live_state(current) }) else {
+            inst.logger.error(format_args!(
+                "{F}: *FMUstate is not an FMU state of this FMU"
+            ));
+            return fmi2Error;
+        };
+        s.magic = 0;
+        drop(unsafe { Box::from_raw(s as *mut FmuState) });
+        unsafe { *FMUstate = ptr::null_mut() };
+        fmi2OK
+    })
+}
+
+/// fmi2SerializedFMUstateSize: the size of the serialised form (see [`state`]).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    call(c, F, |inst| {
+        if size.is_null() || !size.is_aligned() {
+            return null_arg(inst, F, "size");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUstate) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUstate is NULL or not an FMU state of this FMU"
+            ));
+            return fmi2Error;
+        };
+        match s.bytes() {
+            Ok(b) => {
+                unsafe { *size = b.len() };
+                fmi2OK
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                fmi2Error
+            }
+        }
+    })
+}
+
+/// fmi2SerializeFMUstate: writes the serialised form into `serializedState` (`size` bytes,
+/// at least fmi2SerializedFMUstateSize).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    call(c, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUstate) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUstate is NULL or not an FMU state of this FMU"
+            ));
+            return fmi2Error;
+        };
+        let Some(out) = (unsafe { slice_mut(serializedState as *mut u8, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        match s.bytes() {
+            Ok(b) if b.len() <= out.len() => {
+                out[..b.len()].copy_from_slice(b);
+                fmi2OK
+            }
+            Ok(b) => {
+                inst.logger.error(format_args!(
+                    "{F}: size {size} is smaller than the serialised state ({} bytes)",
+                    b.len()
+                ));
+                fmi2Error
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                fmi2Error
+            }
+        }
+    })
+}
+
+/// fmi2DeSerializeFMUstate: parses a serialised state into a new FMU state.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    call(c, F, |inst| {
+        if FMUstate.is_null() || !FMUstate.is_aligned() {
+            return null_arg(inst, F, "FMUstate");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(bytes) = (unsafe { slice(serializedState as *const u8, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        match state::deserialize(bytes) {
+            Ok(saved) if saved.guid == variables::guid() => {
+                unsafe {
+                    *FMUstate = Box::into_raw(Box::new(FmuState::new(saved))) as fmi2FMUstate
+                };
+                fmi2OK
+            }
+            Ok(saved) => {
+                inst.logger.error(format_args!(
+                    "{F}: the serialised state belongs to another model (GUID {})",
+                    saved.guid
+                ));
+                fmi2Error
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                fmi2Error
+            }
+        }
+    })
+}
+
+/// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false):
+/// fmi2Error with a log line.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetDirectionalDerivative", |inst| {
+        inst.directional_derivative()
+    })
+}
+
+// ---------------------------------------------------------------------------- Co-Simulation
+
+/// fmi2SetRealInputDerivatives: orders 1 and 2 of the task inputs, for the coming step.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    call(c, F, |inst| {
+        let (Some(vr), Some(order), Some(value)) =
+            (slice(vr, nvr), slice(order, nvr), slice(value, nvr))
+        else {
+            return null_arg(inst, F, "vr, order or value");
+        };
+        inst.set_real_input_derivatives(vr, order, value)
+    })
+}
+
+/// fmi2GetRealOutputDerivatives: order 1 of the outputs whose derivative is an output
+/// (trolley position and velocity, shaft and pulley angles, joint angles and velocities).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    call(c, F, |inst| {
+        let (Some(vr), Some(order), Some(value)) =
+            (slice(vr, nvr), slice(order, nvr), slice_mut(value, nvr))
+        else {
+            return null_arg(inst, F, "vr, order or value");
+        };
+        inst.get_real_output_derivatives(vr, order, value)
+    })
+}
+
+/// fmi2DoStep: advances from `currentCommunicationPoint` (which must be the FMU's time) by
+/// `communicationStepSize` > 0 (variable sizes allowed), locating the air-brake mode switches
+/// inside the step.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2DoStep", |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+/// fmi2CancelStep: never a step in progress: fmi2Error.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2CancelStep", |inst| inst.cancel_step())
+}
+
+macro_rules! status_getter {
+    ($(#[$doc:meta])* $name:ident, $t:ty, $method:ident, $conv:expr) => {
+        $(#[$doc])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            s: fmi2StatusKind,
+            value: *mut $t,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            call(c, F, |inst| {
+                if value.is_null() || !value.is_aligned() {
+                    return null_arg(inst, F, "value");
+                }
+                match inst.$method(s) {
+                    Ok(v) => {
+                        unsafe { *value = $conv(v) };
+                        fmi2OK
+                    }
+                    Err(st) => st,
+                }
+            })
+        }
+    };
+}
+
+status_getter!(
+    /// fmi2GetStatus: fmi2DoStepStatus (the last step's status); other kinds fmi2Discard.
+    fmi2GetStatus, fmi2Status, get_status, |v| v
+);
+status_getter!(
+    /// fmi2GetRealStatus: fmi2LastSuccessfulTime; other kinds fmi2Discard.
+    fmi2GetRealStatus, fmi2Real, get_real_status, |v| v
+);
+status_getter!(
+    /// fmi2GetIntegerStatus: no kind is provided (fmi2Discard).
+    fmi2GetIntegerStatus, fmi2Integer, get_integer_status, |v| v
+);
+status_getter!(
+    /// fmi2GetBooleanStatus: fmi2Terminated (always false); other kinds fmi2Discard.
+    fmi2GetBooleanStatus, fmi2Boolean, get_boolean_status, |v: bool| if v { fmi2True } else { fmi2False }
+);
+status_getter!(
+    /// fmi2GetStringStatus: no kind is provided (fmi2Discard: never a pending step).
+    fmi2GetStringStatus, fmi2String, get_string_status, |_: ()| c"".as_ptr()
+);

@@ -1,0 +1,1128 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine, the logger, parameters and
+//! inputs, and the [`Simulation`] it drives. Everything here is safe Rust on plain slices;
+//! the pointer handling lives in [`super`].
+//!
+//! Decisions (see also the module documentation of [`super`]):
+//! - A *usage* error (illegal call for the state, unknown value reference, wrong type,
+//!   non-finite value, refused parameter, step past the stop time, mismatching communication
+//!   point) returns fmi2Error with a log line and changes nothing: the state is unchanged and
+//!   the instance keeps working.
+//! - A *physics* failure inside fmi2DoStep (a [`crate::SimError`] from `Simulation::step`)
+//!   returns fmi2Error and moves the instance to the Error state; from there the master may
+//!   read values, restore a saved FMU state (fmi2SetFMUstate), reset or free the instance.
+//! - Warnings of a step (unreachable task, IK branch jump, rope slack, seat lift, rail travel)
+//!   are logged with status fmi2Warning under `logStatusWarning`, but fmi2DoStep returns
+//!   fmi2OK: the step was computed, and the outputs (`diagnostics.*`) carry the condition.
+//! - fmi2ExitInitializationMode with an invalid parameter set returns fmi2Error naming the
+//!   parameter and stays in InitializationMode, so that the master can correct it.
+
+#![allow(non_upper_case_globals)]
+
+use std::ffi::CString;
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::types::*;
+use crate::error::SimError;
+use crate::outputs::Outputs;
+use crate::params::Params;
+use crate::simulation::{
+    Simulation, Snapshot, TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
+    WARN_TASK_UNREACHABLE,
+};
+use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
+
+/// Marks a live instance (checked on every call: catches a pointer of another kind).
+pub const INSTANCE_MAGIC: u64 = 0x4b41_5941_4b5f_494e; // "KAYAK_IN"
+
+/// The states of the FMI 2.0 Co-Simulation state machine (standard, section 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum State {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode,
+    /// At a communication point.
+    StepComplete,
+    /// An asynchronous step runs (never entered: steps are synchronous).
+    StepInProgress,
+    /// After fmi2DoStep returned fmi2Discard (never entered: see the module docs).
+    StepFailed,
+    /// After fmi2CancelStep (never entered).
+    StepCanceled,
+    /// After fmi2Terminate.
+    Terminated,
+    /// After a failed step.
+    Error,
+    /// After an internal error (a caught panic): the instance is unusable.
+    Fatal,
+}
+
+impl State {
+    const fn bit(self) -> u16 {
+        1 << self as u16
+    }
+}
+
+/// Allowed-state sets of the FMI functions (the standard's table for Co-Simulation).
+pub mod allowed {
+    use super::State::*;
+
+    const fn set(states: &[super::State]) -> u16 {
+        let mut m = 0;
+        let mut i = 0;
+        while i < states.len() {
+            m |= states[i].bit();
+            i += 1;
+        }
+        m
+    }
+
+    /// fmi2SetDebugLogging.
+    pub const SET_DEBUG_LOGGING: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepInProgress,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2SetupExperiment.
+    pub const SETUP_EXPERIMENT: u16 = set(&[Instantiated]);
+    /// fmi2EnterInitializationMode.
+    pub const ENTER_INITIALIZATION_MODE: u16 = set(&[Instantiated]);
+    /// fmi2ExitInitializationMode.
+    pub const EXIT_INITIALIZATION_MODE: u16 = set(&[InitializationMode]);
+    /// fmi2Terminate.
+    pub const TERMINATE: u16 = set(&[StepComplete, StepFailed, StepCanceled]);
+    /// fmi2Reset.
+    pub const RESET: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2GetReal/Integer/Boolean/String.
+    pub const GET: u16 = set(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2SetReal/Integer/Boolean/String (in StepComplete only inputs and tunable parameters).
+    pub const SET: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
+    /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, serialisation.
+    pub const FMU_STATE: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2GetDirectionalDerivative.
+    pub const DIRECTIONAL_DERIVATIVE: u16 = set(&[
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2SetRealInputDerivatives.
+    pub const SET_INPUT_DERIVATIVES: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
+    /// fmi2GetRealOutputDerivatives.
+    pub const GET_OUTPUT_DERIVATIVES: u16 =
+        set(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    /// fmi2DoStep.
+    pub const DO_STEP: u16 = set(&[StepComplete]);
+    /// fmi2CancelStep.
+    pub const CANCEL_STEP: u16 = set(&[StepInProgress]);
+    /// fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus, fmi2GetBooleanStatus,
+    /// fmi2GetStringStatus.
+    pub const GET_STATUS: u16 = set(&[
+        StepComplete,
+        StepInProgress,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+    ]);
+}
+
+/// Log categories, indices into [`LOG_CATEGORIES`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    /// `logEvents`.
+    Events = 0,
+    /// `logStatusWarning`.
+    Warning = 1,
+    /// `logStatusError`.
+    Error = 2,
+    /// `logAll`.
+    All = 3,
+}
+
+const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [
+    c"logEvents",
+    c"logStatusWarning",
+    c"logStatusError",
+    c"logAll",
+];
+
+/// The logger of an instance: the master's callback and the debug-logging settings.
+///
+/// A message is passed to the callback when its status is fmi2Error or fmi2Fatal (errors are
+/// always reported, as the standard allows), or when logging is on and its category is
+/// enabled (`logAll` is the category of the call trace; naming it in fmi2SetDebugLogging
+/// switches every category). The text is formatted only then: nothing is allocated for a message
+/// that is not emitted.
+pub struct Logger {
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+    /// `loggingOn` of fmi2Instantiate (restored by fmi2Reset).
+    initial_on: bool,
+    on: bool,
+    enabled: [bool; 4],
+}
+
+impl Logger {
+    /// A logger for `name` with the master's callbacks.
+    pub fn new(callbacks: fmi2CallbackFunctions, name: CString, logging_on: bool) -> Self {
+        Self {
+            callbacks,
+            name,
+            initial_on: logging_on,
+            on: logging_on,
+            enabled: [true; 4],
+        }
+    }
+
+    /// Whether a message of this status and category would be emitted.
+    pub fn enabled(&self, status: fmi2Status, cat: Category) -> bool {
+        self.callbacks.logger.is_some()
+            && (status >= fmi2Error || (self.on && self.enabled[cat as usize]))
+    }
+
+    /// Emits a message (if enabled) through the callback, with the format `"%s"`.
+    pub fn log(&self, status: fmi2Status, cat: Category, args: fmt::Arguments<'_>) {
+        if !self.enabled(status, cat) {
+            return;
+        }
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let text = fmt::format(args).replace('\0', " ");
+        let Ok(msg) = CString::new(text) else {
+            return;
+        };
+        // SAFETY: the callback is the master's fmi2CallbackLogger; every pointer passed is a
+        // valid NUL-terminated string that outlives the call, and the variadic part receives
+        // exactly one `char*` for the single `%s` of the format.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.name.as_ptr(),
+                status,
+                CATEGORY_CSTR[cat as usize].as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            );
+        }
+    }
+
+    /// Logs an error (always emitted when there is a logger).
+    pub fn error(&self, args: fmt::Arguments<'_>) {
+        self.log(fmi2Error, Category::Error, args);
+    }
+
+    /// Logs a warning under `logStatusWarning`.
+    pub fn warning(&self, args: fmt::Arguments<'_>) {
+        self.log(fmi2Warning, Category::Warning, args);
+    }
+
+    /// fmi2SetDebugLogging: with no categories (or with `logAll`) `on` applies to all;
+    /// otherwise to the listed ones (and logging is on while any category is). Unknown names are refused and nothing
+    /// is changed.
+    pub fn set_debug_logging<'a>(
+        &mut self,
+        on: bool,
+        categories: impl Iterator<Item = Option<&'a str>>,
+    ) -> Result<(), String> {
+        let mut enabled = self.enabled;
+        let mut any = false;
+        for c in categories {
+            any = true;
+            let Some(c) = c else {
+                return Err("a category name is NULL or not UTF-8".into());
+            };
+            match LOG_CATEGORIES.iter().position(|(n, _)| *n == c) {
+                Some(i) if i == Category::All as usize => enabled = [on; 4],
+                Some(i) => enabled[i] = on,
+                None => return Err(format!("unknown log category \"{c}\"")),
+            }
+        }
+        if any {
+            self.enabled = enabled;
+            self.on = enabled.iter().any(|e| *e);
+        } else {
+            self.enabled = [on; 4];
+            self.on = on;
+        }
+        Ok(())
+    }
+
+    /// Back to the settings of fmi2Instantiate.
+    pub fn reset(&mut self) {
+        self.on = self.initial_on;
+        self.enabled = [true; 4];
+    }
+}
+
+/// Everything of an instance that an FMU state saves (and the serialised payload).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SavedState {
+    /// GUID of the FMU that saved it (a state of another model version is refused).
+    pub guid: String,
+    /// State-machine state.
+    pub state: State,
+    /// Parameters in force.
+    pub params: Params,
+    /// Task inputs and derivatives set for the coming step.
+    pub inputs: TaskInputs,
+    /// Start time [s] (fmi2SetupExperiment).
+    pub start_time: f64,
+    /// Stop time [s], when defined.
+    pub stop_time: Option<f64>,
+    /// Tolerance of fmi2SetupExperiment, when defined.
+    pub tolerance: Option<f64>,
+    /// Current communication point [s].
+    pub time: f64,
+    /// Time of the last successful step [s].
+    pub last_successful_time: f64,
+    /// Status of the last fmi2DoStep.
+    pub last_step_status: i32,
+    /// The simulation, once initialised.
+    pub simulation: Option<Snapshot>,
+}
+
+/// One FMU instance.
+pub struct Instance {
+    /// [`INSTANCE_MAGIC`] while alive.
+    pub magic: u64,
+    /// Logger.
+    pub logger: Logger,
+    state: State,
+    resource_defaults: Params,
+    params: Params,
+    inputs: TaskInputs,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: Option<f64>,
+    time: f64,
+    last_successful_time: f64,
+    last_step_status: fmi2Status,
+    sim: Option<Simulation>,
+    /// Simulation built on demand in InitializationMode to answer output requests; dropped
+    /// whenever a parameter, an input or the start time changes.
+    provisional: Option<Simulation>,
+}
+
+/// Short form of `Err(fmi2Error)` after a logged error.
+type Res<T> = Result<T, fmi2Status>;
+
+fn status_of<T>(r: Res<T>) -> fmi2Status {
+    match r {
+        Ok(_) => fmi2OK,
+        Err(s) => s,
+    }
+}
+
+fn mode_name(m: i32) -> &'static str {
+    match m {
+        0 => "free",
+        1 => "right drives",
+        2 => "left drives",
+        3 => "shaft stopped",
+        _ => "unknown",
+    }
+}
+
+impl Instance {
+    /// A new instance in state Instantiated, with `defaults` as the parameter set that
+    /// fmi2Reset returns to.
+    pub fn new(logger: Logger, defaults: Params) -> Self {
+        Self {
+            magic: INSTANCE_MAGIC,
+            logger,
+            state: State::Instantiated,
+            resource_defaults: defaults,
+            params: defaults,
+            inputs: variables::default_inputs(),
+            start_time: variables::DEFAULT_START_TIME,
+            stop_time: None,
+            tolerance: None,
+            time: variables::DEFAULT_START_TIME,
+            last_successful_time: variables::DEFAULT_START_TIME,
+            last_step_status: fmi2OK,
+            sim: None,
+            provisional: None,
+        }
+    }
+
+    /// Current state.
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    /// Moves to Fatal after a caught panic and reports it.
+    pub fn poison(&mut self, func: &str, msg: &str) {
+        self.state = State::Fatal;
+        self.logger.log(
+            fmi2Fatal,
+            Category::Error,
+            format_args!("{func}: internal error, the instance is unusable: {msg}"),
+        );
+    }
+
+    /// Refuses a call that the state machine does not allow in the current state.
+    pub fn check(&self, func: &str, allowed: u16) -> Res<()> {
+        if self.state.bit() & allowed != 0 {
+            Ok(())
+        } else {
+            self.logger.error(format_args!(
+                "{func}: not allowed in state {:?}",
+                self.state
+            ));
+            Err(fmi2Error)
+        }
+    }
+
+    /// Logs a usage error of `func` and returns fmi2Error.
+    fn fail<T>(&self, func: &str, args: fmt::Arguments<'_>) -> Res<T> {
+        self.logger.error(format_args!("{func}: {args}"));
+        Err(fmi2Error)
+    }
+
+    fn trace(&self, args: fmt::Arguments<'_>) {
+        self.logger.log(fmi2OK, Category::All, args);
+    }
+
+    // ------------------------------------------------------------------ life cycle
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging<'a>(
+        &mut self,
+        on: bool,
+        categories: impl Iterator<Item = Option<&'a str>>,
+    ) -> fmi2Status {
+        let r = self
+            .check("fmi2SetDebugLogging", allowed::SET_DEBUG_LOGGING)
+            .and_then(|_| {
+                self.logger
+                    .set_debug_logging(on, categories)
+                    .or_else(|e| self.fail("fmi2SetDebugLogging", format_args!("{e}")))
+            });
+        status_of(r)
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> fmi2Status {
+        const F: &str = "fmi2SetupExperiment";
+        let r = (|| {
+            self.check(F, allowed::SETUP_EXPERIMENT)?;
+            if !start_time.is_finite() {
+                return self.fail(F, format_args!("startTime {start_time} is not finite"));
+            }
+            if let Some(stop) = stop_time {
+                if !(stop.is_finite() && stop >= start_time) {
+                    return self.fail(
+                        F,
+                        format_args!(
+                            "stopTime {stop} must be finite and >= startTime {start_time}"
+                        ),
+                    );
+                }
+            }
+            let mut params = self.params;
+            if let Some(tol) = tolerance {
+                params.solver.tolerance = tol;
+                if let Err(e) = params.validate() {
+                    return self.fail(F, format_args!("tolerance {tol} refused: {e}"));
+                }
+            }
+            self.params = params;
+            self.tolerance = tolerance;
+            self.start_time = start_time;
+            self.stop_time = stop_time;
+            self.time = start_time;
+            self.last_successful_time = start_time;
+            self.provisional = None;
+            self.trace(format_args!(
+                "{F}: tolerance {tolerance:?}, start {start_time} s, stop {stop_time:?} s"
+            ));
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        let r = self.check(
+            "fmi2EnterInitializationMode",
+            allowed::ENTER_INITIALIZATION_MODE,
+        );
+        if r.is_ok() {
+            self.state = State::InitializationMode;
+        }
+        status_of(r)
+    }
+
+    /// fmi2ExitInitializationMode: builds the simulation (or adopts the provisional one).
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        const F: &str = "fmi2ExitInitializationMode";
+        let r = (|| {
+            self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
+            let sim = match self.provisional.take() {
+                Some(s) => s,
+                None => match Simulation::new(self.params, self.start_time, Some(&self.inputs)) {
+                    Ok(s) => s,
+                    Err(e) => return self.fail(F, format_args!("{e}")),
+                },
+            };
+            self.sim = Some(sim);
+            self.time = self.start_time;
+            self.last_successful_time = self.start_time;
+            self.last_step_status = fmi2OK;
+            self.clear_input_derivatives();
+            self.state = State::StepComplete;
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> fmi2Status {
+        let r = self.check("fmi2Terminate", allowed::TERMINATE);
+        if r.is_ok() {
+            self.state = State::Terminated;
+        }
+        status_of(r)
+    }
+
+    /// fmi2Reset: back to "just instantiated" (resource default parameters, default inputs,
+    /// default experiment, logging settings of fmi2Instantiate).
+    pub fn reset(&mut self) -> fmi2Status {
+        let r = self.check("fmi2Reset", allowed::RESET);
+        if r.is_ok() {
+            let defaults = self.resource_defaults;
+            self.state = State::Instantiated;
+            self.params = defaults;
+            self.inputs = variables::default_inputs();
+            self.start_time = variables::DEFAULT_START_TIME;
+            self.stop_time = None;
+            self.tolerance = None;
+            self.time = variables::DEFAULT_START_TIME;
+            self.last_successful_time = variables::DEFAULT_START_TIME;
+            self.last_step_status = fmi2OK;
+            self.sim = None;
+            self.provisional = None;
+            self.logger.reset();
+        }
+        status_of(r)
+    }
+
+    // ------------------------------------------------------------------ values
+
+    /// Outputs at the current time: in InitializationMode from a provisional simulation built
+    /// on demand.
+    fn outputs(&mut self, func: &str) -> Res<&Outputs> {
+        if self.state == State::InitializationMode && self.provisional.is_none() {
+            match Simulation::new(self.params, self.start_time, Some(&self.inputs)) {
+                Ok(s) => self.provisional = Some(s),
+                Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
+            }
+        }
+        if let (State::InitializationMode, Some(p)) = (self.state, &self.provisional) {
+            return Ok(p.outputs());
+        }
+        match &self.sim {
+            Some(s) => Ok(s.outputs()),
+            None => self.fail(
+                func,
+                format_args!("no outputs available in state {:?}", self.state),
+            ),
+        }
+    }
+
+    fn var(&self, func: &str, vr: u32, t: VarType) -> Res<&'static variables::Variable> {
+        match variables::lookup(vr) {
+            Some(v) if v.var_type == t => Ok(v),
+            Some(v) => self.fail(
+                func,
+                format_args!(
+                    "value reference {vr} ({}) is of type {:?}, not {t:?}",
+                    v.name, v.var_type
+                ),
+            ),
+            None => self.fail(
+                func,
+                format_args!("unknown value reference {vr} for type {t:?}"),
+            ),
+        }
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetReal";
+        let r = (|| {
+            self.check(F, allowed::GET)?;
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let v = self.var(F, *vr, VarType::Real)?;
+                *out = match v.access {
+                    Access::Input(i) => self.inputs.value[i],
+                    Access::ParamReal(g, _) => g(&self.params, v.index),
+                    Access::OutReal(g) => g(self.outputs(F)?, v.index),
+                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                };
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> fmi2Status {
+        const F: &str = "fmi2GetInteger";
+        let r = (|| {
+            self.check(F, allowed::GET)?;
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let v = self.var(F, *vr, VarType::Integer)?;
+                *out = match v.access {
+                    Access::ParamInteger(g, _) => g(&self.params, v.index),
+                    Access::OutInteger(g) => g(self.outputs(F)?, v.index),
+                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                };
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [fmi2Boolean]) -> fmi2Status {
+        const F: &str = "fmi2GetBoolean";
+        let r = (|| {
+            self.check(F, allowed::GET)?;
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                let v = self.var(F, *vr, VarType::Boolean)?;
+                let b = match v.access {
+                    Access::ParamBoolean(g, _) => g(&self.params, v.index),
+                    Access::OutBoolean(g) => g(self.outputs(F)?, v.index),
+                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                };
+                *out = if b { fmi2True } else { fmi2False };
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetString / fmi2SetString: the FMU has no String variables.
+    pub fn no_strings(&self, func: &str, vrs: &[u32], allowed: u16) -> fmi2Status {
+        let r = (|| {
+            self.check(func, allowed)?;
+            if let Some(vr) = vrs.first() {
+                return self.fail(
+                    func,
+                    format_args!("unknown value reference {vr} for type String"),
+                );
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// Common part of the setters: checks causality and state for `v`.
+    fn check_settable(&self, func: &str, v: &variables::Variable) -> Res<()> {
+        match v.causality {
+            Causality::Output => self.fail(func, format_args!("{} is an output and cannot be set", v.name)),
+            Causality::Parameter
+                if self.state == State::StepComplete && v.variability != Variability::Tunable =>
+            {
+                self.fail(
+                    func,
+                    format_args!(
+                        "{} is a fixed parameter and cannot be set after initialisation (state {:?})",
+                        v.name, self.state
+                    ),
+                )
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Validates and commits a candidate parameter and input set (all or nothing).
+    fn commit(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        params: Params,
+        inputs: TaskInputs,
+        params_changed: bool,
+    ) -> Res<()> {
+        if params_changed {
+            if let Some(sim) = self
+                .sim
+                .as_mut()
+                .filter(|_| self.state == State::StepComplete)
+            {
+                if let Err(e) = sim.set_params(params) {
+                    return self.fail(func, format_args!("{e}"));
+                }
+            } else if let Err(e) = params.validate() {
+                // Refuse when the value just set is the one refused; an inconsistency between
+                // two parameters that names another one is accepted for now (the master may be
+                // about to set that one) and reported by fmi2ExitInitializationMode.
+                let named_here = match &e {
+                    SimError::InvalidParameter { name, .. } => vrs
+                        .iter()
+                        .filter_map(|vr| variables::lookup(*vr))
+                        .any(|v| v.name == *name),
+                    _ => true,
+                };
+                if named_here {
+                    return self.fail(func, format_args!("{e}"));
+                }
+            }
+            self.params = params;
+        }
+        self.inputs = inputs;
+        self.provisional = None;
+        Ok(())
+    }
+
+    /// fmi2SetReal: parameters (before initialisation; tunable ones also at communication
+    /// points) and inputs. Non-finite values are refused; all or nothing.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetReal";
+        let r = (|| {
+            self.check(F, allowed::SET)?;
+            let (mut params, mut inputs, mut changed) = (self.params, self.inputs, false);
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = self.var(F, *vr, VarType::Real)?;
+                self.check_settable(F, v)?;
+                if !x.is_finite() {
+                    return self.fail(F, format_args!("{} = {x} refused: not finite", v.name));
+                }
+                match v.access {
+                    Access::Input(i) => inputs.value[i] = *x,
+                    Access::ParamReal(_, s) => {
+                        s(&mut params, v.index, *x);
+                        changed = true;
+                    }
+                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                }
+            }
+            self.commit(F, vrs, params, inputs, changed)
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
+        const F: &str = "fmi2SetInteger";
+        let r = (|| {
+            self.check(F, allowed::SET)?;
+            let mut params = self.params;
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = self.var(F, *vr, VarType::Integer)?;
+                self.check_settable(F, v)?;
+                match v.access {
+                    Access::ParamInteger(_, s) => {
+                        if let Err(reason) = s(&mut params, v.index, *x) {
+                            return self
+                                .fail(F, format_args!("{} = {x} refused: {reason}", v.name));
+                        }
+                    }
+                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                }
+            }
+            let inputs = self.inputs;
+            self.commit(F, vrs, params, inputs, !vrs.is_empty())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> fmi2Status {
+        const F: &str = "fmi2SetBoolean";
+        let r = (|| {
+            self.check(F, allowed::SET)?;
+            let mut params = self.params;
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = self.var(F, *vr, VarType::Boolean)?;
+                self.check_settable(F, v)?;
+                match v.access {
+                    Access::ParamBoolean(_, s) => s(&mut params, v.index, *x != fmi2False),
+                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                }
+            }
+            let inputs = self.inputs;
+            self.commit(F, vrs, params, inputs, !vrs.is_empty())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetRealInputDerivatives: derivatives of order 1 or 2 of the task inputs for the
+    /// coming step (cleared after each fmi2DoStep).
+    pub fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> fmi2Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        let r = (|| {
+            self.check(F, allowed::SET_INPUT_DERIVATIVES)?;
+            let mut inputs = self.inputs;
+            for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
+                let v = self.var(F, *vr, VarType::Real)?;
+                let Access::Input(i) = v.access else {
+                    return self.fail(F, format_args!("{} is not an input", v.name));
+                };
+                if !x.is_finite() {
+                    return self.fail(
+                        F,
+                        format_args!(
+                            "derivative of order {order} of {} = {x} refused: not finite",
+                            v.name
+                        ),
+                    );
+                }
+                match order {
+                    1 => {
+                        inputs.d1[i] = *x;
+                        inputs.has_d1[i] = true;
+                    }
+                    2 => {
+                        inputs.d2[i] = *x;
+                        inputs.has_d2[i] = true;
+                    }
+                    _ => {
+                        return self.fail(
+                            F,
+                            format_args!(
+                                "order {order} of {} refused: orders 1 and 2 are supported",
+                                v.name
+                            ),
+                        )
+                    }
+                }
+            }
+            self.inputs = inputs;
+            self.provisional = None;
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetRealOutputDerivatives: order 1 of the outputs whose derivative is an output.
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> fmi2Status {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        let r = (|| {
+            self.check(F, allowed::GET_OUTPUT_DERIVATIVES)?;
+            for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+                let v = self.var(F, *vr, VarType::Real)?;
+                if *order != 1 {
+                    return self.fail(
+                        F,
+                        format_args!(
+                            "order {order} of {} is not available (maxOutputDerivativeOrder = 1)",
+                            v.name
+                        ),
+                    );
+                }
+                let Some(d) = v.derivative_vr.and_then(variables::lookup) else {
+                    return self.fail(
+                        F,
+                        format_args!("no time derivative is available for {}", v.name),
+                    );
+                };
+                let Access::OutReal(g) = d.access else {
+                    return self.fail(
+                        F,
+                        format_args!("no time derivative is available for {}", v.name),
+                    );
+                };
+                *out = g(self.outputs(F)?, d.index);
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    // ------------------------------------------------------------------ stepping
+
+    fn clear_input_derivatives(&mut self) {
+        self.inputs.has_d1 = [false; 7];
+        self.inputs.has_d2 = [false; 7];
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
+        const F: &str = "fmi2DoStep";
+        let r = (|| {
+            self.check(F, allowed::DO_STEP)?;
+            if !(h.is_finite() && h > 0.0) {
+                return self.fail(
+                    F,
+                    format_args!("communicationStepSize {h} must be finite and > 0"),
+                );
+            }
+            let tol = 1e-9 * self.time.abs().max(1.0);
+            let off = (t - self.time).abs();
+            if off.is_nan() || off > tol {
+                return self.fail(
+                    F,
+                    format_args!(
+                        "currentCommunicationPoint {t} s does not match the FMU time {} s",
+                        self.time
+                    ),
+                );
+            }
+            if let Some(stop) = self.stop_time {
+                if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                    return self.fail(
+                        F,
+                        format_args!("a step from {t} s by {h} s passes the stop time {stop} s"),
+                    );
+                }
+            }
+            self.trace(format_args!("{F}: t = {t} s, h = {h} s"));
+            let Some(sim) = self.sim.as_mut() else {
+                return self.fail(F, format_args!("no simulation"));
+            };
+            if let Err(e) = sim.set_inputs(&self.inputs) {
+                let r = self.fail(F, format_args!("{e}"));
+                return r;
+            }
+            match sim.step(h) {
+                Ok(info) => {
+                    self.time = sim.time();
+                    self.last_successful_time = self.time;
+                    self.last_step_status = fmi2OK;
+                    for s in &info.switches[..info.n_switches.min(info.switches.len())] {
+                        self.logger.log(
+                            fmi2OK,
+                            Category::Events,
+                            format_args!(
+                                "t = {} s: air-brake mode {} ({}) -> {} ({})",
+                                s.time,
+                                s.from,
+                                mode_name(s.from),
+                                s.to,
+                                mode_name(s.to)
+                            ),
+                        );
+                    }
+                    if info.switches_dropped > 0 {
+                        self.logger.log(
+                            fmi2OK,
+                            Category::Events,
+                            format_args!(
+                                "{} more mode switches in the step to {} s",
+                                info.switches_dropped, self.time
+                            ),
+                        );
+                    }
+                    if info.warnings != 0 {
+                        self.log_warnings(info.warnings);
+                    }
+                    self.clear_input_derivatives();
+                    Ok(())
+                }
+                Err(e) => {
+                    self.last_step_status = fmi2Error;
+                    self.state = State::Error;
+                    self.fail(F, format_args!("step from {t} s by {h} s failed: {e}"))
+                }
+            }
+        })();
+        status_of(r)
+    }
+
+    fn log_warnings(&self, bits: u32) {
+        const TEXT: [(u32, &str); 5] = [
+            (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
+            (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
+            (WARN_ROPE_SLACK, "a rope tension went negative: the taut-rope assumption fails (see diagnostics.ropeSlack)"),
+            (WARN_SEAT_LIFT, "the seat's vertical force went negative (see diagnostics.seatLift)"),
+            (WARN_RAIL, "the trolley left the rail travel"),
+        ];
+        for (bit, text) in TEXT {
+            if bits & bit != 0 {
+                self.logger
+                    .warning(format_args!("t = {} s: {text}", self.time));
+            }
+        }
+    }
+
+    /// fmi2CancelStep: there is never a step in progress.
+    pub fn cancel_step(&self) -> fmi2Status {
+        status_of(self.check("fmi2CancelStep", allowed::CANCEL_STEP))
+    }
+
+    /// fmi2GetStatus.
+    pub fn get_status(&self, kind: fmi2StatusKind) -> Res<fmi2Status> {
+        const F: &str = "fmi2GetStatus";
+        self.check(F, allowed::GET_STATUS)?;
+        match kind {
+            fmi2DoStepStatus => Ok(self.last_step_status),
+            _ => self.discard(F, kind),
+        }
+    }
+
+    /// fmi2GetRealStatus.
+    pub fn get_real_status(&self, kind: fmi2StatusKind) -> Res<f64> {
+        const F: &str = "fmi2GetRealStatus";
+        self.check(F, allowed::GET_STATUS)?;
+        match kind {
+            fmi2LastSuccessfulTime => Ok(self.last_successful_time),
+            _ => self.discard(F, kind),
+        }
+    }
+
+    /// fmi2GetIntegerStatus (no integer status kinds exist).
+    pub fn get_integer_status(&self, kind: fmi2StatusKind) -> Res<i32> {
+        const F: &str = "fmi2GetIntegerStatus";
+        self.check(F, allowed::GET_STATUS)?;
+        self.discard(F, kind)
+    }
+
+    /// fmi2GetBooleanStatus: fmi2Terminated is always false (the FMU never asks to stop).
+    pub fn get_boolean_status(&self, kind: fmi2StatusKind) -> Res<bool> {
+        const F: &str = "fmi2GetBooleanStatus";
+        self.check(F, allowed::GET_STATUS)?;
+        match kind {
+            fmi2Terminated => Ok(false),
+            _ => self.discard(F, kind),
+        }
+    }
+
+    /// fmi2GetStringStatus (fmi2PendingStatus: never pending).
+    pub fn get_string_status(&self, kind: fmi2StatusKind) -> Res<()> {
+        const F: &str = "fmi2GetStringStatus";
+        self.check(F, allowed::GET_STATUS)?;
+        self.discard(F, kind)
+    }
+
+    fn discard<T>(&self, func: &str, kind: fmi2StatusKind) -> Res<T> {
+        self.logger.log(
+            fmi2Discard,
+            Category::Warning,
+            format_args!("{func}: status kind {kind} is not provided"),
+        );
+        Err(fmi2Discard)
+    }
+
+    // ------------------------------------------------------------------ FMU state
+
+    /// The complete state of the instance.
+    pub fn save(&self) -> SavedState {
+        SavedState {
+            guid: variables::guid().to_string(),
+            state: self.state,
+            params: self.params,
+            inputs: self.inputs,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            tolerance: self.tolerance,
+            time: self.time,
+            last_successful_time: self.last_successful_time,
+            last_step_status: self.last_step_status,
+            simulation: self.sim.as_ref().map(|s| s.snapshot()),
+        }
+    }
+
+    /// Restores a state saved by [`Instance::save`] (possibly of another instance or
+    /// process); nothing is changed on failure.
+    pub fn restore(&mut self, func: &str, s: &SavedState) -> Res<()> {
+        if s.guid != variables::guid() {
+            return self.fail(
+                func,
+                format_args!("the FMU state belongs to another model (GUID {})", s.guid),
+            );
+        }
+        if matches!(s.state, State::Fatal | State::StepInProgress) {
+            return self.fail(
+                func,
+                format_args!("an FMU state in state {:?} cannot be restored", s.state),
+            );
+        }
+        if let Err(e) = s.params.validate() {
+            return self.fail(func, format_args!("the FMU state is invalid: {e}"));
+        }
+        let sim = match &s.simulation {
+            None => None,
+            Some(snap) => {
+                let base = match &self.sim {
+                    Some(sim) => Ok(sim.clone()),
+                    None => Simulation::new(snap.params, s.start_time, Some(&s.inputs)),
+                };
+                let restored = base.and_then(|mut sim| sim.restore(snap).map(|_| sim));
+                match restored {
+                    Ok(sim) => Some(sim),
+                    Err(e) => {
+                        return self
+                            .fail(func, format_args!("the FMU state cannot be restored: {e}"))
+                    }
+                }
+            }
+        };
+        self.state = s.state;
+        self.params = s.params;
+        self.inputs = s.inputs;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.tolerance = s.tolerance;
+        self.time = s.time;
+        self.last_successful_time = s.last_successful_time;
+        self.last_step_status = s.last_step_status;
+        self.sim = sim;
+        self.provisional = None;
+        Ok(())
+    }
+
+    /// fmi2GetDirectionalDerivative: not provided.
+    pub fn directional_derivative(&self) -> fmi2Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        let r = self
+            .check(F, allowed::DIRECTIONAL_DERIVATIVE)
+            .and_then(|_| {
+                self.fail::<()>(
+                    F,
+                    format_args!("not provided (providesDirectionalDerivative=false)"),
+                )
+            });
+        status_of(r)
+    }
+}
