@@ -1,0 +1,314 @@
+"""The numbers and the figure of a run, from its output columns (importable: scripts/simulate,
+scripts/sweep and the tests use the same functions).
+
+Analysis window (DESIGN §10: the figures are taken over whole cycles late in the run):
+the last n whole cycles ending at the last sample, n = floor(min(window, duration/2) / T),
+at least 1 (T = 120 / stroke rate); the whole run when it is shorter than one cycle. The
+window's samples are those with t >= t_end - n T - 1e-9. Integrals are trapezoidal over those
+samples; means divide by the time they span; work "per cycle" = mean power x T; counts
+(mode changes between consecutive samples, catches = changes into mode 1 or 2, brake.eventCount
+increments) per cycle = count in the window / n.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .fmu_run import JOINT_NAMES
+
+# joints with a torque output (q2..q22), by region
+REGIONS = {
+    "legs": JOINT_NAMES[1:7],     # q2..q7
+    "trunk": JOINT_NAMES[7:10],   # q8..q10
+    "arms": JOINT_NAMES[10:22],   # q11..q22
+}
+
+# DESIGN §10 targets: key -> (label, unit, lo, hi, source). lo/hi None: reference only.
+TARGETS = {
+    "stroke_rate": ("stroke rate (set)", "1/min", 92, 92, "default task, Begon et al. 2009"),
+    "stroke_rate_measured": ("stroke rate (catches)", "1/min", 92, 92, "2 catches per cycle"),
+    "mean_rope_power": ("mean rope power", "W", 150, 300, "§10; prototype 220 W"),
+    "mean_brake_power": ("mean brake dissipation", "W", None, None, "prototype 215 W"),
+    "peak_rope_force_right": ("peak rope force right", "N", 240, 300, "§10; prototype 265 N"),
+    "peak_rope_force_left": ("peak rope force left", "N", 240, 300, "§10; prototype 265 N"),
+    "trolley_surge_range": ("trolley surge range", "m", 0.02, 0.30, "§10: cm to dm"),
+    "trolley_peak_acceleration": ("trolley peak |acceleration|", "m/s2", 1.0, 6.0,
+                                  "§10: a K1's, prototype 3.5"),
+    "shaft_speed_min": ("shaft speed min", "rad/s", None, None, "prototype 19"),
+    "shaft_speed_max": ("shaft speed max", "rad/s", None, None, "prototype 61"),
+    "joint_work_positive": ("joint work positive /cycle", "J", 396, 538,
+                            "thesis 467±71; prototype 590"),
+    "joint_work_net": ("joint work net /cycle", "J", None, None, "= rope work; prototype 289"),
+    "rope_work": ("rope work /cycle", "J", None, None, "prototype 289"),
+    "legs_work_positive": ("  legs q2-q7 positive", "J", None, None, ""),
+    "trunk_work_positive": ("  trunk q8-q10 positive", "J", None, None, ""),
+    "arms_work_positive": ("  arms q11-q22 positive", "J", None, None, ""),
+    "legs_work_net": ("  legs q2-q7 net", "J", None, None, ""),
+    "trunk_work_net": ("  trunk q8-q10 net", "J", None, None, ""),
+    "arms_work_net": ("  arms q11-q22 net", "J", None, None, ""),
+    "legs_share": ("  legs share of positive", "%", None, None, "thesis 8; prototype 20"),
+    "trunk_share": ("  trunk share of positive", "%", None, None, "thesis 39; prototype 38"),
+    "arms_share": ("  arms share of positive", "%", None, None, "thesis 53; prototype 42"),
+    "mode_switches_per_cycle": ("mode switches /cycle", "1", 4, 4, "§10 prototype: 4"),
+    "events_per_cycle": ("brake events /cycle", "1", 4, 4, "brake.eventCount"),
+    "seat_force_z_min": ("seat vertical force min", "N", None, None, "prototype 423"),
+    "seat_force_z_max": ("seat vertical force max", "N", None, None, "prototype 806"),
+    "feet_force_x_mean": ("feet fore-aft force mean", "N", None, None,
+                          "prototype -135; thesis 100-150 magnitude"),
+    "rope_slack_samples": ("rope slack samples (window)", "1", 0, 0, "§10: no slack"),
+}
+
+EVENT_KEYS = ["event_count", "ik_jumps", "rope_slack_any", "seat_lift_any",
+              "task_residual_max", "warnings"]
+
+
+def window_mask(t, cycle_period, window=5.0):
+    """(mask, n_cycles, t_start, t_end) of the analysis window (module docstring)."""
+    t = np.asarray(t)
+    t_end = float(t[-1])
+    duration = t_end - float(t[0])
+    if duration < cycle_period:
+        return np.ones(len(t), bool), duration / cycle_period, float(t[0]), t_end
+    n = max(1, math.floor(min(window, duration / 2) / cycle_period + 1e-9))
+    n = min(n, math.floor(duration / cycle_period + 1e-9))
+    t_start = t_end - n * cycle_period
+    return t >= t_start - 1e-9, n, t_start, t_end
+
+
+def _trapz(y, t):
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
+
+
+def summarize(cols, stroke_rate, window=5.0, warnings=0):
+    """The summary numbers of a run. cols: name -> array of the CSV columns (time + outputs).
+    Returns {"window": {...}, "metrics": {...}, "events": {...}}."""
+    t = cols["time"]
+    T = 120.0 / stroke_rate
+    m, n_cycles, t_start, t_end = window_mask(t, T, window)
+    tw = t[m]
+    span = float(tw[-1] - tw[0])
+
+    def w(name):
+        return cols[name][m]
+
+    def mean(y):
+        return _trapz(y, tw) / span
+
+    mt = {}
+    mt["stroke_rate"] = float(stroke_rate)
+    mode = w("brake.mode").round().astype(int)
+    catches = int(np.sum(np.isin(mode[1:], (1, 2)) & (mode[1:] != mode[:-1])))
+    per_cycle = 1.0 / n_cycles  # counts in the window -> per cycle
+    mt["stroke_rate_measured"] = catches * per_cycle * 60.0 / T  # a catch per stroke
+    rope_power = w("power.ropeRight") + w("power.ropeLeft")
+    mt["mean_rope_power"] = mean(rope_power)
+    mt["mean_brake_power"] = mean(w("power.brake"))
+    mt["peak_rope_force_right"] = float(np.max(w("force.ropeRight.tension")))
+    mt["peak_rope_force_left"] = float(np.max(w("force.ropeLeft.tension")))
+    x = w("trolley.position")
+    mt["trolley_surge_range"] = float(np.max(x) - np.min(x))
+    mt["trolley_position_min"] = float(np.min(x))
+    mt["trolley_position_max"] = float(np.max(x))
+    mt["trolley_peak_acceleration"] = float(np.max(np.abs(w("trolley.acceleration"))))
+    mt["trolley_peak_velocity"] = float(np.max(np.abs(w("trolley.velocity"))))
+    mt["shaft_speed_min"] = float(np.min(w("brake.shaft.speed")))
+    mt["shaft_speed_max"] = float(np.max(w("brake.shaft.speed")))
+    mt["rope_work"] = mt["mean_rope_power"] * T
+    total_pos = total_net = 0.0
+    for region, joints in REGIONS.items():
+        pos = net = 0.0
+        for j in joints:
+            p = w(f"joint.{j}.torque") * w(f"joint.{j}.velocity")
+            pos += mean(np.maximum(p, 0.0)) * T
+            net += mean(p) * T
+        mt[f"{region}_work_positive"] = pos
+        mt[f"{region}_work_net"] = net
+        total_pos += pos
+        total_net += net
+    mt["joint_work_positive"] = total_pos
+    mt["joint_work_net"] = total_net
+    for region in REGIONS:
+        mt[f"{region}_share"] = 100.0 * mt[f"{region}_work_positive"] / total_pos if total_pos else 0.0
+    mt["mode_switches_per_cycle"] = float(np.sum(mode[1:] != mode[:-1])) * per_cycle
+    ev = w("brake.eventCount")
+    mt["events_per_cycle"] = float(ev[-1] - ev[0]) * per_cycle
+    mt["seat_force_z_min"] = float(np.min(w("force.seat.z")))
+    mt["seat_force_z_max"] = float(np.max(w("force.seat.z")))
+    mt["feet_force_x_mean"] = mean(w("force.footRight.x") + w("force.footLeft.x"))
+    mt["rope_slack_samples"] = int(np.sum(w("diagnostics.ropeSlack") > 0.5))
+
+    events = {
+        "event_count": int(round(cols["brake.eventCount"][-1])),
+        "ik_jumps": int(round(cols["diagnostics.ikJumps"][-1])),
+        "rope_slack_any": bool(np.any(cols["diagnostics.ropeSlack"] > 0.5)),
+        "seat_lift_any": bool(np.any(cols["diagnostics.seatLift"] > 0.5))
+        if "diagnostics.seatLift" in cols else False,
+        "task_residual_max": float(np.max(cols["diagnostics.taskResidual"])),
+        "warnings": int(warnings),
+    }
+    win = {"cycle_period": T, "cycles": n_cycles, "t_start": t_start, "t_end": t_end,
+           "t_first_sample": float(tw[0]), "samples": int(m.sum()), "window_request": window,
+           "definition": __doc__.split("Analysis window")[1].strip()}
+    return {"window": win, "metrics": mt, "events": events}
+
+
+def targets_json():
+    return {k: {"label": v[0].strip(), "unit": v[1], "lo": v[2], "hi": v[3], "source": v[4]}
+            for k, v in TARGETS.items()}
+
+
+def _fmt(v):
+    if isinstance(v, (bool, np.bool_)):
+        return "yes" if v else "no"
+    if isinstance(v, (int, np.integer)):
+        return str(v)
+    a = abs(v)
+    if a != 0 and (a < 0.01 or a >= 1e5):
+        return f"{v:.3e}"
+    return f"{v:.3f}" if a < 10 else f"{v:.1f}"
+
+
+def table(summary) -> str:
+    """The printable summary table (metric, value, unit, target, status)."""
+    mt, ev, win = summary["metrics"], summary["events"], summary["window"]
+    lines = [f"Summary over the last {win['cycles']:g} whole cycle(s): "
+             f"t = {win['t_start']:.3f} .. {win['t_end']:.3f} s (T = {win['cycle_period']:.4f} s)"]
+    head = f"{'metric':34s} {'value':>10s} {'unit':6s} {'target (DESIGN §10)':>14s}  status  note"
+    lines += [head, "-" * len(head)]
+    for key, (label, unit, lo, hi, src) in TARGETS.items():
+        v = mt[key]
+        if lo is None:
+            tgt, status = "", ""
+        else:
+            tgt = f"{_fmt(lo)}" if lo == hi else f"{_fmt(lo)}..{_fmt(hi)}"
+            tol = 0.02 * max(abs(lo), abs(hi), 1e-12) if lo == hi and lo != 0 else 0.0
+            status = "ok" if lo - tol <= v <= hi + tol else "OUTSIDE"
+        lines.append(f"{label:34s} {_fmt(v):>10s} {unit:6s} {tgt:>14s}  {status:7s} {src}")
+    lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}"
+        f", rope slack {_fmt(ev['rope_slack_any'])}, seat lift {_fmt(ev['seat_lift_any'])}"
+        f", max task residual {ev['task_residual_max']:.2e} m, FMU warnings {ev['warnings']}")
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------- figure
+
+RIGHT, LEFT = "tab:red", "tab:blue"
+MODE_COLORS = {1: ("#f4b6b6", "right drives"), 2: ("#b6c8f4", "left drives"),
+               3: ("#cccccc", "shaft stopped")}
+
+
+def _shade_modes(ax, t, mode):
+    mode = np.round(mode).astype(int)
+    edges = np.flatnonzero(np.diff(mode)) + 1
+    starts = np.r_[0, edges]
+    ends = np.r_[edges, len(mode) - 1]
+    for s, e in zip(starts, ends):
+        if mode[s] in MODE_COLORS:
+            ax.axvspan(t[s], t[e], color=MODE_COLORS[mode[s]][0], lw=0, alpha=0.6)
+
+
+def figure(cols, summary, path, title="KayakErgometer default run"):
+    """The multi-panel figure of the analysis window, saved to `path` (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Patch
+
+    win = summary["window"]
+    m = cols["time"] >= win["t_start"] - 1e-9
+    t = cols["time"][m]
+
+    def c(n):
+        return cols[n][m]
+
+    fig, axs = plt.subplots(4, 2, figsize=(14, 14), sharex=True)
+    axs = axs.ravel()
+
+    ax = axs[0]
+    ax.plot(t, c("trolley.position"), "k")
+    ax.set_ylabel("trolley position q26 [m]")
+    ax2 = ax.twinx()
+    ax2.plot(t, c("force.bungee"), color="tab:green", lw=0.8)
+    ax2.set_ylabel("bungee force [N]", color="tab:green")
+    ax.set_title("Trolley position (black) and bungee force (green)")
+
+    ax = axs[1]
+    ax.plot(t, c("trolley.velocity"), "k")
+    ax.set_ylabel("trolley velocity [m/s]")
+    ax2 = ax.twinx()
+    ax2.plot(t, c("trolley.acceleration"), color="tab:purple", lw=0.8)
+    ax2.set_ylabel("trolley acceleration [m/s²]", color="tab:purple")
+    ax.set_title("Trolley velocity (black) and acceleration (purple)")
+
+    ax = axs[2]
+    _shade_modes(ax, t, c("brake.mode"))
+    ax.plot(t, c("force.ropeRight.tension"), color=RIGHT, label="right rope")
+    ax.plot(t, c("force.ropeLeft.tension"), color=LEFT, label="left rope")
+    ax.set_ylabel("rope tension [N]")
+    handles = ax.get_legend_handles_labels()[0] + [
+        Patch(color=col, alpha=0.6, label=lab) for col, lab in MODE_COLORS.values()]
+    ax.legend(handles=handles, loc="upper right", fontsize=8, ncol=2)
+    ax.set_title("Rope tensions, brake mode shaded (white: free)")
+
+    ax = axs[3]
+    _shade_modes(ax, t, c("brake.mode"))
+    ax.plot(t, c("brake.shaft.speed"), "k", lw=2, label="shaft ω")
+    ax.plot(t, c("brake.pulleyRight.speed"), color=RIGHT, lw=1, label="right pulley")
+    ax.plot(t, c("brake.pulleyLeft.speed"), color=LEFT, lw=1, label="left pulley")
+    ax.set_ylabel("angular speed [rad/s]")
+    ax.legend(loc="lower right", fontsize=8)
+    ax.set_title("Shaft and pulley speeds")
+
+    ax = axs[4]
+    ax.plot(t, c("force.seat.z"), "k", label="seat z")
+    ax.plot(t, c("force.seat.x"), "k--", label="seat x")
+    ax.plot(t, c("force.footRight.x"), color=RIGHT, label="right foot x")
+    ax.plot(t, c("force.footLeft.x"), color=LEFT, label="left foot x")
+    ax.plot(t, c("force.footRight.z"), color=RIGHT, ls=":", label="right foot z")
+    ax.plot(t, c("force.footLeft.z"), color=LEFT, ls=":", label="left foot z")
+    ax.set_ylabel("force on the paddler [N]")
+    ax.legend(loc="upper right", fontsize=8, ncol=3)
+    ax.set_title("Seat and footrest forces (on the paddler, W frame)")
+
+    ax = axs[5]
+    for n, col, ls in [("shoulderFlexionRight", RIGHT, "-"), ("shoulderFlexionLeft", LEFT, "-"),
+                       ("elbowFlexionRight", RIGHT, "--"), ("elbowFlexionLeft", LEFT, "--")]:
+        ax.plot(t, c(f"joint.{n}.torque"), color=col, ls=ls, label=n)
+    ax.set_ylabel("joint torque [N·m]")
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.set_title("Arm torques: shoulder flexion (solid), elbow flexion (dashed)")
+
+    ax = axs[6]
+    for n, col, ls in [("thoraxFlexion", "k", "-"), ("thoraxRotation", "tab:green", "-"),
+                       ("hipFlexionRight", RIGHT, "-"), ("hipFlexionLeft", LEFT, "-"),
+                       ("kneeFlexionRight", RIGHT, "--"), ("kneeFlexionLeft", LEFT, "--")]:
+        ax.plot(t, c(f"joint.{n}.torque"), color=col, ls=ls, label=n)
+    ax.set_ylabel("joint torque [N·m]")
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.set_title("Trunk and leg torques: hip (solid), knee (dashed)")
+
+    ax = axs[7]
+    ax.plot(t, c("power.ropeRight"), color=RIGHT, label="right rope")
+    ax.plot(t, c("power.ropeLeft"), color=LEFT, label="left rope")
+    ax.plot(t, c("power.brake"), "k", label="brake (dissipated)")
+    ax.plot(t, c("power.joints"), color="tab:orange", lw=0.8, label="joints")
+    ax.set_ylabel("power [W]")
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.set_title("Powers")
+
+    for ax in axs[6:]:
+        ax.set_xlabel("time [s]")
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.set_xlim(t[0], t[-1])
+    mt = summary["metrics"]
+    fig.suptitle(
+        f"{title}: last {win['cycles']:g} cycle(s), {mt['stroke_rate']:g} strokes/min — "
+        f"mean rope power {mt['mean_rope_power']:.0f} W, peak rope force "
+        f"{max(mt['peak_rope_force_right'], mt['peak_rope_force_left']):.0f} N, "
+        f"surge {100 * mt['trolley_surge_range']:.1f} cm", fontsize=12)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(path, dpi=90)
+    plt.close(fig)

@@ -1,0 +1,131 @@
+"""The default scenario through the FMU (fmpy): CSV of every output, figure, animation,
+bioMod + q trajectory, and the summary against DESIGN §10.
+
+    python -m kayak_tools.simulate [--duration S] [--step S] [--stroke-rate N]
+        [--set NAME=VALUE ...] [--output DIR] [--no-animation] [--fmu PATH] [--window S]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+import time
+
+from . import fmu_run, report
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(prog="scripts/simulate", description=__doc__.split("\n\n")[0])
+    p.add_argument("--duration", type=float, default=10.0, help="simulated time [s] (10)")
+    p.add_argument("--step", type=float, default=1e-3, help="communication step [s] (0.001)")
+    p.add_argument("--stroke-rate", type=float, default=None,
+                   help="strokes/min (sets task.strokeRate; default 92)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="any FMU parameter, repeatable (e.g. --set bungee.a1=-400)")
+    p.add_argument("--output", default="out", help="output folder (out/)")
+    p.add_argument("--no-animation", action="store_true", help="skip paddler.gif")
+    p.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU), help=argparse.SUPPRESS)
+    p.add_argument("--window", type=float, default=5.0,
+                   help="analysis window [s]: whole cycles ending at the end of the run (5)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    a = p.parse_args(argv)
+    if not (a.duration > 0 and a.step > 0 and a.step <= a.duration):
+        p.error("--duration and --step must be > 0 and step <= duration")
+    return a
+
+
+def main(argv=None) -> int:
+    a = parse_args(argv)
+    fmu = pathlib.Path(a.fmu)
+    md = fmu_run.model_description(fmu)
+    try:
+        sets = fmu_run.parse_sets(md, a.set)
+    except fmu_run.ParameterError as e:
+        print(f"scripts/simulate: {e}", file=sys.stderr)
+        return 2
+    if a.stroke_rate is not None:
+        if a.stroke_rate <= 0:
+            print("scripts/simulate: --stroke-rate must be > 0", file=sys.stderr)
+            return 2
+        sets["task.strokeRate"] = float(a.stroke_rate)
+    params = {n: fmu_run._convert(v, v.start) for n, v in fmu_run.parameters(md).items()
+              if v.start is not None}
+    params.update(sets)
+    out = pathlib.Path(a.output)
+    out.mkdir(parents=True, exist_ok=True)
+
+    print(f"Running {fmu.name} for {a.duration:g} s, communication step {a.step:g} s"
+          + (f", parameters {sets}" if sets else ""), file=sys.stderr)
+    messages = []
+    t0 = time.perf_counter()
+    names, data = fmu_run.run(fmu, a.duration, a.step, sets, progress=not a.no_progress,
+                              messages=messages)
+    t_sim = time.perf_counter() - t0
+    warnings = [m for m in messages if m[0] >= 1]  # fmi2Warning and worse
+    for s, cat, msg in warnings[:10]:
+        print(f"FMU [{cat}] {msg}", file=sys.stderr)
+    if len(warnings) > 10:
+        print(f"... {len(warnings) - 10} more FMU warnings", file=sys.stderr)
+
+    csv_path = out / "default.csv"
+    fmu_run.write_csv(csv_path, names, data)
+    cols = fmu_run.columns(names, data)
+    summary = report.summarize(cols, params["task.strokeRate"], a.window, len(warnings))
+    summary["run"] = {"fmu": str(fmu), "duration": a.duration, "step": a.step,
+                      "parameters_set": sets, "points": len(data),
+                      "wall_time_simulation": t_sim}
+    summary["targets"] = report.targets_json()
+    report.figure(cols, summary, out / "default.png")
+
+    # biorbd export: the model and the generalized-coordinate trajectory of this run
+    biomod_note = None
+    from . import biomod
+
+    try:
+        biomod_note = biomod.write_biomod(out / "kayak.bioMod", sets)
+    except (OSError, FileNotFoundError) as e:  # the native command is missing
+        biomod_note = f"kayak.bioMod not written ({e})"
+    except Exception as e:  # noqa: BLE001 - report, do not lose the run
+        biomod_note = f"kayak.bioMod not written ({e})"
+    if biomod_note:
+        print(f"note: {biomod_note}", file=sys.stderr)
+    biomod.write_q_trajectory(out / "q_trajectory.csv", cols)
+
+    if not a.no_animation:
+        from . import animate
+
+        points = None
+        frame_times = None
+        if not animate.has_points(cols):
+            # older FMU without point.* outputs: the landmarks from biorbd and the bioMod
+            import numpy as np
+
+            T = summary["window"]["cycle_period"]
+            t = cols["time"]
+            span = min(2 * T, t[-1] - t[0])
+            frame_times = np.arange(t[-1] - span, t[-1] + 1e-9, 1 / 25)
+            idx = np.clip(np.searchsorted(t, frame_times - 1e-9), 0, len(t) - 1)
+            sub = {k: v[idx] for k, v in cols.items()}
+            # neck at the shoulder line's middle, head top a head length above (as the FMU)
+            head = params.get("athlete.length.head") or 0.26 * params["athlete.stature"] / 1.8
+            points = biomod.landmarks_from_biorbd(out / "kayak.bioMod", sub,
+                                                  params["geometry.shoulderHeight"], head)
+            print("note: the FMU has no point.* outputs; landmarks computed with biorbd",
+                  file=sys.stderr)
+        n = animate.animate(cols, out / "paddler.gif", params, frame_times=frame_times,
+                            points=points, cycle_period=summary["window"]["cycle_period"])
+        summary["run"]["animation_frames"] = n
+
+    with open(out / "summary.json", "w") as f:
+        json.dump(summary, f, indent=2)
+    print(report.table(summary))
+    files = ["default.csv", "default.png"] + ([] if a.no_animation else ["paddler.gif"]) + [
+        "kayak.bioMod", "q_trajectory.csv", "summary.json"]
+    print(f"\nwrote {', '.join(str(out / f) for f in files if (out / f).exists())}")
+    print(f"simulation {t_sim:.1f} s wall time for {a.duration:g} s simulated")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,222 @@
+"""scripts/simulate end to end in a temporary folder (issue 5): the files exist, the CSV has
+every output of the model description, the figure and the animation are valid PNG/GIF files of
+non-trivial size, and the summary's numbers equal those recomputed here from the CSV with an
+independent implementation of the definitions in scripts/kayak_tools/report.py."""
+import csv
+import json
+import math
+import os
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from PIL import Image
+
+from conftest import ROOT
+
+SCRIPT = ROOT / "scripts" / "simulate"
+DURATION = 3.0
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("simulate") / "out"
+    r = subprocess.run(
+        [str(SCRIPT), "--duration", str(DURATION), "--output", str(out)],
+        cwd=tmp_path_factory.getbasetemp(), capture_output=True, text=True, encoding="utf-8", timeout=1800,
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out, r.stdout, r.stderr
+
+
+def _read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+
+
+def test_the_files_exist(run):
+    out, stdout, _ = run
+    for name in ["default.csv", "default.png", "paddler.gif", "summary.json", "kayak.bioMod",
+                 "q_trajectory.csv"]:
+        assert (out / name).is_file(), name
+        assert (out / name).stat().st_size > 0, name
+    # the printed table
+    assert "mean rope power" in stdout and "peak rope force right" in stdout
+    assert "legs q2-q7 positive" in stdout and "arms share of positive" in stdout
+    assert "events (whole run)" in stdout
+
+
+def test_the_csv_has_every_output_at_every_communication_point(run):
+    out, _, _ = run
+    md = read_model_description(str(ROOT / "fmu" / "KayakErgometer.fmu"))
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    header, data = _read(out / "default.csv")
+    assert header == ["time"] + outputs
+    n = round(DURATION / 1e-3) + 1
+    assert data.shape == (n, 1 + len(outputs))
+    np.testing.assert_allclose(data[:, 0], np.arange(n) * 1e-3, rtol=0, atol=1e-9)
+    assert np.all(np.isfinite(data))
+
+
+def test_the_figure_is_a_valid_png(run):
+    path = run[0] / "default.png"
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert path.stat().st_size > 50_000
+    with Image.open(path) as im:
+        im.verify()
+    with Image.open(path) as im:
+        assert im.format == "PNG" and min(im.size) >= 800
+        # not a blank canvas
+        assert len(im.convert("L").getcolors(maxcolors=1 << 16) or [None] * 999) > 50
+
+
+def test_the_animation_is_a_valid_gif(run):
+    path = run[0] / "paddler.gif"
+    assert path.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
+    assert path.stat().st_size > 50_000
+    with Image.open(path) as im:
+        assert im.format == "GIF" and min(im.size) >= 300
+        # 25 fps over the last two cycles (2 x 120/92 s)
+        assert im.n_frames >= 60
+        im.seek(0)
+        first = np.asarray(im.convert("L"), dtype=float)
+        im.seek(im.n_frames // 2)
+        middle = np.asarray(im.convert("L"), dtype=float)
+    assert np.abs(first - middle).sum() > 0  # the figure moves
+
+
+JOINTS = ["pelvisRotation", "hipFlexionRight", "hipAbductionRight", "kneeFlexionRight",
+          "hipFlexionLeft", "hipAbductionLeft", "kneeFlexionLeft", "thoraxFlexion",
+          "thoraxLateralBending", "thoraxRotation", "shoulderFlexionRight",
+          "shoulderAbductionRight", "shoulderRotationRight", "elbowFlexionRight",
+          "forearmPronationRight", "wristFlexionRight", "shoulderFlexionLeft",
+          "shoulderAbductionLeft", "shoulderRotationLeft", "elbowFlexionLeft",
+          "forearmPronationLeft", "wristFlexionLeft"]
+
+
+def _recompute(c, rate, window=5.0):
+    """The summary definitions, written again from their description."""
+    t = c["time"]
+    T = 60.0 * 2 / rate
+    D = t[-1] - t[0]
+    n = max(1, int(min(window, D / 2) / T + 1e-9))
+    n = min(n, int(D / T + 1e-9))
+    sel = t >= t[-1] - n * T - 1e-9
+    tw = t[sel]
+    span = tw[-1] - tw[0]
+    dt = np.diff(tw)
+
+    def integral(y):
+        y = y[sel]
+        return float(np.dot(dt, (y[1:] + y[:-1]) / 2))
+
+    def mean(y):
+        return integral(y) / span
+
+    r = {}
+    r["mean_rope_power"] = mean(c["power.ropeRight"] + c["power.ropeLeft"])
+    r["mean_brake_power"] = mean(c["power.brake"])
+    r["peak_rope_force_right"] = c["force.ropeRight.tension"][sel].max()
+    r["peak_rope_force_left"] = c["force.ropeLeft.tension"][sel].max()
+    x = c["trolley.position"][sel]
+    r["trolley_surge_range"] = x.max() - x.min()
+    r["trolley_peak_acceleration"] = np.abs(c["trolley.acceleration"][sel]).max()
+    r["shaft_speed_min"] = c["brake.shaft.speed"][sel].min()
+    r["shaft_speed_max"] = c["brake.shaft.speed"][sel].max()
+    regions = {"legs": JOINTS[1:7], "trunk": JOINTS[7:10], "arms": JOINTS[10:]}
+    for reg, js in regions.items():
+        pw = [c[f"joint.{j}.torque"] * c[f"joint.{j}.velocity"] for j in js]
+        r[f"{reg}_work_positive"] = sum(mean(np.clip(p, 0, None)) for p in pw) * T
+        r[f"{reg}_work_net"] = sum(mean(p) for p in pw) * T
+    r["joint_work_positive"] = sum(r[f"{g}_work_positive"] for g in regions)
+    r["joint_work_net"] = sum(r[f"{g}_work_net"] for g in regions)
+    r["rope_work"] = r["mean_rope_power"] * T
+    mode = c["brake.mode"][sel]
+    changes = mode[1:] != mode[:-1]
+    r["mode_switches_per_cycle"] = changes.sum() / n
+    catches = (changes & ((mode[1:] == 1) | (mode[1:] == 2))).sum()
+    r["stroke_rate_measured"] = catches / n / T * 60
+    ev = c["brake.eventCount"][sel]
+    r["events_per_cycle"] = (ev[-1] - ev[0]) / n
+    r["seat_force_z_min"] = c["force.seat.z"][sel].min()
+    r["seat_force_z_max"] = c["force.seat.z"][sel].max()
+    r["feet_force_x_mean"] = mean(c["force.footRight.x"] + c["force.footLeft.x"])
+    r["rope_slack_samples"] = int((c["diagnostics.ropeSlack"][sel] != 0).sum())
+    return n, r
+
+
+def test_the_summary_equals_the_numbers_recomputed_from_the_csv(run):
+    out, _, _ = run
+    header, data = _read(out / "default.csv")
+    c = {n: data[:, i] for i, n in enumerate(header)}
+    s = json.loads((out / "summary.json").read_text())
+    assert s["metrics"]["stroke_rate"] == 92.0
+    n, r = _recompute(c, 92.0)
+    assert s["window"]["cycles"] == n == 1
+    assert math.isclose(s["window"]["t_end"], DURATION, abs_tol=1e-9)
+    for k, v in r.items():
+        assert math.isclose(s["metrics"][k], v, rel_tol=1e-9, abs_tol=1e-9), (k, s["metrics"][k], v)
+    assert s["events"]["event_count"] == int(c["brake.eventCount"][-1])
+    assert s["events"]["ik_jumps"] == int(c["diagnostics.ikJumps"][-1])
+    assert s["events"]["rope_slack_any"] == bool(np.any(c["diagnostics.ropeSlack"] != 0))
+    assert math.isclose(s["events"]["task_residual_max"], c["diagnostics.taskResidual"].max())
+    # the default run is physiological (DESIGN §10) and its energy balance closes
+    m = s["metrics"]
+    assert 150 <= m["mean_rope_power"] <= 300
+    assert 200 <= max(m["peak_rope_force_right"], m["peak_rope_force_left"]) <= 350
+    assert m["mode_switches_per_cycle"] == 4
+    assert math.isclose(m["stroke_rate_measured"], 92.0, rel_tol=1e-9)
+    # every target of the JSON has a value
+    assert set(s["targets"]) <= set(m)
+
+
+def test_the_q_trajectory_is_in_biomod_order(run):
+    out, _, _ = run
+    header, q = _read(out / "q_trajectory.csv")
+    assert header == ["time", "trolleyPosition"] + JOINTS
+    h, data = _read(out / "default.csv")
+    c = {n: data[:, i] for i, n in enumerate(h)}
+    np.testing.assert_array_equal(q[:, 1], c["trolley.position"])
+    for i, j in enumerate(JOINTS):
+        np.testing.assert_array_equal(q[:, 2 + i], c[f"joint.{j}.angle"])
+    text = (out / "kayak.bioMod").read_text()
+    assert text.startswith("version 4") or "version 4" in text.lower()
+    for j in ["trolleyPosition"] + JOINTS:
+        assert f"segment {j}" in text
+
+
+def _quick(args, tmp_path):
+    env = dict(os.environ, KAYAK_NO_BUILD="1")
+    return subprocess.run([str(SCRIPT)] + args + ["--output", str(tmp_path / "o")],
+                          capture_output=True, text=True, encoding="utf-8", env=env, timeout=600)
+
+
+def test_an_unknown_parameter_is_refused_with_close_matches(run, tmp_path):
+    r = _quick(["--duration", "0.1", "--set", "bungee.a=-400"], tmp_path)
+    assert r.returncode == 2
+    assert "unknown parameter 'bungee.a'" in r.stderr and "bungee.a1" in r.stderr
+    r = _quick(["--duration", "0.1", "--set", "trolley.position=1"], tmp_path)
+    assert r.returncode == 2 and "not a parameter" in r.stderr
+    r = _quick(["--duration", "0.1", "--set", "bungee.a1=soft"], tmp_path)
+    assert r.returncode == 2 and "bungee.a1" in r.stderr
+    assert not (tmp_path / "o" / "default.csv").exists()
+
+
+def test_stroke_rate_and_set_reach_the_fmu(run, tmp_path):
+    r = _quick(["--duration", "1.6", "--stroke-rate", "80", "--set", "bungee.a1=-400",
+                "--no-animation", "--no-progress"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["run"]["parameters_set"] == {"bungee.a1": -400.0, "task.strokeRate": 80.0}
+    assert s["metrics"]["stroke_rate"] == 80.0
+    assert math.isclose(s["window"]["cycle_period"], 1.5)
+    assert math.isclose(s["metrics"]["stroke_rate_measured"], 80.0, rel_tol=1e-9)
+    assert not (tmp_path / "o" / "paddler.gif").exists()
+    header, data = _read(tmp_path / "o" / "default.csv")
+    c = {n: data[:, i] for i, n in enumerate(header)}
+    # the bungee law with a1 = -400 N/m (a2 = 0, a3 = -50 N/m^3 by default)
+    x = c["trolley.position"]
+    np.testing.assert_allclose(c["force.bungee"], np.where(x > 0, -400 * x - 50 * x**3, 0),
+                               rtol=1e-12, atol=1e-9)

@@ -1,0 +1,127 @@
+"""scripts/sweep (issue 5): a 2 x 2 grid completes on the default local Dask cluster and its
+values equal single runs of the same points done in the test process; an existing cluster
+(--scheduler) whose processes do not have the kayak_tools package gives the same values."""
+import csv
+import os
+import socket
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from kayak_tools import fmu_run, report, sweep  # noqa: E402
+
+SCRIPT = ROOT / "scripts" / "sweep"
+GRID = {"bungee.a1": [-200.0, -400.0], "brake.shaft.inertia": [0.01, 0.02]}
+DURATION = 2.0
+
+
+def _single(fmu, values, duration):
+    names, data = fmu_run.run(fmu, duration, 1e-3, values)
+    cols = fmu_run.columns(names, data)
+    return sweep.point_metrics(report.summarize(cols, 92.0))
+
+
+def _read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _run_script(args, tmp_path, env_extra=None):
+    env = dict(os.environ, KAYAK_NO_BUILD="1", **(env_extra or {}))
+    r = subprocess.run([str(SCRIPT)] + args + ["--output", str(tmp_path), "--no-progress"],
+                       capture_output=True, text=True, encoding="utf-8", env=env, timeout=900)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return r
+
+
+def _check(rows, fmu, duration):
+    for row in rows:
+        values = {k: float(row[k]) for k in row if k in GRID}
+        ref = _single(fmu, values, duration)
+        for k in sweep.METRICS:
+            assert float(row[k]) == pytest.approx(ref[k], rel=1e-12, abs=1e-12), (values, k)
+
+
+def test_a_2x2_grid_equals_single_runs(fmu_path, tmp_path):
+    grid = [f"{k}={','.join(repr(v) for v in vs)}" for k, vs in GRID.items()]
+    t0 = time.perf_counter()
+    _run_script(["--grid", *grid, "--duration", str(DURATION)], tmp_path)
+    rows = _read(tmp_path / "sweep.csv")
+    assert len(rows) == 4
+    assert [(float(r["bungee.a1"]), float(r["brake.shaft.inertia"])) for r in rows] == [
+        (a, i) for a in GRID["bungee.a1"] for i in GRID["brake.shaft.inertia"]]
+    for k in sweep.METRICS:
+        assert all(np.isfinite(float(r[k])) for r in rows)
+    _check(rows, fmu_path, DURATION)
+    png = tmp_path / "sweep.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 30_000
+    with Image.open(png) as im:
+        im.verify()
+    # the stiffer flywheel coupling raises the catch force (the design question)
+    peak = {(float(r["bungee.a1"]), float(r["brake.shaft.inertia"])): float(r["peak_rope_force"])
+            for r in rows}
+    assert peak[(-400.0, 0.02)] > peak[(-400.0, 0.01)]
+    print(f"sweep 2x2 of {DURATION} s: {time.perf_counter() - t0:.1f} s")
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_an_existing_cluster_without_the_package(fmu_path, tmp_path):
+    port = _free_port()
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    dask = str(ROOT / ".venv" / "bin" / "dask")
+    procs = []
+    try:
+        procs.append(subprocess.Popen([dask, "scheduler", "--port", str(port), "--no-dashboard"],
+                                      cwd="/", env=env, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL))
+        procs.append(subprocess.Popen([dask, "worker", f"tcp://127.0.0.1:{port}", "--nworkers",
+                                       "1", "--nthreads", "1", "--no-dashboard"], cwd="/",
+                                      env=env, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL))
+        from dask.distributed import Client
+
+        deadline = time.time() + 60
+        while True:  # wait for the worker
+            try:
+                with Client(f"tcp://127.0.0.1:{port}", timeout=5) as c:
+                    if c.scheduler_info()["workers"]:
+                        break
+            except OSError:
+                pass
+            assert time.time() < deadline, "the Dask cluster did not start"
+            time.sleep(0.5)
+        _run_script(["--grid", "bungee.a1=-200,-400", "--duration", "1.5",
+                     "--scheduler", f"tcp://127.0.0.1:{port}"], tmp_path)
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+    rows = _read(tmp_path / "sweep.csv")
+    assert [float(r["bungee.a1"]) for r in rows] == [-200.0, -400.0]
+    for row in rows:
+        ref = _single(fmu_path, {"bungee.a1": float(row["bungee.a1"])}, 1.5)
+        for k in sweep.METRICS:
+            assert float(row[k]) == pytest.approx(ref[k], rel=1e-12, abs=1e-12)
+
+
+def test_a_bad_grid_name_is_refused(fmu_path, tmp_path):
+    env = dict(os.environ, KAYAK_NO_BUILD="1")
+    r = subprocess.run([str(SCRIPT), "--grid", "bungee.stiffness=1,2", "--output", str(tmp_path)],
+                       capture_output=True, text=True, encoding="utf-8", env=env, timeout=300)
+    assert r.returncode == 2 and "unknown parameter 'bungee.stiffness'" in r.stderr
