@@ -1,7 +1,7 @@
 //! Native command-line runs of the model (no FMI involved).
 //!
 //! ```text
-//! kayak biomod [--output FILE] [--params FILE.json]
+//! kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]
 //!     the model in biorbd's .bioMod format (DoFs: q26, q1..q22)
 //! kayak crba --q V0,V1,...,V22 [--params FILE.json]
 //!     the joint-space mass matrix at that configuration, as JSON
@@ -25,7 +25,7 @@ use kayak_ergometer::variables;
 
 fn usage() -> &'static str {
     "usage:\n  kayak kinematics [--cycles N] [--samples-per-cycle N] [--output FILE]\n  \
-     kayak biomod [--output FILE] [--params FILE.json]\n  \
+     kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]\n  \
      kayak crba --q V0,...,V22 [--params FILE.json]\n  \
      kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json] \
      [--set NAME=VALUE ...]"
@@ -190,7 +190,10 @@ fn load_params(file: Option<String>) -> Result<Params, String> {
 
 fn biomod(mut a: Args) -> Result<(), String> {
     let output = a.take("--output")?;
-    let p = load_params(a.take("--params")?)?;
+    let mut p = load_params(a.take("--params")?)?;
+    for s in a.take_all("--set")? {
+        apply_set(&mut p, &s)?;
+    }
     a.finish()?;
     let model = Model::new(&p).map_err(|e| e.to_string())?;
     let mut w = open(&output)?;
