@@ -1,4 +1,5 @@
-//! A warm-started inverse-kinematics solve does not touch the heap (counting allocator).
+//! No heap allocation in the hot paths after warm-up: a warm-started IK solve and
+//! `Simulation::step` (counting global allocator, the test's own thread only).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -6,6 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::model::Model;
 use kayak_ergometer::params::Params;
+use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::tasks::fourier;
 
 struct Counting;
@@ -36,6 +38,24 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static A: Counting = Counting;
+
+#[test]
+fn step_does_not_allocate_after_warm_up() {
+    let mut sim = Simulation::new(Params::default(), 0.0, None).unwrap();
+    for _ in 0..50 {
+        sim.step(1e-3).unwrap();
+    }
+    ARMED.with(|a| a.set(true));
+    let before = ALLOCS.load(Ordering::SeqCst);
+    let mut events = 0;
+    for _ in 0..1500 {
+        events += sim.step(1e-3).unwrap().n_switches;
+    }
+    let after = ALLOCS.load(Ordering::SeqCst);
+    ARMED.with(|a| a.set(false));
+    assert!(events > 0, "the run crossed mode switches");
+    assert_eq!(after - before, 0, "allocations inside step");
+}
 
 #[test]
 fn warm_started_solve_does_not_allocate() {
