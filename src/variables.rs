@@ -1612,14 +1612,11 @@ fn write_model_description(guid: &str) -> io::Result<String> {
                 })?;
             w.create_element("ModelStructure")
                 .write_inner_content(|w| {
-                    let input_indices: Vec<String> = table()
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, v)| v.causality == Causality::Input)
-                        .map(|(i, _)| (i + 1).to_string())
-                        .collect();
-                    let deps = input_indices.join(" ");
-                    let kinds = vec!["dependent"; input_indices.len()].join(" ");
+                    // No direct feedthrough: the outputs at a communication point are those
+                    // computed by the last fmi2DoStep (or at initialisation); inputs set at
+                    // that point act only on the coming step. So outputs depend on no input
+                    // at the same instant (dependencies=""), and coupling the task inputs to
+                    // another model fed by these outputs creates no algebraic loop.
                     let outs: Vec<usize> = table()
                         .iter()
                         .enumerate()
@@ -1630,11 +1627,7 @@ fn write_model_description(guid: &str) -> io::Result<String> {
                         for i in &outs {
                             let idx = i.to_string();
                             w.create_element("Unknown")
-                                .with_attributes([
-                                    ("index", idx.as_str()),
-                                    ("dependencies", deps.as_str()),
-                                    ("dependenciesKind", kinds.as_str()),
-                                ])
+                                .with_attributes([("index", idx.as_str()), ("dependencies", "")])
                                 .write_empty()?;
                         }
                         Ok(())
