@@ -35,7 +35,6 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::algorithms::jacobian::{direction_hessian, point_hessian};
 use crate::algorithms::kinematics::{
     forward_accelerations, forward_placements, forward_placements_of, forward_velocities,
     point_acceleration, point_position,
@@ -556,7 +555,11 @@ impl IkSolver {
             f[r0 + 4] = x.dot(&u2.v);
             ft[r0 + 3] = x.dot(&u1.d);
             ft[r0 + 4] = x.dot(&u2.d);
-            for &c in SIDE_COLS[side].iter() {
+            // columns of the side's chain; c_b = J_b × μ + Jx_b × ν for the Hessian below
+            let mut cvec = [Vector3::zeros(); 10];
+            let mu = Vector3::new(lam[r0], lam[r0 + 1], lam[r0 + 2]);
+            let nu = u1.v * lam[r0 + 3] + u2.v * lam[r0 + 4];
+            for (ib, &c) in SIDE_COLS[side].iter().enumerate() {
                 let k = UPPER[c];
                 let s = &data.s[k];
                 let jp = s.v + s.w.cross(&p);
@@ -568,16 +571,19 @@ impl IkSolver {
                 j[(r0 + 4, c)] = jx.dot(&u2.v);
                 jt[(r0 + 3, c)] = jx.dot(&u1.d);
                 jt[(r0 + 4, c)] = jx.dot(&u2.d);
+                cvec[ib] = jp.cross(&mu) + jx.cross(&nu);
             }
             if hessian {
-                let mu = Vector3::new(lam[r0], lam[r0 + 1], lam[r0 + 2]);
-                let nu = u1.v * lam[r0 + 3] + u2.v * lam[r0 + 4];
+                // Σ λ ∇²f for joints a (ancestor) and b (a or a descendant):
+                //   μ·(a_a × (a_b × (p − o_b))) + ν·(a_a × (a_b × x))
+                //   = μ·(a_a × J_b) + ν·(a_a × Jx_b) = a_a · (J_b × μ + Jx_b × ν) = a_a · c_b
+                // (see `jacobian::point_hessian`; the triple-product form is one dot product
+                // per pair)
                 let cols = &SIDE_COLS[side];
                 for (ia, &ca) in cols.iter().enumerate() {
-                    for &cb in cols.iter().skip(ia) {
-                        let (ka, kb) = (UPPER[ca], UPPER[cb]);
-                        let h = mu.dot(&point_hessian(data, ka, kb, &p))
-                            + nu.dot(&direction_hessian(data, ka, kb, &x));
+                    let axis = data.axis[UPPER[ca]];
+                    for (ib, &cb) in cols.iter().enumerate().skip(ia) {
+                        let h = axis.dot(&cvec[ib]);
                         w[(ca, cb)] += h;
                         if ca != cb {
                             w[(cb, ca)] += h;
