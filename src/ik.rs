@@ -391,9 +391,23 @@ impl IkSolver {
             Some(ns) => ns.min_eig(),
             None => reduced_hessian_min_eig(&ev.j, &ev.w),
         };
+        // Degraded rates away from the task manifold (unreachable task): the multipliers and
+        // the constraint curvature mean nothing there, so the rates come from the damped
+        // system with the criterion's own (positive) Hessian, λ = 0 and no Ψ′ term; they stay
+        // bounded by the damping instead of following a near-singular Jacobian.
+        let upper_ok = null_space.is_some();
+        if !upper_ok {
+            lam = VecT::zeros();
+        }
         let kkt = match null_space {
             Some(ns) => Kkt::NullSpace(ns),
-            None => Kkt::Full(kkt_matrix(&ev.w, &ev.j, mu).lu()),
+            None => {
+                let mut w = MatUU::zeros();
+                for (c, &k) in UPPER.iter().enumerate() {
+                    w[(c, c)] = 2.0 * self.weight[k] + 1e-9;
+                }
+                Kkt::Full(kkt_matrix(&w, &ev.j, mu).lu())
+            }
         };
 
         // ---- velocities
@@ -429,7 +443,11 @@ impl IkSolver {
         }
         let psi_p = self.psi(model, &q, &qd, &lam, &lam_d, tasks, PSI_STEP, &qd_u);
         let psi_m = self.psi(model, &q, &qd, &lam, &lam_d, tasks, -PSI_STEP, &qd_u);
-        let dpsi = (psi_p - psi_m) / (2.0 * PSI_STEP);
+        let dpsi = if upper_ok {
+            (psi_p - psi_m) / (2.0 * PSI_STEP)
+        } else {
+            VecU::zeros()
+        };
         let (a, _) = kkt
             .solve(&(-dpsi), &(-b))
             .ok_or_else(|| SimError::Kinematics {

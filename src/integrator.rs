@@ -56,6 +56,11 @@ const I_WB: usize = 6;
 
 /// Capacity of `StepReport::events`.
 pub const MAX_EVENTS: usize = 32;
+
+/// Internal steps (accepted and rejected) allowed in one `advance` call before it gives up
+/// with an error instead of crawling (10⁵ steps for a 1 ms communication step is a step of
+/// 10 ns: the motion is not something the model can follow).
+pub const MAX_STEPS_PER_ADVANCE: u64 = 100_000;
 /// Largest number of interior dense-output points checked per step for double crossings.
 pub const MAX_INTERIOR_SAMPLES: usize = 7;
 /// Default number of interior dense-output points checked per step.
@@ -540,6 +545,13 @@ impl HybridIntegrator {
             let h_min = 16.0 * f64::EPSILON * t0.abs().max(1.0);
             if step < h_min && t1 != t_end {
                 return Err(integration_error(t0, "step size underflow"));
+            }
+            if report.steps + report.rejected > MAX_STEPS_PER_ADVANCE {
+                return Err(integration_error(
+                    t0,
+                    "too many internal steps in one call (a stiff or discontinuous prescribed \
+                     motion?)",
+                ));
             }
             let (err, s1, e1) = self.try_step(model, source, &cur, t0, t1, step)?;
             if !err.is_finite() {

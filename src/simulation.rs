@@ -408,6 +408,9 @@ impl Simulation {
         }
         let ergo_model = ErgometerModel::new(&params)?;
         let t = self.state.t;
+        let motion_changed = params.task != self.params.task;
+        let saved = (self.provider, self.params, self.ergo_model, self.state);
+        let warm = *self.ik.warm_start();
         if let TaskProvider::Fourier {
             params: old,
             phase0,
@@ -421,6 +424,21 @@ impl Simulation {
         }
         self.params = params;
         self.ergo_model = ergo_model;
+        if motion_changed && self.params.task.source == TaskSource::Fourier {
+            // the prescribed motion changes at t: the next step starts from the new motion's
+            // exact node, and the freewheels are made consistent with it
+            match self.solve_node(t) {
+                Ok((_, node, m)) => {
+                    self.node = node;
+                    self.ergo_model.make_consistent(&mut self.state, &m);
+                }
+                Err(e) => {
+                    (self.provider, self.params, self.ergo_model, self.state) = saved;
+                    self.ik.set_warm_start(warm);
+                    return Err(e);
+                }
+            }
+        }
         Ok(())
     }
 

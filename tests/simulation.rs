@@ -231,3 +231,105 @@ fn energy_of_the_air_brake_balances_over_a_cycle_of_the_default_motion() {
     assert!(rope > 100.0);
     assert!(r < 1e-4, "energy residual {r}");
 }
+
+/// A freewheel cannot overrun its shaft: φ̇_i ≤ ω at every output (up to the event
+/// tolerance times the pulley acceleration).
+fn assert_freewheels(o: &Outputs) {
+    for i in 0..2 {
+        assert!(
+            o.pulley_speed[i] <= o.shaft_speed + 1e-6,
+            "pulley {i} overruns the shaft at t = {}: {} > {}",
+            o.time,
+            o.pulley_speed[i],
+            o.shaft_speed
+        );
+    }
+}
+
+#[test]
+fn freewheels_never_overrun_the_shaft_in_the_default_run() {
+    let mut sim = Simulation::new(Params::default(), 0.0, None).unwrap();
+    assert_freewheels(sim.outputs());
+    for o in run(&mut sim, 3000, 1e-3) {
+        assert_freewheels(&o);
+    }
+}
+
+#[test]
+fn tunable_task_changes_mid_run_keep_the_hybrid_state_consistent() {
+    // a faster stroke with a wider azimuth swing set at t = 0.55 s, while the brake is free:
+    // the tip speeds jump at that instant, so a pulley now pays out faster than the coasting
+    // shaft. The freewheel must then drive it at once (without the consistency step the
+    // pulleys overran the shaft by up to 17 rad/s), and the run goes on.
+    let mut sim = Simulation::new(Params::default(), 0.0, None).unwrap();
+    run(&mut sim, 550, 1e-3);
+    assert_eq!(
+        sim.outputs().brake_mode,
+        0,
+        "the change falls in a free phase"
+    );
+    let mut p = *sim.params();
+    p.task.stroke_rate = 130.0;
+    p.task.coefficients[3][1] = 0.8;
+    sim.set_params(p).unwrap();
+    for o in run(&mut sim, 1500, 1e-3) {
+        assert_freewheels(&o);
+        assert!(o.task_residual < 1e-9 && o.trolley_position.is_finite());
+    }
+    // a change of the brake and bungee coefficients is smooth
+    let mut p = *sim.params();
+    p.ergometer.brake_p2 *= 1.5;
+    p.ergometer.bungee_a1 *= 1.2;
+    sim.set_params(p).unwrap();
+    for o in run(&mut sim, 500, 1e-3) {
+        assert_freewheels(&o);
+    }
+}
+
+#[test]
+fn an_unreachable_task_keeps_the_simulation_running_with_a_residual() {
+    // the paddle middle moved 0.65 m (partly reachable) and 1.65 m forward during a run,
+    // and unreachable from the start: the closest pose is used, the residual is reported, a warning is raised once,
+    // every output stays finite and the steps keep their normal cost (no crawl)
+    use kayak_ergometer::simulation::WARN_TASK_UNREACHABLE;
+    for c1 in [1.0, 2.0] {
+        let mut sim = Simulation::new(Params::default(), 0.0, None).unwrap();
+        run(&mut sim, 1000, 1e-3);
+        let mut p = *sim.params();
+        p.task.coefficients[0][0] = c1;
+        sim.set_params(p).unwrap();
+        let mut warned = 0;
+        for _ in 0..1000 {
+            let info = sim.step(1e-3).unwrap();
+            warned += (info.warnings & WARN_TASK_UNREACHABLE != 0) as u32;
+            let o = sim.outputs();
+            if c1 == 2.0 {
+                assert!(o.task_residual > 0.1, "residual {}", o.task_residual);
+            }
+            let v = [
+                o.trolley_position,
+                o.rope_tension[0],
+                o.seat_force[2],
+                o.joint_power,
+            ];
+            assert!(v.iter().all(|x| x.is_finite()));
+            assert!(o
+                .joint_angle
+                .iter()
+                .chain(o.joint_velocity.iter())
+                .all(|x| x.is_finite()));
+        }
+        // c1 = 1.0 is reachable at some phases of the cycle (several excursions), 2.0 never
+        if c1 == 2.0 {
+            assert_eq!(warned, 1, "one warning per excursion");
+        } else {
+            assert!(warned >= 1);
+        }
+    }
+    let mut p = Params::default();
+    p.task.coefficients[0][0] = 2.0;
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    assert!(sim.outputs().task_residual > 0.1);
+    run(&mut sim, 200, 1e-3);
+    assert!(sim.outputs().trolley_position.is_finite());
+}

@@ -225,6 +225,47 @@ impl ErgometerModel {
         s
     }
 
+    /// Restores the freewheel constraints after the prescribed motion changed discontinuously
+    /// at `s.t` (a tunable task parameter set at a communication point): a freewheel cannot
+    /// overrun its shaft, so when a pulley now turns faster than the shaft it drives it
+    /// (ω = its speed), and a driving pulley whose clutch torque became negative lets go. The
+    /// same rules as the consistent start, applied to the current shaft speed. Returns whether
+    /// the mode changed (counted in `event_count`).
+    pub fn make_consistent(&self, s: &mut ErgoState, motion: &PaddlerMotion) -> bool {
+        let before = s.mode;
+        let speed = self.evaluate_core(s, motion).pulley_speed;
+        let shaft = match s.mode.driving_pulley() {
+            Some(i) => speed[i],
+            None => s.omega,
+        };
+        let best = if speed[LEFT] > speed[RIGHT] {
+            LEFT
+        } else {
+            RIGHT
+        };
+        if speed[best] > shaft.max(0.0) || (s.mode.driving_pulley().is_some() && speed[best] > 0.0)
+        {
+            s.mode = BrakeMode::driven_by(best);
+            s.omega = speed[best];
+            if self.evaluate_core(s, motion).clutch_torque < 0.0 {
+                s.mode = BrakeMode::Free;
+            }
+        } else if s.mode.driving_pulley().is_some() {
+            // the driving pulley stopped or reversed: the shaft coasts (or stays at rest)
+            s.omega = shaft.max(0.0);
+            s.mode = if s.omega > 0.0 {
+                BrakeMode::Free
+            } else {
+                BrakeMode::Stopped
+            };
+        }
+        let changed = s.mode != before;
+        if changed {
+            s.event_count += 1;
+        }
+        changed
+    }
+
     /// Everything about the ergometer in state `s` with the paddler motion `m` (taken at
     /// `s.t`), in the mode `s.mode`.
     pub fn evaluate(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
