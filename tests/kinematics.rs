@@ -243,3 +243,45 @@ fn model_is_a_tree_with_parents_first() {
     assert_eq!(model.bodies.len(), 18);
     let _ = VecQ::zeros();
 }
+
+#[test]
+fn point_and_direction_hessians_match_differences_of_the_jacobian() {
+    use kayak_ergometer::algorithms::jacobian::{direction_hessian, point_hessian};
+    let p = Params::default();
+    let model = Model::new(&p).unwrap();
+    let (mut d0, mut dp, mut dm) = (Data::new(), Data::new(), Data::new());
+    let mut rng = Rng::new(13);
+    let h = 1e-6;
+    let lm = &model.landmarks;
+    let j = lm.hand_joint[0];
+    for _ in 0..20 {
+        let q = rng.pose(&p);
+        forward_placements(&model, &mut d0, &q);
+        let x = point_position(&d0, j, &lm.tip[0]);
+        let u = d0.o_r[j] * lm.shaft_axis;
+        // revolute joints supporting the right hand (q1, q8..q16)
+        let chain = [1, 8, 9, 10, 11, 12, 13, 14, 15, 16];
+        for &k in &chain {
+            let mut qp = q;
+            qp[k] += h;
+            let mut qm = q;
+            qm[k] -= h;
+            forward_placements(&model, &mut dp, &qp);
+            forward_placements(&model, &mut dm, &qm);
+            let (mut jp, mut jm) = ([Vector3::zeros(); NJ], [Vector3::zeros(); NJ]);
+            point_jacobian(&model, &dp, j, &point_position(&dp, j, &lm.tip[0]), &mut jp);
+            point_jacobian(&model, &dm, j, &point_position(&dm, j, &lm.tip[0]), &mut jm);
+            let up = dp.o_r[j] * lm.shaft_axis;
+            let um = dm.o_r[j] * lm.shaft_axis;
+            for &l in &chain {
+                let fd = (jp[l] - jm[l]) / (2.0 * h);
+                let an = point_hessian(&d0, k, l, &x);
+                assert!((fd - an).amax() < 1e-6, "point Hessian ({k},{l})");
+                // ∂/∂q_k of ∂u/∂q_l = a_l × u
+                let fdu = (dp.axis[l].cross(&up) - dm.axis[l].cross(&um)) / (2.0 * h);
+                let anu = direction_hessian(&d0, k, l, &u);
+                assert!((fdu - anu).amax() < 1e-6, "direction Hessian ({k},{l})");
+            }
+        }
+    }
+}
