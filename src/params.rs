@@ -87,6 +87,55 @@ pub struct SegmentLengths {
     pub foot: f64,
 }
 
+impl SegmentLengths {
+    /// Public names (`athlete.length.NAME`) in the order of [`Self::as_array`], which is also
+    /// the order of `model::anthropometry::SEGMENTS`.
+    pub const NAMES: [&'static str; 10] = [
+        "head",
+        "upperTrunk",
+        "middleTrunk",
+        "lowerTrunk",
+        "upperArm",
+        "forearm",
+        "hand",
+        "thigh",
+        "shank",
+        "foot",
+    ];
+
+    /// The ten lengths as an array [m].
+    pub fn as_array(&self) -> [f64; 10] {
+        [
+            self.head,
+            self.upper_trunk,
+            self.middle_trunk,
+            self.lower_trunk,
+            self.upper_arm,
+            self.forearm,
+            self.hand,
+            self.thigh,
+            self.shank,
+            self.foot,
+        ]
+    }
+
+    /// Mutable access to length `i` of [`Self::as_array`] (`i` ≥ 9 gives the foot).
+    pub fn get_mut(&mut self, i: usize) -> &mut f64 {
+        match i {
+            0 => &mut self.head,
+            1 => &mut self.upper_trunk,
+            2 => &mut self.middle_trunk,
+            3 => &mut self.lower_trunk,
+            4 => &mut self.upper_arm,
+            5 => &mut self.forearm,
+            6 => &mut self.hand,
+            7 => &mut self.thigh,
+            8 => &mut self.shank,
+            _ => &mut self.foot,
+        }
+    }
+}
+
 /// Reference geometry of the paddler, paddle, trolley and ropes (DESIGN §3), all *estimated*
 /// unless noted.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -490,20 +539,10 @@ impl Params {
         let a = &self.athlete;
         positive("athlete.mass", a.mass)?;
         positive("athlete.stature", a.stature)?;
-        let l = &a.lengths;
-        for (name, v) in [
-            ("athlete.length.head", l.head),
-            ("athlete.length.upperTrunk", l.upper_trunk),
-            ("athlete.length.middleTrunk", l.middle_trunk),
-            ("athlete.length.lowerTrunk", l.lower_trunk),
-            ("athlete.length.upperArm", l.upper_arm),
-            ("athlete.length.forearm", l.forearm),
-            ("athlete.length.hand", l.hand),
-            ("athlete.length.thigh", l.thigh),
-            ("athlete.length.shank", l.shank),
-            ("athlete.length.foot", l.foot),
-        ] {
-            non_negative(name, v)?;
+        for (i, v) in a.lengths.as_array().into_iter().enumerate() {
+            if !(v.is_finite() && v >= 0.0) {
+                non_negative(&format!("athlete.length.{}", SegmentLengths::NAMES[i]), v)?;
+            }
         }
         let g = &self.geometry;
         positive("geometry.hipHalfWidth", g.hip_half_width)?;

@@ -521,35 +521,11 @@ const LENGTH_NAMES: [(&str, &str); 10] = [
 ];
 
 fn length(p: &Params, i: usize) -> f64 {
-    let l = &p.athlete.lengths;
-    [
-        l.head,
-        l.upper_trunk,
-        l.middle_trunk,
-        l.lower_trunk,
-        l.upper_arm,
-        l.forearm,
-        l.hand,
-        l.thigh,
-        l.shank,
-        l.foot,
-    ][i]
+    p.athlete.lengths.as_array()[i]
 }
 
 fn length_mut(p: &mut Params, i: usize) -> &mut f64 {
-    let l = &mut p.athlete.lengths;
-    match i {
-        0 => &mut l.head,
-        1 => &mut l.upper_trunk,
-        2 => &mut l.middle_trunk,
-        3 => &mut l.lower_trunk,
-        4 => &mut l.upper_arm,
-        5 => &mut l.forearm,
-        6 => &mut l.hand,
-        7 => &mut l.thigh,
-        8 => &mut l.shank,
-        _ => &mut l.foot,
-    }
+    p.athlete.lengths.get_mut(i)
 }
 
 /// Declares a scalar Real parameter stored in the `Params` field path `$f`.

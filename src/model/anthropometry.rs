@@ -133,19 +133,7 @@ impl Anthropometry {
                 }
             })
             .sum();
-        let l = &a.lengths;
-        let overrides = [
-            l.head,
-            l.upper_trunk,
-            l.middle_trunk,
-            l.lower_trunk,
-            l.upper_arm,
-            l.forearm,
-            l.hand,
-            l.thigh,
-            l.shank,
-            l.foot,
-        ];
+        let overrides = a.lengths.as_array();
         let seg = |k: usize| {
             let r = rows[k];
             let length = if overrides[k] > 0.0 {
