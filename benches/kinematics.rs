@@ -10,10 +10,10 @@ use kayak_ergometer::algorithms::Data;
 use kayak_ergometer::ergometer::ErgometerModel;
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::inverse_dynamics::inverse_dynamics;
+use kayak_ergometer::inverse_dynamics::{inverse_dynamics, ContactSolver};
 use kayak_ergometer::model::{Model, NJ};
 use kayak_ergometer::paddler::{motion_of, InterpolatedSource, MotionNode};
-use kayak_ergometer::params::Params;
+use kayak_ergometer::params::{ContactModel, Params};
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::tasks::fourier;
 use nalgebra::Vector3;
@@ -109,17 +109,29 @@ fn main() {
     let mut qdd = k1.qdd;
     qdd[0] = e.trolley_acc;
     let mut data = Data::new();
-    let id = median_us(51, 500, |_| {
-        black_box(inverse_dynamics(
-            &model,
-            &mut data,
-            &q,
-            &k1.qd,
-            &qdd,
-            &e.tip_force,
-            &p.contact,
-        ));
-    });
-    println!("  split: inverse dynamics                 median {id:8.2} µs");
+    let mut solver = ContactSolver::new();
+    for (label, model_kind) in [
+        (
+            "pseudo-inverse, contact.model 0",
+            ContactModel::PseudoInverse,
+        ),
+        ("constrained,    contact.model 1", ContactModel::Constrained),
+    ] {
+        let mut cp = p.contact;
+        cp.model = model_kind;
+        let id = median_us(51, 500, |_| {
+            black_box(inverse_dynamics(
+                &model,
+                &mut data,
+                &q,
+                &k1.qd,
+                &qdd,
+                &e.tip_force,
+                &cp,
+                &mut solver,
+            ));
+        });
+        println!("  split: inverse dynamics ({label}) median {id:8.2} µs");
+    }
     println!("  split: kinematics (one IK node)         median {full:8.2} µs (above)");
 }

@@ -25,7 +25,7 @@ use crate::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::error::SimError;
 use crate::ik::{IkSolver, Kinematics, WarmStart};
 use crate::integrator::HybridIntegrator;
-use crate::inverse_dynamics::{inverse_dynamics, ContactForces};
+use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
 use crate::model::Model;
 use crate::motion::PaddlerMotion;
 use crate::outputs::Outputs;
@@ -197,7 +197,7 @@ pub struct Snapshot {
 }
 
 /// Version of [`Snapshot`].
-pub const SNAPSHOT_VERSION: u32 = 1;
+pub const SNAPSHOT_VERSION: u32 = 2;
 
 /// A running simulation.
 #[derive(Debug, Clone)]
@@ -208,6 +208,8 @@ pub struct Simulation {
     ik: IkSolver,
     integrator: HybridIntegrator,
     data: Data,
+    /// Workspace of the constrained contact model (boxed: it is large, and allocated once).
+    contact: Box<ContactSolver>,
     start_time: f64,
     initial_inputs: TaskInputs,
     state: ErgoState,
@@ -344,6 +346,7 @@ impl Simulation {
             ik,
             integrator: HybridIntegrator::new(),
             data: Data::new(),
+            contact: Box::default(),
             start_time: t0,
             initial_inputs,
             state: ErgoState::default(),
@@ -584,9 +587,13 @@ impl Simulation {
             &qdd,
             &e.tip_force,
             &self.params.contact,
+            &mut self.contact,
         );
-        let (_, com, _, _) = center_of_mass(&self.model, &self.data, 1);
+        let (_, com, _, com_acc) = center_of_mass(&self.model, &self.data, 1);
+        // relative to T: T translates along x with q̈26
+        let com_acc_t = com_acc - nalgebra::Vector3::new(qdd[0], 0.0, 0.0);
         self.fill_outputs(&k, &motion, &e, &c, &q, &qd, &qdd, com);
+        self.outputs.athlete_com_acceleration = com_acc_t.into();
         let o = &self.outputs;
         let all_finite = [
             o.trolley_position,
@@ -664,6 +671,9 @@ impl Simulation {
             o.tip_position[side] = tip.into();
         }
         o.seat_force = c.seat.into();
+        o.seat_moment = [c.seat_moment.x, c.seat_moment.z];
+        o.contact_violation = c.violation;
+        o.ik_conditioning = k.reduced_hessian_min;
         o.athlete_com = com.into();
         o.points = landmark_points(&self.model, &self.data);
         for j in 0..N_PADDLER {

@@ -1,0 +1,184 @@
+//! Inverse dynamics (DESIGN §8, the paper's section 6): contact forces and joint torques.
+//!
+//! 1. RNEA over the tree with the rope forces on the tips gives F₁, the spatial force the
+//!    trolley must transmit to the paddler-and-paddle subtree: the six root equations.
+//! 2. The setting forces λ_b at the seat point S and the two ankle joint centres satisfy
+//!    C λ_b = F₁ (moments about the W origin, then forces). Two distributions
+//!    (`contact.model`):
+//!    - **0, the paper's weighted pseudo-inverse** (eq. 19): λ_b = (f_S, f_R, f_L) (9
+//!      unknowns), C = [[S]× [A_R]× [A_L]×; 1 1 1] (6 × 9), the solution of least λ_bᵀ W λ_b,
+//!      λ_b = W⁻¹ Cᵀ (C W⁻¹ Cᵀ)⁻¹ F₁, W diagonal, penalising the seat's fore-aft and lateral
+//!      components;
+//!    - **1, the constrained distribution** ([`contact`]): λ_b = (f_S, M_Sx, f_R, f_L)
+//!      (10 unknowns: the seat also carries a roll moment, and its yaw friction torque
+//!      −μ r F_Sz tanh(q̇1/ω_s) opposes the pelvis rotation), the same six equations exactly,
+//!      least λ_bᵀ W λ_b subject to a unilateral seat, friction pyramids at the seat and the
+//!      feet, the strap limit on foot pull and the seat's roll capacity, solved exactly by a
+//!      dual active-set method ([`qp`]); the least-violation solution when they cannot all
+//!      hold.
+//! 3. A second RNEA with every external force (ropes, seat, feet) gives τ for q2..q22; the
+//!    upper loop is cut at the paddle middle (no force between the half-paddles).
+//!
+//! Checks: with the contacts included F₁ = 0, and the trolley's Newton equation
+//! m_T q̈26 = λ1 + F_f − (f_S + f_R + f_L)_x holds from the outputs alone (the seat moments
+//! have no x-force).
+
+pub mod contact;
+pub mod qp;
+
+use nalgebra::{SMatrix, SVector, Vector3};
+
+use crate::algorithms::kinematics::{forward_kinematics, point_position};
+use crate::algorithms::rnea::rnea_from_kinematics;
+use crate::algorithms::{Data, VecQ};
+use crate::model::{Model, NJ};
+use crate::outputs::N_TORQUES;
+use crate::params::{ContactModel, ContactParams};
+use crate::spatial::Force;
+
+pub use contact::ContactSolver;
+
+/// Results of the inverse dynamics at one instant (forces on the paddler, in W).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactForces {
+    /// Seat force on the pelvis at S [N].
+    pub seat: Vector3<f64>,
+    /// Seat moment on the pelvis (roll x, 0, yaw z) [N·m]; zero in the pseudo-inverse model.
+    pub seat_moment: Vector3<f64>,
+    /// Footrest force on each foot at the ankle joint centre [N], `[right, left]`.
+    pub foot: [Vector3<f64>; 2],
+    /// Seat point S in W [m].
+    pub seat_point: Vector3<f64>,
+    /// Ankle joint centres in W [m].
+    pub ankle_point: [Vector3<f64>; 2],
+    /// Joint torques of q2..q22 [N·m].
+    pub torque: [f64; N_TORQUES],
+    /// Residual of the six root equations after the contacts: |F₁| (N and N·m).
+    pub root_residual: f64,
+    /// Generalized force left on q1 (must vanish: the contacts balance the pelvis) [N·m].
+    pub pelvis_torque: f64,
+    /// Largest violation of the constrained model's contact constraints by the returned
+    /// distribution (0 when every constraint holds; with the pseudo-inverse, which ignores
+    /// them, how far it is from admissible) [N].
+    pub violation: f64,
+}
+
+/// Contact forces and joint torques for the full state q, q̇, q̈ (q26 included) and the rope
+/// forces on the tips (W), with the distribution `params.model`; `solver` is the constrained
+/// model's preallocated workspace.
+#[allow(clippy::too_many_arguments)]
+pub fn inverse_dynamics(
+    model: &Model,
+    data: &mut Data,
+    q: &VecQ,
+    qd: &VecQ,
+    qdd: &VecQ,
+    tip_force: &[Vector3<f64>; 2],
+    params: &ContactParams,
+    solver: &mut ContactSolver,
+) -> ContactForces {
+    let lm = &model.landmarks;
+    forward_kinematics(model, data, q, qd, qdd);
+    let mut fext = [Force::zero(); NJ];
+    for s in 0..2 {
+        let j = lm.hand_joint[s];
+        let tip = point_position(data, j, &lm.tip[s]);
+        fext[j] = fext[j].add(&Force::at_point(&tip_force[s], &tip));
+    }
+    rnea_from_kinematics(model, data, qd, &fext);
+    let root = data.f[1];
+    let rhs = SVector::<f64, 6>::new(root.n.x, root.n.y, root.n.z, root.f.x, root.f.y, root.f.z);
+
+    let seat_point = point_position(data, 1, &lm.seat);
+    let ankle_point = [
+        point_position(data, lm.shank_joint[0], &lm.ankle[0]),
+        point_position(data, lm.shank_joint[1], &lm.ankle[1]),
+    ];
+    let (seat, seat_moment, foot, violation) = match params.model {
+        ContactModel::PseudoInverse => {
+            let (seat, foot) = pseudo_inverse(&rhs, &seat_point, &ankle_point, params);
+            let v =
+                solver.violation_of(&seat, 0.0, &foot, &seat_point, &ankle_point, params, qd[1]);
+            (seat, Vector3::zeros(), foot, v)
+        }
+        ContactModel::Constrained => {
+            let d = solver.solve(
+                &rhs,
+                &seat_point,
+                &ankle_point,
+                params,
+                qd[1],
+                model.paddler_mass,
+            );
+            (d.seat, d.seat_moment, d.foot, d.violation)
+        }
+    };
+    if params.model == ContactModel::Constrained {
+        fext[1] = fext[1].add(&Force {
+            n: seat_moment,
+            f: Vector3::zeros(),
+        });
+    }
+    fext[1] = fext[1].add(&Force::at_point(&seat, &seat_point));
+    for s in 0..2 {
+        let j = lm.shank_joint[s];
+        fext[j] = fext[j].add(&Force::at_point(&foot[s], &ankle_point[s]));
+    }
+    rnea_from_kinematics(model, data, qd, &fext);
+    let r = data.f[1];
+    let mut torque = [0.0; N_TORQUES];
+    for (k, t) in torque.iter_mut().enumerate() {
+        *t = data.tau[k + 2];
+    }
+    ContactForces {
+        seat,
+        seat_moment,
+        foot,
+        seat_point,
+        ankle_point,
+        torque,
+        root_residual: r.n.amax().max(r.f.amax()),
+        pelvis_torque: data.tau[1],
+        violation,
+    }
+}
+
+/// The paper's weighted pseudo-inverse (eq. 19): the seat force and the two foot forces of
+/// least λ_bᵀ W λ_b that meet the six root equations C λ_b = F₁ exactly.
+fn pseudo_inverse(
+    rhs: &SVector<f64, 6>,
+    seat_point: &Vector3<f64>,
+    ankle_point: &[Vector3<f64>; 2],
+    weights: &ContactParams,
+) -> (Vector3<f64>, [Vector3<f64>; 2]) {
+    let points = [*seat_point, ankle_point[0], ankle_point[1]];
+    let mut c = SMatrix::<f64, 6, 9>::zeros();
+    let mut winv = SVector::<f64, 9>::zeros();
+    for (b, p) in points.iter().enumerate() {
+        for k in 0..3 {
+            let e = Vector3::ith(k, 1.0);
+            let m = p.cross(&e);
+            let col = 3 * b + k;
+            for r in 0..3 {
+                c[(r, col)] = m[r];
+                c[(3 + r, col)] = e[r];
+            }
+            winv[col] = 1.0
+                / if b == 0 {
+                    weights.seat[k]
+                } else {
+                    weights.foot[k]
+                };
+        }
+    }
+    let cw = c * SMatrix::<f64, 9, 9>::from_diagonal(&winv);
+    let a = cw * c.transpose();
+    let y = a.lu().solve(rhs).unwrap_or_else(SVector::zeros);
+    let lam = cw.transpose() * y;
+    let seat = Vector3::new(lam[0], lam[1], lam[2]);
+    let foot = [
+        Vector3::new(lam[3], lam[4], lam[5]),
+        Vector3::new(lam[6], lam[7], lam[8]),
+    ];
+    (seat, foot)
+}

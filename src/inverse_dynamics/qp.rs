@@ -1,0 +1,467 @@
+//! A small dense quadratic program with a diagonal Hessian, solved exactly by the dual
+//! active-set method of Goldfarb & Idnani (1983), without allocation.
+//!
+//! Problem (P), n unknowns x, m_e equalities, m_i inequalities:
+//!   min ½ xᵀ G x + cᵀ x,   G = diag(g) ≻ 0,
+//!   a_kᵀ x = b_k (k < m_e),   a_kᵀ x ≤ b_k (m_e ≤ k < m_e + m_i).
+//!
+//! The dual method starts from the equality-constrained minimum (dual feasible: the free
+//! multipliers of the equalities) and adds one violated inequality p at a time, keeping
+//! stationarity G x + c + N μ = 0 over the active normals N. Along the added multiplier
+//! μ_p = t the primal and dual directions are
+//!   z = H a_p,   r = M⁻¹ Nᵀ G⁻¹ a_p,   M = Nᵀ G⁻¹ N,   H = G⁻¹ − G⁻¹ N M⁻¹ Nᵀ G⁻¹,
+//! x(t) = x − t z, μ_A(t) = μ_A − t r. The full step t₂ = v_p / (a_pᵀ z) (v_p = a_pᵀx − b_p the
+//! violation) makes p active; the partial step t₁ = min_{r_j > 0} μ_j / r_j drops the active
+//! inequality whose multiplier reaches zero first. When neither exists (z = 0 and no r_j > 0)
+//! the problem is infeasible. M is refactorised (Cholesky) after every change of the active
+//! set: n is at most a few dozen.
+//!
+//! **Least violation** (`solve_least_violation`): when (P) is infeasible the inequalities are
+//! made elastic, a_kᵀx − s_k ≤ b_k, s_k ≥ 0, and
+//!   min ½ xᵀGx + cᵀx + Σ (ρ s_k + ½ ε s_k²)
+//! is solved by the same method (always feasible: x from the equalities, s large). For ρ above
+//! the largest multiplier of a feasible problem the penalty is exact; otherwise the solution
+//! minimises the weighted ℓ₁ violation Σ s_k first and the objective second. The violation
+//! reported is max_k s_k.
+
+/// Capacity in unknowns (the elastic problem of the contact model has 11 + 19).
+pub const N_MAX: usize = 32;
+/// Capacity in constraints (6 + 2 × 19 in the elastic contact problem).
+pub const M_MAX: usize = 48;
+
+/// Outcome of a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QpStatus {
+    /// Optimal: every constraint holds.
+    Optimal,
+    /// No point satisfies every constraint.
+    Infeasible,
+    /// The equalities are linearly dependent or the iteration limit was reached.
+    Failed,
+}
+
+/// Problem data, solution and workspace (fixed capacity, no heap).
+#[derive(Debug, Clone)]
+pub struct DiagQp {
+    /// Number of unknowns.
+    pub n: usize,
+    /// Number of equalities (the first rows of `a`).
+    pub me: usize,
+    /// Number of inequalities (the rows after the equalities).
+    pub mi: usize,
+    /// Diagonal of G (> 0).
+    pub g: [f64; N_MAX],
+    /// Linear term c.
+    pub c: [f64; N_MAX],
+    /// Constraint rows a_k.
+    pub a: [[f64; N_MAX]; M_MAX],
+    /// Right-hand sides b_k.
+    pub b: [f64; M_MAX],
+    /// Solution.
+    pub x: [f64; N_MAX],
+    /// Multipliers of every constraint at the solution (0 for inactive inequalities; ≥ 0 for
+    /// the active ones; free sign for the equalities).
+    pub multiplier: [f64; M_MAX],
+    /// Iterations (active-set changes) of the last solve.
+    pub iterations: usize,
+    // ---- workspace
+    active: [usize; N_MAX],
+    mu: [f64; N_MAX],
+    q: usize,
+    chol: [[f64; N_MAX]; N_MAX],
+    tmp: [f64; N_MAX],
+    w: [f64; N_MAX],
+    z: [f64; N_MAX],
+    r: [f64; N_MAX],
+}
+
+impl Default for DiagQp {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Relative tolerance of the feasibility test and of the rank test on z.
+const EPS: f64 = 1e-12;
+/// Largest number of active-set changes per solve.
+const MAX_ITERATIONS: usize = 200;
+
+impl DiagQp {
+    /// An empty problem.
+    pub fn new() -> Self {
+        Self {
+            n: 0,
+            me: 0,
+            mi: 0,
+            g: [1.0; N_MAX],
+            c: [0.0; N_MAX],
+            a: [[0.0; N_MAX]; M_MAX],
+            b: [0.0; M_MAX],
+            x: [0.0; N_MAX],
+            multiplier: [0.0; M_MAX],
+            iterations: 0,
+            active: [0; N_MAX],
+            mu: [0.0; N_MAX],
+            q: 0,
+            chol: [[0.0; N_MAX]; N_MAX],
+            tmp: [0.0; N_MAX],
+            w: [0.0; N_MAX],
+            z: [0.0; N_MAX],
+            r: [0.0; N_MAX],
+        }
+    }
+
+    /// Sets the sizes and clears the data (g = 1, c = 0, a = 0, b = 0).
+    pub fn reset(&mut self, n: usize, me: usize, mi: usize) {
+        assert!(
+            n <= N_MAX && me + mi <= M_MAX && me <= n,
+            "QP capacity exceeded"
+        );
+        self.n = n;
+        self.me = me;
+        self.mi = mi;
+        for k in 0..N_MAX {
+            self.g[k] = 1.0;
+            self.c[k] = 0.0;
+            self.x[k] = 0.0;
+        }
+        for row in self.a.iter_mut() {
+            *row = [0.0; N_MAX];
+        }
+        self.b = [0.0; M_MAX];
+        self.multiplier = [0.0; M_MAX];
+    }
+
+    /// a_kᵀ x − b_k for constraint k at `x`.
+    pub fn residual(&self, k: usize, x: &[f64; N_MAX]) -> f64 {
+        let row = &self.a[k];
+        let mut s = -self.b[k];
+        for j in 0..self.n {
+            s += row[j] * x[j];
+        }
+        s
+    }
+
+    /// Objective ½ xᵀGx + cᵀx at `x`.
+    pub fn objective(&self, x: &[f64; N_MAX]) -> f64 {
+        (0..self.n)
+            .map(|j| 0.5 * self.g[j] * x[j] * x[j] + self.c[j] * x[j])
+            .sum()
+    }
+
+    /// Scale of the problem for the relative tolerances: the largest |b_k|, |a_k|·|x| and |c|/g.
+    fn scale(&self) -> f64 {
+        let mut s = 1.0f64;
+        for k in 0..self.me + self.mi {
+            s = s.max(self.b[k].abs());
+        }
+        for j in 0..self.n {
+            s = s.max((self.c[j] / self.g[j]).abs());
+        }
+        s
+    }
+
+    /// Solves (P). On `Optimal` the solution is in `x` and the multipliers in `multiplier`;
+    /// on `Infeasible` `x` holds the last dual iterate (it satisfies the equalities).
+    pub fn solve(&mut self) -> QpStatus {
+        let n = self.n;
+        self.iterations = 0;
+        self.multiplier = [0.0; M_MAX];
+        // unconstrained minimum, then every equality active at once
+        for j in 0..n {
+            self.x[j] = -self.c[j] / self.g[j];
+        }
+        self.q = 0;
+        for k in 0..self.me {
+            self.active[self.q] = k;
+            self.q += 1;
+        }
+        if !self.factorize() {
+            return QpStatus::Failed;
+        }
+        if self.me > 0 {
+            // x = x0 − G⁻¹ N M⁻¹ (Nᵀ x0 − b): the minimum on the equalities
+            for i in 0..self.q {
+                let k = self.active[i];
+                self.tmp[i] = self.residual(k, &self.x);
+            }
+            self.chol_solve_tmp();
+            for i in 0..self.q {
+                self.mu[i] = self.tmp[i];
+            }
+            for j in 0..n {
+                let mut s = 0.0;
+                for i in 0..self.q {
+                    s += self.a[self.active[i]][j] * self.mu[i];
+                }
+                self.x[j] -= s / self.g[j];
+            }
+        }
+        let tol = EPS * self.scale();
+        loop {
+            // most violated inequality (scaled by its row norm)
+            let mut p = usize::MAX;
+            let mut worst = 0.0;
+            for k in self.me..self.me + self.mi {
+                if self.is_active(k) {
+                    continue;
+                }
+                let v = self.residual(k, &self.x);
+                let norm = row_norm(&self.a[k], n).max(1e-300);
+                if v > tol * norm && v / norm > worst {
+                    worst = v / norm;
+                    p = k;
+                }
+            }
+            if p == usize::MAX {
+                self.store_multipliers();
+                return QpStatus::Optimal;
+            }
+            match self.add_constraint(p) {
+                Ok(()) => {}
+                Err(status) => {
+                    self.store_multipliers();
+                    return status;
+                }
+            }
+        }
+    }
+
+    fn is_active(&self, k: usize) -> bool {
+        self.active[..self.q].contains(&k)
+    }
+
+    /// Steps 2(a)–(c) of Goldfarb–Idnani for the violated constraint `p`.
+    fn add_constraint(&mut self, p: usize) -> Result<(), QpStatus> {
+        let n = self.n;
+        let mut mu_p = 0.0;
+        loop {
+            self.iterations += 1;
+            if self.iterations > MAX_ITERATIONS {
+                return Err(QpStatus::Failed);
+            }
+            // w = G⁻¹ a_p, r = M⁻¹ Nᵀ w, z = w − G⁻¹ N r
+            for j in 0..n {
+                self.w[j] = self.a[p][j] / self.g[j];
+            }
+            for i in 0..self.q {
+                let k = self.active[i];
+                let mut s = 0.0;
+                for j in 0..n {
+                    s += self.a[k][j] * self.w[j];
+                }
+                self.tmp[i] = s;
+            }
+            self.chol_solve_tmp();
+            for i in 0..self.q {
+                self.r[i] = self.tmp[i];
+            }
+            for j in 0..n {
+                let mut s = 0.0;
+                for i in 0..self.q {
+                    s += self.a[self.active[i]][j] * self.r[i];
+                }
+                self.z[j] = self.w[j] - s / self.g[j];
+            }
+            let az: f64 = (0..n).map(|j| self.a[p][j] * self.z[j]).sum();
+            let aw: f64 = (0..n).map(|j| self.a[p][j] * self.w[j]).sum();
+            let v_p = self.residual(p, &self.x);
+            // partial step: the first active inequality whose multiplier reaches zero
+            let mut t1 = f64::INFINITY;
+            let mut drop = usize::MAX;
+            for i in 0..self.q {
+                if self.active[i] < self.me || self.r[i] <= 0.0 {
+                    continue;
+                }
+                let t = self.mu[i] / self.r[i];
+                if t < t1 {
+                    t1 = t;
+                    drop = i;
+                }
+            }
+            // full step (a_p independent of the active normals)
+            let t2 = if az > EPS * aw.max(1e-300) {
+                v_p.max(0.0) / az
+            } else {
+                f64::INFINITY
+            };
+            let t = t1.min(t2);
+            if !t.is_finite() {
+                return Err(QpStatus::Infeasible);
+            }
+            if t2.is_finite() {
+                for j in 0..n {
+                    self.x[j] -= t * self.z[j];
+                }
+            }
+            for i in 0..self.q {
+                self.mu[i] -= t * self.r[i];
+            }
+            mu_p += t;
+            if t2 <= t1 {
+                // p becomes active
+                self.active[self.q] = p;
+                self.mu[self.q] = mu_p;
+                self.q += 1;
+                if !self.factorize() {
+                    return Err(QpStatus::Failed);
+                }
+                return Ok(());
+            }
+            // drop the blocking constraint and try p again
+            self.mu[drop] = 0.0;
+            for i in drop..self.q - 1 {
+                self.active[i] = self.active[i + 1];
+                self.mu[i] = self.mu[i + 1];
+            }
+            self.q -= 1;
+            if !self.factorize() {
+                return Err(QpStatus::Failed);
+            }
+        }
+    }
+
+    /// Cholesky factor of M = Nᵀ G⁻¹ N over the active set (lower triangle in `chol`).
+    fn factorize(&mut self) -> bool {
+        let (n, q) = (self.n, self.q);
+        for i in 0..q {
+            for l in 0..=i {
+                let (ki, kl) = (self.active[i], self.active[l]);
+                let mut s = 0.0;
+                for j in 0..n {
+                    s += self.a[ki][j] * self.a[kl][j] / self.g[j];
+                }
+                self.chol[i][l] = s;
+            }
+        }
+        for i in 0..q {
+            for l in 0..=i {
+                let mut s = self.chol[i][l];
+                for k in 0..l {
+                    s -= self.chol[i][k] * self.chol[l][k];
+                }
+                if i == l {
+                    if s <= EPS * self.chol[i][i].abs().max(1e-300) || !s.is_finite() {
+                        return false;
+                    }
+                    self.chol[i][i] = s.sqrt();
+                } else {
+                    self.chol[i][l] = s / self.chol[l][l];
+                }
+            }
+        }
+        true
+    }
+
+    /// tmp ← M⁻¹ tmp with the Cholesky factor.
+    fn chol_solve_tmp(&mut self) {
+        let q = self.q;
+        for i in 0..q {
+            let mut s = self.tmp[i];
+            for k in 0..i {
+                s -= self.chol[i][k] * self.tmp[k];
+            }
+            self.tmp[i] = s / self.chol[i][i];
+        }
+        for i in (0..q).rev() {
+            let mut s = self.tmp[i];
+            for k in i + 1..q {
+                s -= self.chol[k][i] * self.tmp[k];
+            }
+            self.tmp[i] = s / self.chol[i][i];
+        }
+    }
+
+    fn store_multipliers(&mut self) {
+        self.multiplier = [0.0; M_MAX];
+        for i in 0..self.q {
+            self.multiplier[self.active[i]] = self.mu[i];
+        }
+    }
+
+    /// Builds in `elastic` the least-violation problem of `self` (module header) with penalty
+    /// ρ per unit of violation and curvature ε: unknowns (x, s), the same equalities, the
+    /// inequalities a_kᵀx − s_k ≤ b_k and −s_k ≤ 0.
+    pub fn make_elastic(&self, elastic: &mut DiagQp, rho: f64, eps: f64) {
+        let (n, me, mi) = (self.n, self.me, self.mi);
+        elastic.reset(n + mi, me, 2 * mi);
+        for j in 0..n {
+            elastic.g[j] = self.g[j];
+            elastic.c[j] = self.c[j];
+        }
+        for k in 0..mi {
+            elastic.g[n + k] = eps;
+            elastic.c[n + k] = rho;
+        }
+        for k in 0..me + mi {
+            elastic.a[k][..n].copy_from_slice(&self.a[k][..n]);
+            elastic.b[k] = self.b[k];
+        }
+        for k in 0..mi {
+            elastic.a[me + k][n + k] = -1.0;
+            elastic.a[me + mi + k][n + k] = -1.0;
+        }
+    }
+}
+
+fn row_norm(row: &[f64; N_MAX], n: usize) -> f64 {
+    row[..n].iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// A QP that never fails: the exact solution when feasible, otherwise the least-violation
+/// solution of the elastic problem (module header).
+#[derive(Debug, Clone, Default)]
+pub struct RobustQp {
+    /// The problem (fill it, then call `solve`); on return `x` holds the answer.
+    pub qp: DiagQp,
+    /// Workspace of the elastic problem.
+    pub elastic: DiagQp,
+    /// Largest constraint violation of the answer (0 when feasible), in the units of the
+    /// constraint rows.
+    pub violation: f64,
+    /// Status of the primary solve.
+    pub status: Option<QpStatus>,
+}
+
+impl RobustQp {
+    /// Solves `self.qp`; when it is infeasible (or fails), solves the elastic problem with
+    /// penalty `rho` and curvature `eps` and copies its x into `self.qp.x`. Returns whether the
+    /// primary problem was feasible. The multipliers in `self.qp.multiplier` are those of the
+    /// primary problem only when it was feasible.
+    pub fn solve(&mut self, rho: f64, eps: f64) -> bool {
+        let st = self.qp.solve();
+        self.status = Some(st);
+        if st == QpStatus::Optimal {
+            self.violation = 0.0;
+            return true;
+        }
+        self.qp.make_elastic(&mut self.elastic, rho, eps);
+        let st2 = self.elastic.solve();
+        let n = self.qp.n;
+        if st2 == QpStatus::Optimal {
+            self.qp.x[..n].copy_from_slice(&self.elastic.x[..n]);
+        } else {
+            // last resort: the equality-constrained minimum (finite by construction)
+            self.qp.me_only_solution();
+        }
+        let mut v = 0.0f64;
+        for k in self.qp.me..self.qp.me + self.qp.mi {
+            v = v.max(self.qp.residual(k, &self.qp.x));
+        }
+        self.violation = v;
+        false
+    }
+}
+
+impl DiagQp {
+    /// x ← the minimum on the equalities alone (used when every other solve failed).
+    fn me_only_solution(&mut self) {
+        let mi = self.mi;
+        self.mi = 0;
+        let _ = self.solve();
+        self.mi = mi;
+        if !self.x[..self.n].iter().all(|v| v.is_finite()) {
+            self.x = [0.0; N_MAX];
+        }
+    }
+}
