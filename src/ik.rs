@@ -11,7 +11,11 @@
 //! equations f(u, t) = 0: paddle middle of each half-paddle at P (3 + 3), shaft axis x_s of
 //! each half-paddle along ∓d, written x_s·u1 = x_s·u2 = 0 with (d, u1, u2) the orthonormal
 //! paddle frame (2 + 2), and q1 − q1ᵈ(t) = q10 − q10ᵈ(t) = 0 (2). The secondary task of eq. 3 is
-//! the criterion H(q) = Σᵢ ((qᵢ − q̄ᵢ)/Δqᵢ)² over the 14 free joints (q̄ mid-range, Δq range).
+//! the criterion over the 14 free joints (q̄ mid-range, Δq range)
+//!   H(q) = Σᵢ wᵢ ((qᵢ − q̄ᵢ)/Δqᵢ)² + κ Σᵢ ((qᵢ − q̄ᵢ)/hᵢ)⁸,
+//! hᵢ = Δqᵢ/2 the half-range: the paper's (Fournier's) criterion for wᵢ = 1, κ = 0; the
+//! weights `ik.weight.*` stiffen chosen directions, the range barrier `ik.term.rangeBarrier`
+//! (κ) pushes joints back from their limits (κ per joint at a limit, κ/256 half-way).
 //! The solution q(t) is the stationary point of H on the task manifold: the KKT conditions
 //!   G(u, λ, t) = [∇H + Jᵀλ; f] = 0,
 //! solved by Newton's method on G with the exact Hessian W = ∇²H + Σₖ λₖ ∇²fₖ (analytic second
@@ -42,7 +46,7 @@ use crate::algorithms::kinematics::{
 use crate::algorithms::{Data, VecQ};
 use crate::error::SimError;
 use crate::model::{Model, NQ};
-use crate::params::IkParams;
+use crate::params::{IkParams, IK_WEIGHT_JOINTS};
 use crate::tasks::Tasks;
 
 /// Number of upper-body coordinates.
@@ -159,7 +163,10 @@ pub struct IkSolver {
     pub data: Data,
     scratch: Data,
     warm: WarmStart,
+    /// Coefficient of the quadratic criterion term of each coordinate, w_i / Δq_i².
     weight: [f64; NQ],
+    /// Coefficient of the range-barrier term of each coordinate, κ / (Δq_i/2)⁸.
+    barrier: [f64; NQ],
     mid: [f64; NQ],
     half_paddle: f64,
 }
@@ -175,13 +182,18 @@ impl IkSolver {
     pub fn new(model: &Model, params: &IkParams, paddle_length: f64) -> Self {
         let _ = model;
         let mut weight = [0.0; NQ];
+        let mut barrier = [0.0; NQ];
         let mut mid = [0.0; NQ];
         for k in 1..NQ {
             let r = params.ranges[k - 1];
             mid[k] = 0.5 * (r.min + r.max);
-            // q1 and q10 are fixed by their tasks: no criterion term
-            if k != 1 && k != 10 {
-                weight[k] = 1.0 / (r.max - r.min).powi(2);
+        }
+        // q1 and q10 are fixed by their tasks: no criterion term
+        for (i, &k) in IK_WEIGHT_JOINTS.iter().enumerate() {
+            let r = params.ranges[k - 1];
+            weight[k] = params.weights[i] / (r.max - r.min).powi(2);
+            if params.range_barrier > 0.0 {
+                barrier[k] = params.range_barrier / (0.5 * (r.max - r.min)).powi(8);
             }
         }
         Self {
@@ -190,6 +202,7 @@ impl IkSolver {
             scratch: Data::new(),
             warm: WarmStart::default(),
             weight,
+            barrier,
             mid,
             half_paddle: 0.5 * paddle_length,
         }
@@ -212,9 +225,26 @@ impl IkSolver {
 
     /// Criterion H(q) over the free joints.
     pub fn criterion(&self, q: &VecQ) -> f64 {
-        (1..NQ)
-            .map(|k| self.weight[k] * (q[k] - self.mid[k]).powi(2))
-            .sum()
+        (1..NQ).map(|k| self.term(k, q[k]).0).sum()
+    }
+
+    /// Value, first and second derivative of coordinate k's criterion terms at q_k:
+    /// w_k u²/Δq_k² + κ (u/(Δq_k/2))⁸, u = q_k − q̄_k.
+    #[inline]
+    fn term(&self, k: usize, qk: f64) -> (f64, f64, f64) {
+        let u = qk - self.mid[k];
+        let w = self.weight[k];
+        let (mut h, mut g, mut hh) = (w * (u * u), 2.0 * w * u, 2.0 * w);
+        let b = self.barrier[k];
+        if b != 0.0 {
+            // κ (u/h)⁸, h = Δq/2 the half-range: κ at a limit, κ/256 half-way
+            let u2 = u * u;
+            let u6 = u2 * u2 * u2;
+            h += b * u6 * u2;
+            g += 8.0 * b * u6 * u;
+            hh += 56.0 * b * u6;
+        }
+        (h, g, hh)
     }
 
     /// Solves the kinematics for `tasks`, warm-started from the previous solution when there
@@ -404,7 +434,7 @@ impl IkSolver {
             None => {
                 let mut w = MatUU::zeros();
                 for (c, &k) in UPPER.iter().enumerate() {
-                    w[(c, c)] = 2.0 * self.weight[k] + 1e-9;
+                    w[(c, c)] = self.term(k, q[k]).2 + 1e-9;
                 }
                 Kkt::Full(kkt_matrix(&w, &ev.j, mu).lu())
             }
@@ -618,8 +648,9 @@ impl IkSolver {
         j[(11, 3)] = 1.0;
         let mut g = VecU::zeros();
         for (c, &k) in UPPER.iter().enumerate() {
-            g[c] = 2.0 * self.weight[k] * (q[k] - self.mid[k]);
-            w[(c, c)] += 2.0 * self.weight[k];
+            let (_, gk, hk) = self.term(k, q[k]);
+            g[c] = gk;
+            w[(c, c)] += hk;
         }
         UpperEval { f, j, jt, ft, g, w }
     }

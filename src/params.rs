@@ -229,7 +229,21 @@ pub struct IkParams {
     pub jump_threshold: f64,
     /// Joint ranges of q1..q22 (DESIGN §6 defaults).
     pub ranges: [JointRange; N_PADDLER],
+    /// Weights w_i of the criterion H = Σ w_i ((q_i − q̄_i)/Δq_i)² for the 14 free upper-body
+    /// joints, in `IK_WEIGHT_JOINTS` order (`ik.weight.NAME`; all 1: the paper's criterion) [-].
+    pub weights: [f64; N_IK_WEIGHTS],
+    /// Weight κ of the range barrier κ Σ ((q_i − q̄_i)/(Δq_i/2))⁸ over the same joints
+    /// (`ik.term.rangeBarrier`; 0: off, the paper's criterion) [-].
+    pub range_barrier: f64,
 }
+
+/// Number of criterion weights (the free upper-body joints q8, q9, q11–q22).
+pub const N_IK_WEIGHTS: usize = 14;
+
+/// Paddler coordinates (1-based q index) of the criterion weights, in `IkParams::weights`
+/// order: q8, q9, q11..q22.
+pub const IK_WEIGHT_JOINTS: [usize; N_IK_WEIGHTS] =
+    [8, 9, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
 
 /// Ergometer parameters (DESIGN §7).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -302,13 +316,61 @@ pub struct SolverParams {
     pub kinematics_step: f64,
 }
 
-/// Contact-force weights of the weighted pseudo-inverse, eq. 19 (DESIGN §8).
+/// Contact model selector (`contact.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ContactModel {
+    /// 0: the paper's weighted pseudo-inverse (eq. 19): seat force and two foot forces.
+    PseudoInverse,
+    /// 1: the constrained distribution: seat force with roll and yaw moments, two foot forces,
+    /// unilateral seat, friction pyramids, strap limit, seat moment capacities.
+    Constrained,
+}
+
+impl ContactModel {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            ContactModel::PseudoInverse => 0,
+            ContactModel::Constrained => 1,
+        }
+    }
+    /// The model of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(ContactModel::PseudoInverse),
+            1 => Some(ContactModel::Constrained),
+            _ => None,
+        }
+    }
+}
+
+/// Contact-force distribution (DESIGN §8): the weights of eq. 19 and the constrained model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ContactParams {
-    /// Weights of the seat force components x, y, z [-].
+    /// Which distribution (`contact.model`).
+    pub model: ContactModel,
+    /// Weights of the seat force components x, y, z [1/N²] (relative).
     pub seat: [f64; 3],
-    /// Weights of each foot force's components x, y, z [-].
+    /// Weights of each foot force's components x, y, z [1/N²] (relative).
     pub foot: [f64; 3],
+    /// Weight of the seat's roll (x) moment, constrained model only [1/(N·m)²].
+    pub seat_roll_weight: f64,
+    /// Friction coefficient seat–buttocks μ_seat [-].
+    pub mu_seat: f64,
+    /// Friction coefficient footrest–foot μ_foot [-].
+    pub mu_foot: f64,
+    /// Largest pull of each foot on its strap, along the footrest normal, F_strap [N].
+    pub strap_force: f64,
+    /// Effective radius of the seat's friction torque r_seat: M_z = −μ_seat r_seat F_z
+    /// tanh(q̇1/ω_s) [m] (0: no yaw moment).
+    pub seat_yaw_radius: f64,
+    /// Regularisation speed ω_s of the seat's yaw friction [rad/s].
+    pub seat_yaw_speed: f64,
+    /// Lateral reach of the seat's centre of pressure: |M_x| ≤ F_z · this [m].
+    pub seat_roll_arm: f64,
+    /// Inclination of the footrest plate from the vertical, its normal on the foot being
+    /// n = (−cos α, 0, sin α) in T [rad].
+    pub footrest_angle: f64,
 }
 
 /// The complete parameter set.
@@ -342,6 +404,16 @@ const fn range_deg(min: f64, max: f64) -> JointRange {
         max: deg(max),
     }
 }
+
+/// Default criterion weights `ik.weight.*` (q8, q9, q11..q22; the model document gives the
+/// reasoning): lateral bending is weighted so that the soft direction of the paper's
+/// criterion stiffens.
+pub const DEFAULT_IK_WEIGHTS: [f64; N_IK_WEIGHTS] = [
+    1.0, 6.0, 1.0, 1.0, 3.0, 1.0, 1.0, 1.0, 1.0, 1.0, 3.0, 1.0, 1.0, 1.0,
+];
+
+/// Default weight of the range barrier `ik.term.rangeBarrier`.
+pub const DEFAULT_RANGE_BARRIER: f64 = 0.2;
 
 /// Default joint ranges of DESIGN §6, q1..q22.
 pub const DEFAULT_RANGES: [JointRange; N_PADDLER] = [
@@ -437,6 +509,8 @@ impl Default for IkParams {
             max_iterations: 60,
             jump_threshold: 0.15,
             ranges: DEFAULT_RANGES,
+            weights: DEFAULT_IK_WEIGHTS,
+            range_barrier: DEFAULT_RANGE_BARRIER,
         }
     }
 }
@@ -492,8 +566,17 @@ impl Default for SolverParams {
 impl Default for ContactParams {
     fn default() -> Self {
         Self {
+            model: ContactModel::Constrained,
             seat: [100.0, 100.0, 1.0],
             foot: [1.0, 1.0, 1.0],
+            seat_roll_weight: 1.0,
+            mu_seat: 0.5,
+            mu_foot: 0.8,
+            strap_force: 300.0,
+            seat_yaw_radius: 0.1,
+            seat_yaw_speed: 0.05,
+            seat_roll_arm: 0.1,
+            footrest_angle: 0.6,
         }
     }
 }
@@ -612,6 +695,13 @@ impl Params {
                 });
             }
         }
+        for (i, &w) in ik.weights.iter().enumerate() {
+            positive(
+                &format!("ik.weight.{}", JOINT_NAMES[IK_WEIGHT_JOINTS[i] - 1]),
+                w,
+            )?;
+        }
+        non_negative("ik.term.rangeBarrier", ik.range_barrier)?;
         let e = &self.ergometer;
         finite("bungee.a1", e.bungee_a1)?;
         finite("bungee.a2", e.bungee_a2)?;
@@ -650,7 +740,35 @@ impl Params {
                 positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;
             }
         }
+        let c = &self.contact;
+        positive("contact.seat.weight.momentX", c.seat_roll_weight)?;
+        non_negative("contact.seat.friction", c.mu_seat)?;
+        non_negative("contact.foot.friction", c.mu_foot)?;
+        non_negative("contact.foot.strapForce", c.strap_force)?;
+        non_negative("contact.seat.yawRadius", c.seat_yaw_radius)?;
+        positive("contact.seat.yawSpeed", c.seat_yaw_speed)?;
+        non_negative("contact.seat.rollArm", c.seat_roll_arm)?;
+        finite("contact.footrest.angle", c.footrest_angle)?;
+        if c.footrest_angle.abs() >= 0.5 * std::f64::consts::PI {
+            return Err(SimError::InvalidParameter {
+                name: "contact.footrest.angle".into(),
+                reason: format!(
+                    "must lie strictly between -pi/2 and pi/2 rad, got {}",
+                    c.footrest_angle
+                ),
+            });
+        }
         Ok(())
+    }
+
+    /// The paper's configuration: every other parameter as in `self`, the equal-weight
+    /// criterion (every `ik.weight.*` 1, every `ik.term.*` 0) and the weighted pseudo-inverse
+    /// (`contact.model` 0).
+    pub fn paper(mut self) -> Self {
+        self.ik.weights = [1.0; N_IK_WEIGHTS];
+        self.ik.range_barrier = 0.0;
+        self.contact.model = ContactModel::PseudoInverse;
+        self
     }
 
     /// Duration of one paddling cycle (a right and a left stroke) [s].
