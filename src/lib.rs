@@ -30,6 +30,7 @@ pub mod motion;
 pub mod outputs;
 pub mod paddler;
 pub mod params;
+pub mod plausibility;
 pub mod simulation;
 pub mod spatial;
 pub mod tasks;

@@ -73,12 +73,18 @@ pub struct Outputs {
     pub tip_force: [[f64; 3]; 2],
     /// Seat force on the pelvis at the seat point S, W [N].
     pub seat_force: [f64; 3],
+    /// Seat moment on the pelvis, roll (about x) and yaw (about z), W [N·m]; zero with the
+    /// paper's pseudo-inverse (`contact.model` = 0).
+    pub seat_moment: [f64; 2],
     /// Footrest force on each foot at the ankle joint centre, W [N].
     pub foot_force: [[f64; 3]; 2],
     /// Paddle-tip positions, W [m].
     pub tip_position: [[f64; 3]; 2],
     /// Centre of mass of the paddler and paddle, W [m].
     pub athlete_com: [f64; 3],
+    /// Acceleration of that centre of mass relative to the trolley frame T (exact, from q̈)
+    /// [m/s²].
+    pub athlete_com_acceleration: [f64; 3],
     /// Landmarks of `POINT_NAMES`, W [m] (joint centres, grips, paddle middle, trolley
     /// origin), for drawing the paddler.
     pub points: [[f64; 3]; N_POINTS],
@@ -104,6 +110,12 @@ pub struct Outputs {
     pub seat_lift: bool,
     /// Number of inverse-kinematics branch jumps (folds) detected since the start.
     pub ik_jumps: i32,
+    /// Smallest eigenvalue of the criterion's reduced Hessian on the task manifold (→ 0 at a
+    /// fold) [-].
+    pub ik_conditioning: f64,
+    /// Largest violation of the contact constraints (constrained model; 0 when they all
+    /// hold) [N].
+    pub contact_violation: f64,
 }
 
 impl Default for Outputs {
@@ -124,9 +136,11 @@ impl Default for Outputs {
             rope_tension: [0.0; 2],
             tip_force: [[0.0; 3]; 2],
             seat_force: [0.0; 3],
+            seat_moment: [0.0; 2],
             foot_force: [[0.0; 3]; 2],
             tip_position: [[0.0; 3]; 2],
             athlete_com: [0.0; 3],
+            athlete_com_acceleration: [0.0; 3],
             points: [[0.0; 3]; N_POINTS],
             joint_angle: [0.0; N_PADDLER],
             joint_velocity: [0.0; N_PADDLER],
@@ -139,6 +153,8 @@ impl Default for Outputs {
             rope_slack: false,
             seat_lift: false,
             ik_jumps: 0,
+            ik_conditioning: 0.0,
+            contact_violation: 0.0,
         }
     }
 }

@@ -31,7 +31,7 @@ use quick_xml::events::{BytesDecl, BytesText, Event};
 use quick_xml::Writer;
 
 use crate::outputs::{Outputs, POINT_NAMES};
-use crate::params::{Params, TaskSource, JOINT_NAMES, TASK_NAMES};
+use crate::params::{ContactModel, Params, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES};
 use crate::simulation::TaskInputs;
 
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
@@ -925,6 +925,28 @@ fn build_table() -> Vec<Variable> {
             j,
         );
     }
+    for (i, &k) in IK_WEIGHT_JOINTS.iter().enumerate() {
+        let name = JOINT_NAMES[k - 1];
+        b.param_real(
+            &format!("ik.weight.{name}"),
+            None,
+            false,
+            &format!(
+                "Weight w of the {name} term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper's criterion)"
+            ),
+            |p, i| p.ik.weights[i],
+            |p, i, v| p.ik.weights[i] = v,
+            i,
+        );
+    }
+    pf!(
+        b,
+        "ik.term.rangeBarrier",
+        None,
+        false,
+        "Weight kappa of the range barrier term kappa sum ((q - mid-range) / half-range)^8 of the criterion H, over the 14 free upper-body joints (0: off, the paper's criterion)",
+        ik.range_barrier
+    );
     b.group(1400);
     pf!(
         b,
@@ -1162,6 +1184,97 @@ fn build_table() -> Vec<Variable> {
             k,
         );
     }
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "contact.model".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().contact.model.code()),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "Contact-force distribution: 0 the paper's weighted pseudo-inverse (eq. 19), 1 constrained (seat roll and yaw moments, unilateral seat, friction pyramids, foot strap, exact root equations)".into(),
+            access: Access::ParamInteger(
+                |p, _| p.contact.model.code(),
+                |p, _, v| {
+                    p.contact.model = ContactModel::from_code(v)
+                        .ok_or("must be 0 (pseudo-inverse) or 1 (constrained)")?;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
+    pf!(
+        b,
+        "contact.seat.weight.momentX",
+        None,
+        false,
+        "Weight of the seat's roll (x) moment in the constrained distribution (contact.model = 1)",
+        contact.seat_roll_weight
+    );
+    pf!(
+        b,
+        "contact.seat.friction",
+        None,
+        false,
+        "Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| <= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))",
+        contact.mu_seat
+    );
+    pf!(
+        b,
+        "contact.seat.yawRadius",
+        Some("m"),
+        false,
+        "Effective radius r_seat of the seat's yaw friction torque (constrained model; 0: no yaw moment)",
+        contact.seat_yaw_radius
+    );
+    pf!(
+        b,
+        "contact.seat.yawSpeed",
+        Some("rad/s"),
+        false,
+        "Regularisation speed of the seat's yaw friction torque (constrained model)",
+        contact.seat_yaw_speed
+    );
+    pf!(
+        b,
+        "contact.seat.rollArm",
+        Some("m"),
+        false,
+        "Lateral reach d of the seat's centre of pressure: |M_x| <= d F_z (constrained model)",
+        contact.seat_roll_arm
+    );
+    pf!(
+        b,
+        "contact.foot.friction",
+        None,
+        false,
+        "Footrest friction coefficient mu_foot (constrained model)",
+        contact.mu_foot
+    );
+    pf!(
+        b,
+        "contact.foot.strapForce",
+        Some("N"),
+        false,
+        "Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)",
+        contact.strap_force
+    );
+    pf!(
+        b,
+        "contact.footrest.angle",
+        Some("rad"),
+        false,
+        "Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)",
+        contact.footrest_angle
+    );
 
     // --- outputs
     b.group(VR_OUTPUT_BASE);
@@ -1425,6 +1538,43 @@ fn build_table() -> Vec<Variable> {
         None,
         "Number of inverse-kinematics branch jumps (folds) detected since the start",
         Access::OutInteger(|o, _| o.ik_jumps),
+        0,
+    );
+    b.group(5800);
+    for (k, axis) in AXES.iter().enumerate() {
+        b.out_real(
+            &format!("athlete.com.acceleration.{axis}"),
+            "m/s2",
+            &format!("Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, {axis} (exact, from the joint accelerations)"),
+            |o, k| o.athlete_com_acceleration[k],
+            k,
+        );
+    }
+    for (k, axis) in ["X", "Z"].iter().enumerate() {
+        b.out_real(
+            &format!("force.seat.moment{axis}"),
+            "N.m",
+            &format!(
+                "Seat {} moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)",
+                if k == 0 { "roll (about x)" } else { "yaw (about z)" }
+            ),
+            |o, k| o.seat_moment[k],
+            k,
+        );
+    }
+    b.output(
+        "diagnostics.ikConditioning",
+        VarType::Real,
+        None,
+        "Smallest eigenvalue of the inverse-kinematics criterion's reduced Hessian on the task manifold (goes to 0 at a fold)",
+        Access::OutReal(|o, _| o.ik_conditioning),
+        0,
+    );
+    b.out_real(
+        "diagnostics.contactViolation",
+        "N",
+        "Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible",
+        |o, _| o.contact_violation,
         0,
     );
     debug_assert!(b.next_vr > VR_OUTPUT_BASE);

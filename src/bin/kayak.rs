@@ -8,17 +8,20 @@
 //! kayak kinematics [--cycles N] [--samples-per-cycle N] [--output FILE]
 //!     q, q̇, q̈ of the default motion (time, then q1..q22 angles, velocities, accelerations)
 //! kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json]
-//!                [--set NAME=VALUE ...]
-//!     every FMU output at every communication point (columns named as the FMU variables)
+//!                [--set NAME=VALUE ...] [--paper]
+//!     every FMU output at every communication point (columns named as the FMU variables);
+//!     --paper: the paper's configuration (equal-weight criterion, pseudo-inverse contacts)
 //! ```
 
+use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::process::ExitCode;
 
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::model::Model;
-use kayak_ergometer::params::{Params, JOINT_NAMES};
+use kayak_ergometer::params::{Params, JOINT_NAMES, N_PADDLER};
+use kayak_ergometer::plausibility::Figures;
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::variables;
@@ -28,7 +31,7 @@ fn usage() -> &'static str {
      kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]\n  \
      kayak crba --q V0,...,V22 [--params FILE.json]\n  \
      kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json] \
-     [--set NAME=VALUE ...]"
+     [--set NAME=VALUE ...] [--paper]"
 }
 
 struct Args {
@@ -46,6 +49,15 @@ impl Args {
             return Ok(Some(v));
         }
         Ok(None)
+    }
+    fn flag(&mut self, flag: &str) -> bool {
+        match self.rest.iter().position(|a| a == flag) {
+            Some(i) => {
+                self.rest.remove(i);
+                true
+            }
+            None => false,
+        }
     }
     fn take_all(&mut self, flag: &str) -> Result<Vec<String>, String> {
         let mut out = Vec::new();
@@ -134,11 +146,15 @@ fn simulate(mut a: Args) -> Result<(), String> {
     let output = a.take("--output")?;
     let params_file = a.take("--params")?;
     let sets = a.take_all("--set")?;
+    let paper = a.flag("--paper");
     a.finish()?;
     if !(duration > 0.0 && step > 0.0) {
         return Err("--duration and --step must be > 0".into());
     }
     let mut p = load_params(params_file)?;
+    if paper {
+        p = p.paper();
+    }
     for s in &sets {
         apply_set(&mut p, s)?;
     }
@@ -174,6 +190,304 @@ fn simulate(mut a: Args) -> Result<(), String> {
     eprintln!(
         "simulated {duration} s in {n} steps: {} mode switches, {} warnings, IK jumps {}",
         o.event_count, warnings, o.ik_jumps
+    );
+    Ok(())
+}
+
+/// Runs a simulation and gathers its plausibility figures.
+fn run_figures(p: Params, duration: f64, step: f64) -> Result<Figures, String> {
+    let mut sim = Simulation::new(p, 0.0, None).map_err(|e| e.to_string())?;
+    let mut fig = Figures::new(&p, duration);
+    fig.add(sim.outputs());
+    let n = (duration / step).round() as usize;
+    for i in 1..=n {
+        let h = i as f64 * step - sim.time();
+        sim.step(h).map_err(|e| e.to_string())?;
+        fig.add(sim.outputs());
+    }
+    Ok(fig)
+}
+
+/// Prints the plausibility figures of a run against their targets.
+fn plausibility(mut a: Args) -> Result<(), String> {
+    let duration = a.number("--duration", 10.0)?;
+    let step = a.number("--step", 1e-3)?;
+    let params_file = a.take("--params")?;
+    let sets = a.take_all("--set")?;
+    let paper = a.flag("--paper");
+    a.finish()?;
+    let mut p = load_params(params_file)?;
+    if paper {
+        p = p.paper();
+    }
+    for s in &sets {
+        apply_set(&mut p, s)?;
+    }
+    let f = run_figures(p, duration, step)?;
+    print!("{}", figures_table(&p, &f));
+    Ok(())
+}
+
+/// The figures as a text table.
+fn figures_table(p: &Params, f: &Figures) -> String {
+    let mut s = String::new();
+    let (w, split) = f.positive_work_per_cycle();
+    let (tmax, jmax) = f.largest_torque();
+    let deg = 180.0 / std::f64::consts::PI;
+    let _ = writeln!(s, "window from {:.3} s, {} cycles", f.t_start, f.cycles);
+    let _ = writeln!(
+        s,
+        "CoM acceleration rel. T: lateral {:.2} m/s2 (<= 3), total {:.2} m/s2 (<= 6)",
+        f.com_acc_lateral, f.com_acc_total
+    );
+    let _ = writeln!(
+        s,
+        "per-foot force: x {:.0}..{:.0}, y {:.0}..{:.0}, z {:.0}..{:.0} N (|.| <= 900)",
+        f.foot_force[0][0],
+        f.foot_force[0][1],
+        f.foot_force[1][0],
+        f.foot_force[1][1],
+        f.foot_force[2][0],
+        f.foot_force[2][1]
+    );
+    let _ = writeln!(
+        s,
+        "seat Fz {:.0}..{:.0} N (>= 0); seat moments |Mx| {:.0}, |Mz| {:.0} N.m",
+        f.seat_fz_min, f.seat_fz_max, f.seat_moment[0], f.seat_moment[1]
+    );
+    let _ = writeln!(
+        s,
+        "largest torque {:.0} N.m at {} (<= 300); hip flexion {:.0}/{:.0}, knee {:.0}/{:.0}, thorax flex {:.0} lat {:.0} rot {:.0}",
+        tmax,
+        JOINT_NAMES[jmax + 1],
+        f.torque_max[0],
+        f.torque_max[3],
+        f.torque_max[2],
+        f.torque_max[5],
+        f.torque_max[6],
+        f.torque_max[7],
+        f.torque_max[8]
+    );
+    let _ = writeln!(
+        s,
+        "positive joint work {:.0} J/cycle, legs/trunk/arms {:.0}/{:.0}/{:.0} % (thesis 467 +- 71 J, 8/39/53); net {:.1} J, rope {:.1} J per cycle",
+        w,
+        split[0],
+        split[1],
+        split[2],
+        f.net_work / f.cycles,
+        f.rope_work / f.cycles
+    );
+    let _ = writeln!(
+        s,
+        "rope peaks {:.0}/{:.0} N; mode switches/cycle {:.1}; max |qdd| {:.0} rad/s2",
+        f.rope_peak[0],
+        f.rope_peak[1],
+        f.mode_switches as f64 / f.cycles,
+        f.joint_acc_max
+    );
+    let _ = writeln!(
+        s,
+        "IK conditioning min {:.4}, jumps {}, residual max {:.1e}; contact violation max {:.3} N ({} samples)",
+        f.ik_conditioning_min,
+        f.ik_jumps,
+        f.task_residual_max,
+        f.contact_violation_max,
+        f.infeasible_samples
+    );
+    for j in 0..N_PADDLER {
+        let r = p.ik.ranges[j];
+        let _ = writeln!(
+            s,
+            "  {:24} {:7.1} .. {:7.1} deg  (range {:6.1} .. {:6.1}){}",
+            JOINT_NAMES[j],
+            f.joint_min[j] * deg,
+            f.joint_max[j] * deg,
+            r.min * deg,
+            r.max * deg,
+            if f.joint_min[j] < r.min || f.joint_max[j] > r.max {
+                "  OUTSIDE"
+            } else {
+                ""
+            }
+        );
+    }
+    let missed = f.missed_targets();
+    let _ = writeln!(
+        s,
+        "targets missed: {}",
+        if missed.is_empty() {
+            "none".to_string()
+        } else {
+            missed.join(", ")
+        }
+    );
+    s
+}
+
+/// SplitMix64: a small, seedable generator for the robustness study (reproducible runs).
+struct SplitMix(u64);
+
+impl SplitMix {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [lo, hi).
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+/// One variation of the robustness study: tasks perturbed and an athlete drawn.
+fn study_variation(base: &Params, rng: &mut SplitMix, perturbation: f64) -> Params {
+    let mut p = *base;
+    for (i, c) in base.task.coefficients.iter().enumerate() {
+        // amplitude of the signal: the largest deviation from its mean, |c2,c3| + |c4,c5|
+        let amp = c[1].hypot(c[2]) + c[3].hypot(c[4]);
+        for k in 0..5 {
+            p.task.coefficients[i][k] = c[k] + rng.uniform(-perturbation, perturbation) * amp;
+        }
+    }
+    let stature = rng.uniform(1.62, 1.95);
+    let female = rng.uniform(0.0, 1.0) < 0.5;
+    let bmi = rng.uniform(21.0, 25.0);
+    p.athlete.stature = stature;
+    p.athlete.female = female;
+    p.athlete.mass = bmi * stature * stature;
+    p
+}
+
+/// Counts of the robustness study for one configuration.
+#[derive(Default, Clone, Copy)]
+struct StudyCounts {
+    runs: usize,
+    failed: usize,
+    folds: usize,
+    jumps: usize,
+    range: usize,
+    missed: usize,
+    infeasible: usize,
+}
+
+/// The robustness study (`scripts/robustness-study`): seeded task variations and athletes,
+/// run with the default configuration and with the paper's, counted side by side.
+fn study(mut a: Args) -> Result<(), String> {
+    let n = a.number("--variations", 200.0)? as usize;
+    let seed = a.number("--seed", 1.0)? as u64;
+    let duration = a.number("--duration", 6.0)?;
+    let perturbation = a.number("--perturbation", 0.2)?;
+    let threads = a.number("--threads", 2.0)?.max(1.0) as usize;
+    let csv = a.take("--csv")?;
+    a.finish()?;
+    let base = Params::default();
+    let mut rng = SplitMix(seed);
+    let variations: Vec<Params> = (0..n)
+        .map(|_| study_variation(&base, &mut rng, perturbation))
+        .collect();
+    let configs: [(&str, fn(Params) -> Params); 2] =
+        [("default", |p| p), ("paper", |p: Params| p.paper())];
+    // (variation, config) → figures or error, in parallel over `threads`
+    let jobs: Vec<(usize, usize)> = (0..n).flat_map(|v| [(v, 0), (v, 1)]).collect();
+    let results = std::sync::Mutex::new(vec![None; jobs.len()]);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                if i >= jobs.len() {
+                    break;
+                }
+                let (v, c) = jobs[i];
+                let p = configs[c].1(variations[v]);
+                let r = run_figures(p, duration, 1e-3);
+                results.lock().unwrap()[i] = Some((p, r));
+            });
+        }
+    });
+    let results = results.into_inner().unwrap();
+    let mut counts = [StudyCounts::default(); 2];
+    let mut rows = String::from(
+        "variation,config,stature,female,mass,failed,fold,jumps,range_excess_deg,missed,infeasible,com_lateral,com_total,foot_max,seat_fz_min,torque_max,positive_work\n",
+    );
+    for (i, &(v, c)) in jobs.iter().enumerate() {
+        let (p, r) = results[i].as_ref().expect("every job ran");
+        let k = &mut counts[c];
+        k.runs += 1;
+        let a = &p.athlete;
+        match r {
+            Err(e) => {
+                k.failed += 1;
+                let _ = writeln!(
+                    rows,
+                    "{v},{},{:.4},{},{:.2},\"{}\",,,,,,,,,,,",
+                    configs[c].0,
+                    a.stature,
+                    a.female,
+                    a.mass,
+                    e.replace('"', "'")
+                );
+            }
+            Ok(f) => {
+                let fold = f.folded();
+                let jumped = f.ik_jumps > 0;
+                let excess = f.range_excursions(p).map(|(_, e)| e).fold(0.0, f64::max);
+                let missed = f.missed_targets();
+                // both distributions judged against the same contact constraints
+                let infeasible = f.infeasible_samples > 0;
+                k.folds += usize::from(fold);
+                k.jumps += usize::from(jumped);
+                k.range += usize::from(excess > 0.0);
+                k.missed += usize::from(!missed.is_empty());
+                k.infeasible += usize::from(infeasible);
+                let _ = writeln!(
+                    rows,
+                    "{v},{},{:.4},{},{:.2},,{},{},{:.2},\"{}\",{},{:.3},{:.3},{:.1},{:.1},{:.1},{:.1}",
+                    configs[c].0,
+                    a.stature,
+                    a.female,
+                    a.mass,
+                    fold,
+                    f.ik_jumps,
+                    excess.to_degrees(),
+                    missed.join("; "),
+                    infeasible,
+                    f.com_acc_lateral,
+                    f.com_acc_total,
+                    f.largest_foot_force(),
+                    f.seat_fz_min,
+                    f.largest_torque().0,
+                    f.positive_work_per_cycle().0
+                );
+            }
+        }
+    }
+    if let Some(path) = csv {
+        std::fs::write(&path, rows).map_err(|e| format!("{path}: {e}"))?;
+    }
+    println!(
+        "Robustness study: {n} variations (seed {seed}), every Fourier coefficient perturbed by up to \
+         ±{:.0} % of its signal's amplitude, athletes 1.62-1.95 m, female or male, BMI 21-25; \
+         {duration} s runs, figures over the last whole cycles.\n",
+        100.0 * perturbation
+    );
+    println!("| count (runs with …) | new default | paper's configuration |");
+    println!("|---|---|---|");
+    let line = |label: &str, f: fn(&StudyCounts) -> usize| {
+        println!("| {label} | {} | {} |", f(&counts[0]), f(&counts[1]));
+    };
+    line("runs", |k| k.runs);
+    line("failed runs (error)", |k| k.failed);
+    line("folds (conditioning < 1e-3)", |k| k.folds);
+    line("IK branch jumps", |k| k.jumps);
+    line("joint-range excursions", |k| k.range);
+    line("plausibility targets missed", |k| k.missed);
+    line(
+        "contact constraints violated (unilateral seat, friction, strap)",
+        |k| k.infeasible,
     );
     Ok(())
 }
@@ -247,6 +561,8 @@ fn main() -> ExitCode {
     let r = match cmd.as_str() {
         "kinematics" => kinematics(args),
         "simulate" => simulate(args),
+        "plausibility" => plausibility(args),
+        "study" => study(args),
         "biomod" => biomod(args),
         "crba" => crba(args),
         other => Err(format!("unknown command '{other}'\n{}", usage())),
