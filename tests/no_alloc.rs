@@ -77,3 +77,31 @@ fn warm_started_solve_does_not_allocate() {
         "heap allocations inside warm-started solves"
     );
 }
+
+#[test]
+fn contact_solve_does_not_allocate() {
+    use kayak_ergometer::inverse_dynamics::ContactSolver;
+    use nalgebra::{SVector, Vector3};
+    let p = Params::default().contact;
+    let mut s = ContactSolver::new();
+    let seat = Vector3::new(0.35, 0.0, -0.08);
+    let ankle = [
+        Vector3::new(1.07, -0.12, -0.12),
+        Vector3::new(1.07, 0.12, -0.12),
+    ];
+    ARMED.with(|a| a.set(true));
+    let before = ALLOCS.load(Ordering::SeqCst);
+    let mut infeasible = 0;
+    for k in 0..200 {
+        // feasible and infeasible (least-violation) problems alike
+        let fz = 700.0 - 20.0 * k as f64;
+        let f = Vector3::new(50.0, -30.0, fz);
+        let n = seat.cross(&f) + Vector3::new(10.0, 0.0, 5.0);
+        let rhs = SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
+        infeasible += usize::from(!s.solve(&rhs, &seat, &ankle, &p, 0.2, 75.8).feasible);
+    }
+    let after = ALLOCS.load(Ordering::SeqCst);
+    ARMED.with(|a| a.set(false));
+    assert!(infeasible > 0, "the least-violation path was exercised");
+    assert_eq!(after - before, 0, "heap allocations inside contact solves");
+}

@@ -73,6 +73,7 @@ pub struct DiagQp {
     w: [f64; N_MAX],
     z: [f64; N_MAX],
     r: [f64; N_MAX],
+    skip: [bool; M_MAX],
 }
 
 impl Default for DiagQp {
@@ -83,6 +84,13 @@ impl Default for DiagQp {
 
 /// Relative tolerance of the feasibility test and of the rank test on z.
 const EPS: f64 = 1e-12;
+/// Relative size of a_pᵀ H a_p = |z|²_G against a_pᵀ G⁻¹ a_p = |w|²_G below which a_p counts as
+/// dependent on the active normals (|z| ≤ 1e-5 |w|); it exceeds the Cholesky pivot test of
+/// `factorize` (1e-12), so that an added constraint always keeps M positive definite.
+const RANK_EPS: f64 = 1e-10;
+/// Violation (relative to the problem's scale and the row norm) of a dependent constraint that
+/// is accepted as rounding at a degenerate vertex.
+const DEGENERATE_TOL: f64 = 1e-9;
 /// Largest number of active-set changes per solve.
 const MAX_ITERATIONS: usize = 200;
 
@@ -108,6 +116,7 @@ impl DiagQp {
             w: [0.0; N_MAX],
             z: [0.0; N_MAX],
             r: [0.0; N_MAX],
+            skip: [false; M_MAX],
         }
     }
 
@@ -167,6 +176,7 @@ impl DiagQp {
         let n = self.n;
         self.iterations = 0;
         self.multiplier = [0.0; M_MAX];
+        self.skip = [false; M_MAX];
         // unconstrained minimum, then every equality active at once
         for j in 0..n {
             self.x[j] = -self.c[j] / self.g[j];
@@ -203,7 +213,7 @@ impl DiagQp {
             let mut p = usize::MAX;
             let mut worst = 0.0;
             for k in self.me..self.me + self.mi {
-                if self.is_active(k) {
+                if self.skip[k] || self.is_active(k) {
                     continue;
                 }
                 let v = self.residual(k, &self.x);
@@ -279,14 +289,22 @@ impl DiagQp {
                     drop = i;
                 }
             }
-            // full step (a_p independent of the active normals)
-            let t2 = if az > EPS * aw.max(1e-300) {
+            // full step (a_p independent of the active normals: z = H a_p ≠ 0; at a vertex,
+            // q = n, z vanishes and only rounding is left)
+            let t2 = if self.q < n && az > RANK_EPS * aw.max(1e-300) {
                 v_p.max(0.0) / az
             } else {
                 f64::INFINITY
             };
             let t = t1.min(t2);
             if !t.is_finite() {
+                // a_p depends on the active normals and no multiplier can give way: infeasible,
+                // unless the violation is only rounding at a degenerate vertex
+                let norm = row_norm(&self.a[p], n);
+                if mu_p == 0.0 && v_p <= DEGENERATE_TOL * self.scale() * norm {
+                    self.skip[p] = true;
+                    return Ok(());
+                }
                 return Err(QpStatus::Infeasible);
             }
             if t2.is_finite() {
@@ -462,6 +480,67 @@ impl DiagQp {
         self.mi = mi;
         if !self.x[..self.n].iter().all(|v| v.is_finite()) {
             self.x = [0.0; N_MAX];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(s: &mut u64) -> f64 {
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// Stationarity G x + c + Σ μ a = 0 at an optimal answer, on small random problems.
+    #[test]
+    fn small_random_problems_are_stationary() {
+        let mut s = 7u64;
+        let mut qp = DiagQp::new();
+        for case in 0..2000 {
+            let (n, me, mi) = (4, 1, 6);
+            qp.reset(n, me, mi);
+            for j in 0..n {
+                qp.g[j] = 0.5 + lcg(&mut s).abs() * 10.0;
+                qp.c[j] = lcg(&mut s);
+            }
+            for k in 0..me + mi {
+                for j in 0..n {
+                    qp.a[k][j] = lcg(&mut s);
+                }
+                qp.b[k] = if k < me {
+                    lcg(&mut s)
+                } else {
+                    lcg(&mut s) - 0.3
+                };
+            }
+            if qp.solve() != QpStatus::Optimal {
+                continue;
+            }
+            for j in 0..n {
+                let mut r = qp.g[j] * qp.x[j] + qp.c[j];
+                // relative to the largest term of the sum
+                let mut scale = (qp.g[j] * qp.x[j]).abs().max(qp.c[j].abs()).max(1.0);
+                for k in 0..me + mi {
+                    r += qp.multiplier[k] * qp.a[k][j];
+                    scale = scale.max((qp.multiplier[k] * qp.a[k][j]).abs());
+                }
+                assert!(
+                    r.abs() < 1e-12 * scale,
+                    "case {case} row {j}: {r:e} of {scale:e}"
+                );
+            }
+            let xs = qp.x[..n].iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            for k in me..me + mi {
+                assert!(
+                    qp.residual(k, &qp.x) < 1e-9 * xs,
+                    "case {case}: infeasible {k}"
+                );
+                assert!(qp.multiplier[k] >= 0.0);
+            }
         }
     }
 }
