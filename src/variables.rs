@@ -1198,7 +1198,7 @@ fn build_table() -> Vec<Variable> {
             display_unit: None,
             min: Some(0),
             max: Some(1),
-            description: "Contact-force distribution: 0 the paper's weighted pseudo-inverse (eq. 19), 1 constrained (seat roll and yaw moments, unilateral seat, friction pyramids, foot strap, exact root equations)".into(),
+            description: "Contact-force distribution: 0 the paper's weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)".into(),
             access: Access::ParamInteger(
                 |p, _| p.contact.model.code(),
                 |p, _, v| {
@@ -1402,7 +1402,7 @@ fn build_table() -> Vec<Variable> {
                 &format!("force.foot{side}.{axis}"),
                 "N",
                 &format!(
-                    "Footrest force on the {} foot at the ankle joint centre, {axis} in W (depends on the contact weights)",
+                    "Footrest force on the {} foot at the ankle joint centre, {axis} in W (depends on the contact model)",
                     side.to_lowercase()
                 ),
                 |o, i| o.foot_force[i / 3][i % 3],
@@ -1898,11 +1898,35 @@ contact forces and joint torques by inverse dynamics.</p>
 kinematic tasks are expressed in the trolley frame T (parallel to W, origin at the seat point).</li>
 <li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
 except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
-<li>The per-foot forces and the leg torques depend on the contact weights
-(<code>contact.*</code>): the weighted pseudo-inverse of the paper's eq. 19 does not reproduce
-measured forces (as the paper itself reports). The seat's vertical force, the sum of the foot
-forces and the torques q8&ndash;q22 do not depend on them. A negative seat vertical force is
-reported by <code>diagnostics.seatLift</code>.</li>
+</ul>
+<h2>Inverse kinematics and contact forces</h2>
+<ul>
+<li>The redundant upper body follows the minimum on the task manifold of the criterion
+H = &Sigma; w<sub>i</sub> ((q<sub>i</sub> &minus; mid<sub>i</sub>)/range<sub>i</sub>)<sup>2</sup>
++ &kappa; &Sigma; ((q<sub>i</sub> &minus; mid<sub>i</sub>)/half-range<sub>i</sub>)<sup>8</sup>
+(<code>ik.weight.*</code>, <code>ik.term.rangeBarrier</code>). The defaults (thorax lateral
+bending 6, shoulder internal rotation 3, every other weight 1, &kappa; = 0.2) make the default
+motion plausible: centre-of-mass acceleration relative to the trolley 2.0 m/s&sup2; sideways and
+4.9 m/s&sup2; in all, every joint inside its range. The paper's criterion (every weight 1,
+&kappa; = 0) is softer: about 0.3 s after each catch its thorax swings sideways and the centre of
+mass accelerates at about 12 m/s&sup2; (see <code>diagnostics.ikConditioning</code>, the
+smallest eigenvalue of the criterion's reduced Hessian, which goes to 0 at a fold).</li>
+<li>Contact forces (<code>contact.model</code>): 1, the default, is a constrained distribution
+of the seat force, a seat roll moment and the two foot forces: the six root equations hold
+exactly, the weighted norm of the forces is least, the seat is unilateral, friction pyramids
+hold at the seat (<code>contact.seat.friction</code>) and the feet
+(<code>contact.foot.friction</code>), each foot pulls at most <code>contact.foot.strapForce</code>
+on its strap, and the seat's roll moment stays within <code>contact.seat.rollArm</code> times its
+vertical force. The seat's yaw moment is its friction torque opposing the pelvis rotation,
+&minus;&mu; r<sub>seat</sub> F<sub>z</sub> tanh(q&#775;<sub>1</sub>/&omega;<sub>s</sub>). When no
+distribution meets every constraint the least-violation one is used and
+<code>diagnostics.contactViolation</code> reports the violation in N. 0 is the paper's weighted
+pseudo-inverse (eq. 19, weights <code>contact.*.weight.*</code>), which the paper reports does
+not reproduce measured forces; with it the per-foot forces and leg torques depend on the
+weights, and <code>diagnostics.contactViolation</code> tells how far it is from the constraints
+of model 1. A negative seat vertical force is reported by <code>diagnostics.seatLift</code>.</li>
+<li>The paper's configuration: every <code>ik.weight.*</code> = 1,
+<code>ik.term.rangeBarrier</code> = 0, <code>contact.model</code> = 0.</li>
 </ul>
 <h2>Capabilities</h2>
 <ul>
