@@ -2,7 +2,7 @@
 //! tunable ones at communication points, refusals), inputs, input and output derivatives,
 //! fmi2SetupExperiment (tolerance, stop time) and the communication-point checks.
 
-mod fmi2_common;
+use crate::fmi2_common;
 
 use std::ptr;
 

@@ -2,7 +2,7 @@
 //! `logEvents` with its time and modes, and counted in `brake.eventCount`; step warnings are
 //! logged under `logStatusWarning` while fmi2DoStep still returns fmi2OK.
 
-mod fmi2_common;
+use crate::fmi2_common;
 
 use fmi2_common::*;
 use kayak_ergometer::fmi2::*;

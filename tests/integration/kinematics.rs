@@ -1,7 +1,7 @@
 //! Identities of the kinematics (issue 2): analytic Jacobians against central finite
 //! differences, the bias term J̇q̇ against differentiated velocities, anthropometry.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use kayak_ergometer::algorithms::jacobian::{angular_jacobian, point_jacobian};

@@ -2,7 +2,7 @@
 //! format), fmi2Reset, and instances on several threads. The comparisons are on every
 //! output, bit for bit, so that they stay meaningful with the full physics.
 
-mod fmi2_common;
+use crate::fmi2_common;
 
 use std::ptr;
 

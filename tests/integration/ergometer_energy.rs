@@ -6,8 +6,7 @@
 //! The work integrals are the integrator's quadrature states; they are cross-checked against
 //! a trapezoid rule over 1e-4 s samples of `evaluate`.
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
+use crate::ergometer_common as common;
 
 use common::SineMotion;
 use kayak_ergometer::ergometer::{BrakeMode, ErgoEval, ErgoState, ErgometerModel};

@@ -1,7 +1,7 @@
 //! Identities of the rigid-body dynamics (issue 3): CRBA against RNEA, the mass matrix is
 //! symmetric positive definite, the trolley row of RNEA is the paddler's m·a_x of its CoM.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use kayak_ergometer::algorithms::crba::crba;

@@ -1,8 +1,7 @@
 //! The integration state: bit-identical restore from a copy (and from its JSON form), and
 //! errors instead of NaN state.
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
+use crate::ergometer_common as common;
 
 use common::SineMotion;
 use kayak_ergometer::ergometer::{ErgoState, ErgometerModel};

@@ -7,8 +7,7 @@
 //! - p2 = p1 = 0, p0 < 0: ω(t) = ω0 + p0 t / I29 reaches 0 at t_stop = ω0 I29 / (−p0), where
 //!   the mode must become Stopped (and stay so, with ω = 0).
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
+use crate::ergometer_common as common;
 
 use common::PayInMotion;
 use kayak_ergometer::ergometer::{BrakeMode, ErgometerModel};

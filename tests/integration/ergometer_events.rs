@@ -2,8 +2,7 @@
 //! analytic Σ m a_x), and a constructed case with two switches inside one `advance` call
 //! that both fall inside one internal step (a double crossing of one indicator).
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
+use crate::ergometer_common as common;
 
 use common::{run, SineMotion, PADDLER_MASS};
 use kayak_ergometer::ergometer::{BrakeMode, ErgoState, ErgometerModel};

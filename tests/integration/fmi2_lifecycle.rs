@@ -2,7 +2,7 @@
 //! Co-Simulation state machine, NULL pointers, status queries, logging and the panic
 //! boundary. The exported functions are called through their C signatures.
 
-mod fmi2_common;
+use crate::fmi2_common;
 
 use std::ffi::{CStr, CString};
 use std::ptr;
@@ -55,14 +55,10 @@ fn a_wrong_guid_gives_null_and_a_log_line() {
 
 #[test]
 fn model_exchange_is_refused() {
-    let log = Fmu::with(
-        Some(&resources_uri()),
-        variables::guid(),
-        fmi2ModelExchange,
-        true,
-    )
-    .err()
-    .expect("NULL");
+    let (_dir, uri) = resources();
+    let log = Fmu::with(Some(&uri), variables::guid(), fmi2ModelExchange, true)
+        .err()
+        .expect("NULL");
     assert!(log.contains("Co-Simulation"), "{}", log.text());
 }
 
@@ -436,7 +432,7 @@ fn a_caught_panic_prints_nothing_to_stderr() {
     let out = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
             "--exact",
-            "panic_boundary_child",
+            "fmi2_lifecycle::panic_boundary_child",
             "--nocapture",
             "--test-threads=1",
         ])

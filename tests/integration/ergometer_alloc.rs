@@ -1,11 +1,7 @@
 //! `HybridIntegrator::advance` does not allocate after warm-up (an allocation-counting global
 //! allocator around the system one; only allocations of the test's own thread are counted).
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use crate::ergometer_common as common;
 
 use common::SineMotion;
 use kayak_ergometer::ergometer::ErgometerModel;
@@ -13,33 +9,7 @@ use kayak_ergometer::integrator::HybridIntegrator;
 use kayak_ergometer::motion::MotionSource;
 use kayak_ergometer::Params;
 
-struct Counting;
-
-thread_local! {
-    static COUNT: Cell<u64> = const { Cell::new(0) };
-}
-
-fn count() -> u64 {
-    COUNT.with(|c| c.get())
-}
-
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-        System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-        System.realloc(ptr, layout, new_size)
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+use crate::alloc_counter::count;
 
 #[test]
 fn advance_does_not_allocate_after_warm_up() {

@@ -20,8 +20,7 @@
 //! B(tol) = N tol (4 + 4/ω_n) + Σ_catches Δa_k/(ġ_k ω_n) · N · 2 tol (1 + ω_max), and
 //! |q26(tol) − q26(tol/2)| ≤ B(tol) + B(tol/2).
 
-#[path = "ergometer_common/mod.rs"]
-mod common;
+use crate::ergometer_common as common;
 
 use common::SineMotion;
 use kayak_ergometer::ergometer::{BrakeMode, ErgometerModel};

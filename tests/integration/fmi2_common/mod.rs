@@ -3,12 +3,13 @@
 #![allow(dead_code, non_upper_case_globals)]
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
-use std::path::PathBuf;
 use std::ptr;
 use std::sync::Mutex;
 
 use kayak_ergometer::fmi2::*;
 use kayak_ergometer::variables;
+
+use crate::common::TempDir;
 
 /// One captured log line: status, category, message.
 #[derive(Debug, Clone)]
@@ -93,28 +94,24 @@ pub fn logger() -> fmi2CallbackLogger {
     })
 }
 
-/// A resources directory with the default parameter set (once per test process).
-pub fn resources_uri() -> String {
-    let dir = std::env::temp_dir().join(format!("kayak_fmi2_tests_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let file = dir.join("parameters.json");
-    if !file.exists() {
-        let json = serde_json::to_string_pretty(&kayak_ergometer::Params::default()).unwrap();
-        std::fs::write(&file, json).unwrap();
-    }
-    format!("file://{}", dir.display())
+/// A resources directory with the default parameter set, removed when the guard drops.
+pub fn resources() -> (TempDir, String) {
+    custom_resources("resources", &kayak_ergometer::Params::default())
 }
 
-/// A resources directory with a custom parameter set.
-pub fn custom_resources(tag: &str, p: &kayak_ergometer::Params) -> (PathBuf, String) {
-    let dir = std::env::temp_dir().join(format!("kayak_fmi2_{tag}_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+/// A resources directory with a custom parameter set (its `file://` URI), removed when the
+/// guard drops.
+pub fn custom_resources(tag: &str, p: &kayak_ergometer::Params) -> (TempDir, String) {
+    let dir = TempDir::new(tag);
     std::fs::write(
-        dir.join("parameters.json"),
+        dir.path().join("parameters.json"),
         serde_json::to_string(p).unwrap(),
     )
     .unwrap();
-    let uri = format!("file://{}", dir.display().to_string().replace(' ', "%20"));
+    let uri = format!(
+        "file://{}",
+        dir.path().display().to_string().replace(' ', "%20")
+    );
     (dir, uri)
 }
 
@@ -138,13 +135,9 @@ pub fn callbacks(log: &Log) -> Box<fmi2CallbackFunctions> {
 impl Fmu {
     /// Instantiates with the right GUID and the default resources.
     pub fn new() -> Self {
-        Self::with(
-            Some(&resources_uri()),
-            variables::guid(),
-            fmi2CoSimulation,
-            true,
-        )
-        .expect("instantiate")
+        // the FMU reads its resources in fmi2Instantiate: the directory may go afterwards
+        let (_dir, uri) = resources();
+        Self::with(Some(&uri), variables::guid(), fmi2CoSimulation, true).expect("instantiate")
     }
 
     /// Instantiates with the given resource URI, GUID and type; `None` if NULL came back

@@ -2,44 +2,14 @@
 //! (with logging off: a message that is emitted is formatted, and that allocates). A counting
 //! global allocator compares the FMU's steps with the same steps of a bare `Simulation`.
 
-mod fmi2_common;
-
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+use crate::fmi2_common;
 
 use fmi2_common::*;
 use kayak_ergometer::fmi2::*;
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::{variables, Params};
 
-struct Counting;
-
-thread_local! {
-    static COUNT: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
-        System.realloc(p, l, n)
-    }
-}
-
-#[global_allocator]
-static A: Counting = Counting;
-
-fn allocations(f: impl FnOnce()) -> usize {
-    let before = COUNT.with(|c| c.get());
-    f();
-    COUNT.with(|c| c.get()) - before
-}
+use crate::alloc_counter::allocations;
 
 #[test]
 fn do_step_allocates_no_more_than_the_physics() {

@@ -1,0 +1,31 @@
+//! The integration tests, one test binary (one compile and link instead of one per file).
+//! Each module is one former `tests/*.rs` file; the test names are unchanged, prefixed by
+//! the module path (`cargo test --release --test integration ik::`).
+//!
+//! Shared helpers: [`common`] (random poses), [`ergometer_common`] (prescribed motions),
+//! [`fmi2_common`] (the in-process FMI wrapper), [`alloc_counter`] (the binary's counting
+//! global allocator, per thread).
+
+mod alloc_counter;
+mod common;
+mod ergometer_common;
+mod fmi2_common;
+
+mod athletes;
+mod dynamics;
+mod ergometer_alloc;
+mod ergometer_coasting;
+mod ergometer_convergence;
+mod ergometer_energy;
+mod ergometer_events;
+mod ergometer_state;
+mod fmi2_alloc;
+mod fmi2_events;
+mod fmi2_lifecycle;
+mod fmi2_model_description;
+mod fmi2_state;
+mod fmi2_values;
+mod ik;
+mod kinematics;
+mod no_alloc;
+mod simulation;
