@@ -17,7 +17,7 @@
 //! weights 1700; trolley and brake 5000, forces 5100, tips and centre of mass 5200,
 //! landmarks 5300, joints 5400, power 5600, diagnostics 5700), each group numbered in table
 //! order, so that adding a variable to one group leaves the others' references unchanged. The table is built once per
-//! process on first use (a lazily initialised, afterwards immutable `OnceLock`).
+//! process on first use (lazily initialised, afterwards immutable, released at unload).
 //!
 //! Public names follow DESIGN §9 (`variableNamingConvention="structured"`); the parameter
 //! names are exactly those that [`Params::validate`] uses in its error messages, so an error
@@ -25,11 +25,11 @@
 
 use std::fmt::Write as _;
 use std::io;
-use std::sync::OnceLock;
 
 use quick_xml::events::{BytesDecl, BytesText, Event};
 use quick_xml::Writer;
 
+use crate::fmi2::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{Params, TaskSource, JOINT_NAMES, TASK_NAMES};
 use crate::simulation::TaskInputs;
@@ -274,9 +274,12 @@ const fn unit(
     }
 }
 
+/// Storage of the variable table: built on first use, released when the library is
+/// unloaded ([`crate::fmi2::unload`]).
+pub(crate) static TABLE: Releasable<Vec<Variable>> = Releasable::new();
+
 /// The variable table (built once, then immutable), in modelDescription order.
 pub fn table() -> &'static [Variable] {
-    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
     TABLE.get_or_init(build_table)
 }
 
@@ -1452,10 +1455,12 @@ pub fn model_description_with_guid(guid: &str) -> String {
     write_model_description(guid).expect("writing XML into a Vec cannot fail")
 }
 
+/// Storage of the GUID (as [`TABLE`]).
+pub(crate) static GUID: Releasable<String> = Releasable::new();
+
 /// The GUID: a 128-bit FNV-1a hash of modelDescription.xml written with an empty GUID,
 /// formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
     GUID.get_or_init(|| {
         let h = fnv1a_128(model_description_with_guid("").as_bytes());
         let s = format!("{h:032x}");

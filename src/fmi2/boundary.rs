@@ -10,13 +10,13 @@
 //! function body runs on that thread: inside the boundary it records the message in a
 //! thread-local slot (no output); anywhere else it calls the previous hook, so the host's
 //! own panics are reported exactly as before. This hook is the only process-global state the
-//! FMU installs. If the host replaces the hook later, an FMU panic is still caught (never
+//! FMU installs; it allocates nothing (see [`install_hook`]). If the host replaces the hook later, an FMU panic is still caught (never
 //! unwinds into C) but may then be printed by the host's hook.
 
 use std::any::Any;
 use std::cell::{Cell, RefCell};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::Once;
+use std::sync::{Mutex, Once};
 
 thread_local! {
     /// True while an FMU function body runs on this thread.
@@ -27,11 +27,23 @@ thread_local! {
 
 static HOOK: Once = Once::new();
 
+type Hook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send + 'static>;
+
+/// The hook that was in place before ours (called for panics outside the boundary).
+static PREVIOUS: Mutex<Option<Hook>> = Mutex::new(None);
+
 /// Installs the chaining, quiet-inside-the-boundary panic hook (once per process).
+///
+/// Nothing is allocated: the hook is a closure without captures (a zero-sized box), and the
+/// previous hook is kept in a static (the default hook, which is what a cdylib's own
+/// standard library has, is zero-sized too). So nothing is left behind at dlclose.
 pub fn install_hook() {
     HOOK.call_once(|| {
         let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
+        if let Ok(mut p) = PREVIOUS.lock() {
+            *p = Some(previous);
+        }
+        std::panic::set_hook(Box::new(|info| {
             let inside = INSIDE.try_with(|f| f.get()).unwrap_or(false);
             if inside {
                 let msg = info.to_string();
@@ -40,8 +52,10 @@ pub fn install_hook() {
                         *l = Some(msg);
                     }
                 });
-            } else {
-                previous(info);
+            } else if let Ok(p) = PREVIOUS.lock() {
+                if let Some(previous) = p.as_ref() {
+                    previous(info);
+                }
             }
         }));
     });

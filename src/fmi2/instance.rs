@@ -23,6 +23,7 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+use super::stack::{self, with_stack};
 use super::types::*;
 use crate::error::SimError;
 use crate::outputs::Outputs;
@@ -62,6 +63,36 @@ pub enum State {
 impl State {
     const fn bit(self) -> u16 {
         1 << self as u16
+    }
+
+    /// The state's name in the standard's state machine, for log lines.
+    pub const fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepComplete => "StepComplete",
+            State::StepInProgress => "StepInProgress",
+            State::StepFailed => "StepFailed",
+            State::StepCanceled => "StepCanceled",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
+}
+
+impl fmt::Display for State {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The FMI type name of a variable type, for log lines.
+fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
     }
 }
 
@@ -314,9 +345,12 @@ pub struct SavedState {
     pub simulation: Option<Snapshot>,
 }
 
-/// One FMU instance.
+/// One FMU instance. `#[repr(C)]` with the tag first, so that checking a pointer from the
+/// host reads only its first 8 bytes; the simulations are boxed, so the instance is small
+/// (a few kB) and no call moves a simulation by value.
+#[repr(C)]
 pub struct Instance {
-    /// [`INSTANCE_MAGIC`] while alive.
+    /// [`INSTANCE_MAGIC`] while alive (first field: see [`Instance`]).
     pub magic: u64,
     /// Logger.
     pub logger: Logger,
@@ -330,10 +364,10 @@ pub struct Instance {
     time: f64,
     last_successful_time: f64,
     last_step_status: fmi2Status,
-    sim: Option<Simulation>,
+    sim: Option<Box<Simulation>>,
     /// Simulation built on demand in InitializationMode to answer output requests; dropped
     /// whenever a parameter, an input or the start time changes.
-    provisional: Option<Simulation>,
+    provisional: Option<Box<Simulation>>,
 }
 
 /// Short form of `Err(fmi2Error)` after a logged error.
@@ -353,6 +387,21 @@ fn mode_name(m: i32) -> &'static str {
         2 => "left drives",
         3 => "shaft stopped",
         _ => "unknown",
+    }
+}
+
+/// Builds a boxed simulation (on a helper thread if this thread's stack is small).
+fn build(params: Params, t0: f64, inputs: &TaskInputs) -> Result<Box<Simulation>, SimError> {
+    with_stack(stack::BUILD, || {
+        Simulation::new(params, t0, Some(inputs)).map(Box::new)
+    })
+}
+
+/// Text of an optional time or tolerance for a log line.
+fn opt(v: Option<f64>, unit: &str) -> String {
+    match v {
+        Some(x) => format!("{x}{unit}"),
+        None => "undefined".to_string(),
     }
 }
 
@@ -398,10 +447,8 @@ impl Instance {
         if self.state.bit() & allowed != 0 {
             Ok(())
         } else {
-            self.logger.error(format_args!(
-                "{func}: not allowed in state {:?}",
-                self.state
-            ));
+            self.logger
+                .error(format_args!("{func}: not allowed in state {}", self.state));
             Err(fmi2Error)
         }
     }
@@ -471,9 +518,13 @@ impl Instance {
             self.time = start_time;
             self.last_successful_time = start_time;
             self.provisional = None;
-            self.trace(format_args!(
-                "{F}: tolerance {tolerance:?}, start {start_time} s, stop {stop_time:?} s"
-            ));
+            if self.logger.enabled(fmi2OK, Category::All) {
+                self.trace(format_args!(
+                    "{F}: tolerance {}, start {start_time} s, stop {}",
+                    opt(tolerance, ""),
+                    opt(stop_time, " s")
+                ));
+            }
             Ok(())
         })();
         status_of(r)
@@ -498,7 +549,7 @@ impl Instance {
             self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
             let sim = match self.provisional.take() {
                 Some(s) => s,
-                None => match Simulation::new(self.params, self.start_time, Some(&self.inputs)) {
+                None => match build(self.params, self.start_time, &self.inputs) {
                     Ok(s) => s,
                     Err(e) => return self.fail(F, format_args!("{e}")),
                 },
@@ -551,7 +602,7 @@ impl Instance {
     /// on demand.
     fn outputs(&mut self, func: &str) -> Res<&Outputs> {
         if self.state == State::InitializationMode && self.provisional.is_none() {
-            match Simulation::new(self.params, self.start_time, Some(&self.inputs)) {
+            match build(self.params, self.start_time, &self.inputs) {
                 Ok(s) => self.provisional = Some(s),
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
             }
@@ -563,7 +614,7 @@ impl Instance {
             Some(s) => Ok(s.outputs()),
             None => self.fail(
                 func,
-                format_args!("no outputs available in state {:?}", self.state),
+                format_args!("no outputs available in state {}", self.state),
             ),
         }
     }
@@ -574,13 +625,15 @@ impl Instance {
             Some(v) => self.fail(
                 func,
                 format_args!(
-                    "value reference {vr} ({}) is of type {:?}, not {t:?}",
-                    v.name, v.var_type
+                    "value reference {vr} ({}) is of type {}, not {}",
+                    v.name,
+                    type_name(v.var_type),
+                    type_name(t)
                 ),
             ),
             None => self.fail(
                 func,
-                format_args!("unknown value reference {vr} for type {t:?}"),
+                format_args!("unknown value reference {vr} for type {}", type_name(t)),
             ),
         }
     }
@@ -659,14 +712,17 @@ impl Instance {
     /// Common part of the setters: checks causality and state for `v`.
     fn check_settable(&self, func: &str, v: &variables::Variable) -> Res<()> {
         match v.causality {
-            Causality::Output => self.fail(func, format_args!("{} is an output and cannot be set", v.name)),
+            Causality::Output => self.fail(
+                func,
+                format_args!("{} is an output and cannot be set", v.name),
+            ),
             Causality::Parameter
                 if self.state == State::StepComplete && v.variability != Variability::Tunable =>
             {
                 self.fail(
                     func,
                     format_args!(
-                        "{} is a fixed parameter and cannot be set after initialisation (state {:?})",
+                        "{} is a fixed parameter and cannot be set after initialisation (state {})",
                         v.name, self.state
                     ),
                 )
@@ -690,7 +746,7 @@ impl Instance {
                 .as_mut()
                 .filter(|_| self.state == State::StepComplete)
             {
-                if let Err(e) = sim.set_params(params) {
+                if let Err(e) = with_stack(stack::STEP, || sim.set_params(params)) {
                     return self.fail(func, format_args!("{e}"));
                 }
             } else if let Err(e) = params.validate() {
@@ -925,7 +981,7 @@ impl Instance {
                 let r = self.fail(F, format_args!("{e}"));
                 return r;
             }
-            match sim.step(h) {
+            match with_stack(stack::STEP, || sim.step(h)) {
                 Ok(info) => {
                     self.time = sim.time();
                     self.last_successful_time = self.time;
@@ -1075,7 +1131,7 @@ impl Instance {
         if matches!(s.state, State::Fatal | State::StepInProgress) {
             return self.fail(
                 func,
-                format_args!("an FMU state in state {:?} cannot be restored", s.state),
+                format_args!("an FMU state in state {} cannot be restored", s.state),
             );
         }
         if let Err(e) = s.params.validate() {
@@ -1084,11 +1140,14 @@ impl Instance {
         let sim = match &s.simulation {
             None => None,
             Some(snap) => {
+                // a copy is restored (all or nothing), boxed: nothing large on the stack
                 let base = match &self.sim {
                     Some(sim) => Ok(sim.clone()),
-                    None => Simulation::new(snap.params, s.start_time, Some(&s.inputs)),
+                    None => build(snap.params, s.start_time, &s.inputs),
                 };
-                let restored = base.and_then(|mut sim| sim.restore(snap).map(|_| sim));
+                let restored = base.and_then(|mut sim| {
+                    with_stack(stack::BUILD, || sim.restore(snap)).map(|_| sim)
+                });
                 match restored {
                     Ok(sim) => Some(sim),
                     Err(e) => {

@@ -48,8 +48,10 @@
 
 pub mod boundary;
 pub mod instance;
+pub mod stack;
 pub mod state;
 pub mod types;
+pub mod unload;
 pub mod uri;
 
 use std::ffi::{CStr, CString};

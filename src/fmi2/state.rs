@@ -23,7 +23,9 @@ pub const FORMAT_VERSION: u32 = 1;
 pub const STATE_MAGIC: u64 = 0x4b41_5941_4b5f_5354; // "KAYAK_ST"
 const HEADER: usize = 8 + 4 + 8;
 
-/// What an `fmi2FMUstate` points to.
+/// What an `fmi2FMUstate` points to (`#[repr(C)]`, the tag first: checking a foreign pointer
+/// reads only its first 8 bytes).
+#[repr(C)]
 pub struct FmuState {
     /// [`STATE_MAGIC`] while alive.
     pub magic: u64,

@@ -21,6 +21,7 @@ mod ergometer_events;
 mod ergometer_state;
 mod fmi2_alloc;
 mod fmi2_events;
+mod fmi2_host;
 mod fmi2_lifecycle;
 mod fmi2_model_description;
 mod fmi2_state;

@@ -1,0 +1,119 @@
+//! Small host stacks. Some hosts call the FMU on threads with little stack (musl's default
+//! thread stack is 128 KiB). The instance, its simulations and the FMU states live on the
+//! heap, and the FMI layer copies nothing large by value; but the physics itself needs more
+//! stack than that in two places (measured, release build): building a `Simulation`
+//! (`Simulation::new`, about 245 KB, mostly the inverse-kinematics and inverse-dynamics
+//! frames of the first evaluation) and `Simulation::restore` (about 135 KB, because it
+//! contains an inlined `Simulation::new`). A step needs about 88 KB.
+//!
+//! [`with_stack`] runs such a call inline when the calling thread has enough stack left, and
+//! otherwise on a helper thread with a large stack that it waits for (so the call stays
+//! synchronous, as the standard requires). On an ordinary thread (8 MiB main thread, 2 MiB
+//! Rust threads) nothing changes and nothing is allocated.
+
+use std::panic::resume_unwind;
+
+use super::boundary;
+
+/// Stack that `Simulation::new` and `Simulation::restore` may use (about twice the measured
+/// need).
+pub const BUILD: usize = 512 * 1024;
+/// Stack that one `Simulation::step` or `Simulation::set_params` may use (the measured 88 KB
+/// and a margin): on a 128 KiB thread a step still runs inline.
+pub const STEP: usize = 112 * 1024;
+/// Stack of the helper thread.
+const HELPER: usize = 4 * 1024 * 1024;
+
+/// Bytes of stack left below the caller's frame on this thread, when the platform tells.
+pub fn remaining() -> Option<usize> {
+    let marker = 0u8;
+    let here = std::ptr::addr_of!(marker) as usize;
+    // SAFETY: pthread_getattr_np fills `attr` for the calling thread; the attribute object
+    // is destroyed after use, and only plain integers are read from it.
+    unsafe {
+        let mut attr: libc::pthread_attr_t = std::mem::zeroed();
+        if libc::pthread_getattr_np(libc::pthread_self(), &mut attr) != 0 {
+            return None;
+        }
+        let mut addr: *mut libc::c_void = std::ptr::null_mut();
+        let mut size: libc::size_t = 0;
+        let mut guard: libc::size_t = 0;
+        let ok = libc::pthread_attr_getstack(&attr, &mut addr, &mut size) == 0;
+        let _ = libc::pthread_attr_getguardsize(&attr, &mut guard);
+        libc::pthread_attr_destroy(&mut attr);
+        if !ok {
+            return None;
+        }
+        // the stack grows down from addr + size to addr (the guard page lies inside on
+        // glibc for threads it created)
+        let low = addr as usize + guard;
+        Some(here.saturating_sub(low))
+    }
+}
+
+#[inline(never)]
+fn inline<R>(f: impl FnOnce() -> R) -> R {
+    f()
+}
+
+/// Runs `f`, which needs up to `need` bytes of stack: inline if the thread has that much
+/// left, otherwise on a helper thread with a 4 MiB stack (a panic of `f` is carried back and
+/// resumed here, inside the caller's panic boundary). If no thread can be started, `f` runs
+/// inline.
+pub fn with_stack<R: Send>(need: usize, f: impl FnOnce() -> R + Send) -> R {
+    if remaining().is_none_or(|r| r >= need) {
+        return inline(f);
+    }
+    let mut f = Some(f);
+    let r = std::thread::scope(|s| {
+        let job = &mut f;
+        let spawned = std::thread::Builder::new()
+            .name("kayak-fmu-stack".into())
+            .stack_size(HELPER)
+            .spawn_scoped(s, move || job.take().map(|f| boundary::guard(f)));
+        match spawned {
+            Ok(h) => Some(h.join()),
+            Err(_) => None,
+        }
+    });
+    match r {
+        Some(Ok(Some(Ok(v)))) => v,
+        Some(Ok(Some(Err(msg)))) => resume_unwind(Box::new(msg)),
+        Some(Err(payload)) => resume_unwind(payload),
+        Some(Ok(None)) | None => match f.take() {
+            Some(f) => inline(f),
+            None => resume_unwind(Box::new(String::from(
+                "the helper thread did not run its job",
+            ))),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_remaining_stack_is_known_and_a_small_thread_uses_the_helper() {
+        let main = remaining().expect("remaining stack");
+        assert!(main > 16 * 1024, "{main}");
+        let h = std::thread::Builder::new()
+            .stack_size(128 * 1024)
+            .spawn(|| {
+                let left = remaining().unwrap();
+                assert!(left < 128 * 1024 && left > 64 * 1024, "{left}");
+                let outer = std::thread::current().id();
+                let (id, deep) = with_stack(BUILD, || {
+                    (std::thread::current().id(), remaining().unwrap())
+                });
+                assert_ne!(id, outer, "ran on the helper");
+                assert!(deep > BUILD, "{deep}");
+                let id = with_stack(16 * 1024, || std::thread::current().id());
+                assert_eq!(id, outer, "ran inline");
+                let r = boundary::guard(|| with_stack(BUILD, || panic!("helper panic")));
+                assert!(r.unwrap_err().contains("helper panic"));
+            })
+            .unwrap();
+        h.join().unwrap();
+    }
+}
