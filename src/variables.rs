@@ -1817,7 +1817,7 @@ Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li
 }
 
 /// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";
-/// Integers as whole numbers; Booleans as true/false/1/0), for the command-line tools. The set
+/// Integers as whole numbers; Booleans as true/false/1/0, in any case), for the command-line tools. The set
 /// is not validated as a whole here: [`Params::validate`] does that when the simulation is
 /// built, naming the offending parameter.
 pub fn set_parameter_by_name(p: &mut Params, name: &str, value: &str) -> Result<(), String> {
@@ -1853,7 +1853,7 @@ pub fn set_parameter_by_name(p: &mut Params, name: &str, value: &str) -> Result<
             set(p, v.index, x).map_err(|r| format!("{name}: {r}"))?;
         }
         Access::ParamBoolean(_, set) => {
-            let x = match value {
+            let x = match value.trim().to_ascii_lowercase().as_str() {
                 "true" | "1" => true,
                 "false" | "0" => false,
                 _ => return Err(bad("true or false")),

@@ -6,6 +6,7 @@
 //! - `resources/parameters.json` (the default parameter set: serde JSON of `Params::default()`,
 //!   read by fmi2Instantiate),
 //! - `documentation/index.html` (generated from the variable table),
+//! - `documentation/licenses/LICENSE.txt` (the repository's `LICENSE`, MIT),
 //! - `model.png` (the schematic `fmu/model.png`, made by `fmu/make_model_png.py`).
 //!
 //! Build the library first (`scripts/build-fmu` does both).
@@ -83,8 +84,9 @@ fn run() -> Result<PathBuf, String> {
     let read = |p: &Path| std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()));
     let so = read(&lib)?;
     let png = read(&png)?;
+    let license = read(&root.join("LICENSE"))?;
     let params = serde_json::to_string_pretty(&Params::default()).map_err(|e| e.to_string())?;
-    let files: [(String, Vec<u8>, u32); 5] = [
+    let files: [(String, Vec<u8>, u32); 6] = [
         (
             "modelDescription.xml".into(),
             variables::model_description_xml().into_bytes(),
@@ -105,6 +107,8 @@ fn run() -> Result<PathBuf, String> {
             variables::documentation_html().into_bytes(),
             0o644,
         ),
+        // the FMI 3 place for licenses, which FMI 2 tools accept
+        ("documentation/licenses/LICENSE.txt".into(), license, 0o644),
         ("model.png".into(), png, 0o644),
     ];
     if let Some(dir) = out.parent() {

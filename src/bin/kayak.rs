@@ -3,8 +3,9 @@
 //! ```text
 //! kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]
 //!     the model in biorbd's .bioMod format (DoFs: q26, q1..q22)
-//! kayak crba --q V0,V1,...,V22 [--params FILE.json]
-//!     the joint-space mass matrix at that configuration, as JSON
+//! kayak crba [--q V0,V1,...,V22] [--params FILE.json]
+//!     the joint-space mass matrix at that configuration (23 values: q26, q1..q22; default:
+//!     the default motion's pose at t = 0), as JSON
 //! kayak kinematics [--cycles N] [--samples-per-cycle N] [--output FILE]
 //!     q, q̇, q̈ of the default motion (time, then q1..q22 angles, velocities, accelerations)
 //! kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json]
@@ -26,9 +27,18 @@ use kayak_ergometer::variables;
 fn usage() -> &'static str {
     "usage:\n  kayak kinematics [--cycles N] [--samples-per-cycle N] [--output FILE]\n  \
      kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]\n  \
-     kayak crba --q V0,...,V22 [--params FILE.json]\n  \
+     kayak crba [--q V0,...,V22] [--params FILE.json]\n  \
      kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json] \
      [--set NAME=VALUE ...]"
+}
+
+/// The text of an output error; a closed pipe (`kayak crba | head`) ends the program quietly
+/// instead: the reader has what it wanted.
+fn io_error(e: std::io::Error) -> String {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    e.to_string()
 }
 
 struct Args {
@@ -95,7 +105,7 @@ fn kinematics(mut a: Args) -> Result<(), String> {
         }
     }
     header.push("diagnostics.taskResidual".into());
-    writeln!(w, "{}", header.join(",")).map_err(|e| e.to_string())?;
+    writeln!(w, "{}", header.join(",")).map_err(io_error)?;
     let n = (cycles * per_cycle).round() as usize;
     let dt = p.cycle_period() / per_cycle;
     let mut worst: f64 = 0.0;
@@ -110,9 +120,9 @@ fn kinematics(mut a: Args) -> Result<(), String> {
             row.extend((1..23).map(|j| format!("{}", v[j])));
         }
         row.push(format!("{}", k.residual));
-        writeln!(w, "{}", row.join(",")).map_err(|e| e.to_string())?;
+        writeln!(w, "{}", row.join(",")).map_err(io_error)?;
     }
-    w.flush().map_err(|e| e.to_string())?;
+    w.flush().map_err(io_error)?;
     eprintln!(
         "{} instants over {cycles} cycles, largest task residual {worst:.3e} m",
         n + 1
@@ -145,7 +155,7 @@ fn simulate(mut a: Args) -> Result<(), String> {
     let mut sim = Simulation::new(p, 0.0, None).map_err(|e| e.to_string())?;
     let mut w = open(&output)?;
     let names: Vec<&str> = variables::output_names().collect();
-    writeln!(w, "time,{}", names.join(",")).map_err(|e| e.to_string())?;
+    writeln!(w, "time,{}", names.join(",")).map_err(io_error)?;
     let mut buf = vec![0.0; names.len()];
     let n = (duration / step).round() as usize;
     let mut write_row = |w: &mut Box<dyn Write>, sim: &Simulation| -> Result<(), String> {
@@ -155,7 +165,7 @@ fn simulate(mut a: Args) -> Result<(), String> {
             line.push(',');
             line.push_str(&format!("{v}"));
         }
-        writeln!(w, "{line}").map_err(|e| e.to_string())
+        writeln!(w, "{line}").map_err(io_error)
     };
     write_row(&mut w, &sim)?;
     let mut warnings = 0;
@@ -169,7 +179,7 @@ fn simulate(mut a: Args) -> Result<(), String> {
         }
         write_row(&mut w, &sim)?;
     }
-    w.flush().map_err(|e| e.to_string())?;
+    w.flush().map_err(io_error)?;
     let o = sim.outputs();
     eprintln!(
         "simulated {duration} s in {n} steps: {} mode switches, {} warnings, IK jumps {}",
@@ -199,13 +209,22 @@ fn biomod(mut a: Args) -> Result<(), String> {
     let mut w = open(&output)?;
     w.write_all(kayak_ergometer::biomod::to_biomod(&model, &p).as_bytes())
         .and_then(|_| w.flush())
-        .map_err(|e| e.to_string())
+        .map_err(io_error)
 }
 
 fn crba(mut a: Args) -> Result<(), String> {
-    let qs = a.take("--q")?.ok_or("--q V0,...,V22 is required")?;
+    let qs = a.take("--q")?;
     let p = load_params(a.take("--params")?)?;
     a.finish()?;
+    let Some(qs) = qs else {
+        // the default pose: the default motion at t = 0 (q26 = 0)
+        let model = Model::new(&p).map_err(|e| e.to_string())?;
+        let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+        let k = ik
+            .solve(&model, &fourier(&p.task, 0.0))
+            .map_err(|e| e.to_string())?;
+        return print_crba(&model, &k.q);
+    };
     let vals: Vec<f64> = qs
         .split(',')
         .map(|v| {
@@ -222,18 +241,26 @@ fn crba(mut a: Args) -> Result<(), String> {
         ));
     }
     let model = Model::new(&p).map_err(|e| e.to_string())?;
-    let mut data = kayak_ergometer::algorithms::Data::new();
     let q = kayak_ergometer::algorithms::VecQ::from_column_slice(&vals);
-    kayak_ergometer::algorithms::crba::crba(&model, &mut data, &q);
+    print_crba(&model, &q)
+}
+
+/// Prints the mass matrix at `q` as JSON.
+fn print_crba(model: &Model, q: &kayak_ergometer::algorithms::VecQ) -> Result<(), String> {
+    let mut data = kayak_ergometer::algorithms::Data::new();
+    kayak_ergometer::algorithms::crba::crba(model, &mut data, q);
     let rows: Vec<Vec<f64>> = (0..q.len())
         .map(|i| (0..q.len()).map(|j| data.mass[(i, j)]).collect())
         .collect();
     let total: f64 = model.paddler_mass + model.trolley_mass;
-    println!(
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
         "{}",
         serde_json::json!({"mass_matrix": rows, "total_mass": total})
-    );
-    Ok(())
+    )
+    .and_then(|_| out.flush())
+    .map_err(io_error)
 }
 
 fn main() -> ExitCode {

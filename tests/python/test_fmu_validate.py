@@ -47,3 +47,10 @@ def test_capabilities_and_experiment(md):
         "task.paddle.x", "task.paddle.y", "task.paddle.z", "task.paddle.azimuth",
         "task.paddle.elevation", "task.pelvis.rotation", "task.thorax.rotation",
     ]
+
+
+def test_the_fmu_carries_the_license(fmu_path):
+    license = (ROOT / "LICENSE").read_text()
+    assert license.startswith("MIT License") and "KayakErgometer developers" in license
+    with zipfile.ZipFile(fmu_path) as z:
+        assert z.read("documentation/licenses/LICENSE.txt").decode() == license
