@@ -33,17 +33,21 @@ def write_biomod(path, sets=None) -> str | None:
     """Writes the .bioMod with `kayak biomod`. With `sets` (FMU parameter overrides) it asks
     the command for them (`--set`); if the command cannot apply them the default model is
     written and a warning text is returned."""
+    from .fmu_run import fmu_text
+
     exe = kayak_binary()
     cmd = [str(exe), "biomod", "--output", str(path)]
-    extra = [a for k, v in (sets or {}).items() for a in ("--set", f"{k}={v}")]
+    # the FMU's spelling of each value (true/false, round-trip decimals)
+    extra = [a for k, v in (sets or {}).items() for a in ("--set", f"{k}={fmu_text(v)}")]
     if extra:
         r = subprocess.run(cmd + extra, capture_output=True, text=True)
         if r.returncode == 0:
             return None
+        reason = " ".join((r.stderr or r.stdout).split()) or f"exit status {r.returncode}"
     subprocess.run(cmd, check=True, capture_output=True, text=True)
     if extra:
-        return ("kayak biomod cannot apply --set yet: kayak.bioMod has the default model "
-                "parameters")
+        return (f"kayak biomod could not apply the --set values ({reason}): kayak.bioMod "
+                "has the default model parameters")
     return None
 
 

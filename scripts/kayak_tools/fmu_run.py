@@ -28,6 +28,59 @@ class ParameterError(ValueError):
     """A `--set` that names no parameter of the FMU or has an unusable value."""
 
 
+class FMUError(RuntimeError):
+    """The FMU refused a call: the message is the FMU's own error text (e.g. `invalid
+    parameter athlete.mass: must be > 0, got -5`), one line."""
+
+
+FMI2_WARNING = 1  # fmi2Status: OK 0, Warning 1, Discard 2, Error 3, Fatal 4
+
+
+def fmu_text(value) -> str:
+    """A start value as the FMU and `kayak --set` spell it: true/false for Booleans,
+    round-trip decimal for numbers."""
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def error_text(messages, exc=None) -> str:
+    """The FMU's error message(s) of a failed run as one line, without the `fmi2Xxx: `
+    prefix of the function (named at the end instead); the exception text when the FMU
+    logged nothing."""
+    errors = [m for s, _, m in messages if s >= 3]
+    if not errors:
+        return " ".join(str(exc).split()) if exc is not None else "the FMU failed"
+    msg = errors[-1]
+    head, sep, rest = msg.partition(": ")
+    if sep and head.startswith("fmi2") and " " not in head:
+        msg = f"{rest} ({head})"
+    return " ".join(msg.split())
+
+
+def dedup_warnings(messages) -> list[dict]:
+    """The FMU's warnings (status fmi2Warning) grouped by text: the `t = ... s: ` prefix is
+    taken off, each distinct text is listed once with its count and first time."""
+    out: dict = {}
+    for status, category, msg in messages:
+        if status != FMI2_WARNING:
+            continue
+        t = None
+        text = msg
+        if msg.startswith("t = ") and " s: " in msg:
+            head, text = msg[4:].split(" s: ", 1)
+            try:
+                t = float(head)
+            except ValueError:
+                text = msg
+        d = out.setdefault(text, {"message": text, "category": category, "count": 0,
+                                  "first_time": t})
+        d["count"] += 1
+    return list(out.values())
+
+
 _MD_CACHE: dict = {}
 
 
@@ -137,7 +190,9 @@ class _Progress:
             if self.text:
                 print(f"  t = {time:6.2f} / {self.stop:.2f} s", file=sys.stderr, flush=True)
             else:
-                self.bar.update(round(time - self.last, 6))
+                # set, not add: the count never passes the total (a negative ETA)
+                self.bar.n = min(self.bar.total, round(time, 6))
+                self.bar.refresh()
             self.last = time
             while self.next <= time + 1e-9:
                 self.next += self.every
@@ -153,33 +208,54 @@ def run(fmu=DEFAULT_FMU, duration=10.0, step=1e-3, start_values=None, progress=F
     """Runs the FMU (Co-Simulation, communication step `step`) from 0 to `duration` and
     returns (names, data): names = ['time', every output in model-description order], data a
     float array (n_points x len(names)); Integer and Boolean outputs as floats.
-    `messages`, if a list, receives (status, category, message) of every FMU log line."""
-    from fmpy import simulate_fmu
+    `messages`, if a list, receives (status, category, message) of every FMU log line: the
+    errors and, with debug logging on for `logStatusWarning` only, the warnings.
+    A call the FMU refuses raises FMUError with the FMU's own message. The FMU is extracted
+    into a temporary folder that is removed also when the run fails."""
+    import tempfile
+
+    from fmpy import extract, simulate_fmu
+    from fmpy.simulation import instantiate_fmu
 
     md = model_description(fmu)
     outs = output_names(md)
-    bar = _Progress(duration, every=0.1, enabled=progress)
+    log = messages if messages is not None else []
 
     def logger(env, instance, status, category, message):
-        if messages is not None:
-            messages.append((int(status), category.decode(errors="replace"),
-                             message.decode(errors="replace")))
+        log.append((int(status), category.decode(errors="replace"),
+                    message.decode(errors="replace")))
 
-    try:
-        res = simulate_fmu(
-            str(fmu),
-            fmi_type="CoSimulation",
-            start_values=dict(start_values or {}),
-            stop_time=duration,
-            step_size=step,
-            output_interval=step,
-            output=outs,
-            step_finished=bar,
-            logger=logger,
-            debug_logging=False,
-        )
-    finally:
-        bar.close()
+    with tempfile.TemporaryDirectory(prefix="kayak-fmu-") as unzipdir:
+        extract(str(fmu), unzipdir=unzipdir)
+        bar = _Progress(duration, every=0.1, enabled=progress)
+        instance = None
+        try:
+            instance = instantiate_fmu(unzipdir, md, fmi_type="CoSimulation",
+                                       debug_logging=True, logger=logger)
+            # the warnings only (errors are always logged): not the call trace of logAll
+            instance.setDebugLogging(False, [])
+            instance.setDebugLogging(True, ["logStatusWarning"])
+            res = simulate_fmu(
+                unzipdir,
+                fmi_type="CoSimulation",
+                start_values=dict(start_values or {}),
+                stop_time=duration,
+                step_size=step,
+                output_interval=step,
+                output=outs,
+                step_finished=bar,
+                model_description=md,
+                fmu_instance=instance,
+            )
+        except Exception as e:  # noqa: BLE001 - fmpy raises plain Exceptions
+            raise FMUError(error_text(log, e)) from None
+        finally:
+            bar.close()
+            if instance is not None:
+                try:
+                    instance.freeInstance()
+                except Exception:  # noqa: BLE001 - already failed: keep the first error
+                    pass
     names = ["time"] + outs
     data = np.column_stack([res[n].astype(float) for n in names])
     return names, data

@@ -1,7 +1,8 @@
 """The numbers and the figure of a run, from its output columns (importable: scripts/simulate,
 scripts/sweep and the tests use the same functions).
 
-Analysis window (DESIGN §10: the figures are taken over whole cycles late in the run):
+Analysis window (the figures are taken over whole cycles late in the run, once the
+flywheel and the trolley have settled):
 the last n whole cycles ending at the last sample, n = floor(min(window, duration/2) / T),
 at least 1 (T = 120 / stroke rate); the whole run when it is shorter than one cycle. The
 window's samples are those with t >= t_end - n T - 1e-9. Integrals are trapezoidal over those
@@ -12,6 +13,8 @@ increments) per cycle = count in the window / n.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
@@ -24,39 +27,84 @@ REGIONS = {
     "arms": JOINT_NAMES[10:22],   # q11..q22
 }
 
-# DESIGN §10 targets: key -> (label, unit, lo, hi, source). lo/hi None: reference only.
+
+@dataclass(frozen=True)
+class Target:
+    """One row of the summary table.
+
+    kind: "literature" (a published value, cited by name in `source`: judged in the default
+    scenario, which models the measured paddling; "ref" in other runs), "scenario" (a check
+    of the default scenario: judged only there, "n/a" in other runs), "plausibility" (a
+    physical or model-validity bound, judged in every run) or "info" (shown, never judged). lo/hi: the accepted range (None: not judged); `bounds`, if given, computes it
+    from the run's metrics instead (e.g. the measured stroke rate against the set one)."""
+
+    label: str
+    unit: str
+    lo: float | None = None
+    hi: float | None = None
+    kind: str = "info"
+    source: str = ""
+    bounds: Callable[[dict], tuple[float, float]] | None = field(default=None, compare=False)
+
+    def range_for(self, metrics):
+        if self.bounds is not None:
+            return self.bounds(metrics)
+        return self.lo, self.hi
+
+    def judged_in(self, default_scenario: bool) -> bool:
+        return self.kind == "plausibility" or (
+            self.kind in ("literature", "scenario") and default_scenario)
+
+
+KINDS = ("literature", "scenario", "plausibility", "info")
+
+BEGON_SARDAIN = "Begon & Sardain, Simulation of Paddling on Ergometer"
+THESIS = "Begon, PhD thesis, Tab 8.5"
+
+# metric key -> Target (table order). Add a row here; summarize() must compute its key.
 TARGETS = {
-    "stroke_rate": ("stroke rate (set)", "1/min", 92, 92, "default task, Begon et al. 2009"),
-    "stroke_rate_measured": ("stroke rate (catches)", "1/min", 92, 92, "2 catches per cycle"),
-    "mean_rope_power": ("mean rope power", "W", 150, 300, "§10; prototype 220 W"),
-    "mean_brake_power": ("mean brake dissipation", "W", None, None, "prototype 215 W"),
-    "peak_rope_force_right": ("peak rope force right", "N", 240, 300, "§10; prototype 265 N"),
-    "peak_rope_force_left": ("peak rope force left", "N", 240, 300, "§10; prototype 265 N"),
-    "trolley_surge_range": ("trolley surge range", "m", 0.02, 0.30, "§10: cm to dm"),
-    "trolley_peak_acceleration": ("trolley peak |acceleration|", "m/s2", 1.0, 6.0,
-                                  "§10: a K1's, prototype 3.5"),
-    "shaft_speed_min": ("shaft speed min", "rad/s", None, None, "prototype 19"),
-    "shaft_speed_max": ("shaft speed max", "rad/s", None, None, "prototype 61"),
-    "joint_work_positive": ("joint work positive /cycle", "J", 396, 538,
-                            "thesis 467±71; prototype 590"),
-    "joint_work_net": ("joint work net /cycle", "J", None, None, "= rope work; prototype 289"),
-    "rope_work": ("rope work /cycle", "J", None, None, "prototype 289"),
-    "legs_work_positive": ("  legs q2-q7 positive", "J", None, None, ""),
-    "trunk_work_positive": ("  trunk q8-q10 positive", "J", None, None, ""),
-    "arms_work_positive": ("  arms q11-q22 positive", "J", None, None, ""),
-    "legs_work_net": ("  legs q2-q7 net", "J", None, None, ""),
-    "trunk_work_net": ("  trunk q8-q10 net", "J", None, None, ""),
-    "arms_work_net": ("  arms q11-q22 net", "J", None, None, ""),
-    "legs_share": ("  legs share of positive", "%", None, None, "thesis 8; prototype 20"),
-    "trunk_share": ("  trunk share of positive", "%", None, None, "thesis 39; prototype 38"),
-    "arms_share": ("  arms share of positive", "%", None, None, "thesis 53; prototype 42"),
-    "mode_switches_per_cycle": ("mode switches /cycle", "1", 4, 4, "§10 prototype: 4"),
-    "events_per_cycle": ("brake events /cycle", "1", 4, 4, "brake.eventCount"),
-    "seat_force_z_min": ("seat vertical force min", "N", None, None, "prototype 423"),
-    "seat_force_z_max": ("seat vertical force max", "N", None, None, "prototype 806"),
-    "feet_force_x_mean": ("feet fore-aft force mean", "N", None, None,
-                          "prototype -135; thesis 100-150 magnitude"),
-    "rope_slack_samples": ("rope slack samples (window)", "1", 0, 0, "§10: no slack"),
+    "stroke_rate": Target("stroke rate (set)", "1/min", 92, 92, "scenario",
+                          "default task: 92 strokes/min (Begon et al. 2009)"),
+    "stroke_rate_measured": Target("stroke rate (catches)", "1/min", kind="plausibility",
+                                   source="2 catches per cycle: equals the set rate",
+                                   bounds=lambda m: (m["stroke_rate"], m["stroke_rate"])),
+    "mean_rope_power": Target("mean rope power", "W", 150, 300, "scenario",
+                              "power range of the default scenario"),
+    "mean_brake_power": Target("mean brake dissipation", "W"),
+    "peak_rope_force_right": Target("peak rope force right", "N", 240, 300, "literature",
+                                    "Bonito et al. 2022: 236-244 N on an ergometer"),
+    "peak_rope_force_left": Target("peak rope force left", "N", 240, 300, "literature",
+                                   "Bonito et al. 2022: 236-244 N on an ergometer"),
+    "trolley_surge_range": Target("trolley surge range", "m", 0.02, 0.30, "plausibility",
+                                  f"{BEGON_SARDAIN}: cm to dm"),
+    "trolley_peak_acceleration": Target("trolley peak |acceleration|", "m/s2", 1.0, 6.0,
+                                        "plausibility",
+                                        f"{BEGON_SARDAIN}: of the order of a K1's surge"),
+    "shaft_speed_min": Target("shaft speed min", "rad/s"),
+    "shaft_speed_max": Target("shaft speed max", "rad/s"),
+    "joint_work_positive": Target("joint work positive /cycle", "J", 396, 538, "literature",
+                                  f"{THESIS}: 467 ± 71 J"),
+    "joint_work_net": Target("joint work net /cycle", "J", source="equals the rope work"),
+    "rope_work": Target("rope work /cycle", "J"),
+    "legs_work_positive": Target("  legs q2-q7 positive", "J"),
+    "trunk_work_positive": Target("  trunk q8-q10 positive", "J"),
+    "arms_work_positive": Target("  arms q11-q22 positive", "J"),
+    "legs_work_net": Target("  legs q2-q7 net", "J"),
+    "trunk_work_net": Target("  trunk q8-q10 net", "J"),
+    "arms_work_net": Target("  arms q11-q22 net", "J"),
+    "legs_share": Target("  legs share of positive", "%", source=f"{THESIS}: 8 %"),
+    "trunk_share": Target("  trunk share of positive", "%", source=f"{THESIS}: 39 %"),
+    "arms_share": Target("  arms share of positive", "%", source=f"{THESIS}: 53 %"),
+    "mode_switches_per_cycle": Target("mode switches /cycle", "1", 4, 4, "scenario",
+                                      "2 catches and 2 releases per cycle"),
+    "events_per_cycle": Target("brake events /cycle", "1", 4, 4, "scenario",
+                               "brake.eventCount"),
+    "seat_force_z_min": Target("seat vertical force min", "N"),
+    "seat_force_z_max": Target("seat vertical force max", "N"),
+    "feet_force_x_mean": Target("feet fore-aft force mean", "N",
+                                source=f"{THESIS}: 100-150 N magnitude"),
+    "rope_slack_samples": Target("rope slack samples (window)", "1", 0, 0, "plausibility",
+                                 "the model's taut ropes: no slack"),
 }
 
 EVENT_KEYS = ["event_count", "ik_jumps", "rope_slack_any", "seat_lift_any",
@@ -80,9 +128,15 @@ def _trapz(y, t):
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
 
 
-def summarize(cols, stroke_rate, window=5.0, warnings=0):
+def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True):
     """The summary numbers of a run. cols: name -> array of the CSV columns (time + outputs).
-    Returns {"window": {...}, "metrics": {...}, "events": {...}}."""
+    warnings: the FMU's warnings, a count or the list of fmu_run.dedup_warnings;
+    default_scenario: whether the scenario checks apply (a run of the default scenario).
+    Returns {"window": {...}, "metrics": {...}, "events": {...}, "warnings": [...],
+    "default_scenario": bool, "notes": [...]}."""
+    warning_list = list(warnings) if not isinstance(warnings, (int, np.integer)) else []
+    n_warnings = (sum(w["count"] for w in warning_list) if warning_list
+                  else (warnings if isinstance(warnings, (int, np.integer)) else 0))
     t = cols["time"]
     T = 120.0 / stroke_rate
     m, n_cycles, t_start, t_end = window_mask(t, T, window)
@@ -145,17 +199,54 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0):
         "seat_lift_any": bool(np.any(cols["diagnostics.seatLift"] > 0.5))
         if "diagnostics.seatLift" in cols else False,
         "task_residual_max": float(np.max(cols["diagnostics.taskResidual"])),
-        "warnings": int(warnings),
+        "warnings": int(n_warnings),
     }
     win = {"cycle_period": T, "cycles": n_cycles, "t_start": t_start, "t_end": t_end,
            "t_first_sample": float(tw[0]), "samples": int(m.sum()), "window_request": window,
            "definition": __doc__.split("Analysis window")[1].strip()}
-    return {"window": win, "metrics": mt, "events": events}
+    notes = []
+    wanted = max(1, math.floor(window / T + 1e-9))
+    if n_cycles < wanted:
+        notes.append(
+            f"warning: the run ({t_end - float(t[0]):g} s) is too short for steady cycles: "
+            f"the summary covers {n_cycles:g} cycle(s) from t = {t_start:.2f} s instead of "
+            f"{wanted} cycle(s) in the last {window:g} s; run at least {2 * window:g} s "
+            f"(e.g. --duration 10)")
+    return {"window": win, "metrics": mt, "events": events, "warnings": warning_list,
+            "default_scenario": bool(default_scenario), "notes": notes}
 
 
-def targets_json():
-    return {k: {"label": v[0].strip(), "unit": v[1], "lo": v[2], "hi": v[3], "source": v[4]}
-            for k, v in TARGETS.items()}
+def targets_json(summary=None):
+    """The targets as JSON (with the run's judgement when `summary` is given)."""
+    out = {}
+    for k, t in TARGETS.items():
+        d = {"label": t.label.strip(), "unit": t.unit, "lo": t.lo, "hi": t.hi,
+             "kind": t.kind, "source": t.source}
+        if summary is not None:
+            lo, hi = t.range_for(summary["metrics"])
+            d.update(lo=lo, hi=hi, status=status(t, summary))
+        out[k] = d
+    return out
+
+
+def status(t: Target, summary) -> str:
+    """"ok", "OUTSIDE", "n/a" (a scenario check outside the default scenario), "ref" (a
+    literature value outside the default scenario: for reference) or "" (not judged)."""
+    lo, hi = t.range_for(summary["metrics"])
+    if lo is None or t.kind == "info":
+        return ""
+    if not t.judged_in(summary.get("default_scenario", True)):
+        return "ref" if t.kind == "literature" else "n/a"
+    v = summary["metrics"][_key_of(t)]
+    tol = 0.02 * max(abs(lo), abs(hi), 1e-12) if lo == hi and lo != 0 else 0.0
+    return "ok" if lo - tol <= v <= hi + tol else "OUTSIDE"
+
+
+def _key_of(t: Target) -> str:
+    for k, v in TARGETS.items():
+        if v is t:
+            return k
+    raise KeyError(t.label)
 
 
 def _fmt(v):
@@ -170,24 +261,34 @@ def _fmt(v):
 
 
 def table(summary) -> str:
-    """The printable summary table (metric, value, unit, target, status)."""
+    """The printable summary table (metric, value, unit, target, kind, status, source),
+    then the events, the FMU's warnings (deduplicated) and the notes."""
     mt, ev, win = summary["metrics"], summary["events"], summary["window"]
+    default = summary.get("default_scenario", True)
     lines = [f"Summary over the last {win['cycles']:g} whole cycle(s): "
-             f"t = {win['t_start']:.3f} .. {win['t_end']:.3f} s (T = {win['cycle_period']:.4f} s)"]
-    head = f"{'metric':34s} {'value':>10s} {'unit':6s} {'target (DESIGN §10)':>14s}  status  note"
+             f"t = {win['t_start']:.3f} .. {win['t_end']:.3f} s (T = {win['cycle_period']:.4f} s)"
+             + ("" if default else "; not the default scenario: its scenario checks are n/a, "
+               "the literature values for reference (ref)")]
+    head = (f"{'metric':34s} {'value':>10s} {'unit':6s} {'target':>12s}  {'kind':12s} "
+            f"{'status':7s} source")
     lines += [head, "-" * len(head)]
-    for key, (label, unit, lo, hi, src) in TARGETS.items():
+    for key, t in TARGETS.items():
         v = mt[key]
+        lo, hi = t.range_for(mt)
         if lo is None:
-            tgt, status = "", ""
+            tgt = ""
         else:
             tgt = f"{_fmt(lo)}" if lo == hi else f"{_fmt(lo)}..{_fmt(hi)}"
-            tol = 0.02 * max(abs(lo), abs(hi), 1e-12) if lo == hi and lo != 0 else 0.0
-            status = "ok" if lo - tol <= v <= hi + tol else "OUTSIDE"
-        lines.append(f"{label:34s} {_fmt(v):>10s} {unit:6s} {tgt:>14s}  {status:7s} {src}")
+        kind = "" if t.kind == "info" else t.kind
+        lines.append(f"{t.label:34s} {_fmt(v):>10s} {t.unit:6s} {tgt:>12s}  {kind:12s} "
+                     f"{status(t, summary):7s} {t.source}")
     lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}"
         f", rope slack {_fmt(ev['rope_slack_any'])}, seat lift {_fmt(ev['seat_lift_any'])}"
         f", max task residual {ev['task_residual_max']:.2e} m, FMU warnings {ev['warnings']}")
+    for w in summary.get("warnings", []):
+        when = f", first at t = {w['first_time']:.3f} s" if w.get("first_time") is not None else ""
+        lines.append(f"  FMU warning x{w['count']}{when}: {w['message']}")
+    lines += summary.get("notes", [])
     return "\n".join(lines)
 
 
@@ -208,7 +309,21 @@ def _shade_modes(ax, t, mode):
             ax.axvspan(t[s], t[e], color=MODE_COLORS[mode[s]][0], lw=0, alpha=0.6)
 
 
-def figure(cols, summary, path, title="KayakErgometer default run"):
+def run_title(sets: dict) -> str:
+    """The figure title of a run: the default scenario, or the parameters set."""
+    if not sets:
+        return "KayakErgometer, default scenario"
+    parts = []
+    for k, v in sets.items():
+        if k == "task.strokeRate":
+            parts.append(f"{v:g} strokes/min")
+        else:
+            parts.append(f"{k} = {v:g}" if isinstance(v, (int, float)) and not isinstance(v, bool)
+                         else f"{k} = {str(v).lower()}")
+    return "KayakErgometer, " + ", ".join(parts)
+
+
+def figure(cols, summary, path, title="KayakErgometer, default scenario"):
     """The multi-panel figure of the analysis window, saved to `path` (PNG)."""
     import matplotlib
 

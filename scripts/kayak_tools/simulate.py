@@ -1,5 +1,6 @@
 """The default scenario through the FMU (fmpy): CSV of every output, figure, animation,
-bioMod + q trajectory, and the summary against DESIGN §10.
+bioMod + q trajectory, and the summary against the literature values and the checks of the
+default scenario.
 
     python -m kayak_tools.simulate [--duration S] [--step S] [--stroke-rate N]
         [--set NAME=VALUE ...] [--output DIR] [--no-animation] [--fmu PATH] [--window S]
@@ -55,28 +56,36 @@ def main(argv=None) -> int:
     out = pathlib.Path(a.output)
     out.mkdir(parents=True, exist_ok=True)
 
-    print(f"Running {fmu.name} for {a.duration:g} s, communication step {a.step:g} s"
-          + (f", parameters {sets}" if sets else ""), file=sys.stderr)
+    shown = ", ".join(f"{k}={fmu_run.fmu_text(v)}" for k, v in sets.items())
+    print(f"scripts/simulate: running {fmu.name} for {a.duration:g} s, communication step "
+          f"{a.step:g} s" + (f", parameters {shown}" if shown else ""), file=sys.stderr)
     messages = []
     t0 = time.perf_counter()
-    names, data = fmu_run.run(fmu, a.duration, a.step, sets, progress=not a.no_progress,
-                              messages=messages)
+    try:
+        names, data = fmu_run.run(fmu, a.duration, a.step, sets, progress=not a.no_progress,
+                                  messages=messages)
+    except fmu_run.FMUError as e:
+        print(f"scripts/simulate: {e}", file=sys.stderr)
+        return 2
     t_sim = time.perf_counter() - t0
-    warnings = [m for m in messages if m[0] >= 1]  # fmi2Warning and worse
-    for s, cat, msg in warnings[:10]:
-        print(f"FMU [{cat}] {msg}", file=sys.stderr)
-    if len(warnings) > 10:
-        print(f"... {len(warnings) - 10} more FMU warnings", file=sys.stderr)
+    warnings = fmu_run.dedup_warnings(messages)
+    for w in warnings:
+        print(f"FMU warning x{w['count']}: {w['message']}", file=sys.stderr)
+    print(f"scripts/simulate: simulated in {t_sim:.1f} s; writing the outputs", file=sys.stderr)
 
     csv_path = out / "default.csv"
     fmu_run.write_csv(csv_path, names, data)
     cols = fmu_run.columns(names, data)
-    summary = report.summarize(cols, params["task.strokeRate"], a.window, len(warnings))
+    # the default scenario: nothing set (a stroke rate equal to the default counts as unset)
+    scenario = {k: v for k, v in sets.items()
+                if not (k in params and v == fmu_run.default_parameter(md, k))}
+    summary = report.summarize(cols, params["task.strokeRate"], a.window, warnings,
+                               default_scenario=not scenario)
     summary["run"] = {"fmu": str(fmu), "duration": a.duration, "step": a.step,
                       "parameters_set": sets, "points": len(data),
                       "wall_time_simulation": t_sim}
-    summary["targets"] = report.targets_json()
-    report.figure(cols, summary, out / "default.png")
+    summary["targets"] = report.targets_json(summary)
+    report.figure(cols, summary, out / "default.png", title=report.run_title(scenario))
 
     # biorbd export: the model and the generalized-coordinate trajectory of this run
     biomod_note = None
@@ -84,7 +93,7 @@ def main(argv=None) -> int:
 
     try:
         biomod_note = biomod.write_biomod(out / "kayak.bioMod", sets)
-    except (OSError, FileNotFoundError) as e:  # the native command is missing
+    except OSError as e:  # the native command is missing
         biomod_note = f"kayak.bioMod not written ({e})"
     except Exception as e:  # noqa: BLE001 - report, do not lose the run
         biomod_note = f"kayak.bioMod not written ({e})"

@@ -45,12 +45,23 @@ def point_metrics(summary) -> dict:
 
 def run_point(fmu, values, duration, step=1e-3, window=5.0):
     """One grid point (runs in a worker): the FMU with `values` as start values, then the
-    metrics of point_metrics. Module-level so that Dask can pickle it by reference."""
+    metrics of point_metrics, its status "ok" and the number of FMU warnings; a point the FMU
+    refuses gives status "failed" and the FMU's message (the other points still run).
+    Module-level so that Dask can pickle it by reference."""
     md = fmu_run.model_description(fmu)
-    names, data = fmu_run.run(fmu, duration, step, values)
+    messages = []
+    try:
+        names, data = fmu_run.run(fmu, duration, step, values, messages=messages)
+    except fmu_run.FMUError as e:
+        return {"status": "failed", "message": str(e)}
     cols = fmu_run.columns(names, data)
     rate = values.get("task.strokeRate", fmu_run.default_parameter(md, "task.strokeRate"))
-    return point_metrics(report.summarize(cols, rate, window))
+    warnings = fmu_run.dedup_warnings(messages)
+    r = point_metrics(report.summarize(cols, rate, window, warnings))
+    r["warnings"] = sum(w["count"] for w in warnings)
+    r["status"] = "ok"
+    r["message"] = "; ".join(w["message"] for w in warnings)
+    return r
 
 
 def parse_grid(md, specs) -> dict:
@@ -105,14 +116,18 @@ class _ByValue:
         return (cloudpickle.loads, (self.blob,))
 
 
-def _client(scheduler, workers):
+def _client(scheduler, workers, scratch):
+    """A client of the scheduler, or of a local cluster whose workers keep their scratch
+    space in `scratch` (a temporary folder the caller removes)."""
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
         client = Client(scheduler)
         return client, None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None)
+    with dask.config.set({"temporary-directory": scratch}):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, local_directory=scratch)
     return Client(cluster), cluster
 
 
@@ -120,10 +135,18 @@ def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None
           progress=True):
     """Runs every grid point on a Dask cluster; returns a list of rows (grid values + metrics)
     in grid order."""
+    import shutil
+    import tempfile
+
     from dask.distributed import as_completed
 
     pts = points(grid)
-    client, cluster = _client(scheduler, workers)
+    scratch = tempfile.mkdtemp(prefix="kayak-dask-")
+    try:
+        client, cluster = _client(scheduler, workers, scratch)
+    except BaseException:
+        shutil.rmtree(scratch, ignore_errors=True)
+        raise
     func = _ByValue(run_point) if scheduler else run_point
     try:
         futures = []
@@ -140,22 +163,33 @@ def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None
 
             it = tqdm(it, total=len(futures), desc="sweep", unit="run", file=sys.stderr)
         for fut in it:
-            results[index[fut.key]] = fut.result()
+            try:
+                results[index[fut.key]] = fut.result()
+            except Exception as e:  # noqa: BLE001 - a lost worker: record, keep the rest
+                results[index[fut.key]] = {"status": "failed",
+                                           "message": " ".join(str(e).split())}
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
+        shutil.rmtree(scratch, ignore_errors=True)
     return [dict(p, **r) for p, r in zip(pts, results)]
 
 
+RESULT_KEYS = list(METRICS) + ["mean_brake_power", "mode_switches_per_cycle",
+                               "rope_slack_samples", "warnings", "status", "message"]
+
+
 def write_csv(path, grid, rows):
-    keys = list(grid) + list(rows[0].keys() - grid.keys())
-    keys = list(grid) + [k for k in rows[0] if k not in grid]
+    """One row per grid point: the grid values, the metrics (empty for a failed point), the
+    status ("ok" or "failed") and the message (the FMU's error, or its warnings)."""
+    keys = list(grid) + RESULT_KEYS
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         for r in rows:
-            w.writerow({k: repr(float(r[k])) if isinstance(r[k], float) else r[k] for k in keys})
+            w.writerow({k: repr(float(r[k])) if isinstance(r.get(k), float) else r.get(k, "")
+                        for k in keys})
 
 
 def _label(md, name):
@@ -188,16 +222,19 @@ def heatmaps(grid, rows, path, title="", md=None):
         for r in rows:
             i = ys.index(r[ny_name])
             j = xs.index(r[nx_name]) if nx_name else 0
-            z[i, j] = r[key]
+            z[i, j] = r[key] if r.get("status", "ok") == "ok" else np.nan
         im = ax.imshow(z, origin="lower", aspect="auto", cmap="viridis")
         ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs] if nx_name else [""])
         ax.set_yticks(range(len(ys)), [f"{y:g}" for y in ys])
         ax.set_ylabel(_label(md, ny_name))
         ax.set_xlabel(_label(md, nx_name) if nx_name else "")
-        lo, hi = np.nanmin(z), np.nanmax(z)
+        lo, hi = (np.nanmin(z), np.nanmax(z)) if np.isfinite(z).any() else (0.0, 1.0)
         for i in range(len(ys)):
             for j in range(len(xs)):
                 v = z[i, j]
+                if not np.isfinite(v):
+                    ax.text(j, i, "failed", ha="center", va="center", fontsize=10)
+                    continue
                 dark = hi > lo and (v - lo) / (hi - lo) < 0.5
                 txt = f"{v:.3f}" if abs(v) < 10 else f"{v:.0f}"
                 ax.text(j, i, txt, ha="center", va="center",
@@ -250,10 +287,19 @@ def main(argv=None) -> int:
              f"Parameter study: {a.duration:g} s runs, metrics over the last whole cycles",
              md=md)
     keys = list(grid) + list(METRICS)
-    print("  ".join(f"{k:>26s}" for k in keys))
+    print("  ".join(f"{k:>26s}" for k in keys) + "  warnings")
+    failed = 0
     for r in rows:
-        print("  ".join(f"{r[k]:>26.6g}" for k in keys))
+        if r.get("status") == "failed":
+            failed += 1
+            print("  ".join(f"{r[k]:>26.6g}" for k in grid) + f"  failed: {r['message']}")
+        else:
+            print("  ".join(f"{r[k]:>26.6g}" for k in keys) + f"  {r['warnings']:8d}")
     print(f"wrote {out / 'sweep.csv'}, {out / 'sweep.png'} ({wall:.1f} s wall time)")
+    if failed:
+        print(f"scripts/sweep: {failed} of {len(rows)} point(s) failed (see the status and "
+              "message columns)", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -7,6 +7,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -14,6 +15,9 @@ from fmpy import read_model_description
 from PIL import Image
 
 from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from kayak_tools import biomod, report  # noqa: E402
 
 SCRIPT = ROOT / "scripts" / "simulate"
 DURATION = 3.0
@@ -46,6 +50,10 @@ def test_the_files_exist(run):
     assert "mean rope power" in stdout and "peak rope force right" in stdout
     assert "legs q2-q7 positive" in stdout and "arms share of positive" in stdout
     assert "events (whole run)" in stdout
+    # literature values and scenario checks are labelled, and cited by name
+    assert "literature" in stdout and "scenario" in stdout
+    assert "Begon, PhD thesis, Tab 8.5: 467 ± 71 J" in stdout and "Bonito et al. 2022" in stdout
+    assert "DESIGN" not in stdout
 
 
 def test_the_csv_has_every_output_at_every_communication_point(run):
@@ -162,7 +170,7 @@ def test_the_summary_equals_the_numbers_recomputed_from_the_csv(run):
     assert s["events"]["ik_jumps"] == int(c["diagnostics.ikJumps"][-1])
     assert s["events"]["rope_slack_any"] == bool(np.any(c["diagnostics.ropeSlack"] != 0))
     assert math.isclose(s["events"]["task_residual_max"], c["diagnostics.taskResidual"].max())
-    # the default run is physiological (DESIGN §10) and its energy balance closes
+    # the default run is physiological and its energy balance closes
     m = s["metrics"]
     assert 150 <= m["mean_rope_power"] <= 300
     assert 200 <= max(m["peak_rope_force_right"], m["peak_rope_force_left"]) <= 350
@@ -220,3 +228,75 @@ def test_stroke_rate_and_set_reach_the_fmu(run, tmp_path):
     x = c["trolley.position"]
     np.testing.assert_allclose(c["force.bungee"], np.where(x > 0, -400 * x - 50 * x**3, 0),
                                rtol=1e-12, atol=1e-9)
+
+
+def test_a_short_run_is_flagged_and_the_first_run_says_what_it_does(run):
+    out, stdout, stderr = run
+    # 3 s: one cycle, not the three of the 5 s window
+    assert "too short for steady cycles" in stdout
+    s = json.loads((out / "summary.json").read_text())
+    assert any("too short" in n for n in s["notes"])
+    assert s["default_scenario"] is True
+    # the steps before the run are announced with elapsed times
+    assert "checking the Python environment" in stderr and "s] " in stderr
+    # the progress bar never shows a negative remaining time
+    assert "<-" not in stderr
+
+
+@pytest.mark.parametrize("spec,name", [("athlete.mass=-5", "athlete.mass"),
+                                       ("task.source=7", "task.source"),
+                                       ("solver.tolerance=0", "solver.tolerance")])
+def test_a_value_the_fmu_refuses_gives_its_message_and_status_2(run, tmp_path, spec, name):
+    r = _quick(["--duration", "0.1", "--no-animation", "--no-progress", "--set", spec], tmp_path)
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert "Traceback" not in r.stderr
+    errors = [line for line in r.stderr.splitlines()
+              if line.startswith("scripts/simulate: ") and "running" not in line
+              and not line.startswith("scripts/simulate: [")]
+    assert len(errors) == 1, r.stderr
+    assert name in errors[0] and ("refused" in errors[0] or "must be" in errors[0]), errors
+    assert not (tmp_path / "o" / "default.csv").exists()
+
+
+def test_a_warning_producing_run_counts_and_lists_its_warnings(run, tmp_path):
+    r = _quick(["--duration", "3", "--stroke-rate", "110", "--no-animation", "--no-progress"],
+               tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["events"]["rope_slack_any"]
+    assert s["events"]["warnings"] > 0
+    assert s["events"]["warnings"] == sum(w["count"] for w in s["warnings"])
+    texts = [w["message"] for w in s["warnings"]]
+    assert len(texts) == len(set(texts)), "deduplicated"
+    assert any("rope tension went negative" in t for t in texts)
+    assert f"FMU warnings {s['events']['warnings']}" in r.stdout
+    assert "FMU warning x" in r.stdout
+    # not the default scenario: its scenario checks are not judged, plausibility ones are
+    assert s["default_scenario"] is False
+    t = s["targets"]
+    assert t["stroke_rate"]["status"] == "n/a" and t["mean_rope_power"]["status"] == "n/a"
+    assert t["joint_work_positive"]["status"] == "ref"
+    assert t["rope_slack_samples"]["status"] == "OUTSIDE"
+    assert t["stroke_rate_measured"]["kind"] == "plausibility"
+    assert t["stroke_rate_measured"]["status"] == "ok"
+
+
+def test_a_set_changes_the_exported_biomod(run, tmp_path):
+    r = _quick(["--duration", "0.1", "--no-animation", "--no-progress",
+                "--set", "athlete.female=true"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "note:" not in r.stderr, r.stderr
+    female = (tmp_path / "o" / "kayak.bioMod").read_text()
+    male = (run[0] / "kayak.bioMod").read_text()
+    assert female != male
+    # and the same as the native command's export with the same parameter
+    ref = tmp_path / "ref.bioMod"
+    subprocess.run([str(biomod.kayak_binary()), "biomod", "--output", str(ref), "--set",
+                    "athlete.female=TRUE"], check=True)
+    assert ref.read_text() == female
+
+
+def test_the_figure_title_names_the_run():
+    assert report.run_title({}) == "KayakErgometer, default scenario"
+    t = report.run_title({"task.strokeRate": 110.0, "athlete.female": True})
+    assert "110 strokes/min" in t and "athlete.female = true" in t and "default" not in t

@@ -125,3 +125,29 @@ def test_a_bad_grid_name_is_refused(fmu_path, tmp_path):
     r = subprocess.run([str(SCRIPT), "--grid", "bungee.stiffness=1,2", "--output", str(tmp_path)],
                        capture_output=True, text=True, encoding="utf-8", env=env, timeout=300)
     assert r.returncode == 2 and "unknown parameter 'bungee.stiffness'" in r.stderr
+
+
+def test_a_bad_point_is_recorded_and_the_others_still_run(fmu_path, tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env = dict(os.environ, KAYAK_NO_BUILD="1", TMPDIR=str(scratch))
+    out = tmp_path / "out"
+    r = subprocess.run([str(SCRIPT), "--grid", "athlete.mass=-5,70", "--duration", "1.5",
+                        "--output", str(out), "--no-progress"],
+                       capture_output=True, text=True, encoding="utf-8", env=env, timeout=900)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "Traceback" not in r.stderr
+    assert "1 of 2 point(s) failed" in r.stderr
+    rows = _read(out / "sweep.csv")
+    assert [float(x["athlete.mass"]) for x in rows] == [-5.0, 70.0]
+    bad, good = rows
+    assert bad["status"] == "failed" and "athlete.mass" in bad["message"]
+    assert "must be > 0" in bad["message"]
+    assert all(bad[k] == "" for k in sweep.METRICS)
+    assert good["status"] == "ok"
+    ref = _single(fmu_path, {"athlete.mass": 70.0}, 1.5)
+    for k in sweep.METRICS:
+        assert float(good[k]) == pytest.approx(ref[k], rel=1e-12, abs=1e-12)
+    assert (out / "sweep.png").stat().st_size > 10_000
+    # Dask's scratch space went into a temporary folder that is gone
+    assert list(scratch.iterdir()) == []
