@@ -14,6 +14,41 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, FancyArrowPatch, Rectangle  # noqa: E402
 
 OUT = pathlib.Path(__file__).with_name("model.png")
+X0 = 0.35  # trolley position in the drawing
+
+
+def paddler():
+    """The stick figure's points: both hands hold the paddle shaft, which passes through
+    the two grips (the far arm, drawn lighter, holds the upper grip)."""
+    p = {
+        "hip": (X0, 0.0),
+        "knee": (X0 + 0.42, 0.32),
+        "ankle": (X0 + 0.72, -0.1),
+        "shoulder": (X0 + 0.1, 0.55),
+        "elbow": (X0 + 0.4, 0.55),
+        "hand": (X0 + 0.65, 0.45),
+        "head": (X0 + 0.14, 0.75),
+        "elbow_far": (X0 + 0.3, 0.68),
+    }
+    # the shaft: through the near hand, 0.55 per unit of x downwards to the blade tip
+    ux, uy = 0.9, -0.85
+    n = (ux * ux + uy * uy) ** 0.5
+    ux, uy = ux / n, uy / n
+    hx, hy = p["hand"]
+    p["grip_far"] = (hx - 0.42 * ux, hy - 0.42 * uy)
+    p["shaft_top"] = (hx - 0.62 * ux, hy - 0.62 * uy)
+    p["tip"] = (hx + 0.62 * ux, hy + 0.62 * uy)
+    return p
+
+
+def distance_to_shaft(point, p=None):
+    """Distance from `point` to the shaft segment of the drawing."""
+    p = p or paddler()
+    (ax, ay), (bx, by) = p["shaft_top"], p["tip"]
+    px, py = point
+    dx, dy = bx - ax, by - ay
+    s = max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy)))
+    return ((ax + s * dx - px) ** 2 + (ay + s * dy - py) ** 2) ** 0.5
 
 
 def main():
@@ -27,7 +62,7 @@ def main():
     ax.plot([0.0, 1.2], [-0.24, -0.24], color="0.2", lw=3)
     ax.text(0.6, -0.31, "rail 0-1.2 m", ha="center", va="top", fontsize=7)
     # trolley
-    x0 = 0.35
+    x0 = X0
     ax.add_patch(Rectangle((x0 - 0.2, -0.22), 1.0, 0.08, color="tab:brown"))
     ax.add_patch(Circle((x0 - 0.1, -0.25), 0.03, color="k"))
     ax.add_patch(Circle((x0 + 0.7, -0.25), 0.03, color="k"))
@@ -36,19 +71,21 @@ def main():
     ax.plot([-0.45, x0 - 0.2], [-0.18, -0.18], color="tab:green", lw=1.5, ls=(0, (3, 1)))
     ax.text(-0.2, -0.13, "bungee", color="tab:green", fontsize=7, ha="center")
     # paddler (stick figure)
-    hip = (x0, 0.0)
-    knee = (x0 + 0.42, 0.32)
-    ankle = (x0 + 0.72, -0.1)
-    shoulder = (x0 + 0.1, 0.55)
-    elbow = (x0 + 0.4, 0.55)
-    hand = (x0 + 0.65, 0.45)
-    head = (x0 + 0.14, 0.75)
-    for a, b in [(hip, knee), (knee, ankle), (hip, shoulder), (shoulder, elbow), (elbow, hand)]:
-        ax.plot([a[0], b[0]], [a[1], b[1]], color="tab:blue", lw=3, solid_capstyle="round")
-    ax.add_patch(Circle(head, 0.09, color="tab:blue"))
-    # paddle
-    ax.plot([hand[0] - 0.35, hand[0] + 0.55], [hand[1] + 0.55, hand[1] - 0.3], color="k", lw=2)
-    tip = (hand[0] + 0.55, hand[1] - 0.3)
+    p = paddler()
+    for a, b in [("shoulder", "elbow_far"), ("elbow_far", "grip_far")]:
+        ax.plot([p[a][0], p[b][0]], [p[a][1], p[b][1]], color="tab:blue", alpha=0.45, lw=3,
+                solid_capstyle="round")
+    for a, b in [("hip", "knee"), ("knee", "ankle"), ("hip", "shoulder"),
+                 ("shoulder", "elbow"), ("elbow", "hand")]:
+        ax.plot([p[a][0], p[b][0]], [p[a][1], p[b][1]], color="tab:blue", lw=3,
+                solid_capstyle="round")
+    ax.add_patch(Circle(p["head"], 0.09, color="tab:blue"))
+    # paddle: the shaft passes through both grips
+    ax.plot([p["shaft_top"][0], p["tip"][0]], [p["shaft_top"][1], p["tip"][1]], color="k", lw=2)
+    for g in ("hand", "grip_far"):
+        assert distance_to_shaft(p[g], p) < 1e-12, g
+        ax.add_patch(Circle(p[g], 0.025, color="tab:blue", zorder=3))
+    tip = p["tip"]
     # air brake
     brake = (2.35, 0.3)
     ax.add_patch(Circle(brake, 0.28, fill=False, lw=2, color="tab:red"))

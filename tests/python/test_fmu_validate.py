@@ -54,3 +54,17 @@ def test_the_fmu_carries_the_license(fmu_path):
     assert license.startswith("MIT License") and "KayakErgometer developers" in license
     with zipfile.ZipFile(fmu_path) as z:
         assert z.read("documentation/licenses/LICENSE.txt").decode() == license
+
+
+def test_the_schematic_paddle_touches_both_hands():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_model_png",
+                                                  ROOT / "fmu" / "make_model_png.py")
+    m = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(m)
+    p = m.paddler()
+    for grip in ("hand", "grip_far"):
+        assert m.distance_to_shaft(p[grip], p) < 1e-9, grip
+    # the near arm ends at its grip, and the far arm at the other one
+    assert p["hand"] != p["grip_far"]

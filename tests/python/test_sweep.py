@@ -86,8 +86,11 @@ def test_an_existing_cluster_without_the_package(fmu_path, tmp_path):
         procs.append(subprocess.Popen([dask, "scheduler", "--port", str(port), "--no-dashboard"],
                                       cwd="/", env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
+        # the worker's scratch space in the test's folder, not in $TMPDIR
         procs.append(subprocess.Popen([dask, "worker", f"tcp://127.0.0.1:{port}", "--nworkers",
-                                       "1", "--nthreads", "1", "--no-dashboard"], cwd="/",
+                                       "1", "--nthreads", "1", "--no-dashboard",
+                                       "--local-directory", str(tmp_path / "dask-worker")],
+                                      cwd="/",
                                       env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
         from dask.distributed import Client
