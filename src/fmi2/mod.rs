@@ -7,7 +7,8 @@
 //!
 //! - [`types`]: the C types; [`boundary`]: the panic boundary; [`uri`]: the resource URI;
 //!   [`instance`]: one instance (state machine, logger, get/set, stepping, FMU state);
-//!   [`state`]: the FMU-state byte format.
+//!   [`state`]: the FMU-state byte format; [`stack`]: small host stacks; [`unload`]: the
+//!   process-wide items and their release at dlclose.
 //! - Each exported body runs behind one panic boundary ([`boundary::guard`]): a panic becomes
 //!   fmi2Fatal (NULL for fmi2Instantiate), its message goes to the logger, the instance moves
 //!   to the Fatal state (every later call but fmi2FreeInstance returns fmi2Error), and nothing
@@ -34,9 +35,15 @@
 //!   progress). The memory callbacks are not used (canNotUseMemoryManagementFunctions).
 //!
 //! Threads: instances share no mutable state (the only process-wide items are the read-only
-//! variable table and GUID, built once, and the chaining panic hook of [`boundary`]), so
-//! different instances may run on different threads; one instance must not be called from
-//! two threads at once (as the standard requires).
+//! variable table and GUID, built once and released at unload by [`unload`], and the
+//! allocation-free chaining panic hook of [`boundary`]), so different instances may run on
+//! different threads; one instance must not be called from two threads at once (as the
+//! standard requires).
+//!
+//! Hosts: the instance and FMU states are `#[repr(C)]` with their tag first, so that a
+//! foreign pointer is refused after reading 8 bytes; the simulations are boxed; a call whose
+//! physics needs more stack than the calling thread has left runs on a helper thread
+//! ([`stack`]), so every function works on a 128 KiB stack.
 //!
 //! # Safety
 //!

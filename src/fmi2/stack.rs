@@ -11,6 +11,7 @@
 //! synchronous, as the standard requires). On an ordinary thread (8 MiB main thread, 2 MiB
 //! Rust threads) nothing changes and nothing is allocated.
 
+use std::cell::Cell;
 use std::panic::resume_unwind;
 
 use super::boundary;
@@ -24,10 +25,16 @@ pub const STEP: usize = 112 * 1024;
 /// Stack of the helper thread.
 const HELPER: usize = 4 * 1024 * 1024;
 
-/// Bytes of stack left below the caller's frame on this thread, when the platform tells.
-pub fn remaining() -> Option<usize> {
-    let marker = 0u8;
-    let here = std::ptr::addr_of!(marker) as usize;
+thread_local! {
+    /// Lowest usable stack address of this thread: 0 not yet asked, `usize::MAX` unknown.
+    /// Asked once per thread: glibc's pthread_getattr_np allocates, and for the main thread
+    /// reads /proc/self/maps, which must not happen on every step. (A plain `Cell` without
+    /// a destructor: nothing is registered that would keep the library from unloading.)
+    static STACK_LOW: Cell<usize> = const { Cell::new(0) };
+}
+
+/// The lowest usable stack address of the calling thread (above its guard page).
+fn query_stack_low() -> Option<usize> {
     // SAFETY: pthread_getattr_np fills `attr` for the calling thread; the attribute object
     // is destroyed after use, and only plain integers are read from it.
     unsafe {
@@ -41,14 +48,25 @@ pub fn remaining() -> Option<usize> {
         let ok = libc::pthread_attr_getstack(&attr, &mut addr, &mut size) == 0;
         let _ = libc::pthread_attr_getguardsize(&attr, &mut guard);
         libc::pthread_attr_destroy(&mut attr);
-        if !ok {
-            return None;
-        }
-        // the stack grows down from addr + size to addr (the guard page lies inside on
-        // glibc for threads it created)
-        let low = addr as usize + guard;
-        Some(here.saturating_sub(low))
+        // the stack grows down from addr + size to addr (the guard page is counted inside
+        // for threads that glibc created)
+        ok.then_some(addr as usize + guard)
     }
+}
+
+/// Bytes of stack left below the caller's frame on this thread, when the platform tells.
+pub fn remaining() -> Option<usize> {
+    let marker = 0u8;
+    let here = std::ptr::addr_of!(marker) as usize;
+    let low = STACK_LOW
+        .try_with(|c| {
+            if c.get() == 0 {
+                c.set(query_stack_low().unwrap_or(usize::MAX));
+            }
+            c.get()
+        })
+        .ok()?;
+    (low != usize::MAX).then(|| here.saturating_sub(low))
 }
 
 #[inline(never)]
@@ -56,36 +74,78 @@ fn inline<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// A call handed to the helper thread, and its result.
+struct Job<F, R> {
+    f: Option<F>,
+    result: Option<Result<R, String>>,
+}
+
+/// Body of the helper thread: runs the job inside the panic boundary (nothing unwinds out
+/// of this C-ABI function; a panic comes back as its message).
+extern "C" fn run_job<F: FnOnce() -> R, R>(job: *mut libc::c_void) -> *mut libc::c_void {
+    // SAFETY: `job` is the `Job<F, R>` of `with_stack`, which waits for this thread to end
+    // before it touches the job again.
+    let job = unsafe { &mut *(job as *mut Job<F, R>) };
+    if let Some(f) = job.f.take() {
+        job.result = Some(boundary::guard(f));
+    }
+    std::ptr::null_mut()
+}
+
+/// Runs the job on a new POSIX thread with a HELPER-sized stack and waits for it; false if
+/// no thread could be started (the job is then untouched).
+fn run_on_helper<F: FnOnce() -> R, R>(job: &mut Job<F, R>) -> bool {
+    // Plain pthreads, not std::thread: std would register a thread-local destructor on the
+    // calling (host) thread, which keeps glibc from unloading the library at dlclose.
+    // SAFETY: the attribute object is initialised before use and destroyed after; the
+    // thread receives a pointer to `job`, which outlives it because pthread_join waits for
+    // the thread to end before this function returns.
+    unsafe {
+        let mut attr: libc::pthread_attr_t = std::mem::zeroed();
+        if libc::pthread_attr_init(&mut attr) != 0 {
+            return false;
+        }
+        let mut ok = libc::pthread_attr_setstacksize(&mut attr, HELPER) == 0;
+        let mut thread: libc::pthread_t = std::mem::zeroed();
+        if ok {
+            ok = libc::pthread_create(
+                &mut thread,
+                &attr,
+                run_job::<F, R>,
+                job as *mut Job<F, R> as *mut libc::c_void,
+            ) == 0;
+        }
+        libc::pthread_attr_destroy(&mut attr);
+        if ok {
+            libc::pthread_join(thread, std::ptr::null_mut());
+        }
+        ok
+    }
+}
+
 /// Runs `f`, which needs up to `need` bytes of stack: inline if the thread has that much
-/// left, otherwise on a helper thread with a 4 MiB stack (a panic of `f` is carried back and
-/// resumed here, inside the caller's panic boundary). If no thread can be started, `f` runs
-/// inline.
+/// left, otherwise on a helper thread with a 4 MiB stack, waiting for it (a panic of `f` is
+/// carried back and resumed here, inside the caller's panic boundary). If no thread can be
+/// started, `f` runs inline.
 pub fn with_stack<R: Send>(need: usize, f: impl FnOnce() -> R + Send) -> R {
     if remaining().is_none_or(|r| r >= need) {
         return inline(f);
     }
-    let mut f = Some(f);
-    let r = std::thread::scope(|s| {
-        let job = &mut f;
-        let spawned = std::thread::Builder::new()
-            .name("kayak-fmu-stack".into())
-            .stack_size(HELPER)
-            .spawn_scoped(s, move || job.take().map(|f| boundary::guard(f)));
-        match spawned {
-            Ok(h) => Some(h.join()),
-            Err(_) => None,
+    let mut job = Job {
+        f: Some(f),
+        result: None,
+    };
+    if !run_on_helper(&mut job) {
+        if let Some(f) = job.f.take() {
+            return inline(f);
         }
-    });
-    match r {
-        Some(Ok(Some(Ok(v)))) => v,
-        Some(Ok(Some(Err(msg)))) => resume_unwind(Box::new(msg)),
-        Some(Err(payload)) => resume_unwind(payload),
-        Some(Ok(None)) | None => match f.take() {
-            Some(f) => inline(f),
-            None => resume_unwind(Box::new(String::from(
-                "the helper thread did not run its job",
-            ))),
-        },
+    }
+    match job.result {
+        Some(Ok(v)) => v,
+        Some(Err(msg)) => resume_unwind(Box::new(msg)),
+        None => resume_unwind(Box::new(String::from(
+            "the helper thread did not run its job",
+        ))),
     }
 }
 

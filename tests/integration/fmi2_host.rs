@@ -299,8 +299,18 @@ fn unload_child() {
     let lib = cdylib();
     let (_dir, uri) = resources();
     let uri = CString::new(uri).unwrap().into_string().unwrap();
-    // a first cycle warms up what the C library keeps for itself (dlerror buffers, ...)
-    let x0 = load_run_unload(&lib, &uri);
+    // a first cycle warms up what the C library keeps for itself (dlerror buffers, ...);
+    // it runs on a 128 KiB stack, so that a freshly loaded library builds its variable table
+    // and GUID there too
+    let x0 = {
+        let (lib, uri) = (lib.clone(), uri.clone());
+        std::thread::Builder::new()
+            .stack_size(128 * 1024)
+            .spawn(move || load_run_unload(&lib, &uri))
+            .unwrap()
+            .join()
+            .expect("a first session of a fresh library on a 128 KiB stack")
+    };
     let before = heap_in_use();
     for _ in 0..3 {
         assert_eq!(load_run_unload(&lib, &uri).to_bits(), x0.to_bits());
