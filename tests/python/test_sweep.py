@@ -80,13 +80,14 @@ def _free_port():
 def test_an_existing_cluster_without_the_package(fmu_path, tmp_path):
     port = _free_port()
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    # the scheduler's and the worker's scratch space in the test's folder, not in $TMPDIR
+    env["DASK_TEMPORARY_DIRECTORY"] = str(tmp_path / "dask")
     dask = str(ROOT / ".venv" / "bin" / "dask")
     procs = []
     try:
         procs.append(subprocess.Popen([dask, "scheduler", "--port", str(port), "--no-dashboard"],
                                       cwd="/", env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
-        # the worker's scratch space in the test's folder, not in $TMPDIR
         procs.append(subprocess.Popen([dask, "worker", f"tcp://127.0.0.1:{port}", "--nworkers",
                                        "1", "--nthreads", "1", "--no-dashboard",
                                        "--local-directory", str(tmp_path / "dask-worker")],
