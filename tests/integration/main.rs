@@ -12,6 +12,7 @@ mod ergometer_common;
 mod fmi2_common;
 
 mod athletes;
+mod cli;
 mod dynamics;
 mod ergometer_alloc;
 mod ergometer_coasting;
