@@ -102,7 +102,7 @@ TARGETS = {
     "seat_force_z_min": Target("seat vertical force min", "N"),
     "seat_force_z_max": Target("seat vertical force max", "N"),
     "feet_force_x_mean": Target("feet fore-aft force mean", "N",
-                                source=f"{THESIS}: 100-150 N magnitude"),
+                                source="Begon, PhD thesis: 100-150 N magnitude"),
     "rope_slack_samples": Target("rope slack samples (window)", "1", 0, 0, "plausibility",
                                  "the model's taut ropes: no slack"),
 }
