@@ -441,3 +441,15 @@ fn an_fmu_state_passed_as_instance_and_an_instance_as_state_are_refused() {
         assert_eq!(fmu.step(0.0, 1e-3), fmi2OK, "{}", fmu.log.text());
     }
 }
+
+#[test]
+fn the_tags_come_first_and_the_instance_is_small() {
+    use kayak_ergometer::fmi2::instance::Instance;
+    use kayak_ergometer::fmi2::state::FmuState;
+    assert_eq!(std::mem::offset_of!(Instance, magic), 0);
+    assert_eq!(std::mem::offset_of!(FmuState, magic), 0);
+    let size = std::mem::size_of::<Instance>();
+    println!("Instance: {size} bytes");
+    // the simulations are boxed (a Simulation is about 67 kB)
+    assert!(size < 8 * 1024, "{size}");
+}
