@@ -1,5 +1,5 @@
 //! A small dense quadratic program with a diagonal Hessian, solved exactly by the dual
-//! active-set method of Goldfarb & Idnani (1983), without allocation.
+//! active-set method of Goldfarb & Idnani (1983), without allocation after construction.
 //!
 //! Problem (P), n unknowns x, m_e equalities, m_i inequalities:
 //!   min ½ xᵀ G x + cᵀ x,   G = diag(g) ≻ 0,
@@ -40,7 +40,8 @@ pub enum QpStatus {
     Failed,
 }
 
-/// Problem data, solution and workspace (fixed capacity, no heap).
+/// Problem data, solution and workspace (fixed capacity, allocated once: no allocation in a
+/// solve).
 #[derive(Debug, Clone)]
 pub struct DiagQp {
     /// Number of unknowns.
@@ -53,8 +54,8 @@ pub struct DiagQp {
     pub g: [f64; N_MAX],
     /// Linear term c.
     pub c: [f64; N_MAX],
-    /// Constraint rows a_k.
-    pub a: [[f64; N_MAX]; M_MAX],
+    /// Constraint rows a_k (boxed: the workspace stays small on the stack, also when cloned).
+    pub a: Box<[[f64; N_MAX]; M_MAX]>,
     /// Right-hand sides b_k.
     pub b: [f64; M_MAX],
     /// Solution.
@@ -68,7 +69,7 @@ pub struct DiagQp {
     active: [usize; N_MAX],
     mu: [f64; N_MAX],
     q: usize,
-    chol: [[f64; N_MAX]; N_MAX],
+    chol: Box<[[f64; N_MAX]; N_MAX]>,
     tmp: [f64; N_MAX],
     w: [f64; N_MAX],
     z: [f64; N_MAX],
@@ -103,7 +104,7 @@ impl DiagQp {
             mi: 0,
             g: [1.0; N_MAX],
             c: [0.0; N_MAX],
-            a: [[0.0; N_MAX]; M_MAX],
+            a: Box::new([[0.0; N_MAX]; M_MAX]),
             b: [0.0; M_MAX],
             x: [0.0; N_MAX],
             multiplier: [0.0; M_MAX],
@@ -111,7 +112,7 @@ impl DiagQp {
             active: [0; N_MAX],
             mu: [0.0; N_MAX],
             q: 0,
-            chol: [[0.0; N_MAX]; N_MAX],
+            chol: Box::new([[0.0; N_MAX]; N_MAX]),
             tmp: [0.0; N_MAX],
             w: [0.0; N_MAX],
             z: [0.0; N_MAX],

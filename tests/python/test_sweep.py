@@ -80,6 +80,8 @@ def _free_port():
 def test_an_existing_cluster_without_the_package(fmu_path, tmp_path):
     port = _free_port()
     env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    # the scheduler's and the worker's scratch space in the test's folder, not in $TMPDIR
+    env["DASK_TEMPORARY_DIRECTORY"] = str(tmp_path / "dask")
     dask = str(ROOT / ".venv" / "bin" / "dask")
     procs = []
     try:
@@ -87,7 +89,9 @@ def test_an_existing_cluster_without_the_package(fmu_path, tmp_path):
                                       cwd="/", env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
         procs.append(subprocess.Popen([dask, "worker", f"tcp://127.0.0.1:{port}", "--nworkers",
-                                       "1", "--nthreads", "1", "--no-dashboard"], cwd="/",
+                                       "1", "--nthreads", "1", "--no-dashboard",
+                                       "--local-directory", str(tmp_path / "dask-worker")],
+                                      cwd="/",
                                       env=env, stdout=subprocess.DEVNULL,
                                       stderr=subprocess.DEVNULL))
         from dask.distributed import Client
@@ -125,3 +129,29 @@ def test_a_bad_grid_name_is_refused(fmu_path, tmp_path):
     r = subprocess.run([str(SCRIPT), "--grid", "bungee.stiffness=1,2", "--output", str(tmp_path)],
                        capture_output=True, text=True, encoding="utf-8", env=env, timeout=300)
     assert r.returncode == 2 and "unknown parameter 'bungee.stiffness'" in r.stderr
+
+
+def test_a_bad_point_is_recorded_and_the_others_still_run(fmu_path, tmp_path):
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    env = dict(os.environ, KAYAK_NO_BUILD="1", TMPDIR=str(scratch))
+    out = tmp_path / "out"
+    r = subprocess.run([str(SCRIPT), "--grid", "athlete.mass=-5,70", "--duration", "1.5",
+                        "--output", str(out), "--no-progress"],
+                       capture_output=True, text=True, encoding="utf-8", env=env, timeout=900)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "Traceback" not in r.stderr
+    assert "1 of 2 point(s) failed" in r.stderr
+    rows = _read(out / "sweep.csv")
+    assert [float(x["athlete.mass"]) for x in rows] == [-5.0, 70.0]
+    bad, good = rows
+    assert bad["status"] == "failed" and "athlete.mass" in bad["message"]
+    assert "must be > 0" in bad["message"]
+    assert all(bad[k] == "" for k in sweep.METRICS)
+    assert good["status"] == "ok"
+    ref = _single(fmu_path, {"athlete.mass": 70.0}, 1.5)
+    for k in sweep.METRICS:
+        assert float(good[k]) == pytest.approx(ref[k], rel=1e-12, abs=1e-12)
+    assert (out / "sweep.png").stat().st_size > 10_000
+    # Dask's scratch space went into a temporary folder that is gone
+    assert list(scratch.iterdir()) == []

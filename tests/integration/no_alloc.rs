@@ -1,43 +1,12 @@
 //! No heap allocation in the hot paths after warm-up: a warm-started IK solve and
 //! `Simulation::step` (counting global allocator, the test's own thread only).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
+use crate::alloc_counter::count;
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::model::Model;
 use kayak_ergometer::params::Params;
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::tasks::fourier;
-
-struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    // only the test's own thread is counted (the harness allocates on its own threads)
-    static ARMED: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        if ARMED.with(|a| a.get()) {
-            ALLOCS.fetch_add(1, Ordering::SeqCst);
-        }
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, new_size: usize) -> *mut u8 {
-        if ARMED.with(|a| a.get()) {
-            ALLOCS.fetch_add(1, Ordering::SeqCst);
-        }
-        System.realloc(p, l, new_size)
-    }
-}
-
-#[global_allocator]
-static A: Counting = Counting;
 
 #[test]
 fn step_does_not_allocate_after_warm_up() {
@@ -45,14 +14,12 @@ fn step_does_not_allocate_after_warm_up() {
     for _ in 0..50 {
         sim.step(1e-3).unwrap();
     }
-    ARMED.with(|a| a.set(true));
-    let before = ALLOCS.load(Ordering::SeqCst);
+    let before = count();
     let mut events = 0;
     for _ in 0..1500 {
         events += sim.step(1e-3).unwrap().n_switches;
     }
-    let after = ALLOCS.load(Ordering::SeqCst);
-    ARMED.with(|a| a.set(false));
+    let after = count();
     assert!(events > 0, "the run crossed mode switches");
     assert_eq!(after - before, 0, "allocations inside step");
 }
@@ -63,14 +30,12 @@ fn warm_started_solve_does_not_allocate() {
     let m = Model::new(&p).unwrap();
     let mut ik = IkSolver::new(&m, &p.ik, p.geometry.paddle_length);
     ik.solve(&m, &fourier(&p.task, 0.0)).unwrap();
-    ARMED.with(|a| a.set(true));
-    let before = ALLOCS.load(Ordering::SeqCst);
+    let before = count();
     for s in 1..200 {
         let k = ik.solve(&m, &fourier(&p.task, s as f64 * 1e-3)).unwrap();
         assert!(k.converged);
     }
-    let after = ALLOCS.load(Ordering::SeqCst);
-    ARMED.with(|a| a.set(false));
+    let after = count();
     assert_eq!(
         after - before,
         0,
@@ -89,8 +54,7 @@ fn contact_solve_does_not_allocate() {
         Vector3::new(1.07, -0.12, -0.12),
         Vector3::new(1.07, 0.12, -0.12),
     ];
-    ARMED.with(|a| a.set(true));
-    let before = ALLOCS.load(Ordering::SeqCst);
+    let before = count();
     let mut infeasible = 0;
     for k in 0..200 {
         // feasible and infeasible (least-violation) problems alike
@@ -100,8 +64,7 @@ fn contact_solve_does_not_allocate() {
         let rhs = SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
         infeasible += usize::from(!s.solve(&rhs, &seat, &ankle, &p, 0.2, 75.8).feasible);
     }
-    let after = ALLOCS.load(Ordering::SeqCst);
-    ARMED.with(|a| a.set(false));
+    let after = count();
     assert!(infeasible > 0, "the least-violation path was exercised");
     assert_eq!(after - before, 0, "heap allocations inside contact solves");
 }

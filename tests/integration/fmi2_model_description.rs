@@ -108,8 +108,9 @@ fn every_params_field_has_exactly_one_parameter_variable() {
         match v.access {
             variables::Access::ParamReal(g, s) => s(&mut p, v.index, g(&d, v.index) + 1.25),
             variables::Access::ParamInteger(g, s) => {
-                s(&mut p, v.index, 1 - g(&d, v.index).min(1) + 1)
-                    .or_else(|_| s(&mut p, v.index, 1 - g(&d, v.index)))
+                // another accepted value: one more, or one less
+                s(&mut p, v.index, g(&d, v.index) + 1)
+                    .or_else(|_| s(&mut p, v.index, g(&d, v.index) - 1))
                     .unwrap()
             }
             variables::Access::ParamBoolean(g, s) => s(&mut p, v.index, !g(&d, v.index)),
@@ -318,6 +319,6 @@ fn the_documentation_lists_every_variable_and_the_figure() {
 fn output_names_follow_the_table() {
     let names: Vec<&str> = variables::output_names().collect();
     assert_eq!(names.first(), Some(&"trolley.position"));
-    assert_eq!(names.last(), Some(&"diagnostics.ikJumps"));
+    assert_eq!(names.last(), Some(&"diagnostics.contactViolation"));
     assert_eq!(names.len(), variables::n_outputs());
 }

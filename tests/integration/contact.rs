@@ -9,7 +9,7 @@
 //!   4th-order difference of the CoM, the energy balance with the seat's yaw friction, and the
 //!   plausibility targets of the default run.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use kayak_ergometer::inverse_dynamics::contact::{ContactSolver, N_CONSTRAINTS, N_UNKNOWNS};
