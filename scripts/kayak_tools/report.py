@@ -59,6 +59,9 @@ class Target:
 KINDS = ("literature", "scenario", "plausibility", "info")
 
 BEGON_SARDAIN = "Begon & Sardain, Simulation of Paddling on Ergometer"
+ROPE_FORCE_SOURCE = ("Bonito et al. 2022: 236-244 N (elite, ergometer); Begon's thesis: "
+                     "upper 95 % CI above 300 N")
+PLAUSIBLE = "plausibility of a seated paddler (model document, section 10)"
 THESIS = "Begon, PhD thesis, Tab 8.5"
 
 # metric key -> Target (table order). Add a row here; summarize() must compute its key.
@@ -72,9 +75,9 @@ TARGETS = {
                               "power range of the default scenario"),
     "mean_brake_power": Target("mean brake dissipation", "W"),
     "peak_rope_force_right": Target("peak rope force right", "N", 240, 300, "literature",
-                                    "Bonito et al. 2022: 236-244 N on an ergometer"),
+                                    ROPE_FORCE_SOURCE),
     "peak_rope_force_left": Target("peak rope force left", "N", 240, 300, "literature",
-                                   "Bonito et al. 2022: 236-244 N on an ergometer"),
+                                   ROPE_FORCE_SOURCE),
     "trolley_surge_range": Target("trolley surge range", "m", 0.02, 0.30, "plausibility",
                                   f"{BEGON_SARDAIN}: cm to dm"),
     "trolley_peak_acceleration": Target("trolley peak |acceleration|", "m/s2", 1.0, 6.0,
@@ -84,8 +87,11 @@ TARGETS = {
     "shaft_speed_max": Target("shaft speed max", "rad/s"),
     "joint_work_positive": Target("joint work positive /cycle", "J", 396, 538, "literature",
                                   f"{THESIS}: 467 ± 71 J"),
-    "joint_work_net": Target("joint work net /cycle", "J", source="equals the rope work"),
+    "joint_work_net": Target("joint work net /cycle", "J",
+                             source="= rope work + seat friction loss"),
     "rope_work": Target("rope work /cycle", "J"),
+    "seat_friction_work": Target("seat yaw friction work /cycle", "J",
+                                 source="<= 0: the seat only dissipates"),
     "legs_work_positive": Target("  legs q2-q7 positive", "J"),
     "trunk_work_positive": Target("  trunk q8-q10 positive", "J"),
     "arms_work_positive": Target("  arms q11-q22 positive", "J"),
@@ -105,6 +111,26 @@ TARGETS = {
                                 source="Begon, PhD thesis: 100-150 N magnitude"),
     "rope_slack_samples": Target("rope slack samples (window)", "1", 0, 0, "plausibility",
                                  "the model's taut ropes: no slack"),
+    "com_acc_lateral": Target("CoM acceleration sideways (rel. T)", "m/s2", 0, 3,
+                              "plausibility", PLAUSIBLE),
+    "com_acc_total": Target("CoM acceleration |a| (rel. T)", "m/s2", 0, 6, "plausibility",
+                            PLAUSIBLE),
+    "foot_force_max": Target("largest per-foot force component", "N", 0, 900,
+                             "plausibility", PLAUSIBLE),
+    "foot_normal_min": Target("footrest-normal force min", "N", -300, 865, "literature",
+                              "Begon's thesis: footrest measured about -300..865 N"),
+    "foot_normal_max": Target("footrest-normal force max", "N", -300, 865, "literature",
+                              "Begon's thesis: footrest measured about -300..865 N"),
+    "seat_force_z_min_ok": Target("seat vertical force min >= 0", "N", 0, math.inf,
+                                  "plausibility", "a seat cannot pull"),
+    "torque_max": Target("largest joint torque", "N.m", 0, 300, "plausibility",
+                         "above the strongest athletes' hip and knee torques"),
+    "hip_knee_torque_max": Target("largest hip/knee torque", "N.m", 0, 250, "plausibility",
+                                  "aim for the legs"),
+    "contact_violation_max": Target("contact constraints violated by", "N", 0, 0,
+                                    "plausibility", "unilateral seat, friction, strap"),
+    "ik_conditioning_min": Target("IK conditioning min", "1",
+                                  source="smallest reduced-Hessian eigenvalue; 0 at a fold"),
 }
 
 EVENT_KEYS = ["event_count", "ik_jumps", "rope_slack_any", "seat_lift_any",
@@ -128,10 +154,12 @@ def _trapz(y, t):
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
 
 
-def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True):
+def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
+              footrest_angle=0.6):
     """The summary numbers of a run. cols: name -> array of the CSV columns (time + outputs).
     warnings: the FMU's warnings, a count or the list of fmu_run.dedup_warnings;
-    default_scenario: whether the scenario checks apply (a run of the default scenario).
+    default_scenario: whether the scenario checks apply (a run of the default scenario);
+    footrest_angle: contact.footrest.angle [rad], for the footrest-normal force.
     Returns {"window": {...}, "metrics": {...}, "events": {...}, "warnings": [...],
     "default_scenario": bool, "notes": [...]}."""
     warning_list = list(warnings) if not isinstance(warnings, (int, np.integer)) else []
@@ -191,6 +219,29 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True):
     mt["seat_force_z_max"] = float(np.max(w("force.seat.z")))
     mt["feet_force_x_mean"] = mean(w("force.footRight.x") + w("force.footLeft.x"))
     mt["rope_slack_samples"] = int(np.sum(w("diagnostics.ropeSlack") > 0.5))
+    mt["seat_friction_work"] = (mean(w("force.seat.momentZ") * w("joint.pelvisRotation.velocity"))
+                                * T) if "force.seat.momentZ" in cols else 0.0
+    # plausibility of the motion and the contacts
+    acc = [w(f"athlete.com.acceleration.{a}") for a in "xyz"] \
+        if "athlete.com.acceleration.x" in cols else [np.zeros(len(tw))] * 3
+    mt["com_acc_lateral"] = float(np.max(np.abs(acc[1])))
+    mt["com_acc_total"] = float(np.max(np.sqrt(acc[0] ** 2 + acc[1] ** 2 + acc[2] ** 2)))
+    feet = [w(f"force.foot{side}.{a}") for side in ("Right", "Left") for a in "xyz"]
+    mt["foot_force_max"] = float(max(np.max(np.abs(f)) for f in feet))
+    alpha = float(footrest_angle)
+    normal = [-math.cos(alpha) * w(f"force.foot{side}.x") + math.sin(alpha) * w(f"force.foot{side}.z")
+              for side in ("Right", "Left")]
+    mt["foot_normal_min"] = float(min(np.min(n) for n in normal))
+    mt["foot_normal_max"] = float(max(np.max(n) for n in normal))
+    mt["seat_force_z_min_ok"] = mt["seat_force_z_min"]
+    torques = {j: float(np.max(np.abs(w(f"joint.{j}.torque")))) for j in JOINT_NAMES[1:]}
+    mt["torque_max_joint"] = max(torques, key=torques.get)
+    mt["torque_max"] = torques[mt["torque_max_joint"]]
+    mt["hip_knee_torque_max"] = max(v for j, v in torques.items() if j.startswith(("hip", "knee")))
+    mt["contact_violation_max"] = float(np.max(w("diagnostics.contactViolation"))) \
+        if "diagnostics.contactViolation" in cols else 0.0
+    mt["ik_conditioning_min"] = float(np.min(cols["diagnostics.ikConditioning"])) \
+        if "diagnostics.ikConditioning" in cols else float("nan")
 
     events = {
         "event_count": int(round(cols["brake.eventCount"][-1])),
@@ -220,11 +271,14 @@ def targets_json(summary=None):
     """The targets as JSON (with the run's judgement when `summary` is given)."""
     out = {}
     for k, t in TARGETS.items():
-        d = {"label": t.label.strip(), "unit": t.unit, "lo": t.lo, "hi": t.hi,
+        def finite(v):  # JSON has no infinity: an open bound is null
+            return None if v is not None and math.isinf(v) else v
+
+        d = {"label": t.label.strip(), "unit": t.unit, "lo": t.lo, "hi": finite(t.hi),
              "kind": t.kind, "source": t.source}
         if summary is not None:
             lo, hi = t.range_for(summary["metrics"])
-            d.update(lo=lo, hi=hi, status=status(t, summary))
+            d.update(lo=lo, hi=finite(hi), status=status(t, summary))
         out[k] = d
     return out
 
@@ -238,7 +292,11 @@ def status(t: Target, summary) -> str:
     if not t.judged_in(summary.get("default_scenario", True)):
         return "ref" if t.kind == "literature" else "n/a"
     v = summary["metrics"][_key_of(t)]
-    tol = 0.02 * max(abs(lo), abs(hi), 1e-12) if lo == hi and lo != 0 else 0.0
+    # a point target within 2 %; a range up to rounding (a bound that the model holds exactly,
+    # such as the strap limit, must not read OUTSIDE by 1e-13)
+    finite = [abs(x) for x in (lo, hi) if not math.isinf(x)]
+    tol = (0.02 * max(abs(lo), abs(hi), 1e-12) if lo == hi and lo != 0
+           else 1e-9 * max(finite + [1.0]))
     return "ok" if lo - tol <= v <= hi + tol else "OUTSIDE"
 
 
@@ -278,10 +336,14 @@ def table(summary) -> str:
         if lo is None:
             tgt = ""
         else:
-            tgt = f"{_fmt(lo)}" if lo == hi else f"{_fmt(lo)}..{_fmt(hi)}"
+            tgt = (f"{_fmt(lo)}" if lo == hi else f">= {_fmt(lo)}" if hi == math.inf
+                   else f"{_fmt(lo)}..{_fmt(hi)}")
         kind = "" if t.kind == "info" else t.kind
+        source = t.source
+        if key == "torque_max" and "torque_max_joint" in mt:
+            source = f"{mt['torque_max_joint']}; {source}"
         lines.append(f"{t.label:34s} {_fmt(v):>10s} {t.unit:6s} {tgt:>12s}  {kind:12s} "
-                     f"{status(t, summary):7s} {t.source}")
+                     f"{status(t, summary):7s} {source}")
     lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}"
         f", rope slack {_fmt(ev['rope_slack_any'])}, seat lift {_fmt(ev['seat_lift_any'])}"
         f", max task residual {ev['task_residual_max']:.2e} m, FMU warnings {ev['warnings']}")
@@ -309,11 +371,13 @@ def _shade_modes(ax, t, mode):
             ax.axvspan(t[s], t[e], color=MODE_COLORS[mode[s]][0], lw=0, alpha=0.6)
 
 
-def run_title(sets: dict) -> str:
-    """The figure title of a run: the default scenario, or the parameters set."""
+def run_title(sets: dict, paper: bool = False) -> str:
+    """The figure title of a run: the default scenario, or the parameters set; `paper`: the
+    paper's configuration (equal-weight criterion, pseudo-inverse contacts)."""
+    config = ", paper's configuration" if paper else ""
     if not sets:
-        return "KayakErgometer, default scenario"
-    parts = []
+        return "KayakErgometer, default scenario" + config
+    parts = [config.lstrip(", ")] if paper else []
     for k, v in sets.items():
         if k == "task.strokeRate":
             parts.append(f"{v:g} strokes/min")

@@ -3,7 +3,8 @@ bioMod + q trajectory, and the summary against the literature values and the che
 default scenario.
 
     python -m kayak_tools.simulate [--duration S] [--step S] [--stroke-rate N]
-        [--set NAME=VALUE ...] [--output DIR] [--no-animation] [--fmu PATH] [--window S]
+        [--set NAME=VALUE ...] [--paper] [--output DIR] [--no-animation] [--fmu PATH]
+        [--window S]
 """
 from __future__ import annotations
 
@@ -24,6 +25,9 @@ def parse_args(argv=None):
                    help="strokes/min (sets task.strokeRate; default 92)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="any FMU parameter, repeatable (e.g. --set bungee.a1=-400)")
+    p.add_argument("--paper", action="store_true",
+                   help="the paper's configuration: every ik.weight.* = 1, "
+                        "ik.term.rangeBarrier = 0, contact.model = 0 (pseudo-inverse)")
     p.add_argument("--output", default="out", help="output folder (out/)")
     p.add_argument("--no-animation", action="store_true", help="skip paddler.gif")
     p.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU), help=argparse.SUPPRESS)
@@ -36,12 +40,23 @@ def parse_args(argv=None):
     return a
 
 
+def paper_preset(md) -> list:
+    """The paper's configuration as --set specs: the equal-weight criterion (every
+    ik.weight.* = 1), no extra criterion term (every ik.term.* = 0) and the weighted
+    pseudo-inverse (contact.model = 0)."""
+    names = fmu_run.parameters(md)
+    specs = [f"{n}=1" for n in names if n.startswith("ik.weight.")]
+    specs += [f"{n}=0" for n in names if n.startswith("ik.term.")]
+    return specs + ["contact.model=0"]
+
+
 def main(argv=None) -> int:
     a = parse_args(argv)
     fmu = pathlib.Path(a.fmu)
     md = fmu_run.model_description(fmu)
+    preset = paper_preset(md) if a.paper else []
     try:
-        sets = fmu_run.parse_sets(md, a.set)
+        sets = fmu_run.parse_sets(md, preset + a.set)
     except fmu_run.ParameterError as e:
         print(f"scripts/simulate: {e}", file=sys.stderr)
         return 2
@@ -56,7 +71,11 @@ def main(argv=None) -> int:
     out = pathlib.Path(a.output)
     out.mkdir(parents=True, exist_ok=True)
 
-    shown = ", ".join(f"{k}={fmu_run.fmu_text(v)}" for k, v in sets.items())
+    preset_names = {spec.split("=", 1)[0] for spec in preset}
+    shown = ", ".join(f"{k}={fmu_run.fmu_text(v)}" for k, v in sets.items()
+                      if k not in preset_names)
+    if a.paper:
+        shown = "the paper's configuration" + (f", {shown}" if shown else "")
     print(f"scripts/simulate: running {fmu.name} for {a.duration:g} s, communication step "
           f"{a.step:g} s" + (f", parameters {shown}" if shown else ""), file=sys.stderr)
     messages = []
@@ -79,13 +98,18 @@ def main(argv=None) -> int:
     # the default scenario: nothing set (a stroke rate equal to the default counts as unset)
     scenario = {k: v for k, v in sets.items()
                 if not (k in params and v == fmu_run.default_parameter(md, k))}
+    # the paper's configuration changes the model, not the scenario (tasks, ergometer)
+    scenario = {k: v for k, v in scenario.items() if k not in preset_names}
     summary = report.summarize(cols, params["task.strokeRate"], a.window, warnings,
-                               default_scenario=not scenario)
-    summary["run"] = {"fmu": str(fmu), "duration": a.duration, "step": a.step,
-                      "parameters_set": sets, "points": len(data),
-                      "wall_time_simulation": t_sim}
+                               default_scenario=not scenario,
+                               footrest_angle=params.get("contact.footrest.angle", 0.6))
+    summary["run"] = {"paper_configuration": a.paper}
+    summary["run"].update({"fmu": str(fmu), "duration": a.duration, "step": a.step,
+                           "parameters_set": sets, "points": len(data),
+                           "wall_time_simulation": t_sim})
     summary["targets"] = report.targets_json(summary)
-    report.figure(cols, summary, out / "default.png", title=report.run_title(scenario))
+    report.figure(cols, summary, out / "default.png",
+                  title=report.run_title(scenario, paper=a.paper))
 
     # biorbd export: the model and the generalized-coordinate trajectory of this run
     biomod_note = None

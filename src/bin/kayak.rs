@@ -12,7 +12,16 @@
 //!                [--set NAME=VALUE ...] [--paper]
 //!     every FMU output at every communication point (columns named as the FMU variables);
 //!     --paper: the paper's configuration (equal-weight criterion, pseudo-inverse contacts)
+//! kayak plausibility [--duration S] [--step S] [--params FILE.json] [--set ...] [--paper]
+//!     the run's figures over its last whole cycles against the plausibility targets
+//! kayak study [--variations N] [--seed S] [--duration S] [--perturbation F] [--threads N]
+//!             [--csv FILE]
+//!     the robustness study: seeded task variations and athletes, the default configuration
+//!     against the paper's, counted side by side (a Markdown table)
 //! ```
+
+// Index loops over joints and coefficients read as the tables they print.
+#![allow(clippy::needless_range_loop)]
 
 use std::fmt::Write as _;
 use std::fs::File;
@@ -398,8 +407,8 @@ fn study(mut a: Args) -> Result<(), String> {
     let variations: Vec<Params> = (0..n)
         .map(|_| study_variation(&base, &mut rng, perturbation))
         .collect();
-    let configs: [(&str, fn(Params) -> Params); 2] =
-        [("default", |p| p), ("paper", |p: Params| p.paper())];
+    type Config = (&'static str, fn(Params) -> Params);
+    let configs: [Config; 2] = [("default", |p| p), ("paper", |p: Params| p.paper())];
     // (variation, config) → figures or error, in parallel over `threads`
     let jobs: Vec<(usize, usize)> = (0..n).flat_map(|v| [(v, 0), (v, 1)]).collect();
     let results = std::sync::Mutex::new(vec![None; jobs.len()]);

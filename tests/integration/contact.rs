@@ -365,6 +365,7 @@ fn root_equations_hold_after_the_contacts_over_a_run() {
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)] // the difference stencil reads rows i-2..i+2
 fn com_acceleration_equals_fourth_order_difference_of_the_com() {
     let (names, rows) = run(Params::default(), 2.0);
     let col = |n: &str| names.iter().position(|x| x == n).unwrap();

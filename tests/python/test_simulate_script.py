@@ -141,6 +141,13 @@ def _recompute(c, rate, window=5.0):
     r["joint_work_positive"] = sum(r[f"{g}_work_positive"] for g in regions)
     r["joint_work_net"] = sum(r[f"{g}_work_net"] for g in regions)
     r["rope_work"] = r["mean_rope_power"] * T
+    r["seat_friction_work"] = mean(c["force.seat.momentZ"] * c["joint.pelvisRotation.velocity"]) * T
+    a = np.stack([c[f"athlete.com.acceleration.{k}"][sel] for k in "xyz"])
+    r["com_acc_lateral"] = np.abs(a[1]).max()
+    r["com_acc_total"] = np.linalg.norm(a, axis=0).max()
+    r["foot_force_max"] = max(np.abs(c[f"force.foot{s}.{k}"][sel]).max()
+                              for s in ("Right", "Left") for k in "xyz")
+    r["torque_max"] = max(np.abs(c[f"joint.{j}.torque"][sel]).max() for j in JOINTS[1:])
     mode = c["brake.mode"][sel]
     changes = mode[1:] != mode[:-1]
     r["mode_switches_per_cycle"] = changes.sum() / n
@@ -300,3 +307,32 @@ def test_the_figure_title_names_the_run():
     assert report.run_title({}) == "KayakErgometer, default scenario"
     t = report.run_title({"task.strokeRate": 110.0, "athlete.female": True})
     assert "110 strokes/min" in t and "athlete.female = true" in t and "default" not in t
+
+
+def test_the_default_run_is_plausible_and_paper_shows_where_the_paper_is_not(run, tmp_path):
+    out, stdout, _ = run
+    # the plausibility rows of the default run (3 s: the last cycle) are judged, and pass
+    s = json.loads((out / "summary.json").read_text())
+    t = s["targets"]
+    for key in ["com_acc_lateral", "com_acc_total", "foot_force_max", "seat_force_z_min_ok",
+                "torque_max", "contact_violation_max"]:
+        assert t[key]["kind"] == "plausibility", key
+        assert t[key]["status"] == "ok", (key, s["metrics"][key])
+    assert "CoM acceleration sideways (rel. T)" in stdout and "largest joint torque" in stdout
+    # the paper's configuration: same scenario, its targets still judged; the plausibility
+    # rows fail as the model document says (the soft criterion and the pseudo-inverse)
+    r = _quick(["--duration", "3", "--paper", "--no-animation", "--no-progress"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    p = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert p["run"]["paper_configuration"] is True
+    assert p["default_scenario"] is True
+    assert p["run"]["parameters_set"]["contact.model"] == 0
+    assert p["run"]["parameters_set"]["ik.weight.thoraxLateralBending"] == 1.0
+    assert p["metrics"]["com_acc_lateral"] > 3 * s["metrics"]["com_acc_lateral"]
+    assert p["metrics"]["foot_force_max"] > 900
+    assert p["targets"]["torque_max"]["status"] == "OUTSIDE"
+    header, data = _read(tmp_path / "o" / "default.csv")
+    c = {n: data[:, i] for i, n in enumerate(header)}
+    assert np.all(c["force.seat.momentX"] == 0) and np.all(c["force.seat.momentZ"] == 0)
+    assert np.max(c["diagnostics.contactViolation"]) > 100
+    assert "paper's configuration" in r.stderr
