@@ -80,6 +80,18 @@ fn main() {
         black_box(sim.step(1e-3).unwrap());
         black_box(sim.outputs());
     });
+    let mut paper = Simulation::new(p.paper(), 0.0, None).unwrap();
+    for _ in 0..100 {
+        paper.step(1e-3).unwrap();
+    }
+    let step_paper = median_us(51, 100, |_| {
+        black_box(paper.step(1e-3).unwrap());
+        black_box(paper.outputs());
+    });
+    println!(
+        "Simulation::step(1 ms), paper's config   median {step_paper:8.2} µs  ({:.0}x real time)",
+        1000.0 / step_paper
+    );
     println!(
         "Simulation::step(1 ms), all outputs      median {step:8.2} µs  ({:.0}x real time)",
         1000.0 / step
@@ -134,4 +146,36 @@ fn main() {
         println!("  split: inverse dynamics ({label}) median {id:8.2} µs");
     }
     println!("  split: kinematics (one IK node)         median {full:8.2} µs (above)");
+
+    // the constrained distribution alone, on the root wrench of the state above
+    let c = inverse_dynamics(
+        &model,
+        &mut data,
+        &q,
+        &k1.qd,
+        &qdd,
+        &e.tip_force,
+        &p.contact,
+        &mut solver,
+    );
+    let f = c.seat + c.foot[0] + c.foot[1];
+    let n = c.seat_point.cross(&c.seat)
+        + c.seat_moment
+        + c.ankle_point[0].cross(&c.foot[0])
+        + c.ankle_point[1].cross(&c.foot[1]);
+    let rhs = nalgebra::SVector::<f64, 6>::new(n.x, n.y, n.z, f.x, f.y, f.z);
+    let qp = median_us(51, 2000, |_| {
+        black_box(solver.solve(
+            &rhs,
+            &c.seat_point,
+            &c.ankle_point,
+            &p.contact,
+            k1.qd[1],
+            model.paddler_mass,
+        ));
+    });
+    println!(
+        "  constrained contact QP alone ({} active-set changes) median {qp:8.2} µs",
+        solver.qp.qp.iterations
+    );
 }
