@@ -2,9 +2,10 @@
 //! thread stack is 128 KiB). The instance, its simulations and the FMU states live on the
 //! heap, and the FMI layer copies nothing large by value; but the physics itself needs more
 //! stack than that in two places (measured, release build): building a `Simulation`
-//! (`Simulation::new`, about 245 KB, mostly the inverse-kinematics and inverse-dynamics
-//! frames of the first evaluation) and `Simulation::restore` (about 135 KB, because it
-//! contains an inlined `Simulation::new`). A step needs about 88 KB.
+//! (`Simulation::new`, about 245 KB in the cdylib and up to 400 KB in other builds, mostly the
+//! inverse-kinematics and inverse-dynamics frames of the first evaluation) and
+//! `Simulation::restore` (about 135 KB, because it contains an inlined `Simulation::new`). A
+//! step needs 88 KB in the cdylib and up to 256 KB in other builds (see [`STEP`]).
 //!
 //! [`with_stack`] runs such a call inline when the calling thread has enough stack left, and
 //! otherwise on a helper thread with a large stack that it waits for (so the call stays
@@ -16,12 +17,15 @@ use std::panic::resume_unwind;
 
 use super::boundary;
 
-/// Stack that `Simulation::new` and `Simulation::restore` may use (about twice the measured
-/// need).
-pub const BUILD: usize = 512 * 1024;
-/// Stack that one `Simulation::step` or `Simulation::set_params` may use (the measured 88 KB
-/// and a margin): on a 128 KiB thread a step still runs inline.
-pub const STEP: usize = 112 * 1024;
+/// Stack that `Simulation::new` and `Simulation::restore` may use. Measured on threads of
+/// chosen stack sizes in a release binary linking the crate: `new` fails at 300 KiB and runs at
+/// 400 KiB; the inlining differs between builds, so the bound keeps a factor of 2.5.
+pub const BUILD: usize = 1024 * 1024;
+/// Stack that one `Simulation::step` or `Simulation::set_params` may use. Measured the same
+/// way: 300 steps of the default run fail at 200 KiB and run at 256 KiB (in the cdylib a
+/// painted stack showed 88 KB, so the need depends on the build's inlining); the bound keeps a
+/// margin over the larger figure. A thread with less stack left runs the step on the helper.
+pub const STEP: usize = 384 * 1024;
 /// Stack of the helper thread.
 const HELPER: usize = 4 * 1024 * 1024;
 
