@@ -283,11 +283,33 @@ pub fn table() -> &'static [Variable] {
     TABLE.get_or_init(build_table)
 }
 
-/// The entry with value reference `vr`, by binary search (value references increase along
-/// the table).
+/// Storage of the dense value-reference index (`vr` → 1 + table position, 0: none), built
+/// with the table and released with it.
+pub(crate) static VR_INDEX: Releasable<Vec<u16>> = Releasable::new();
+
+fn vr_index() -> &'static [u16] {
+    VR_INDEX.get_or_init(|| {
+        let t = table();
+        let max = t.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        let mut index = vec![0u16; max + 1];
+        for (i, v) in t.iter().enumerate() {
+            index[v.vr as usize] = u16::try_from(i + 1).expect("fewer than 65535 variables");
+        }
+        index
+    })
+}
+
+/// Position in the table of the entry with value reference `vr`, in O(1) (a dense index).
+fn position(vr: u32) -> Option<usize> {
+    match vr_index().get(vr as usize) {
+        Some(&i) if i > 0 => Some(usize::from(i) - 1),
+        _ => None,
+    }
+}
+
+/// The entry with value reference `vr`, in O(1).
 pub fn lookup(vr: u32) -> Option<&'static Variable> {
-    let t = table();
-    t.binary_search_by_key(&vr, |v| v.vr).ok().map(|i| &t[i])
+    position(vr).map(|i| &table()[i])
 }
 
 /// The entry named `name`.
@@ -297,8 +319,7 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 
 /// 1-based index of the variable in the ModelVariables list.
 pub fn index_of(vr: u32) -> Option<usize> {
-    let t = table();
-    t.binary_search_by_key(&vr, |v| v.vr).ok().map(|i| i + 1)
+    position(vr).map(|i| i + 1)
 }
 
 /// The output variables, in table order.
@@ -1612,6 +1633,9 @@ pub(crate) static GUID: Releasable<String> = Releasable::new();
 /// formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
 pub fn guid() -> &'static str {
     GUID.get_or_init(|| {
+        // fmi2Instantiate asks for the GUID first: the value-reference index is built here
+        // too, so that no later call allocates it
+        vr_index();
         let h = fnv1a_128(model_description_with_guid("").as_bytes());
         let s = format!("{h:032x}");
         format!(

@@ -601,12 +601,23 @@ impl Instance {
     /// Outputs at the current time: in InitializationMode from a provisional simulation built
     /// on demand.
     fn outputs(&mut self, func: &str) -> Res<&Outputs> {
+        self.prepare_outputs(func)?;
+        self.current_outputs(func)
+    }
+
+    /// Builds the provisional simulation of InitializationMode if outputs are asked for.
+    fn prepare_outputs(&mut self, func: &str) -> Res<()> {
         if self.state == State::InitializationMode && self.provisional.is_none() {
             match build(self.params, self.start_time, &self.inputs) {
                 Ok(s) => self.provisional = Some(s),
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
             }
         }
+        Ok(())
+    }
+
+    /// The outputs in force (after [`Instance::prepare_outputs`]).
+    fn current_outputs(&self, func: &str) -> Res<&Outputs> {
         if let (State::InitializationMode, Some(p)) = (self.state, &self.provisional) {
             return Ok(p.outputs());
         }
@@ -643,13 +654,31 @@ impl Instance {
         const F: &str = "fmi2GetReal";
         let r = (|| {
             self.check(F, allowed::GET)?;
+            // the outputs are fetched once per call (value references resolve in O(1))
+            let mut outputs: Option<&Outputs> = None;
+            // (only InitializationMode builds something: a provisional simulation, and only
+            // when an output is asked for)
+            let wants_outputs = self.state == State::InitializationMode
+                && vrs.iter().any(|vr| {
+                    variables::lookup(*vr).is_some_and(|v| matches!(v.access, Access::OutReal(_)))
+                });
+            if wants_outputs {
+                self.prepare_outputs(F)?;
+            }
+            let this = &*self;
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let v = self.var(F, *vr, VarType::Real)?;
+                let v = this.var(F, *vr, VarType::Real)?;
                 *out = match v.access {
-                    Access::Input(i) => self.inputs.value[i],
-                    Access::ParamReal(g, _) => g(&self.params, v.index),
-                    Access::OutReal(g) => g(self.outputs(F)?, v.index),
-                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                    Access::Input(i) => this.inputs.value[i],
+                    Access::ParamReal(g, _) => g(&this.params, v.index),
+                    Access::OutReal(g) => {
+                        let o = match outputs {
+                            Some(o) => o,
+                            None => *outputs.insert(this.current_outputs(F)?),
+                        };
+                        g(o, v.index)
+                    }
+                    _ => return this.fail(F, format_args!("value reference {vr} is not readable")),
                 };
             }
             Ok(())

@@ -322,3 +322,20 @@ fn output_names_follow_the_table() {
     assert_eq!(names.last(), Some(&"diagnostics.contactViolation"));
     assert_eq!(names.len(), variables::n_outputs());
 }
+
+#[test]
+fn every_value_reference_resolves_to_its_entry_and_no_other() {
+    let t = variables::table();
+    for (i, v) in t.iter().enumerate() {
+        let found = variables::lookup(v.vr).expect("every vr resolves");
+        assert_eq!(found.name, v.name);
+        assert_eq!(variables::index_of(v.vr), Some(i + 1));
+    }
+    let known: std::collections::BTreeSet<u32> = t.iter().map(|v| v.vr).collect();
+    for vr in (0..=known.iter().max().unwrap() + 2).chain([u32::MAX, 65_536, 1 << 20]) {
+        if !known.contains(&vr) {
+            assert!(variables::lookup(vr).is_none(), "vr {vr} is unknown");
+            assert_eq!(variables::index_of(vr), None);
+        }
+    }
+}
