@@ -27,6 +27,7 @@ pub mod integrator;
 pub mod inverse_dynamics;
 pub mod model;
 pub mod motion;
+pub mod motion_cache;
 pub mod outputs;
 pub mod paddler;
 pub mod params;

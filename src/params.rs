@@ -314,6 +314,9 @@ pub struct SolverParams {
     /// Largest distance between two exact kinematic nodes inside a communication step [s]
     /// (between nodes the prescribed motion is interpolated, see `paddler::InterpolatedSource`).
     pub kinematics_step: f64,
+    /// Whether Fourier tasks use the motion cache (the IK solved once per cycle at phase
+    /// nodes and interpolated, see `motion_cache`) instead of an IK solve at every node.
+    pub motion_cache: bool,
 }
 
 /// Contact model selector (`contact.model`).
@@ -559,6 +562,7 @@ impl Default for SolverParams {
             event_tolerance: 1e-12,
             max_step: 0.01,
             kinematics_step: 0.002,
+            motion_cache: true,
         }
     }
 }
@@ -696,10 +700,14 @@ impl Params {
             }
         }
         for (i, &w) in ik.weights.iter().enumerate() {
-            positive(
-                &format!("ik.weight.{}", JOINT_NAMES[IK_WEIGHT_JOINTS[i] - 1]),
-                w,
-            )?;
+            // the name is formatted only for the error (validation runs at tunable changes,
+            // which must not allocate)
+            if !(w.is_finite() && w > 0.0) {
+                positive(
+                    &format!("ik.weight.{}", JOINT_NAMES[IK_WEIGHT_JOINTS[i] - 1]),
+                    w,
+                )?;
+            }
         }
         non_negative("ik.term.rangeBarrier", ik.range_barrier)?;
         let e = &self.ergometer;

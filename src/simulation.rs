@@ -28,6 +28,7 @@ use crate::integrator::HybridIntegrator;
 use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
 use crate::model::Model;
 use crate::motion::PaddlerMotion;
+use crate::motion_cache::MotionCache;
 use crate::outputs::Outputs;
 use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
@@ -210,6 +211,9 @@ pub struct Simulation {
     data: Data,
     /// Workspace of the constrained contact model (boxed: it is large, and allocated once).
     contact: Box<ContactSolver>,
+    /// The motion of Fourier tasks over one cycle (a function of the parameters: rebuilt when
+    /// they change, never serialised).
+    cache: MotionCache,
     start_time: f64,
     initial_inputs: TaskInputs,
     state: ErgoState,
@@ -347,6 +351,7 @@ impl Simulation {
             integrator: HybridIntegrator::new(),
             data: Data::new(),
             contact: Box::default(),
+            cache: MotionCache::new(),
             start_time: t0,
             initial_inputs,
             state: ErgoState::default(),
@@ -361,6 +366,7 @@ impl Simulation {
         };
         sim.state.t = t0;
         sim.prepare_provider(t0);
+        sim.refresh_cache();
         let (k, node, m0) = sim.solve_node(t0)?;
         sim.node = node;
         sim.state = sim.ergo_model.initial_state(&m0);
@@ -430,6 +436,7 @@ impl Simulation {
         if motion_changed && self.params.task.source == TaskSource::Fourier {
             // the prescribed motion changes at t: the next step starts from the new motion's
             // exact node, and the freewheels are made consistent with it
+            self.refresh_cache();
             match self.solve_node(t) {
                 Ok((_, node, m)) => {
                     self.node = node;
@@ -547,10 +554,39 @@ impl Simulation {
         Ok(info)
     }
 
+    /// Rebuilds the motion cache when it is on, the tasks are Fourier and their coefficients
+    /// changed (the stroke rate does not matter); otherwise leaves it, or forgets it when it
+    /// is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
+    /// was: every node is then solved directly.
+    fn refresh_cache(&mut self) {
+        let task = self.params.task;
+        if !(self.params.solver.motion_cache && task.source == TaskSource::Fourier) {
+            self.cache.invalidate();
+            return;
+        }
+        if self.cache.holds(&task) {
+            return;
+        }
+        let warm = *self.ik.warm_start();
+        if !self.cache.build(&self.model, &mut self.ik, &task) {
+            self.ik.set_warm_start(warm);
+        }
+    }
+
     /// Exact kinematics at a node time: IK solve (statistics gathered), the node and the
-    /// motion.
+    /// motion; from the motion cache when it holds the Fourier tasks in force.
     fn solve_node(&mut self, t: f64) -> Result<(Kinematics, MotionNode, PaddlerMotion), SimError> {
         let tk = self.provider.tasks(t);
+        if let TaskProvider::Fourier { params, phase0 } = self.provider {
+            if self.cache.holds(&params) {
+                let (k, node, m, warm) = self.cache.evaluate(&params, &tk, phase0);
+                self.ik.set_warm_start(warm);
+                let s = &mut self.stats;
+                s.evaluations += 1;
+                s.max_residual = s.max_residual.max(k.residual);
+                return Ok((k, node, m));
+            }
+        }
         let k = self.ik.solve(&self.model, &tk)?;
         let s = &mut self.stats;
         s.evaluations += 1;

@@ -1183,6 +1183,29 @@ fn build_table() -> Vec<Variable> {
         "Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)",
         solver.kinematics_step
     );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "solver.motionCache".into(),
+            vr,
+            var_type: VarType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Boolean(Params::default().solver.motion_cache),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)".into(),
+            access: Access::ParamBoolean(
+                |p, _| p.solver.motion_cache,
+                |p, _, v| p.solver.motion_cache = v,
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
     b.group(1700);
     for (k, axis) in AXES.iter().enumerate() {
         b.param_real(

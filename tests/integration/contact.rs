@@ -321,7 +321,11 @@ fn paper_configuration_reproduces_the_previous_release() {
     let reference: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
         .collect();
-    let (names, rows) = run(Params::default().paper(), 3.0);
+    // the trace was recorded with an IK solve at every node: the motion cache (which agrees
+    // to its interpolation error, about 1e-7 relative on the joint accelerations) is off
+    let mut paper = Params::default().paper();
+    paper.solver.motion_cache = false;
+    let (names, rows) = run(paper, 3.0);
     let mut compared = 0;
     for (r, row) in reference.iter().enumerate() {
         let step = r * 30;

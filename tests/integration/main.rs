@@ -30,5 +30,6 @@ mod fmi2_state;
 mod fmi2_values;
 mod ik;
 mod kinematics;
+mod motion_cache;
 mod no_alloc;
 mod simulation;

@@ -1,0 +1,228 @@
+//! The prescribed motion of Fourier tasks as a function of the cycle phase, solved once.
+//!
+//! With Fourier tasks the seven task signals are functions of the phase β = Ω t + β₀ alone,
+//! and so is the inverse-kinematics solution (the minimum of the criterion on the task
+//! manifold, followed continuously): q(t) = Q(β), q̇ = Q′(β) Ω, q̈ = Q″(β) Ω² for a constant
+//! stroke rate. The cache solves the IK exactly at N phase nodes β_k = 2πk/N of one cycle,
+//! with the tasks at unit phase rate (Ω = 1, so that the solver's rates are the phase
+//! derivatives Q′, Q″), and stores at each node Q, Q′, Q″, the multipliers and their phase
+//! rate, the tip kinematics P, P′, P″ and the centre of mass X, X′, X″ (x). Between nodes
+//! every quantity is the quintic Hermite interpolant of its value and first two derivatives
+//! (errors O(h⁶), O(h⁵), O(h⁴) in the value and the derivatives, h = 2π/N).
+//!
+//! The cache is valid only when the cycle closes: solved twice around from a cold start (the
+//! first lap at every 16th node, to settle on the branch), the second lap must cross no fold
+//! or branch jump, converge everywhere and return to its start (|ΔQ| ≤ 1e-9 rad). Otherwise the simulation keeps solving the IK at every node.
+//! It depends on the task coefficients, the anthropometry and the IK parameters, not on the
+//! stroke rate; it is never serialised (a function of the parameters, rebuilt on demand).
+
+use nalgebra::Vector3;
+
+use crate::ik::{IkSolver, Kinematics, WarmStart, NT};
+use crate::model::{Model, NQ};
+use crate::motion::PaddlerMotion;
+use crate::paddler::{hermite5, MotionNode};
+use crate::params::TaskParams;
+use crate::tasks::{cycle_frequency, fourier_with_phase, Tasks};
+
+/// Phase nodes per cycle.
+pub const N_NODES: usize = 8192;
+
+/// Node stride of the first (warm-up) lap.
+const WARM_UP_STRIDE: usize = 16;
+
+/// Largest |ΔQ| between the two laps at the cycle's start for the cache to be valid [rad].
+const CLOSURE_TOL: f64 = 1e-9;
+
+/// One phase node: values and first and second phase derivatives.
+#[derive(Debug, Clone, Copy, Default)]
+struct Node {
+    q: [[f64; NQ]; 3],
+    lambda: [[f64; NT]; 2],
+    tip: [[[f64; 3]; 2]; 3],
+    com: [f64; 3],
+    residual: f64,
+    conditioning: f64,
+}
+
+/// The cache (its storage is allocated once, at construction).
+#[derive(Debug, Clone)]
+pub struct MotionCache {
+    nodes: Vec<Node>,
+    /// Whether the nodes hold a closed, fold-free cycle of `coefficients`.
+    valid: bool,
+    /// The task coefficients the nodes were solved for.
+    coefficients: [[f64; 5]; 7],
+    /// Paddler + paddle mass [kg].
+    mass: f64,
+}
+
+impl Default for MotionCache {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl MotionCache {
+    /// An empty (invalid) cache with its storage.
+    pub fn new() -> Self {
+        Self {
+            nodes: vec![Node::default(); N_NODES],
+            valid: false,
+            coefficients: [[f64::NAN; 5]; 7],
+            mass: 0.0,
+        }
+    }
+
+    /// Whether the cache holds the motion of `task`'s coefficients.
+    pub fn holds(&self, task: &TaskParams) -> bool {
+        self.valid && self.coefficients == task.coefficients
+    }
+
+    /// Forgets the nodes.
+    pub fn invalidate(&mut self) {
+        self.valid = false;
+    }
+
+    /// Solves the nodes for `task`'s coefficients with `ik` (its warm start is consumed).
+    /// Returns whether the cycle closed (the cache is then valid). No allocation.
+    pub fn build(&mut self, model: &Model, ik: &mut IkSolver, task: &TaskParams) -> bool {
+        let mut unit = *task;
+        // Ω = 2π rate / 120 = 1 rad/s: time is the phase, rates are phase derivatives
+        unit.stroke_rate = 120.0 / (2.0 * std::f64::consts::PI);
+        let h = 2.0 * std::f64::consts::PI / N_NODES as f64;
+        self.valid = false;
+        self.coefficients = task.coefficients;
+        self.mass = model.paddler_mass;
+        ik.clear_warm_start();
+        let mut start = [0.0; NQ];
+        for lap in 0..2 {
+            let stride = if lap == 0 { WARM_UP_STRIDE } else { 1 };
+            for k in (0..N_NODES).step_by(stride) {
+                let t = (lap * N_NODES + k) as f64 * h;
+                let Ok(kin) = ik.solve(model, &fourier_with_phase(&unit, t, 0.0)) else {
+                    return false;
+                };
+                if lap == 0 {
+                    if k == 0 {
+                        start = kin.q.into();
+                    }
+                    continue;
+                }
+                if !kin.converged || kin.jumped {
+                    return false;
+                }
+                if k == 0 {
+                    let gap = (1..NQ)
+                        .map(|j| (kin.q[j] - start[j]).abs())
+                        .fold(0.0, f64::max);
+                    if gap > CLOSURE_TOL {
+                        return false;
+                    }
+                }
+                let w = *ik.warm_start();
+                let (node, _) = MotionNode::of(model, ik, &kin);
+                let n = &mut self.nodes[k];
+                n.q = [kin.q.into(), kin.qd.into(), kin.qdd.into()];
+                n.lambda = [w.lambda, w.lambda_d];
+                n.tip = [node.tip_pos, node.tip_vel, node.tip_acc];
+                n.com = [node.com_x, node.com_v, node.com_a];
+                n.residual = kin.residual;
+                n.conditioning = kin.reduced_hessian_min;
+            }
+        }
+        self.valid = true;
+        true
+    }
+
+    /// The kinematics, the motion node and the motion at time `tasks.t`, for the phase
+    /// β = Ω t + `phase0` of `task`'s stroke rate, and the IK warm start of that instant.
+    /// The cache must hold `task` ([`MotionCache::holds`]).
+    pub fn evaluate(
+        &self,
+        task: &TaskParams,
+        tasks: &Tasks,
+        phase0: f64,
+    ) -> (Kinematics, MotionNode, PaddlerMotion, WarmStart) {
+        let t = tasks.t;
+        let omega = cycle_frequency(task);
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let h = two_pi / N_NODES as f64;
+        let beta = (omega * t + phase0).rem_euclid(two_pi);
+        let k = ((beta / h) as usize).min(N_NODES - 1);
+        let s = ((beta - k as f64 * h) / h).clamp(0.0, 1.0);
+        let (a, b) = (&self.nodes[k], &self.nodes[(k + 1) % N_NODES]);
+        let (o1, o2) = (omega, omega * omega);
+        let interp = |a: [f64; 3], b: [f64; 3]| -> (f64, f64, f64) {
+            let (v, d, dd) = hermite5(s, h, a[0], a[1], a[2], b[0], b[1], b[2]);
+            (v, d * o1, dd * o2)
+        };
+        let mut kin = Kinematics {
+            tasks: *tasks,
+            q: Default::default(),
+            qd: Default::default(),
+            qdd: Default::default(),
+            residual: a.residual.max(b.residual),
+            projected_gradient: 0.0,
+            reduced_hessian_min: a.conditioning + s * (b.conditioning - a.conditioning),
+            iterations: 0,
+            converged: true,
+            jumped: false,
+        };
+        for j in 1..NQ {
+            let (v, d, dd) = interp(
+                [a.q[0][j], a.q[1][j], a.q[2][j]],
+                [b.q[0][j], b.q[1][j], b.q[2][j]],
+            );
+            kin.q[j] = v;
+            kin.qd[j] = d;
+            kin.qdd[j] = dd;
+        }
+        let mut warm = WarmStart {
+            valid: true,
+            t,
+            q: kin.q.into(),
+            qd: kin.qd.into(),
+            qdd: kin.qdd.into(),
+            lambda: [0.0; NT],
+            lambda_d: [0.0; NT],
+        };
+        for r in 0..NT {
+            // the multipliers as a cubic-accurate warm start only (value and phase rate)
+            let (l0, l1) = (a.lambda[0][r], b.lambda[0][r]);
+            let (d0, d1) = (a.lambda[1][r], b.lambda[1][r]);
+            let (v, d, _) = hermite5(s, h, l0, d0, 0.0, l1, d1, 0.0);
+            warm.lambda[r] = v;
+            warm.lambda_d[r] = d * o1;
+        }
+        let mut node = MotionNode {
+            t,
+            mass: self.mass,
+            ..Default::default()
+        };
+        for side in 0..2 {
+            for i in 0..3 {
+                let (v, d, dd) = interp(
+                    [a.tip[0][side][i], a.tip[1][side][i], a.tip[2][side][i]],
+                    [b.tip[0][side][i], b.tip[1][side][i], b.tip[2][side][i]],
+                );
+                node.tip_pos[side][i] = v;
+                node.tip_vel[side][i] = d;
+                node.tip_acc[side][i] = dd;
+            }
+        }
+        let (x, v, acc) = interp(a.com, b.com);
+        node.com_x = x;
+        node.com_v = v;
+        node.com_a = acc;
+        let motion = PaddlerMotion {
+            t,
+            tip_pos: node.tip_pos.map(Vector3::from),
+            tip_vel: node.tip_vel.map(Vector3::from),
+            tip_acc: node.tip_acc.map(Vector3::from),
+            mass: self.mass,
+            mass_acc_x: self.mass * node.com_a,
+        };
+        (kin, node, motion, warm)
+    }
+}
