@@ -12,6 +12,7 @@ use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::integrator::HybridIntegrator;
 use kayak_ergometer::inverse_dynamics::{inverse_dynamics, ContactSolver};
 use kayak_ergometer::model::{Model, NJ};
+use kayak_ergometer::motion_cache::MotionCache;
 use kayak_ergometer::paddler::{motion_of, InterpolatedSource, MotionNode};
 use kayak_ergometer::params::{ContactModel, Params};
 use kayak_ergometer::simulation::Simulation;
@@ -62,6 +63,21 @@ fn main() {
         black_box(k.q);
     });
     println!("warm IK solve + rates (q, q̇, q̈)        median {solve:8.2} µs");
+
+    // the motion cache: one interpolated evaluation (instead of an IK solve and the motion)
+    let mut cache_ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    let mut cache = MotionCache::new();
+    let t0 = Instant::now();
+    assert!(cache.build(&model, &mut cache_ik, &p.task));
+    println!(
+        "motion cache build (8192 phase nodes)   {:8.1} ms",
+        t0.elapsed().as_secs_f64() * 1e3
+    );
+    let lookup = median_us(51, 2000, |n| {
+        let tasks = fourier(&p.task, n as f64 * 1.3e-4);
+        black_box(cache.evaluate(&p.task, &tasks, 0.0));
+    });
+    println!("motion cache lookup (q, rates, tips, CoM) median {lookup:8.2} µs");
 
     let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
     ik.solve(&model, &fourier(&p.task, 0.0)).unwrap();
