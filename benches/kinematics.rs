@@ -131,6 +131,36 @@ fn main() {
         black_box(integ.advance(&ergo, &mut s, &mut src, b.t).unwrap());
     });
     println!("  split: trolley/brake integration (1 ms) median {dynamics:8.2} µs");
+
+    // the same over a 1 ms interval with a mode switch located inside it
+    let mut run = Simulation::new(p, 0.0, None).unwrap();
+    let (ea, eb, es) = loop {
+        let before = run.snapshot();
+        let info = run.step(1e-3).unwrap();
+        if info.n_switches > 0 && run.time() > 2.0 {
+            break (before.node, run.snapshot().node, before.ergo);
+        }
+    };
+    let mut esrc = InterpolatedSource { a: ea, b: eb };
+    let mut einteg = HybridIntegrator::new();
+    let with_event = median_us(51, 200, |_| {
+        let mut s = es;
+        let r = einteg.advance(&ergo, &mut s, &mut esrc, eb.t).unwrap();
+        assert!(!r.events().is_empty());
+        black_box(r);
+    });
+    println!("  split: integration (1 ms) with an event median {with_event:8.2} µs");
+
+    // filling every output value from the outputs (what a batch read of all outputs costs)
+    let mut buf = vec![0.0; kayak_ergometer::variables::n_outputs()];
+    let fill = median_us(51, 2000, |_| {
+        kayak_ergometer::variables::output_values(run.outputs(), &mut buf);
+        black_box(&buf);
+    });
+    println!(
+        "  output fill ({} values)               median {fill:8.2} µs",
+        buf.len()
+    );
     let e = ergo.evaluate(&s0, &b.motion());
     let mut q = k1.q;
     q[0] = 0.4;
