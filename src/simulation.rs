@@ -17,6 +17,8 @@
 //! curvature; with one sample zero. Derivatives supplied by the caller take precedence, per
 //! signal and per order, for the coming step only.
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use serde::{Deserialize, Serialize};
 
 use crate::algorithms::kinematics::center_of_mass;
@@ -197,6 +199,15 @@ pub struct Snapshot {
     pub outputs: Outputs,
 }
 
+/// Source of the outputs' generation numbers: every evaluation of the outputs, in any
+/// simulation of the process, takes the next one, so that a reader can tell whether outputs it
+/// copied are still those in force.
+static OUTPUTS_GENERATION: AtomicU64 = AtomicU64::new(1);
+
+fn next_generation() -> u64 {
+    OUTPUTS_GENERATION.fetch_add(1, Ordering::Relaxed)
+}
+
 /// Version of [`Snapshot`].
 pub const SNAPSHOT_VERSION: u32 = 2;
 
@@ -224,6 +235,8 @@ pub struct Simulation {
     excursions: [bool; 4],
     node: MotionNode,
     outputs: Outputs,
+    /// Generation number of `outputs` (a new one whenever they change).
+    generation: u64,
     /// The last evaluation, for callers that want more than `Outputs`.
     last: Option<Evaluation>,
 }
@@ -362,6 +375,7 @@ impl Simulation {
             excursions: [false; 4],
             node: MotionNode::default(),
             outputs: Outputs::default(),
+            generation: 0,
             last: None,
         };
         sim.state.t = t0;
@@ -684,6 +698,7 @@ impl Simulation {
         qdd: &VecQ,
         com: nalgebra::Vector3<f64>,
     ) {
+        self.generation = next_generation();
         let s = &self.state;
         let o = &mut self.outputs;
         o.time = s.t;
@@ -732,6 +747,12 @@ impl Simulation {
         &self.outputs
     }
 
+    /// Generation number of the outputs: it changes whenever they do, and no two
+    /// evaluations in the process share one (a copy of the simulation shares its original's).
+    pub fn outputs_generation(&self) -> u64 {
+        self.generation
+    }
+
     /// Complete state as plain data.
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
@@ -775,6 +796,7 @@ impl Simulation {
         self.excursions = s.excursions;
         self.node = s.node;
         self.outputs = s.outputs;
+        self.generation = next_generation();
         self.last = None;
         Ok(())
     }

@@ -300,7 +300,7 @@ fn vr_index() -> &'static [u16] {
 }
 
 /// Position in the table of the entry with value reference `vr`, in O(1) (a dense index).
-fn position(vr: u32) -> Option<usize> {
+pub fn position(vr: u32) -> Option<usize> {
     match vr_index().get(vr as usize) {
         Some(&i) if i > 0 => Some(usize::from(i) - 1),
         _ => None,

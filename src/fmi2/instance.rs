@@ -368,6 +368,65 @@ pub struct Instance {
     /// Simulation built on demand in InitializationMode to answer output requests; dropped
     /// whenever a parameter, an input or the start time changes.
     provisional: Option<Box<Simulation>>,
+    /// Every Real output of the simulation in force, copied once per change of its outputs.
+    flat: FlatOutputs,
+}
+
+/// The Real outputs as one array, filled once for each generation of the outputs (a step, a
+/// restore) and copied from by `fmi2GetReal`.
+#[derive(Debug, Clone)]
+struct FlatOutputs {
+    /// Output values, in table order of the Real outputs.
+    values: Vec<f64>,
+    /// For each table position, the slot of its value in `values` (`u32::MAX`: not a Real
+    /// output).
+    slot: Vec<u32>,
+    /// Generation of the outputs `values` holds (0: none).
+    generation: u64,
+}
+
+impl FlatOutputs {
+    fn new() -> Self {
+        let table = variables::table();
+        let mut slot = vec![u32::MAX; table.len()];
+        let mut n = 0u32;
+        for (i, v) in table.iter().enumerate() {
+            if matches!(v.access, Access::OutReal(_)) {
+                slot[i] = n;
+                n += 1;
+            }
+        }
+        Self {
+            values: vec![0.0; n as usize],
+            slot,
+            generation: 0,
+        }
+    }
+
+    /// Copies the outputs of `sim` unless they are already those held.
+    fn refresh(&mut self, sim: &Simulation) {
+        if self.generation == sim.outputs_generation() && self.generation != 0 {
+            return;
+        }
+        let o = sim.outputs();
+        let mut k = 0;
+        for v in variables::table() {
+            if let Access::OutReal(g) = v.access {
+                self.values[k] = g(o, v.index);
+                k += 1;
+            }
+        }
+        self.generation = sim.outputs_generation();
+    }
+
+    /// The value of the Real output at table position `pos`, when outputs are held.
+    fn at(&self, pos: usize) -> Option<f64> {
+        if self.generation == 0 {
+            return None;
+        }
+        let k = *self.slot.get(pos)?;
+        self.values.get(k as usize).copied()
+    }
 }
 
 /// Short form of `Err(fmi2Error)` after a logged error.
@@ -424,6 +483,7 @@ impl Instance {
             last_step_status: fmi2OK,
             sim: None,
             provisional: None,
+            flat: FlatOutputs::new(),
         }
     }
 
@@ -618,11 +678,16 @@ impl Instance {
 
     /// The outputs in force (after [`Instance::prepare_outputs`]).
     fn current_outputs(&self, func: &str) -> Res<&Outputs> {
+        self.current_simulation(func).map(|s| s.outputs())
+    }
+
+    /// The simulation whose outputs are in force (after [`Instance::prepare_outputs`]).
+    fn current_simulation(&self, func: &str) -> Res<&Simulation> {
         if let (State::InitializationMode, Some(p)) = (self.state, &self.provisional) {
-            return Ok(p.outputs());
+            return Ok(p);
         }
         match &self.sim {
-            Some(s) => Ok(s.outputs()),
+            Some(s) => Ok(s),
             None => self.fail(
                 func,
                 format_args!("no outputs available in state {}", self.state),
@@ -631,9 +696,20 @@ impl Instance {
     }
 
     fn var(&self, func: &str, vr: u32, t: VarType) -> Res<&'static variables::Variable> {
-        match variables::lookup(vr) {
-            Some(v) if v.var_type == t => Ok(v),
-            Some(v) => self.fail(
+        self.var_at(func, vr, t).map(|(_, v)| v)
+    }
+
+    /// The table position and the entry of value reference `vr`, which must be of type `t`.
+    fn var_at(
+        &self,
+        func: &str,
+        vr: u32,
+        t: VarType,
+    ) -> Res<(usize, &'static variables::Variable)> {
+        let found = variables::position(vr).map(|i| (i, &variables::table()[i]));
+        match found {
+            Some((i, v)) if v.var_type == t => Ok((i, v)),
+            Some((_, v)) => self.fail(
                 func,
                 format_args!(
                     "value reference {vr} ({}) is of type {}, not {}",
@@ -654,30 +730,44 @@ impl Instance {
         const F: &str = "fmi2GetReal";
         let r = (|| {
             self.check(F, allowed::GET)?;
-            // the outputs are fetched once per call (value references resolve in O(1))
-            let mut outputs: Option<&Outputs> = None;
-            // (only InitializationMode builds something: a provisional simulation, and only
-            // when an output is asked for)
-            let wants_outputs = self.state == State::InitializationMode
+            // value references resolve in O(1); the Real outputs are copied into one array
+            // once per change of the outputs (a step, a restore) and read from it
+            if self.state == State::InitializationMode
                 && vrs.iter().any(|vr| {
                     variables::lookup(*vr).is_some_and(|v| matches!(v.access, Access::OutReal(_)))
-                });
-            if wants_outputs {
+                })
+            {
                 self.prepare_outputs(F)?;
+            }
+            {
+                let Instance {
+                    state,
+                    provisional,
+                    sim,
+                    flat,
+                    ..
+                } = self;
+                match (*state, provisional.as_deref(), sim.as_deref()) {
+                    (State::InitializationMode, Some(p), _) => flat.refresh(p),
+                    (_, _, Some(s)) => flat.refresh(s),
+                    _ => flat.generation = 0,
+                }
             }
             let this = &*self;
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let v = this.var(F, *vr, VarType::Real)?;
+                let (pos, v) = this.var_at(F, *vr, VarType::Real)?;
                 *out = match v.access {
                     Access::Input(i) => this.inputs.value[i],
                     Access::ParamReal(g, _) => g(&this.params, v.index),
-                    Access::OutReal(g) => {
-                        let o = match outputs {
-                            Some(o) => o,
-                            None => *outputs.insert(this.current_outputs(F)?),
-                        };
-                        g(o, v.index)
-                    }
+                    Access::OutReal(_) => match this.flat.at(pos) {
+                        Some(x) => x,
+                        None => {
+                            return this.fail(
+                                F,
+                                format_args!("no outputs available in state {}", this.state),
+                            )
+                        }
+                    },
                     _ => return this.fail(F, format_args!("value reference {vr} is not readable")),
                 };
             }
