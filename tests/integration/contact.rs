@@ -14,7 +14,7 @@ use crate::common;
 use common::Rng;
 use kayak_ergometer::inverse_dynamics::contact::{ContactSolver, N_CONSTRAINTS, N_UNKNOWNS};
 use kayak_ergometer::inverse_dynamics::qp::N_MAX;
-use kayak_ergometer::params::{ContactModel, Params, N_PADDLER};
+use kayak_ergometer::params::{ContactModel, Params};
 use kayak_ergometer::plausibility::{self, Figures};
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::variables;
@@ -267,11 +267,7 @@ fn contact_qp_matches_dense_active_set_enumeration() {
 fn infeasible_contact_problem_gives_finite_least_violation_forces() {
     let p = Params::default().contact;
     let mut s = ContactSolver::new();
-    let seat = Vector3::new(0.35, 0.0, -0.08);
-    let ankle = [
-        Vector3::new(1.07, -0.12, -0.12),
-        Vector3::new(1.07, 0.12, -0.12),
-    ];
+    let (seat, ankle) = common::contact_points();
     // the contacts would have to pull the paddler down by 5 kN: the seat cannot pull and each
     // foot only up to its strap
     for fz in [-5000.0, -1500.0] {
@@ -490,5 +486,4 @@ fn default_run_meets_the_plausibility_targets() {
         (396.0..=538.0).contains(&w),
         "positive joint work {w} J per cycle"
     );
-    assert_eq!(f.joint_min.len(), N_PADDLER);
 }

@@ -45,15 +45,12 @@ fn warm_started_solve_does_not_allocate() {
 
 #[test]
 fn contact_solve_does_not_allocate() {
+    use crate::common;
     use kayak_ergometer::inverse_dynamics::ContactSolver;
     use nalgebra::{SVector, Vector3};
     let p = Params::default().contact;
     let mut s = ContactSolver::new();
-    let seat = Vector3::new(0.35, 0.0, -0.08);
-    let ankle = [
-        Vector3::new(1.07, -0.12, -0.12),
-        Vector3::new(1.07, 0.12, -0.12),
-    ];
+    let (seat, ankle) = common::contact_points();
     let before = count();
     let mut infeasible = 0;
     for k in 0..200 {

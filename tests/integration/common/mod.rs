@@ -91,3 +91,16 @@ fn a_temp_dir_is_removed_also_when_the_test_panics() {
     let p = kept.downcast::<std::path::PathBuf>().unwrap();
     assert!(!p.exists(), "{} left behind", p.display());
 }
+
+/// The default pose's contact geometry in W [m]: the seat point and the two ankle joint
+/// centres (trolley at 0.35 m), for the contact-solver tests.
+pub fn contact_points() -> (nalgebra::Vector3<f64>, [nalgebra::Vector3<f64>; 2]) {
+    use nalgebra::Vector3;
+    (
+        Vector3::new(0.35, 0.0, -0.08),
+        [
+            Vector3::new(1.07, -0.12, -0.12),
+            Vector3::new(1.07, 0.12, -0.12),
+        ],
+    )
+}
