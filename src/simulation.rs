@@ -197,6 +197,11 @@ pub struct Snapshot {
     pub node: MotionNode,
     /// Outputs at the current time.
     pub outputs: Outputs,
+    /// Warm start of the contact distribution (its last active set). It changes how fast the
+    /// next solve is, not its answer, but is kept so that a restored run repeats the original
+    /// bit for bit even at a degenerate contact problem.
+    #[serde(default)]
+    pub contact_hint: Vec<usize>,
 }
 
 /// Source of the outputs' generation numbers: every evaluation of the outputs, in any
@@ -769,6 +774,7 @@ impl Simulation {
             excursions: self.excursions,
             node: self.node,
             outputs: self.outputs,
+            contact_hint: self.contact.qp.qp.active_hint().to_vec(),
         }
     }
 
@@ -796,6 +802,7 @@ impl Simulation {
         self.excursions = s.excursions;
         self.node = s.node;
         self.outputs = s.outputs;
+        self.contact.qp.qp.set_active_hint(&s.contact_hint);
         self.generation = next_generation();
         self.last = None;
         Ok(())

@@ -16,6 +16,18 @@
 //! the problem is infeasible. M is refactorised (Cholesky) after every change of the active
 //! set: n is at most a few dozen.
 //!
+//! **Warm start and the final solve.** The optimum of a strictly convex QP is unique, and it is
+//! the solution of the equality-constrained problem on its active set A:
+//!   μ_A = M_A⁻¹ (N_Aᵀ x₀ − b_A),   x = x₀ − G⁻¹ N_A μ_A,   x₀ = −G⁻¹ c,
+//! with μ_k ≥ 0 on the active inequalities and a_kᵀ x ≤ b_k on the others (the KKT conditions,
+//! sufficient for a convex problem). Every optimal solve ends with this solve on its active set
+//! in a canonical order (equalities, then inequalities by index), so the answer does not depend
+//! on the path that found A. A solve first tries the active set of the previous optimal solve
+//! (`hint`): when the KKT conditions hold there, that is the optimum in one factorisation,
+//! bit-identical to what the dual iteration would give; otherwise the dual iteration runs from
+//! the start. In a time series of contact problems the active set changes rarely, so most
+//! solves take the first path.
+//!
 //! **Least violation** (`solve_least_violation`): when (P) is infeasible the inequalities are
 //! made elastic, a_kᵀx − s_k ≤ b_k, s_k ≥ 0, and
 //!   min ½ xᵀGx + cᵀx + Σ (ρ s_k + ½ ε s_k²)
@@ -65,6 +77,11 @@ pub struct DiagQp {
     pub multiplier: [f64; M_MAX],
     /// Iterations (active-set changes) of the last solve.
     pub iterations: usize,
+    /// Whether a solve tries the previous active set first and ends with the canonical final
+    /// solve (module header). Off for problems whose x₀ = −G⁻¹c is far from the optimum (the
+    /// elastic problem, with its tiny curvature on the slacks), where the final solve from x₀
+    /// would cancel many digits; the dual iterate is then the answer.
+    pub warm_start: bool,
     // ---- workspace
     active: [usize; N_MAX],
     mu: [f64; N_MAX],
@@ -75,6 +92,13 @@ pub struct DiagQp {
     z: [f64; N_MAX],
     r: [f64; N_MAX],
     skip: [bool; M_MAX],
+    /// Row norms |a_k| of the inequalities of the current solve.
+    norm: [f64; M_MAX],
+    /// Active inequalities of the last optimal solve, ascending (the warm start).
+    hint: [usize; N_MAX],
+    hint_len: usize,
+    /// Whether the last solve ended on the warm-start path.
+    warm_hit: bool,
 }
 
 impl Default for DiagQp {
@@ -109,6 +133,7 @@ impl DiagQp {
             x: [0.0; N_MAX],
             multiplier: [0.0; M_MAX],
             iterations: 0,
+            warm_start: true,
             active: [0; N_MAX],
             mu: [0.0; N_MAX],
             q: 0,
@@ -118,6 +143,10 @@ impl DiagQp {
             z: [0.0; N_MAX],
             r: [0.0; N_MAX],
             skip: [false; M_MAX],
+            norm: [0.0; M_MAX],
+            hint: [0; N_MAX],
+            hint_len: 0,
+            warm_hit: false,
         }
     }
 
@@ -135,11 +164,41 @@ impl DiagQp {
             self.c[k] = 0.0;
             self.x[k] = 0.0;
         }
-        for row in self.a.iter_mut() {
-            *row = [0.0; N_MAX];
+        // only columns < n of rows < me + mi are ever read
+        for row in self.a.iter_mut().take(me + mi) {
+            row[..n].fill(0.0);
         }
         self.b = [0.0; M_MAX];
         self.multiplier = [0.0; M_MAX];
+    }
+
+    /// Active inequalities (constraint indices, ascending) of the last optimal solve: the
+    /// warm start of the next solve.
+    pub fn active_hint(&self) -> &[usize] {
+        &self.hint[..self.hint_len]
+    }
+
+    /// Sets the warm start (indices of inequalities; any out-of-range or duplicate index is
+    /// dropped). It changes only how fast the next solve is, never its answer beyond rounding
+    /// in a degenerate problem.
+    pub fn set_active_hint(&mut self, hint: &[usize]) {
+        self.hint_len = 0;
+        let mut sorted = [usize::MAX; N_MAX];
+        let mut len = 0;
+        for &k in hint.iter().take(N_MAX) {
+            if k < M_MAX && !sorted[..len].contains(&k) {
+                sorted[len] = k;
+                len += 1;
+            }
+        }
+        sorted[..len].sort_unstable();
+        self.hint[..len].copy_from_slice(&sorted[..len]);
+        self.hint_len = len;
+    }
+
+    /// Whether the last solve found its optimum on the warm start's active set.
+    pub fn warm_start_hit(&self) -> bool {
+        self.warm_hit
     }
 
     /// a_kᵀ x − b_k for constraint k at `x`.
@@ -176,39 +235,27 @@ impl DiagQp {
     pub fn solve(&mut self) -> QpStatus {
         let n = self.n;
         self.iterations = 0;
+        self.warm_hit = false;
         self.multiplier = [0.0; M_MAX];
         self.skip = [false; M_MAX];
-        // unconstrained minimum, then every equality active at once
-        for j in 0..n {
-            self.x[j] = -self.c[j] / self.g[j];
+        for k in self.me..self.me + self.mi {
+            self.norm[k] = row_norm(&self.a[k], n).max(1e-300);
         }
+        let tol = EPS * self.scale();
+        if self.warm_start && self.hint_len > 0 && self.try_hint(tol) {
+            self.warm_hit = true;
+            self.store_multipliers();
+            return QpStatus::Optimal;
+        }
+        // equality-constrained minimum: every equality active at once
         self.q = 0;
         for k in 0..self.me {
             self.active[self.q] = k;
             self.q += 1;
         }
-        if !self.factorize() {
+        if !self.solve_on_active() {
             return QpStatus::Failed;
         }
-        if self.me > 0 {
-            // x = x0 − G⁻¹ N M⁻¹ (Nᵀ x0 − b): the minimum on the equalities
-            for i in 0..self.q {
-                let k = self.active[i];
-                self.tmp[i] = self.residual(k, &self.x);
-            }
-            self.chol_solve_tmp();
-            for i in 0..self.q {
-                self.mu[i] = self.tmp[i];
-            }
-            for j in 0..n {
-                let mut s = 0.0;
-                for i in 0..self.q {
-                    s += self.a[self.active[i]][j] * self.mu[i];
-                }
-                self.x[j] -= s / self.g[j];
-            }
-        }
-        let tol = EPS * self.scale();
         loop {
             // most violated inequality (scaled by its row norm)
             let mut p = usize::MAX;
@@ -218,14 +265,18 @@ impl DiagQp {
                     continue;
                 }
                 let v = self.residual(k, &self.x);
-                let norm = row_norm(&self.a[k], n).max(1e-300);
+                let norm = self.norm[k];
                 if v > tol * norm && v / norm > worst {
                     worst = v / norm;
                     p = k;
                 }
             }
             if p == usize::MAX {
-                self.store_multipliers();
+                if self.warm_start {
+                    self.finish_optimal();
+                } else {
+                    self.store_multipliers();
+                }
                 return QpStatus::Optimal;
             }
             match self.add_constraint(p) {
@@ -236,6 +287,105 @@ impl DiagQp {
                 }
             }
         }
+    }
+
+    /// x and μ of the equality-constrained problem on the active set (module header):
+    /// μ_A = M_A⁻¹ (N_Aᵀ x₀ − b_A), x = x₀ − G⁻¹ N_A μ_A. False when M_A is singular.
+    fn solve_on_active(&mut self) -> bool {
+        let n = self.n;
+        for j in 0..n {
+            self.x[j] = -self.c[j] / self.g[j];
+        }
+        if !self.factorize() {
+            return false;
+        }
+        if self.q == 0 {
+            return true;
+        }
+        for i in 0..self.q {
+            let k = self.active[i];
+            self.tmp[i] = self.residual(k, &self.x);
+        }
+        self.chol_solve_tmp();
+        for i in 0..self.q {
+            self.mu[i] = self.tmp[i];
+        }
+        for j in 0..n {
+            let mut s = 0.0;
+            for i in 0..self.q {
+                s += self.a[self.active[i]][j] * self.mu[i];
+            }
+            self.x[j] -= s / self.g[j];
+        }
+        true
+    }
+
+    /// The active set in canonical order: equalities, then the active inequalities ascending
+    /// (skipped degenerate ones excluded).
+    fn canonical_active(&mut self, inequalities: &[usize]) {
+        self.q = 0;
+        for k in 0..self.me {
+            self.active[self.q] = k;
+            self.q += 1;
+        }
+        for &k in inequalities {
+            self.active[self.q] = k;
+            self.q += 1;
+        }
+    }
+
+    /// Tries the warm start: the KKT conditions on the hinted active set.
+    fn try_hint(&mut self, tol: f64) -> bool {
+        let (me, mi) = (self.me, self.mi);
+        if self.me + self.hint_len > self.n {
+            return false;
+        }
+        let hint = self.hint;
+        let hint = &hint[..self.hint_len];
+        if hint.iter().any(|&k| k < me || k >= me + mi) {
+            return false;
+        }
+        self.canonical_active(hint);
+        if !self.solve_on_active() {
+            return false;
+        }
+        if self.mu[me..self.q].iter().any(|&m| !(m >= 0.0)) {
+            return false;
+        }
+        for k in me..me + mi {
+            if !hint.contains(&k) && !(self.residual(k, &self.x) <= tol * self.norm[k]) {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// After the dual iteration found the optimum: the final solve on the canonical active
+    /// set (so the answer does not depend on the path), and the new warm start.
+    fn finish_optimal(&mut self) {
+        let me = self.me;
+        let mut ineq = [0usize; N_MAX];
+        let mut len = 0;
+        for i in 0..self.q {
+            if self.active[i] >= me {
+                ineq[len] = self.active[i];
+                len += 1;
+            }
+        }
+        ineq[..len].sort_unstable();
+        let (x, mu, active, q) = (self.x, self.mu, self.active, self.q);
+        self.canonical_active(&ineq[..len]);
+        let ok = self.solve_on_active() && self.mu[me..self.q].iter().all(|&m| m >= 0.0);
+        if !ok {
+            // rounding made the canonical solve worse than the iterate: keep the iterate
+            self.x = x;
+            self.mu = mu;
+            self.active = active;
+            self.q = q;
+        }
+        self.hint[..len].copy_from_slice(&ineq[..len]);
+        self.hint_len = len;
+        self.store_multipliers();
     }
 
     fn is_active(&self, k: usize) -> bool {
@@ -301,7 +451,7 @@ impl DiagQp {
             if !t.is_finite() {
                 // a_p depends on the active normals and no multiplier can give way: infeasible,
                 // unless the violation is only rounding at a degenerate vertex
-                let norm = row_norm(&self.a[p], n);
+                let norm = self.norm[p];
                 if mu_p == 0.0 && v_p <= DEGENERATE_TOL * self.scale() * norm {
                     self.skip[p] = true;
                     return Ok(());
@@ -404,6 +554,7 @@ impl DiagQp {
     pub fn make_elastic(&self, elastic: &mut DiagQp, rho: f64, eps: f64) {
         let (n, me, mi) = (self.n, self.me, self.mi);
         elastic.reset(n + mi, me, 2 * mi);
+        elastic.warm_start = false;
         for j in 0..n {
             elastic.g[j] = self.g[j];
             elastic.c[j] = self.c[j];
@@ -543,5 +694,94 @@ mod tests {
                 assert!(qp.multiplier[k] >= 0.0);
             }
         }
+    }
+
+    fn random_problem(qp: &mut DiagQp, s: &mut u64, drift: Option<(f64, u64)>) {
+        let (n, me, mi) = (5, 2, 8);
+        // `drift`: (time, seed) gives a smooth family of problems of the same seed
+        let mut local = drift.map_or(*s, |(_, seed)| seed);
+        let t = drift.map_or(0.0, |(t, _)| t);
+        qp.reset(n, me, mi);
+        for j in 0..n {
+            qp.g[j] = 0.5 + lcg(&mut local).abs() * 10.0;
+            qp.c[j] = lcg(&mut local) + 0.5 * (t + j as f64).sin();
+        }
+        for k in 0..me + mi {
+            for j in 0..n {
+                qp.a[k][j] = lcg(&mut local);
+            }
+            qp.b[k] =
+                lcg(&mut local) - if k < me { 0.0 } else { 0.3 } + 0.2 * (2.0 * t + k as f64).cos();
+        }
+        if drift.is_none() {
+            *s = local;
+        }
+    }
+
+    /// The answer does not depend on the warm start: a solve with any hint (right, wrong,
+    /// empty) equals the cold solve bit for bit.
+    #[test]
+    fn warm_start_does_not_change_the_answer() {
+        let mut s = 11u64;
+        let (mut cold, mut warm) = (DiagQp::new(), DiagQp::new());
+        let mut optimal = 0;
+        for case in 0..2000 {
+            let mut s2 = s;
+            random_problem(&mut cold, &mut s, None);
+            random_problem(&mut warm, &mut s2, None);
+            cold.set_active_hint(&[]);
+            let st = cold.solve();
+            // a hint of random inequalities
+            let h = [2 + case % 8, 2 + (case * 7) % 8, 2 + (case / 3) % 8];
+            warm.set_active_hint(&h[..1 + case % 3]);
+            assert_eq!(warm.solve(), st, "case {case}");
+            if st == QpStatus::Optimal {
+                optimal += 1;
+                assert_eq!(&warm.x[..5], &cold.x[..5], "case {case}");
+                assert_eq!(
+                    &warm.multiplier[..10],
+                    &cold.multiplier[..10],
+                    "case {case}"
+                );
+                // the hint of an optimal solve is its active set: the next solve of the
+                // same problem takes the warm path
+                let hint = cold.active_hint().to_vec();
+                for &k in &hint {
+                    assert!(cold.multiplier[k] >= 0.0);
+                }
+                warm.set_active_hint(&hint);
+                assert_eq!(warm.solve(), QpStatus::Optimal);
+                assert!(warm.warm_start_hit(), "case {case}");
+                assert_eq!(&warm.x[..5], &cold.x[..5], "case {case}");
+            }
+        }
+        assert!(optimal > 500, "only {optimal} optimal cases");
+    }
+
+    /// In a smooth family of problems the active set rarely changes: most solves take the
+    /// warm path, and every answer equals the cold solve.
+    #[test]
+    fn smooth_sequences_mostly_take_the_warm_path() {
+        let (mut seq, mut cold) = (DiagQp::new(), DiagQp::new());
+        let (mut hits, mut optimal) = (0, 0);
+        for seed in 0..20u64 {
+            seq.set_active_hint(&[]);
+            for i in 0..200 {
+                let t = i as f64 * 0.01;
+                let mut dummy = 0;
+                random_problem(&mut seq, &mut dummy, Some((t, seed + 1)));
+                random_problem(&mut cold, &mut dummy, Some((t, seed + 1)));
+                cold.set_active_hint(&[]);
+                let st = seq.solve();
+                assert_eq!(cold.solve(), st);
+                if st == QpStatus::Optimal {
+                    optimal += 1;
+                    hits += usize::from(seq.warm_start_hit());
+                    assert_eq!(&seq.x[..5], &cold.x[..5], "seed {seed} step {i}");
+                }
+            }
+        }
+        assert!(optimal > 500, "{optimal}");
+        assert!(hits * 10 > optimal * 9, "{hits} warm of {optimal}");
     }
 }
