@@ -349,11 +349,12 @@ impl DiagQp {
         if !self.solve_on_active() {
             return false;
         }
-        if self.mu[me..self.q].iter().any(|&m| !(m >= 0.0)) {
+        if !self.mu[me..self.q].iter().all(|&m| m >= 0.0) {
             return false;
         }
         for k in me..me + mi {
-            if !hint.contains(&k) && !(self.residual(k, &self.x) <= tol * self.norm[k]) {
+            let inside = self.residual(k, &self.x) <= tol * self.norm[k]; // false for NaN
+            if !hint.contains(&k) && !inside {
                 return false;
             }
         }
