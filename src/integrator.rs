@@ -33,7 +33,18 @@
 //! with ω continuous (in the new driving mode ω := φ̇_i, when stopped ω := 0), the event
 //! counter increments, the derivative is recomputed and integration restarts at t*.
 //! Chattering guard: the reverse indicator of the new mode starts at zero (exactly or within
-//! roundoff) and is not armed until it has been strictly negative. An indicator of the new
+//! roundoff) and is not armed until it has been strictly negative.
+//!
+//! **Screening** (no search where no indicator can cross): the Runge–Kutta stages already
+//! evaluate every indicator at t0 + c_j h (c = 0.2, 0.3, 0.8, 8/9, 1) on the stage states. With
+//! the samples g(t0), g(t0 + c_j h) in time order, D_k = max |Δg_k/Δt| over consecutive
+//! samples bounds the indicator's rate, and no point of the step is farther than h/4 from a
+//! sample, so g_k(t) ≤ max_j g_k(t_j) + h D_k / 4 over the step. When for every indicator all
+//! samples are below −m_k, m_k = h D_k / 2 + 1e-9 scale_k (twice the bound, and the stage
+//! states' own error well inside it), the step cannot hold a crossing and the dense-output
+//! check is skipped; otherwise it runs as above. The located switch times are therefore those
+//! of the full check: screening only saves the interior evaluations of steps far from a
+//! switch. An indicator of the new
 //! mode that is already clearly positive at t* (beyond 1e-12 of its scale) fires at once
 //! (a cascade, at most four at one instant).
 //!
@@ -190,11 +201,18 @@ pub struct HybridIntegrator {
     /// Interior dense-output points checked per accepted step for double crossings
     /// (clamped to [`MAX_INTERIOR_SAMPLES`]; 0 checks only the step ends).
     pub interior_samples: usize,
+    /// Whether steps far from any crossing skip the dense-output check (module header,
+    /// "Screening"); on by default. Off, every accepted step is checked.
+    pub screening: bool,
     k: [[f64; NY]; 7],
     y0: [f64; NY],
     y1: [f64; NY],
     ys: [f64; NY],
     rcont: [[f64; NY]; 5],
+    /// Indicator values at the stages of the last attempted step (screening).
+    stage_g: [[f64; MAX_INDICATORS]; 7],
+    /// Steps whose dense-output event check the screening skipped (statistics).
+    pub screened_steps: u64,
     t0: f64,
     t1: f64,
     h: f64,
@@ -292,11 +310,14 @@ impl HybridIntegrator {
     pub fn new() -> Self {
         Self {
             interior_samples: DEFAULT_INTERIOR_SAMPLES,
+            screening: true,
             k: [[0.0; NY]; 7],
             y0: [0.0; NY],
             y1: [0.0; NY],
             ys: [0.0; NY],
             rcont: [[0.0; NY]; 5],
+            stage_g: [[0.0; MAX_INDICATORS]; 7],
+            screened_steps: 0,
             t0: 0.0,
             t1: 0.0,
             h: 0.0,
@@ -359,6 +380,7 @@ impl HybridIntegrator {
             let t = if stage >= 5 { t1 } else { t0 + C[stage] * h };
             let (s, e, f) = Self::eval_at(model, source, base, t, &self.ys)?;
             self.k[stage] = f;
+            self.stage_g[stage] = model.indicators_of(&e).value;
             if stage == 6 {
                 last = Some((s, e));
             }
@@ -650,9 +672,42 @@ impl HybridIntegrator {
         Ok(report)
     }
 
+    /// Screening (module header): whether no indicator can reach zero inside the accepted
+    /// step, from its values at t0, at the stages and at t1.
+    fn cannot_cross(&self, g0: &Indicators, g1: &Indicators) -> bool {
+        let h = self.t1 - self.t0;
+        // stage order in time: c = 0, 0.2, 0.3, 0.8, 8/9, 1 (stages 5 and 6 both at t1; the
+        // last is the accepted end point)
+        const ORDER: [usize; 5] = [1, 2, 3, 4, 6];
+        for k in 0..g0.len {
+            let mut prev_t = 0.0;
+            let mut prev_g = g0.value[k];
+            let mut gmax = prev_g;
+            let mut rate = 0.0f64;
+            for &j in &ORDER {
+                let g = if j == 6 {
+                    g1.value[k]
+                } else {
+                    self.stage_g[j][k]
+                };
+                let c = C[j];
+                rate = rate.max((g - prev_g).abs() / ((c - prev_t) * h));
+                gmax = gmax.max(g);
+                prev_t = c;
+                prev_g = g;
+            }
+            let margin = 0.5 * h * rate + 1e-9 * g0.scale[k].max(g1.scale[k]);
+            let below = gmax < -margin; // false as well when anything is NaN
+            if !below {
+                return false;
+            }
+        }
+        true
+    }
+
     /// Earliest crossing in the accepted step [t0, t1]: indicator index and switch time.
     fn find_event<S: MotionSource>(
-        &self,
+        &mut self,
         model: &ErgometerModel,
         source: &mut S,
         base: &ErgoState,
@@ -662,6 +717,10 @@ impl HybridIntegrator {
     ) -> Result<Option<(usize, f64)>, SimError> {
         let (t0, t1) = (self.t0, self.t1);
         let len = g0.len;
+        if self.screening && self.cannot_cross(g0, g1) {
+            self.screened_steps += 1;
+            return Ok(None);
+        }
         // Sample times and indicator values: t0, interior points, t1.
         let mut ts = [0.0; MAX_INTERIOR_SAMPLES + 2];
         let mut gs = [[0.0; MAX_INDICATORS]; MAX_INTERIOR_SAMPLES + 2];

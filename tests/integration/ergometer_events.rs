@@ -42,6 +42,53 @@ fn paddling_run(tol: f64, dt: f64, max_step: f64) -> (ErgometerModel, Vec<Event>
     (model, events, s)
 }
 
+/// Screening (skipping the dense-output check where no indicator can cross) saves work and
+/// changes nothing: the same switches at the same times and the same final state, bit for
+/// bit, as checking every step, over four paddling cycles at two tolerances.
+#[test]
+fn screening_skips_steps_far_from_switches_and_changes_nothing() {
+    for tol in [1e-6, 1e-9] {
+        let mut p = Params::default();
+        p.solver.tolerance = tol;
+        let model = ErgometerModel::new(&p).unwrap();
+        let mut result = Vec::new();
+        for screening in [true, false] {
+            let mut motion = SineMotion::paddling();
+            let mut s = model.initial_state(&motion.motion(0.0).unwrap());
+            let mut integ = HybridIntegrator::new();
+            integ.screening = screening;
+            let mut events = Vec::new();
+            let t_end = CYCLES * motion.period;
+            let (steps, _) = run(
+                &model,
+                &mut integ,
+                &mut s,
+                &mut motion,
+                t_end,
+                1e-3,
+                &mut events,
+            );
+            println!(
+                "tol {tol:e}, screening {screening}: {} events, {steps} steps, {} screened",
+                events.len(),
+                integ.screened_steps
+            );
+            if screening {
+                assert!(
+                    integ.screened_steps * 10 > steps * 9,
+                    "{} of {steps} steps screened",
+                    integ.screened_steps
+                );
+            } else {
+                assert_eq!(integ.screened_steps, 0);
+            }
+            result.push((events, s));
+        }
+        assert!(result[0].0.len() >= 8, "{} events", result[0].0.len());
+        assert_eq!(result[0], result[1], "tol {tol:e}");
+    }
+}
+
 /// Index of the indicator of mode `from` whose crossing leads to `to`.
 fn indicator_of(model: &ErgometerModel, ev: &Event, m: &PaddlerMotion) -> f64 {
     let g = model.indicators(&ev.state, m);
