@@ -825,9 +825,15 @@ impl NullSpaceKkt {
         })
     }
 
-    /// Whether Zᵀ W Z is positive definite with every pivot above `min` (relative to ZᵀZ).
+    /// Whether the smallest eigenvalue of Zᵀ W Z relative to the metric ZᵀZ exceeds `min`:
+    /// by Sylvester's law of inertia, exactly when Zᵀ W Z − min ZᵀZ has a Cholesky factor
+    /// (a 4 × 4 factorisation instead of the eigenvalues of [`Self::min_eig`]).
     fn positive_definite(&self, min: f64) -> bool {
-        self.hr_chol.is_some() && self.min_eig() > min
+        if self.hr_chol.is_none() {
+            return false;
+        }
+        let shifted = self.hr - self.z.transpose() * self.z * min;
+        shifted.cholesky().is_some()
     }
 
     /// Smallest eigenvalue of Zᵀ W Z relative to the metric ZᵀZ (the generalised problem
@@ -972,4 +978,48 @@ fn solve3(j: &nalgebra::Matrix3<f64>, rhs: &Vector3<f64>, damping: f64) -> Vecto
         let m = j * j.transpose() + nalgebra::Matrix3::identity() * d2;
         j.transpose() * m.lu().solve(rhs).unwrap_or_else(Vector3::zeros)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(s: &mut u64) -> f64 {
+        *s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// The Cholesky test of the shifted reduced Hessian agrees with the smallest generalised
+    /// eigenvalue on random Jacobians and indefinite Hessians (Sylvester's law of inertia),
+    /// away from the boundary where rounding decides.
+    #[test]
+    fn positive_definite_test_agrees_with_the_smallest_eigenvalue() {
+        let mut s = 3u64;
+        let (mut yes, mut no) = (0, 0);
+        for _ in 0..2000 {
+            let j = MatTU::from_fn(|_, _| lcg(&mut s));
+            let a = MatUU::from_fn(|_, _| lcg(&mut s));
+            let shift = 1.5 * lcg(&mut s);
+            let w = a * a.transpose() * 0.1 + MatUU::identity() * shift;
+            let Some(ns) = NullSpaceKkt::new(&j, &w) else {
+                continue;
+            };
+            let lmin = ns.min_eig();
+            for min in [MIN_CURVATURE, 0.05] {
+                if (lmin - min).abs() < 1e-9 * (1.0 + lmin.abs()) {
+                    continue;
+                }
+                let expect = ns.hr_chol.is_some() && lmin > min;
+                assert_eq!(ns.positive_definite(min), expect, "λmin {lmin}, min {min}");
+                if expect {
+                    yes += 1;
+                } else {
+                    no += 1;
+                }
+            }
+        }
+        assert!(yes > 200 && no > 200, "{yes} positive, {no} not");
+    }
 }

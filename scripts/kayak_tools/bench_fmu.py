@@ -14,6 +14,10 @@ time (this machine is shared and noisy).
      Fourier motion;
    - `fmi2GetReal` of the Real outputs alone, and `fmi2DoStep` alone.
 2. `fmpy.simulate_fmu` for 60 s of paddling (1 ms steps, every output recorded).
+
+With `--baseline OTHER.fmu` (an earlier build, say) the same measurements run for both FMUs in
+the same process, one after the other between two measurements of the reference, and a
+before/after table closes the report.
 """
 from __future__ import annotations
 
@@ -181,6 +185,7 @@ def main() -> None:
     ap.add_argument("--fmu", default=str(ROOT / "fmu" / "KayakErgometer.fmu"))
     ap.add_argument("--steps", type=int, default=5000)
     ap.add_argument("--duration", type=float, default=60.0, help="simulate_fmu run [s]")
+    ap.add_argument("--baseline", help="another FMU (an earlier build) measured in the same run")
     a = ap.parse_args()
 
     ref = pinocchio_rnea_us()
@@ -195,21 +200,38 @@ def main() -> None:
     def ratio(us):
         return f", {us / rnea:.1f}x RNEA" if rnea else ""
 
-    rows = []
-    for label, external in (("default (Fourier tasks)", False),
-                            ("External tasks, values and exact derivatives", True)):
-        m = measure(a.fmu, external, a.steps)
-        rows.append((label, m))
-        print(f"{label}: 1 ms step with every output read median {m['full']:.1f} µs "
-              f"({1000.0 / m['full']:.0f}x real time{ratio(m['full'])})")
-        print(f"  fmi2DoStep alone {m['step']:.1f} µs{ratio(m['step'])}; "
-              f"fmi2GetReal of the {m['n_real']} Real outputs {m['read']:.2f} µs "
-              f"({1000.0 * m['read'] / m['n_real']:.0f} ns a value)"
-              + (f"; setting the 7 inputs and 14 derivatives {m['inputs']:.1f} µs"
-                 if external else ""))
+    fmus = [("now", a.fmu)]
+    if a.baseline:
+        fmus.insert(0, ("before", a.baseline))
+    results = {}
+    for tag, fmu in fmus:
+        if len(fmus) > 1:
+            print(f"--- {tag}: {fmu}")
+        for label, external in (("default (Fourier tasks)", False),
+                                ("External tasks, values and exact derivatives", True)):
+            m = measure(fmu, external, a.steps)
+            results[(tag, external)] = m
+            print(f"{label}: 1 ms step with every output read median {m['full']:.1f} µs "
+                  f"({1000.0 / m['full']:.0f}x real time{ratio(m['full'])})")
+            print(f"  fmi2DoStep alone {m['step']:.1f} µs{ratio(m['step'])}; "
+                  f"fmi2GetReal of the {m['n_real']} Real outputs {m['read']:.2f} µs "
+                  f"({1000.0 * m['read'] / m['n_real']:.0f} ns a value)"
+                  + (f"; setting the 7 inputs and 14 derivatives {m['inputs']:.1f} µs"
+                     if external else ""))
     if rnea:  # the reference again, to show the drift of a noisy machine
         rnea2, _ = pinocchio_rnea_us()
         print(f"reference again after the FMU runs: median {rnea2:.2f} µs")
+    if a.baseline:
+        def cell(us):
+            return f"{us:.1f} µs ({1000.0 / us:.0f}x real time{ratio(us)})"
+        print("\n| per 1 ms step (medians) | before | now |\n|---|---|---|")
+        for label, external, key in (("default, step + every output", False, "full"),
+                                     ("External, inputs + step + every output", True, "full"),
+                                     ("fmi2DoStep alone, default", False, "step"),
+                                     ("fmi2GetReal of the Real outputs, default", False,
+                                      "read")):
+            b, n = results[("before", external)][key], results[("now", external)][key]
+            print(f"| {label} | {cell(b)} | {cell(n)} |")
 
     t0 = time.perf_counter()
     simulate_fmu(a.fmu, stop_time=a.duration, step_size=1e-3, output_interval=1e-3,
