@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{2908f70e-e0dd-fe61-507f-d59f30339f2b}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{c4c33be0-50c5-f091-024a-9ecc300ef6d4}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -715,911 +715,940 @@
       <Real unit="m" start="0.035"/>
     </ScalarVariable>
     <!-- Index 161 -->
+    <ScalarVariable name="rope.model" valueReference="1419" description="Rope model: 0 rigid (inextensible, the paper&apos;s), 1 compliant (each rope a damped linear spring between its tip and its pulley, tension max(0, k s + c ds/dt), the pulleys as states, taut/slack switches located as events)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- Index 162 -->
+    <ScalarVariable name="rope.stiffness" valueReference="1420" description="Stiffness k of each compliant rope (rope.model = 1); default estimated for a 3 m cord of 4 mm braid, EA about 6e4 N" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="20000.0"/>
+    </ScalarVariable>
+    <!-- Index 163 -->
+    <ScalarVariable name="rope.damping" valueReference="1421" description="Damping c of each compliant rope (rope.model = 1); default estimated: the catch (shaft and pulley inertia seen through the rope, 12.4 kg, on the default stiffness) critically damped" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000.0"/>
+    </ScalarVariable>
+    <!-- Index 164 -->
     <ScalarVariable name="initial.trolley.position" valueReference="1500" description="Trolley position q26 at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35"/>
     </ScalarVariable>
-    <!-- Index 162 -->
+    <!-- Index 165 -->
     <ScalarVariable name="initial.trolley.velocity" valueReference="1501" description="Trolley velocity at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 163 -->
+    <!-- Index 166 -->
     <ScalarVariable name="initial.shaft.angle" valueReference="1502" description="Shaft angle q29 at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 164 -->
+    <!-- Index 167 -->
     <ScalarVariable name="initial.shaft.speed" valueReference="1503" description="Requested shaft speed at the start (raised to the fastest paying-out pulley)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 165 -->
+    <!-- Index 168 -->
     <ScalarVariable name="solver.tolerance" valueReference="1600" description="Local error tolerance of the embedded Runge-Kutta method (set by fmi2SetupExperiment when toleranceDefined)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
     </ScalarVariable>
-    <!-- Index 166 -->
+    <!-- Index 169 -->
     <ScalarVariable name="solver.eventTolerance" valueReference="1601" description="Time tolerance of the mode-switch event location" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1e-12"/>
     </ScalarVariable>
-    <!-- Index 167 -->
+    <!-- Index 170 -->
     <ScalarVariable name="solver.maxStep" valueReference="1602" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- Index 168 -->
+    <!-- Index 171 -->
     <ScalarVariable name="solver.kinematicsStep" valueReference="1603" description="Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <!-- Index 169 -->
+    <!-- Index 172 -->
     <ScalarVariable name="solver.motionCache" valueReference="1604" description="Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- Index 170 -->
+    <!-- Index 173 -->
     <ScalarVariable name="contact.seat.weight.x" valueReference="1700" description="Weight of the seat force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 171 -->
+    <!-- Index 174 -->
     <ScalarVariable name="contact.seat.weight.y" valueReference="1701" description="Weight of the seat force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 172 -->
+    <!-- Index 175 -->
     <ScalarVariable name="contact.seat.weight.z" valueReference="1702" description="Weight of the seat force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 173 -->
+    <!-- Index 176 -->
     <ScalarVariable name="contact.foot.weight.x" valueReference="1703" description="Weight of each foot force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 174 -->
+    <!-- Index 177 -->
     <ScalarVariable name="contact.foot.weight.y" valueReference="1704" description="Weight of each foot force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 175 -->
+    <!-- Index 178 -->
     <ScalarVariable name="contact.foot.weight.z" valueReference="1705" description="Weight of each foot force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 176 -->
+    <!-- Index 179 -->
     <ScalarVariable name="contact.model" valueReference="1706" description="Contact-force distribution: 0 the paper&apos;s weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- Index 177 -->
+    <!-- Index 180 -->
     <ScalarVariable name="contact.seat.weight.momentX" valueReference="1707" description="Weight of the seat&apos;s roll (x) moment in the constrained distribution (contact.model = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 178 -->
+    <!-- Index 181 -->
     <ScalarVariable name="contact.seat.friction" valueReference="1708" description="Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| &lt;= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <!-- Index 179 -->
+    <!-- Index 182 -->
     <ScalarVariable name="contact.seat.yawRadius" valueReference="1709" description="Effective radius r_seat of the seat&apos;s yaw friction torque (constrained model; 0: no yaw moment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 180 -->
+    <!-- Index 183 -->
     <ScalarVariable name="contact.seat.yawSpeed" valueReference="1710" description="Regularisation speed of the seat&apos;s yaw friction torque (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
     </ScalarVariable>
-    <!-- Index 181 -->
+    <!-- Index 184 -->
     <ScalarVariable name="contact.seat.rollArm" valueReference="1711" description="Lateral reach d of the seat&apos;s centre of pressure: |M_x| &lt;= d F_z (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 182 -->
+    <!-- Index 185 -->
     <ScalarVariable name="contact.foot.friction" valueReference="1712" description="Footrest friction coefficient mu_foot (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <!-- Index 183 -->
+    <!-- Index 186 -->
     <ScalarVariable name="contact.foot.strapForce" valueReference="1713" description="Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="300.0"/>
     </ScalarVariable>
-    <!-- Index 184 -->
+    <!-- Index 187 -->
     <ScalarVariable name="contact.footrest.angle" valueReference="1714" description="Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
-    <!-- Index 185 -->
+    <!-- Index 188 -->
     <ScalarVariable name="trolley.position" valueReference="5000" description="Trolley position q26 (0: bungee unstretched)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 186 -->
+    <!-- Index 189 -->
     <ScalarVariable name="trolley.velocity" valueReference="5001" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 187 -->
+    <!-- Index 190 -->
     <ScalarVariable name="trolley.acceleration" valueReference="5002" description="Trolley acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 188 -->
+    <!-- Index 191 -->
     <ScalarVariable name="brake.shaft.angle" valueReference="5003" description="Air-brake shaft angle q29" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 189 -->
+    <!-- Index 192 -->
     <ScalarVariable name="brake.shaft.speed" valueReference="5004" description="Air-brake shaft speed omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 190 -->
+    <!-- Index 193 -->
     <ScalarVariable name="brake.pulleyRight.angle" valueReference="5005" description="Right rope pulley angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 191 -->
+    <!-- Index 194 -->
     <ScalarVariable name="brake.pulleyRight.speed" valueReference="5006" description="Right rope pulley speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 192 -->
+    <!-- Index 195 -->
     <ScalarVariable name="brake.pulleyLeft.angle" valueReference="5007" description="Left rope pulley angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 193 -->
+    <!-- Index 196 -->
     <ScalarVariable name="brake.pulleyLeft.speed" valueReference="5008" description="Left rope pulley speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 194 -->
+    <!-- Index 197 -->
     <ScalarVariable name="brake.mode" valueReference="5009" description="Freewheel mode: 0 free, 1 right pulley drives, 2 left pulley drives, 3 shaft stopped" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 195 -->
+    <!-- Index 198 -->
     <ScalarVariable name="brake.eventCount" valueReference="5010" description="Number of air-brake mode switches since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 196 -->
+    <!-- Index 199 -->
     <ScalarVariable name="force.bungee" valueReference="5100" description="Bungee force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 197 -->
+    <!-- Index 200 -->
     <ScalarVariable name="force.friction" valueReference="5101" description="Rail friction force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 198 -->
+    <!-- Index 201 -->
     <ScalarVariable name="force.ropeRight.tension" valueReference="5102" description="Right rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 199 -->
+    <!-- Index 202 -->
     <ScalarVariable name="force.ropeLeft.tension" valueReference="5103" description="Left rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 200 -->
+    <!-- Index 203 -->
     <ScalarVariable name="force.tipRight.x" valueReference="5104" description="Rope force on the right paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 201 -->
+    <!-- Index 204 -->
     <ScalarVariable name="force.tipRight.y" valueReference="5105" description="Rope force on the right paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 202 -->
+    <!-- Index 205 -->
     <ScalarVariable name="force.tipRight.z" valueReference="5106" description="Rope force on the right paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 203 -->
+    <!-- Index 206 -->
     <ScalarVariable name="force.tipLeft.x" valueReference="5107" description="Rope force on the left paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 204 -->
+    <!-- Index 207 -->
     <ScalarVariable name="force.tipLeft.y" valueReference="5108" description="Rope force on the left paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 205 -->
+    <!-- Index 208 -->
     <ScalarVariable name="force.tipLeft.z" valueReference="5109" description="Rope force on the left paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 206 -->
+    <!-- Index 209 -->
     <ScalarVariable name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 207 -->
+    <!-- Index 210 -->
     <ScalarVariable name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 208 -->
+    <!-- Index 211 -->
     <ScalarVariable name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 209 -->
+    <!-- Index 212 -->
     <ScalarVariable name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 210 -->
+    <!-- Index 213 -->
     <ScalarVariable name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 211 -->
+    <!-- Index 214 -->
     <ScalarVariable name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 212 -->
+    <!-- Index 215 -->
     <ScalarVariable name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 213 -->
+    <!-- Index 216 -->
     <ScalarVariable name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 214 -->
+    <!-- Index 217 -->
     <ScalarVariable name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 215 -->
-    <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- Index 216 -->
-    <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- Index 217 -->
-    <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
     <!-- Index 218 -->
-    <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rope.stretchRight" valueReference="5119" description="Stretch of the right compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 219 -->
-    <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rope.stretchLeft" valueReference="5120" description="Stretch of the left compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 220 -->
-    <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 221 -->
-    <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 222 -->
-    <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 223 -->
-    <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 224 -->
-    <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 225 -->
-    <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 226 -->
-    <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 227 -->
-    <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 228 -->
-    <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 229 -->
-    <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 230 -->
-    <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 231 -->
-    <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 232 -->
-    <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 233 -->
-    <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 234 -->
-    <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 235 -->
-    <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 236 -->
-    <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 237 -->
-    <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 238 -->
-    <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 239 -->
-    <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 240 -->
-    <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 241 -->
-    <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 242 -->
-    <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 243 -->
-    <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 244 -->
-    <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 245 -->
-    <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 246 -->
-    <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 247 -->
-    <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 248 -->
-    <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 249 -->
-    <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 250 -->
-    <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 251 -->
-    <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 252 -->
-    <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 253 -->
-    <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 254 -->
-    <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 255 -->
-    <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 256 -->
-    <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 257 -->
-    <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 258 -->
-    <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 259 -->
-    <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 260 -->
-    <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 261 -->
-    <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 262 -->
-    <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 263 -->
-    <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 264 -->
-    <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 265 -->
-    <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 266 -->
-    <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 267 -->
-    <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 268 -->
-    <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 269 -->
-    <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 270 -->
-    <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 271 -->
-    <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 272 -->
-    <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 273 -->
-    <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 274 -->
-    <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 275 -->
-    <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 276 -->
-    <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 277 -->
-    <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 278 -->
-    <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 279 -->
-    <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 280 -->
-    <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 281 -->
-    <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 282 -->
-    <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 283 -->
-    <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 284 -->
+    <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 285 -->
+    <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 286 -->
+    <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 287 -->
+    <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 288 -->
+    <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 289 -->
     <ScalarVariable name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 285 -->
+    <!-- Index 290 -->
     <ScalarVariable name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 286 -->
+    <!-- Index 291 -->
     <ScalarVariable name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 287 -->
+    <!-- Index 292 -->
     <ScalarVariable name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 288 -->
+    <!-- Index 293 -->
     <ScalarVariable name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 289 -->
+    <!-- Index 294 -->
     <ScalarVariable name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 290 -->
+    <!-- Index 295 -->
     <ScalarVariable name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 291 -->
+    <!-- Index 296 -->
     <ScalarVariable name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 292 -->
+    <!-- Index 297 -->
     <ScalarVariable name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 293 -->
+    <!-- Index 298 -->
     <ScalarVariable name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 294 -->
+    <!-- Index 299 -->
     <ScalarVariable name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 295 -->
+    <!-- Index 300 -->
     <ScalarVariable name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 296 -->
+    <!-- Index 301 -->
     <ScalarVariable name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 297 -->
+    <!-- Index 302 -->
     <ScalarVariable name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 298 -->
+    <!-- Index 303 -->
     <ScalarVariable name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 299 -->
+    <!-- Index 304 -->
     <ScalarVariable name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 300 -->
+    <!-- Index 305 -->
     <ScalarVariable name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 301 -->
+    <!-- Index 306 -->
     <ScalarVariable name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 302 -->
+    <!-- Index 307 -->
     <ScalarVariable name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 303 -->
+    <!-- Index 308 -->
     <ScalarVariable name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 304 -->
+    <!-- Index 309 -->
     <ScalarVariable name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 305 -->
+    <!-- Index 310 -->
     <ScalarVariable name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 306 -->
+    <!-- Index 311 -->
     <ScalarVariable name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 307 -->
+    <!-- Index 312 -->
     <ScalarVariable name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 308 -->
+    <!-- Index 313 -->
     <ScalarVariable name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 309 -->
+    <!-- Index 314 -->
     <ScalarVariable name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 310 -->
+    <!-- Index 315 -->
     <ScalarVariable name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 311 -->
+    <!-- Index 316 -->
     <ScalarVariable name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 312 -->
+    <!-- Index 317 -->
     <ScalarVariable name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 313 -->
+    <!-- Index 318 -->
     <ScalarVariable name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 314 -->
+    <!-- Index 319 -->
     <ScalarVariable name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 315 -->
+    <!-- Index 320 -->
     <ScalarVariable name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 316 -->
+    <!-- Index 321 -->
     <ScalarVariable name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 317 -->
+    <!-- Index 322 -->
     <ScalarVariable name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 318 -->
+    <!-- Index 323 -->
     <ScalarVariable name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 319 -->
+    <!-- Index 324 -->
     <ScalarVariable name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 320 -->
+    <!-- Index 325 -->
     <ScalarVariable name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 321 -->
+    <!-- Index 326 -->
     <ScalarVariable name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 322 -->
+    <!-- Index 327 -->
     <ScalarVariable name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 323 -->
+    <!-- Index 328 -->
     <ScalarVariable name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 324 -->
+    <!-- Index 329 -->
     <ScalarVariable name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 325 -->
+    <!-- Index 330 -->
     <ScalarVariable name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 326 -->
+    <!-- Index 331 -->
     <ScalarVariable name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 327 -->
+    <!-- Index 332 -->
     <ScalarVariable name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 328 -->
+    <!-- Index 333 -->
     <ScalarVariable name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 329 -->
+    <!-- Index 334 -->
     <ScalarVariable name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 330 -->
+    <!-- Index 335 -->
     <ScalarVariable name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 331 -->
+    <!-- Index 336 -->
     <ScalarVariable name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 332 -->
+    <!-- Index 337 -->
     <ScalarVariable name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 333 -->
+    <!-- Index 338 -->
     <ScalarVariable name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 334 -->
+    <!-- Index 339 -->
     <ScalarVariable name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 335 -->
+    <!-- Index 340 -->
     <ScalarVariable name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 336 -->
+    <!-- Index 341 -->
     <ScalarVariable name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 337 -->
+    <!-- Index 342 -->
     <ScalarVariable name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 338 -->
+    <!-- Index 343 -->
     <ScalarVariable name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 339 -->
+    <!-- Index 344 -->
     <ScalarVariable name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 340 -->
+    <!-- Index 345 -->
     <ScalarVariable name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 341 -->
+    <!-- Index 346 -->
     <ScalarVariable name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 342 -->
+    <!-- Index 347 -->
     <ScalarVariable name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 343 -->
+    <!-- Index 348 -->
     <ScalarVariable name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 344 -->
+    <!-- Index 349 -->
     <ScalarVariable name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 345 -->
+    <!-- Index 350 -->
     <ScalarVariable name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 346 -->
+    <!-- Index 351 -->
     <ScalarVariable name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 347 -->
+    <!-- Index 352 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 348 -->
+    <!-- Index 353 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 349 -->
+    <!-- Index 354 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 350 -->
+    <!-- Index 355 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 351 -->
+    <!-- Index 356 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 352 -->
+    <!-- Index 357 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 353 -->
+    <!-- Index 358 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 354 -->
+    <!-- Index 359 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 355 -->
+    <!-- Index 360 -->
     <ScalarVariable name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 356 -->
+    <!-- Index 361 -->
     <ScalarVariable name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 357 -->
+    <!-- Index 362 -->
     <ScalarVariable name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 358 -->
+    <!-- Index 363 -->
     <ScalarVariable name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 359 -->
+    <!-- Index 364 -->
     <ScalarVariable name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 360 -->
+    <!-- Index 365 -->
     <ScalarVariable name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 361 -->
+    <!-- Index 366 -->
     <ScalarVariable name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 362 -->
+    <!-- Index 367 -->
     <ScalarVariable name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 363 -->
+    <!-- Index 368 -->
     <ScalarVariable name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 364 -->
+    <!-- Index 369 -->
     <ScalarVariable name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 365 -->
+    <!-- Index 370 -->
     <ScalarVariable name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 366 -->
+    <!-- Index 371 -->
     <ScalarVariable name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 367 -->
+    <!-- Index 372 -->
     <ScalarVariable name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 368 -->
+    <!-- Index 373 -->
     <ScalarVariable name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 369 -->
+    <!-- Index 374 -->
     <ScalarVariable name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 370 -->
+    <!-- Index 375 -->
     <ScalarVariable name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 371 -->
+    <!-- Index 376 -->
     <ScalarVariable name="power.ropeRight" valueReference="5600" description="Power delivered by the right rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 372 -->
+    <!-- Index 377 -->
     <ScalarVariable name="power.ropeLeft" valueReference="5601" description="Power delivered by the left rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 373 -->
+    <!-- Index 378 -->
     <ScalarVariable name="power.brake" valueReference="5602" description="Power dissipated by the air brake (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 374 -->
+    <!-- Index 379 -->
     <ScalarVariable name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 375 -->
+    <!-- Index 380 -->
+    <ScalarVariable name="power.tipRight" valueReference="5604" description="Power the right paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeRight with rigid ropes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- Index 381 -->
+    <ScalarVariable name="power.tipLeft" valueReference="5605" description="Power the left paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeLeft with rigid ropes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- Index 382 -->
+    <ScalarVariable name="power.ropeDamping" valueReference="5606" description="Power dissipated in the compliant ropes (&gt;= 0; 0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- Index 383 -->
     <ScalarVariable name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 376 -->
-    <ScalarVariable name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope tension is negative (taut-rope assumption fails)" causality="output" variability="discrete" initial="calculated">
+    <!-- Index 384 -->
+    <ScalarVariable name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope is slack: with rigid ropes a negative tension (the taut-rope assumption fails), with compliant ropes a rope that carries no force" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 377 -->
+    <!-- Index 385 -->
     <ScalarVariable name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 378 -->
+    <!-- Index 386 -->
     <ScalarVariable name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 379 -->
+    <!-- Index 387 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 380 -->
+    <!-- Index 388 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 381 -->
+    <!-- Index 389 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 382 -->
+    <!-- Index 390 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 383 -->
+    <!-- Index 391 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 384 -->
+    <!-- Index 392 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 385 -->
+    <!-- Index 393 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
       <Unknown index="188" dependencies=""/>
       <Unknown index="189" dependencies=""/>
       <Unknown index="190" dependencies=""/>
@@ -1818,11 +1847,16 @@
       <Unknown index="383" dependencies=""/>
       <Unknown index="384" dependencies=""/>
       <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
       <Unknown index="188"/>
       <Unknown index="189"/>
       <Unknown index="190"/>
@@ -2021,6 +2055,14 @@
       <Unknown index="383"/>
       <Unknown index="384"/>
       <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,9 +2,17 @@
 //! switches (DESIGN §7: "each crossing is located inside the communication step … by root
 //! finding on the indicator").
 //!
-//! **State** y = [q26, q̇26, q29, ω, W_R, W_L, W_B] with, in the mode of the state,
+//! **State** y = [q26, q̇26, q29, ω, W_R, W_L, W_B, φ_R, φ_L, φ̇_R, φ̇_L, V_R, V_L, W_D] with,
+//! in the mode of the state,
 //!
-//! y′ = [q̇26, q̈26, ω_shaft, ω̇, τ_R R φ̇_R, τ_L R φ̇_L, −τ29 ω_shaft],
+//! y′ = [q̇26, q̈26, ω_shaft, ω̇, τ_R R φ̇_R, τ_L R φ̇_L, −τ29 ω_shaft,
+//!       φ̇_R, φ̇_L, φ̈_R, φ̈_L, τ_R ℓ̇_R, τ_L ℓ̇_L, Σ D_i],
+//!
+//! the last seven with compliant ropes only (pulley angles and speeds, the ropes' work on the
+//! tip side V_i and the rope damping loss W_D; see [`crate::ergometer`]); with rigid ropes
+//! their derivatives are 0 and they take no part in the error control, so the rigid
+//! integration is the same, operation for operation, as with seven components. A compliant
+//! rope's taut/slack switch is an event like a freewheel switch.
 //!
 //! where ω_shaft is ω (free), φ̇_i (pulley i drives) or 0 (stopped) and ω̇ is τ29(ω)/I29
 //! (free), φ̈_i (driving) or 0 (stopped). W_R, W_L (rope work on the pulleys) and W_B (brake
@@ -50,13 +58,13 @@
 //!
 //! Nothing here allocates: every buffer lives in [`HybridIntegrator`] or on the stack.
 
-use crate::ergometer::modes::MAX_INDICATORS;
+use crate::ergometer::modes::{Switch, MAX_INDICATORS};
 use crate::ergometer::{BrakeMode, ErgoEval, ErgoState, ErgometerModel, Indicators};
 use crate::error::SimError;
 use crate::motion::{MotionSource, PaddlerMotion, LEFT, RIGHT};
 
 /// Number of integrated components.
-const NY: usize = 7;
+const NY: usize = 14;
 const I_Q26: usize = 0;
 const I_V26: usize = 1;
 const I_Q29: usize = 2;
@@ -64,6 +72,10 @@ const I_OMEGA: usize = 3;
 const I_WR: usize = 4;
 const I_WL: usize = 5;
 const I_WB: usize = 6;
+const I_PHI: [usize; 2] = [7, 8];
+const I_DPHI: [usize; 2] = [9, 10];
+const I_VTIP: [usize; 2] = [11, 12];
+const I_WD: usize = 13;
 
 /// Capacity of `StepReport::events`.
 pub const MAX_EVENTS: usize = 32;
@@ -142,8 +154,10 @@ pub struct Event {
     pub time: f64,
     /// Mode before the switch.
     pub from: BrakeMode,
-    /// Mode after the switch.
+    /// Mode after the switch (equal to `from` for a rope switch).
     pub to: BrakeMode,
+    /// What switched: the freewheel mode, or a compliant rope going taut or slack.
+    pub switch: Switch,
     /// Value of the firing indicator at t* (≥ 0, within |ġ|·event_tolerance of 0; rad/s or
     /// N·m).
     pub indicator: f64,
@@ -234,6 +248,14 @@ struct Bracket {
     gb: f64,
 }
 
+/// The freewheel mode after `switch` from `mode`.
+fn brake_target(mode: BrakeMode, switch: Switch) -> BrakeMode {
+    match switch {
+        Switch::Brake(to) => to,
+        _ => mode,
+    }
+}
+
 fn integration_error(time: f64, reason: &str) -> SimError {
     SimError::Integration {
         time,
@@ -261,6 +283,13 @@ fn pack(s: &ErgoState) -> [f64; NY] {
         s.rope_work[RIGHT],
         s.rope_work[LEFT],
         s.brake_work,
+        s.pulley_angle[RIGHT],
+        s.pulley_angle[LEFT],
+        s.pulley_speed[RIGHT],
+        s.pulley_speed[LEFT],
+        s.tip_work[RIGHT],
+        s.tip_work[LEFT],
+        s.damper_work,
     ]
 }
 
@@ -273,12 +302,17 @@ fn unpack(base: &ErgoState, t: f64, y: &[f64; NY]) -> ErgoState {
         omega: y[I_OMEGA],
         rope_work: [y[I_WR], y[I_WL]],
         brake_work: y[I_WB],
+        pulley_angle: [y[I_PHI[RIGHT]], y[I_PHI[LEFT]]],
+        pulley_speed: [y[I_DPHI[RIGHT]], y[I_DPHI[LEFT]]],
+        tip_work: [y[I_VTIP[RIGHT]], y[I_VTIP[LEFT]]],
+        damper_work: y[I_WD],
         ..*base
     }
 }
 
 fn rhs(e: &ErgoEval, s: &ErgoState) -> [f64; NY] {
-    [
+    let mut f = [0.0; NY];
+    f[..7].copy_from_slice(&[
         s.v26,
         e.trolley_acc,
         e.shaft_speed,
@@ -286,11 +320,31 @@ fn rhs(e: &ErgoEval, s: &ErgoState) -> [f64; NY] {
         e.rope_power[RIGHT],
         e.rope_power[LEFT],
         e.brake_power,
-    ]
+    ]);
+    if e.compliant {
+        for i in [RIGHT, LEFT] {
+            f[I_PHI[i]] = s.pulley_speed[i];
+            f[I_DPHI[i]] = e.pulley_acc[i];
+            f[I_VTIP[i]] = e.tip_power[i];
+        }
+        f[I_WD] = e.damper_power;
+    }
+    f
 }
 
-/// The mode after a switch and its shaft speed: ω is continuous.
-fn switched(s_root: &ErgoState, e_root: &ErgoEval, to: BrakeMode) -> ErgoState {
+/// The state after a switch: the new freewheel mode with ω continuous, or the rope's new
+/// taut/slack state.
+fn switched(s_root: &ErgoState, e_root: &ErgoEval, switch: Switch) -> ErgoState {
+    let to = match switch {
+        Switch::Brake(to) => to,
+        Switch::Taut(i) | Switch::Slack(i) => {
+            let mut s = *s_root;
+            s.rope_taut[i] = matches!(switch, Switch::Taut(_));
+            s.rope_events += 1;
+            return s;
+        }
+        Switch::None => return *s_root,
+    };
     let omega = match to {
         BrakeMode::Free => e_root.shaft_speed,
         BrakeMode::RightDrives => e_root.pulley_speed[RIGHT],
@@ -390,8 +444,14 @@ impl HybridIntegrator {
         let tol = model.solver().tolerance;
         let mut sum = 0.0;
         let mut n = 0.0;
-        for c in [I_Q26, I_V26, I_Q29, I_OMEGA] {
+        let compliant = model.compliant();
+        for c in [
+            I_Q26, I_V26, I_Q29, I_OMEGA, I_PHI[0], I_PHI[1], I_DPHI[0], I_DPHI[1],
+        ] {
             if c == I_OMEGA && base.mode != BrakeMode::Free {
+                continue;
+            }
+            if c >= I_PHI[0] && !compliant {
                 continue;
             }
             let mut err = 0.0;
@@ -625,15 +685,16 @@ impl HybridIntegrator {
                     let (g_root, mut s_root, e_root) =
                         self.indicators_at(model, source, &cur, t_star)?;
                     s_root.omega = e_root.shaft_speed;
-                    let to = g_root.target[k];
+                    let switch = g_root.target[k];
                     report.push(Event {
                         time: t_star,
                         from: cur.mode,
-                        to,
+                        to: brake_target(cur.mode, switch),
+                        switch,
                         indicator: g_root.value[k],
                         state: s_root,
                     });
-                    let mut s_new = switched(&s_root, &e_root, to);
+                    let mut s_new = switched(&s_root, &e_root, switch);
                     let mut cascade = 0;
                     let (f_new, g_new) = loop {
                         self.y0 = pack(&s_new);
@@ -654,7 +715,8 @@ impl HybridIntegrator {
                         report.push(Event {
                             time: t_star,
                             from: s_new.mode,
-                            to: g.target[j],
+                            to: brake_target(s_new.mode, g.target[j]),
+                            switch: g.target[j],
                             indicator: g.value[j],
                             state: s_before,
                         });
@@ -757,7 +819,10 @@ impl HybridIntegrator {
         let mut best: Option<(usize, f64)> = None;
         // Locate the candidates in order of their bracket start; a later bracket can only
         // win if it starts before the best root found so far.
-        let mut order = [0usize, 1, 2];
+        let mut order = [0usize; MAX_INDICATORS];
+        for (k, o) in order.iter_mut().enumerate() {
+            *o = k;
+        }
         // Ties keep the indicator order of the mode (see `ergometer::modes`).
         order[..len].sort_unstable_by(|&a, &b| {
             let ka = brackets[a].map_or(f64::INFINITY, |x| x.ta);

@@ -104,7 +104,8 @@ pub struct Outputs {
     pub joint_power: f64,
     /// Norm of the inverse-kinematics task residual [m].
     pub task_residual: f64,
-    /// True while a rope tension is negative (the taut-rope assumption fails).
+    /// True while a rope is slack: a negative tension with rigid ropes (the taut-rope
+    /// assumption fails), no force with compliant ones.
     pub rope_slack: bool,
     /// True while the seat's vertical force is negative (the unilateral seat would lift off).
     pub seat_lift: bool,
@@ -116,6 +117,15 @@ pub struct Outputs {
     /// Largest violation of the contact constraints (constrained model; 0 when they all
     /// hold) [N].
     pub contact_violation: f64,
+    /// Stretch s_i of each compliant rope [m] (0 with rigid ropes).
+    #[serde(default)]
+    pub rope_stretch: [f64; 2],
+    /// Power each paddle tip delivers to its rope, τ_i ℓ̇_i [W] (= `rope_power` when rigid).
+    #[serde(default)]
+    pub tip_power: [f64; 2],
+    /// Power dissipated in the compliant ropes, Σ D_i ≥ 0 [W].
+    #[serde(default)]
+    pub rope_damping_power: f64,
 }
 
 impl Default for Outputs {
@@ -155,6 +165,9 @@ impl Default for Outputs {
             ik_jumps: 0,
             ik_conditioning: 0.0,
             contact_violation: 0.0,
+            rope_stretch: [0.0; 2],
+            tip_power: [0.0; 2],
+            rope_damping_power: 0.0,
         }
     }
 }

@@ -286,6 +286,64 @@ pub struct ErgometerParams {
     pub pulley_inertia: f64,
     /// Radius of each rope pulley R30 = R31 [m].
     pub pulley_radius: f64,
+    /// Rope model (`rope.model`): rigid (the paper's) or compliant.
+    #[serde(default)]
+    pub rope_model: RopeModel,
+    /// Stiffness k of each compliant rope [N/m] (`rope.stiffness`).
+    #[serde(default = "default_rope_stiffness")]
+    pub rope_stiffness: f64,
+    /// Damping c of each compliant rope [N·s/m] (`rope.damping`).
+    #[serde(default = "default_rope_damping")]
+    pub rope_damping: f64,
+}
+
+/// Default stiffness of a compliant rope [N/m]: a 3 m cord of 4 mm braid with an axial
+/// stiffness EA ≈ 6·10⁴ N (between polyester, ≈ 2.4·10⁴ N from 2.5 % stretch at 600 N, and
+/// Dyneema, ≈ 10⁵ N from 1 % at 1 kN), k = EA / L (estimated).
+pub const DEFAULT_ROPE_STIFFNESS: f64 = 2e4;
+/// Default damping of a compliant rope [N·s/m]. The rope stands for all the series
+/// compliance between the prescribed tips and the shaft (cord, paddle shaft, grip), and with
+/// prescribed tips it is the only damping of the catch: the shaft's and a pulley's inertia
+/// seen through the rope, m = (I29 + I_p)/R² = 12.4 kg, oscillates on k at √(k/m) = 40 rad/s.
+/// A cord's own loss factor (η ≈ 0.1, c ≈ 30 N·s/m) lets that ring through the whole drive
+/// (peaks 65 % above the rigid model's), which measured paddle forces do not show; the default
+/// damps the catch critically, c = 2√(k m) ≈ 1000 N·s/m (estimated).
+pub const DEFAULT_ROPE_DAMPING: f64 = 1000.0;
+
+fn default_rope_stiffness() -> f64 {
+    DEFAULT_ROPE_STIFFNESS
+}
+
+fn default_rope_damping() -> f64 {
+    DEFAULT_ROPE_DAMPING
+}
+
+/// Rope model selector (`rope.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum RopeModel {
+    /// 0: inextensible ropes, the pulley angles follow the tips (the paper's model).
+    #[default]
+    Rigid,
+    /// 1: each rope a damped linear spring between tip and pulley; the pulleys are states.
+    Compliant,
+}
+
+impl RopeModel {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            RopeModel::Rigid => 0,
+            RopeModel::Compliant => 1,
+        }
+    }
+    /// The model of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(RopeModel::Rigid),
+            1 => Some(RopeModel::Compliant),
+            _ => None,
+        }
+    }
 }
 
 /// Initial state (DESIGN §7).
@@ -540,6 +598,9 @@ impl Default for ErgometerParams {
             shaft_inertia: 0.015,
             pulley_inertia: 2e-4,
             pulley_radius: 0.035,
+            rope_model: RopeModel::Rigid,
+            rope_stiffness: DEFAULT_ROPE_STIFFNESS,
+            rope_damping: DEFAULT_ROPE_DAMPING,
         }
     }
 }
@@ -730,6 +791,8 @@ impl Params {
         positive("brake.shaft.inertia", e.shaft_inertia)?;
         positive("brake.pulley.inertia", e.pulley_inertia)?;
         positive("brake.pulleyRadius", e.pulley_radius)?;
+        positive("rope.stiffness", e.rope_stiffness)?;
+        non_negative("rope.damping", e.rope_damping)?;
         let i = &self.initial;
         finite("initial.trolley.position", i.trolley_position)?;
         finite("initial.trolley.velocity", i.trolley_velocity)?;

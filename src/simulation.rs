@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::algorithms::kinematics::center_of_mass;
 use crate::algorithms::{Data, VecQ};
+use crate::ergometer::modes::Switch;
 use crate::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::error::SimError;
 use crate::ik::{IkSolver, Kinematics, WarmStart};
@@ -63,7 +64,7 @@ pub const WARNING_TEXT: [(u32, &str); 5] = [
     ),
     (
         WARN_ROPE_SLACK,
-        "a rope tension is negative: the taut-rope assumption fails (diagnostics.ropeSlack)",
+        "a rope went slack: a rigid rope's tension is negative (the taut-rope assumption fails), a compliant rope carries no force (diagnostics.ropeSlack)",
     ),
     (
         WARN_SEAT_LIFT,
@@ -546,6 +547,9 @@ impl Simulation {
                     .advance(&self.ergo_model, &mut self.state, &mut source, tb)?;
             self.node = source.b;
             for e in report.events() {
+                if !matches!(e.switch, Switch::Brake(_)) {
+                    continue; // a compliant rope's taut/slack switch: not a freewheel switch
+                }
                 if info.n_switches < MAX_SWITCHES_PER_STEP {
                     info.switches[info.n_switches] = ModeSwitch {
                         time: e.time,
@@ -739,6 +743,9 @@ impl Simulation {
         }
         o.joint_torque = c.torque;
         o.rope_power = e.rope_power;
+        o.rope_stretch = e.stretch;
+        o.tip_power = e.tip_power;
+        o.rope_damping_power = e.damper_power;
         o.brake_power = e.brake_power;
         o.joint_power = (0..c.torque.len()).map(|i| c.torque[i] * qd[i + 2]).sum();
         o.task_residual = k.residual;

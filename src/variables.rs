@@ -31,7 +31,9 @@ use quick_xml::Writer;
 
 use crate::fmi2::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
-use crate::params::{ContactModel, Params, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES};
+use crate::params::{
+    ContactModel, Params, RopeModel, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES,
+};
 use crate::simulation::TaskInputs;
 
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
@@ -1124,6 +1126,49 @@ fn build_table() -> Vec<Variable> {
         "Radius of each rope pulley R30 = R31",
         ergometer.pulley_radius
     );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "rope.model".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().ergometer.rope_model.code()),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "Rope model: 0 rigid (inextensible, the paper's), 1 compliant (each rope a damped linear spring between its tip and its pulley, tension max(0, k s + c ds/dt), the pulleys as states, taut/slack switches located as events)".into(),
+            access: Access::ParamInteger(
+                |p, _| p.ergometer.rope_model.code(),
+                |p, _, v| {
+                    p.ergometer.rope_model = RopeModel::from_code(v)
+                        .ok_or("must be 0 (rigid) or 1 (compliant)")?;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
+    pf!(
+        b,
+        "rope.stiffness",
+        Some("N/m"),
+        false,
+        "Stiffness k of each compliant rope (rope.model = 1); default estimated for a 3 m cord of 4 mm braid, EA about 6e4 N",
+        ergometer.rope_stiffness
+    );
+    pf!(
+        b,
+        "rope.damping",
+        Some("N.s/m"),
+        false,
+        "Damping c of each compliant rope (rope.model = 1); default estimated: the catch (shaft and pulley inertia seen through the rope, 12.4 kg, on the default stiffness) critically damped",
+        ergometer.rope_damping
+    );
     b.group(1500);
     pf!(
         b,
@@ -1457,6 +1502,18 @@ fn build_table() -> Vec<Variable> {
             );
         }
     }
+    for (s, side) in SIDES.iter().enumerate() {
+        b.out_real(
+            &format!("rope.stretch{side}"),
+            "m",
+            &format!(
+                "Stretch of the {} compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)",
+                side.to_lowercase()
+            ),
+            |o, s| o.rope_stretch[s],
+            s,
+        );
+    }
     b.group(5200);
     for (s, side) in SIDES.iter().enumerate() {
         for (k, axis) in AXES.iter().enumerate() {
@@ -1555,6 +1612,25 @@ fn build_table() -> Vec<Variable> {
         |o, _| o.joint_power,
         0,
     );
+    for (s, side) in SIDES.iter().enumerate() {
+        b.out_real(
+            &format!("power.tip{side}"),
+            "W",
+            &format!(
+                "Power the {} paddle tip delivers to its rope, tension times the rate of the rope length (equals power.rope{side} with rigid ropes)",
+                side.to_lowercase()
+            ),
+            |o, s| o.tip_power[s],
+            s,
+        );
+    }
+    b.out_real(
+        "power.ropeDamping",
+        "W",
+        "Power dissipated in the compliant ropes (>= 0; 0 with rigid ropes)",
+        |o, _| o.rope_damping_power,
+        0,
+    );
     b.group(5700);
     b.out_real(
         "diagnostics.taskResidual",
@@ -1567,7 +1643,7 @@ fn build_table() -> Vec<Variable> {
         "diagnostics.ropeSlack",
         VarType::Boolean,
         None,
-        "True while a rope tension is negative (taut-rope assumption fails)",
+        "True while a rope is slack: with rigid ropes a negative tension (the taut-rope assumption fails), with compliant ropes a rope that carries no force",
         Access::OutBoolean(|o, _| o.rope_slack),
         0,
     );

@@ -24,6 +24,20 @@
 //! dissipation −τ29 ω ≥ 0. No impact occurs at a catch: ω is continuous (rigid rope, the
 //! acceleration jumps, the velocity does not).
 //!
+//! **Compliant ropes** (`rope.model` = 1; Hiley & Yeadon 2003, the paper's 7.3): each rope is
+//! a damped linear spring between its tip and its pulley. With the pulley angle φ_i and speed
+//! φ̇_i now states, the stretch and its rate are
+//!
+//! s_i = ℓ_i − ℓ_i0 − R (φ_i − φ_i0),   ṡ_i = e_i·Ṫ_i − R φ̇_i,
+//!
+//! and a taut rope carries τ_i = k s_i + c ṡ_i, a slack one τ_i = 0 (the taut/slack switches
+//! are located events, see [`super::modes`]). Each pulley is driven by its rope and its cord,
+//! (I_i + b_i I29) φ̈_i = R τ_i + τE_i(φ_i) + b_i τ29(φ̇_i), and the trolley equation loses the
+//! reflected inertia: (M_tot) q̈26 = λ1 + F_friction − Σ_b m_b a_b,x − Σ_i τ_i e_i,x. Energy:
+//! the rope's power on the tip side τ_i ℓ̇_i = τ_i R φ̇_i + d/dt(½ k s_i⁺²) + D_i, with the loss
+//! D_i = τ_i ṡ_i − k s_i⁺ ṡ_i ≥ 0 (c ṡ² when taut; when slack with s_i > 0 the damper would
+//! push, ṡ_i < −k s_i / c, and D_i = −k s_i ṡ_i > 0).
+//!
 //! Frames: every vector here is in W (x forward towards the air brake, y to the paddler's
 //! left, z up); the prescribed paddler motion is given relative to T and shifted by the
 //! trolley translation (q26, 0, 0).
@@ -39,7 +53,7 @@ use super::rope::{rope_kinematics, RopeKinematics};
 use super::trolley::{bungee_force, rail_friction};
 use crate::error::SimError;
 use crate::motion::{PaddlerMotion, LEFT, RIGHT};
-use crate::params::{ErgometerParams, InitialParams, Params, SolverParams};
+use crate::params::{ErgometerParams, InitialParams, Params, RopeModel, SolverParams};
 
 /// Integration state of the trolley and the air brake. A copy restores the integration
 /// bit-identically (the integrator keeps no other memory between `advance` calls).
@@ -71,6 +85,24 @@ pub struct ErgoState {
     pub rope_work: [f64; 2],
     /// Energy dissipated by the air brake since the start, ∫ −τ29 ω dt [J].
     pub brake_work: f64,
+    /// Compliant ropes: pulley angles φ_i [rad], states (0 and unused with rigid ropes).
+    #[serde(default)]
+    pub pulley_angle: [f64; 2],
+    /// Compliant ropes: pulley speeds φ̇_i [rad/s], states.
+    #[serde(default)]
+    pub pulley_speed: [f64; 2],
+    /// Compliant ropes: whether each rope is taut (carries k s + c ṡ) or slack (no force).
+    #[serde(default)]
+    pub rope_taut: [bool; 2],
+    /// Compliant ropes: work of each rope on the tip side since the start, ∫ τ_i ℓ̇_i dt [J].
+    #[serde(default)]
+    pub tip_work: [f64; 2],
+    /// Compliant ropes: energy dissipated in the ropes since the start, ∫ Σ D_i dt [J].
+    #[serde(default)]
+    pub damper_work: f64,
+    /// Compliant ropes: number of taut/slack switches since the start.
+    #[serde(default)]
+    pub rope_events: u64,
 }
 
 /// Everything an output needs about the ergometer at one instant, in W. Forces in N, torques
@@ -126,6 +158,22 @@ pub struct ErgoEval {
     pub pulley_kinetic: [f64; 2],
     /// Potential energy of each return cord relative to φ_i0, −∫ τE dφ [J].
     pub cord_energy: [f64; 2],
+    /// Whether the ropes are compliant (the fields below are 0 with rigid ropes).
+    pub compliant: bool,
+    /// Compliant ropes: taut (true) or slack.
+    pub rope_taut: [bool; 2],
+    /// Compliant ropes: stretch s_i [m].
+    pub stretch: [f64; 2],
+    /// Compliant ropes: stretch rate ṡ_i [m/s].
+    pub stretch_rate: [f64; 2],
+    /// Compliant ropes: tension of the rope if taut, τ*_i = k s_i + c ṡ_i [N].
+    pub tension_candidate: [f64; 2],
+    /// Compliant ropes: power of each rope on the tip side, τ_i ℓ̇_i [W].
+    pub tip_power: [f64; 2],
+    /// Compliant ropes: power dissipated in the ropes, Σ D_i [W] (≥ 0).
+    pub damper_power: f64,
+    /// Compliant ropes: elastic energy of each rope, ½ k s_i⁺² [J].
+    pub spring_energy: [f64; 2],
 }
 
 /// The ergometer model: parameters and the derived geometry, immutable once built.
@@ -158,6 +206,11 @@ impl ErgometerModel {
     /// Ergometer parameters in force.
     pub fn ergometer(&self) -> &ErgometerParams {
         &self.ergo
+    }
+
+    /// Whether the ropes are compliant (`rope.model` = 1).
+    pub fn compliant(&self) -> bool {
+        self.ergo.rope_model == RopeModel::Compliant
     }
 
     /// Solver settings in force.
@@ -203,8 +256,9 @@ impl ErgometerModel {
                 .min(0.01 * self.solver.tolerance.powf(0.2)),
             rope_work: [0.0; 2],
             brake_work: 0.0,
+            ..ErgoState::default()
         };
-        let speed = self.evaluate_core(&s, motion0).pulley_speed;
+        let speed = self.evaluate_rigid(&s, motion0).pulley_speed;
         let best = if speed[LEFT] > speed[RIGHT] {
             LEFT
         } else {
@@ -213,7 +267,7 @@ impl ErgometerModel {
         if speed[best] > 0.0 && speed[best] >= omega0 {
             s.mode = BrakeMode::driven_by(best);
             s.omega = speed[best];
-            if self.evaluate_core(&s, motion0).clutch_torque < 0.0 {
+            if self.evaluate_rigid(&s, motion0).clutch_torque < 0.0 {
                 s.mode = BrakeMode::Free;
             }
         } else if omega0 > 0.0 {
@@ -222,7 +276,29 @@ impl ErgometerModel {
             s.mode = BrakeMode::Stopped;
             s.omega = 0.0;
         }
+        if self.ergo.rope_model == RopeModel::Compliant {
+            self.init_compliant(&mut s, motion0);
+        }
         s
+    }
+
+    /// Compliant ropes at the start: the pulleys at the rigid model's angle and speed (ṡ = 0),
+    /// and each rope pre-stretched to the rigid model's tension, s_i = τ_i / k, when that is
+    /// positive (taut); otherwise slack by 1 µm, so that its taut indicator starts armed.
+    fn init_compliant(&self, s: &mut ErgoState, motion0: &PaddlerMotion) {
+        let e = self.evaluate_rigid(s, motion0);
+        let r = self.ergo.pulley_radius;
+        for i in [RIGHT, LEFT] {
+            let taut = e.tension[i] > 0.0;
+            let stretch = if taut {
+                e.tension[i] / self.ergo.rope_stiffness
+            } else {
+                -1e-6
+            };
+            s.rope_taut[i] = taut;
+            s.pulley_angle[i] = e.pulley_angle[i] - stretch / r;
+            s.pulley_speed[i] = e.pulley_speed[i];
+        }
     }
 
     /// Restores the freewheel constraints after the prescribed motion changed discontinuously
@@ -276,6 +352,12 @@ impl ErgometerModel {
             e.cord_energy[i] = cord_energy(p, e.pulley_angle[i], s.phi0[i]);
         }
         e.shaft_kinetic = 0.5 * p.shaft_inertia * e.shaft_speed * e.shaft_speed;
+        if e.compliant {
+            for i in [RIGHT, LEFT] {
+                let sp = e.stretch[i].max(0.0);
+                e.spring_energy[i] = 0.5 * p.rope_stiffness * sp * sp;
+            }
+        }
         e
     }
 
@@ -292,17 +374,136 @@ impl ErgometerModel {
             }
             None => 1.0,
         };
-        Indicators::new(
+        let mut g = Indicators::new(
             e.mode,
             e.pulley_speed,
             e.shaft_speed,
             e.clutch_torque,
             clutch_scale,
-        )
+        );
+        if e.compliant {
+            for i in [RIGHT, LEFT] {
+                g.push_rope(
+                    i,
+                    e.rope_taut[i],
+                    e.stretch[i],
+                    e.tension_candidate[i],
+                    self.ergo.rope_stiffness,
+                );
+            }
+        }
+        g
     }
 
     /// The dynamics without the energies (the integrator's right-hand side): energies are 0.
     pub(crate) fn evaluate_core(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
+        match self.ergo.rope_model {
+            RopeModel::Rigid => self.evaluate_rigid(s, m),
+            RopeModel::Compliant => self.evaluate_compliant(s, m),
+        }
+    }
+
+    /// Compliant ropes (module header): tensions from the stretches, pulleys as states.
+    fn evaluate_compliant(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
+        let p = &self.ergo;
+        let r = p.pulley_radius;
+        let (k, c) = (p.rope_stiffness, p.rope_damping);
+        let shift = Vector3::new(s.q26, 0.0, 0.0);
+        let vshift = Vector3::new(s.v26, 0.0, 0.0);
+        let tip_position = [m.tip_pos[RIGHT] + shift, m.tip_pos[LEFT] + shift];
+        let tip_velocity = [m.tip_vel[RIGHT] + vshift, m.tip_vel[LEFT] + vshift];
+        let mut length = [0.0; 2];
+        let mut dir = [Vector3::zeros(); 2];
+        let mut ldot = [0.0; 2];
+        let mut stretch = [0.0; 2];
+        let mut srate = [0.0; 2];
+        let mut cand = [0.0; 2];
+        let mut tension = [0.0; 2];
+        for i in [RIGHT, LEFT] {
+            let d = tip_position[i] - self.guides[i];
+            length[i] = d.norm();
+            dir[i] = d / length[i];
+            ldot[i] = dir[i].dot(&tip_velocity[i]);
+            stretch[i] = length[i] - s.ell0[i] - r * (s.pulley_angle[i] - s.phi0[i]);
+            srate[i] = ldot[i] - r * s.pulley_speed[i];
+            cand[i] = k * stretch[i] + c * srate[i];
+            tension[i] = if s.rope_taut[i] { cand[i] } else { 0.0 };
+        }
+        let cord = [
+            cord_torque(p, s.pulley_angle[RIGHT]),
+            cord_torque(p, s.pulley_angle[LEFT]),
+        ];
+        let driver = s.mode.driving_pulley();
+        let (shaft_speed, brake_torque) = match s.mode {
+            BrakeMode::Free => (s.omega, air_brake_torque(p, s.omega)),
+            BrakeMode::RightDrives | BrakeMode::LeftDrives => {
+                let w = s.pulley_speed[driver.unwrap_or(RIGHT)];
+                (w, air_brake_torque(p, w))
+            }
+            BrakeMode::Stopped => (0.0, 0.0),
+        };
+        let pulley_acc = [RIGHT, LEFT].map(|i| {
+            if driver == Some(i) {
+                (r * tension[i] + cord[i] + brake_torque) / (p.pulley_inertia + p.shaft_inertia)
+            } else {
+                (r * tension[i] + cord[i]) / p.pulley_inertia
+            }
+        });
+        let bungee = bungee_force(p, s.q26);
+        let friction = rail_friction(p, s.v26);
+        let mass = self.trolley_mass + m.mass;
+        let force = bungee + friction
+            - m.mass_acc_x
+            - tension[RIGHT] * dir[RIGHT].x
+            - tension[LEFT] * dir[LEFT].x;
+        let a26 = force / mass;
+        let (shaft_acc, clutch_torque) = match driver {
+            Some(i) => (
+                pulley_acc[i],
+                p.shaft_inertia * pulley_acc[i] - brake_torque,
+            ),
+            None if s.mode == BrakeMode::Free => (brake_torque / p.shaft_inertia, 0.0),
+            None => (0.0, 0.0),
+        };
+        let loss = |i: usize| tension[i] * srate[i] - k * stretch[i].max(0.0) * srate[i];
+        ErgoEval {
+            mode: s.mode,
+            trolley_acc: a26,
+            bungee_force: bungee,
+            friction_force: friction,
+            tip_position,
+            tip_velocity,
+            rope_length: length,
+            rope_dir: dir,
+            pulley_angle: s.pulley_angle,
+            pulley_speed: s.pulley_speed,
+            pulley_acc,
+            tension,
+            tip_force: [RIGHT, LEFT].map(|i| -tension[i] * dir[i]),
+            shaft_speed,
+            shaft_acc,
+            brake_torque,
+            brake_power: -brake_torque * shaft_speed,
+            rope_power: [RIGHT, LEFT].map(|i| tension[i] * r * s.pulley_speed[i]),
+            cord_torque: cord,
+            clutch_torque,
+            slack: [!s.rope_taut[RIGHT], !s.rope_taut[LEFT]],
+            shaft_kinetic: 0.0,
+            pulley_kinetic: [0.0; 2],
+            cord_energy: [0.0; 2],
+            compliant: true,
+            rope_taut: s.rope_taut,
+            stretch,
+            stretch_rate: srate,
+            tension_candidate: cand,
+            tip_power: [RIGHT, LEFT].map(|i| tension[i] * ldot[i]),
+            damper_power: loss(RIGHT) + loss(LEFT),
+            spring_energy: [0.0; 2],
+        }
+    }
+
+    /// Rigid ropes (the paper's eqs. 10–17).
+    fn evaluate_rigid(&self, s: &ErgoState, m: &PaddlerMotion) -> ErgoEval {
         let p = &self.ergo;
         let r = p.pulley_radius;
         let shift = Vector3::new(s.q26, 0.0, 0.0);
@@ -384,6 +585,14 @@ impl ErgometerModel {
             shaft_kinetic: 0.0,
             pulley_kinetic: [0.0; 2],
             cord_energy: [0.0; 2],
+            compliant: false,
+            rope_taut: [true; 2],
+            stretch: [0.0; 2],
+            stretch_rate: [0.0; 2],
+            tension_candidate: [0.0; 2],
+            tip_power: [RIGHT, LEFT].map(|i| tension[i] * r * kin[i].speed),
+            damper_power: 0.0,
+            spring_energy: [0.0; 2],
         }
     }
 }

@@ -25,6 +25,17 @@
 //! An indicator only fires once it has been strictly negative ("armed"): right after a
 //! switch the reverse indicator of the new mode sits at zero (exactly, or within roundoff),
 //! and must first move strictly below zero before a crossing can be recognised.
+//!
+//! **Compliant ropes** (`rope.model` = 1) add one indicator per rope after the brake's, with
+//! the stretch s_i and the tension of a taut rope τ*_i = k s_i + c ṡ_i:
+//!
+//! | rope | indicator g | switch to |
+//! |---|---|---|
+//! | taut | −τ*_i (the tension falls through 0) | slack |
+//! | slack | min(k s_i, τ*_i) (stretched and pulling) | taut |
+//!
+//! A slack rope carries no force; a taut one carries τ*_i. Both are continuous across a rope
+//! switch except τ at s = 0 with ṡ > 0, where the rope takes up the damper force c ṡ at once.
 
 use serde::{Deserialize, Serialize};
 
@@ -79,8 +90,22 @@ impl BrakeMode {
     }
 }
 
-/// Maximum number of indicators of one mode.
-pub const MAX_INDICATORS: usize = 3;
+/// Maximum number of indicators of one mode (three of the brake, one per compliant rope).
+pub const MAX_INDICATORS: usize = 5;
+
+/// What a crossing switches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Switch {
+    /// The freewheel mode changes to this one.
+    Brake(BrakeMode),
+    /// Compliant rope i (0 right, 1 left) becomes taut.
+    Taut(usize),
+    /// Compliant rope i becomes slack.
+    Slack(usize),
+    /// No switch (the filler of unused slots).
+    #[default]
+    None,
+}
 
 /// The switching indicators of one mode at one instant (see the module table).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,9 +116,11 @@ pub struct Indicators {
     /// A magnitude of the terms each indicator is computed from (same unit), used to tell a
     /// roundoff-sized value from a genuine one.
     pub scale: [f64; MAX_INDICATORS],
-    /// The mode entered when indicator k rises through zero.
-    pub target: [BrakeMode; MAX_INDICATORS],
-    /// Number of indicators of the mode (3, or 2 when stopped).
+    /// What happens when indicator k rises through zero.
+    pub target: [Switch; MAX_INDICATORS],
+    /// Number of brake indicators (3, or 2 when stopped); the rope indicators follow them.
+    pub n_brake: usize,
+    /// Number of indicators of the mode (brake and rope).
     pub len: usize,
 }
 
@@ -111,40 +138,76 @@ impl Indicators {
         let [r, l] = pulley_speed;
         let speed_scale = 1.0 + r.abs() + l.abs() + shaft_speed.abs();
         let s = speed_scale;
-        match mode {
-            BrakeMode::Free => Self {
-                value: [r - shaft_speed, l - shaft_speed, -shaft_speed],
-                scale: [s, s, s],
-                target: [
-                    BrakeMode::RightDrives,
-                    BrakeMode::LeftDrives,
-                    BrakeMode::Stopped,
+        let b = |m: BrakeMode| Switch::Brake(m);
+        let (value, scale, target, len): ([f64; 3], [f64; 3], [Switch; 3], usize) = match mode {
+            BrakeMode::Free => (
+                [r - shaft_speed, l - shaft_speed, -shaft_speed],
+                [s, s, s],
+                [
+                    b(BrakeMode::RightDrives),
+                    b(BrakeMode::LeftDrives),
+                    b(BrakeMode::Stopped),
                 ],
-                len: 3,
-            },
-            BrakeMode::RightDrives => Self {
-                value: [-clutch_torque, -r, l - r],
-                scale: [clutch_scale, s, s],
-                target: [BrakeMode::Free, BrakeMode::Stopped, BrakeMode::LeftDrives],
-                len: 3,
-            },
-            BrakeMode::LeftDrives => Self {
-                value: [-clutch_torque, -l, r - l],
-                scale: [clutch_scale, s, s],
-                target: [BrakeMode::Free, BrakeMode::Stopped, BrakeMode::RightDrives],
-                len: 3,
-            },
-            BrakeMode::Stopped => Self {
-                value: [r, l, f64::NEG_INFINITY],
-                scale: [s, s, 1.0],
-                target: [
-                    BrakeMode::RightDrives,
-                    BrakeMode::LeftDrives,
-                    BrakeMode::Stopped,
+                3,
+            ),
+            BrakeMode::RightDrives => (
+                [-clutch_torque, -r, l - r],
+                [clutch_scale, s, s],
+                [
+                    b(BrakeMode::Free),
+                    b(BrakeMode::Stopped),
+                    b(BrakeMode::LeftDrives),
                 ],
-                len: 2,
-            },
+                3,
+            ),
+            BrakeMode::LeftDrives => (
+                [-clutch_torque, -l, r - l],
+                [clutch_scale, s, s],
+                [
+                    b(BrakeMode::Free),
+                    b(BrakeMode::Stopped),
+                    b(BrakeMode::RightDrives),
+                ],
+                3,
+            ),
+            BrakeMode::Stopped => (
+                [r, l, f64::NEG_INFINITY],
+                [s, s, 1.0],
+                [
+                    b(BrakeMode::RightDrives),
+                    b(BrakeMode::LeftDrives),
+                    b(BrakeMode::Stopped),
+                ],
+                2,
+            ),
+        };
+        let mut g = Self {
+            value: [f64::NEG_INFINITY; MAX_INDICATORS],
+            scale: [1.0; MAX_INDICATORS],
+            target: [Switch::None; MAX_INDICATORS],
+            n_brake: len,
+            len,
+        };
+        g.value[..3].copy_from_slice(&value);
+        g.scale[..3].copy_from_slice(&scale);
+        g.target[..3].copy_from_slice(&target);
+        g
+    }
+
+    /// Appends the indicator of compliant rope `i` (module header): `taut` its state,
+    /// `stretch` s_i [m], `candidate` τ*_i = k s_i + c ṡ_i [N], `k` the stiffness [N/m] (k s_i
+    /// is the spring part of the slack indicator).
+    pub fn push_rope(&mut self, i: usize, taut: bool, stretch: f64, candidate: f64, k: f64) {
+        let n = self.len;
+        if taut {
+            self.value[n] = -candidate;
+            self.target[n] = Switch::Slack(i);
+        } else {
+            self.value[n] = (k * stretch).min(candidate);
+            self.target[n] = Switch::Taut(i);
         }
+        self.scale[n] = 1.0 + candidate.abs() + (k * stretch).abs();
+        self.len = n + 1;
     }
 
     /// Whether any indicator value is not finite (NaN).
@@ -180,8 +243,8 @@ mod tests {
         // Right drives with a positive clutch torque: no release.
         let g = Indicators::new(BrakeMode::RightDrives, [30.0, 10.0], 30.0, 0.2, 1.0);
         assert!(g.value[0] < 0.0 && g.value[1] < 0.0 && g.value[2] < 0.0);
-        assert_eq!(g.target[1], BrakeMode::Stopped);
-        assert_eq!(g.target[2], BrakeMode::LeftDrives);
+        assert_eq!(g.target[1], Switch::Brake(BrakeMode::Stopped));
+        assert_eq!(g.target[2], Switch::Brake(BrakeMode::LeftDrives));
         let g = Indicators::new(BrakeMode::Stopped, [-1.0, 2.0], 0.0, 0.0, 1.0);
         assert_eq!(g.len, 2);
         assert!(g.value[0] < 0.0 && g.value[1] > 0.0);

@@ -1149,7 +1149,7 @@ impl Instance {
         const TEXT: [(u32, &str); 5] = [
             (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
             (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
-            (WARN_ROPE_SLACK, "a rope tension went negative: the taut-rope assumption fails (see diagnostics.ropeSlack)"),
+            (WARN_ROPE_SLACK, "a rope went slack: a rigid rope's tension went negative (the taut-rope assumption fails) or a compliant rope carries no force (see diagnostics.ropeSlack)"),
             (WARN_SEAT_LIFT, "the seat's vertical force went negative (see diagnostics.seatLift)"),
             (WARN_RAIL, "the trolley left the rail travel"),
         ];

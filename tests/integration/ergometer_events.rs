@@ -5,6 +5,7 @@
 use crate::ergometer_common as common;
 
 use common::{run, SineMotion, PADDLER_MASS};
+use kayak_ergometer::ergometer::modes::Switch;
 use kayak_ergometer::ergometer::{BrakeMode, ErgoState, ErgometerModel};
 use kayak_ergometer::integrator::{Event, HybridIntegrator};
 use kayak_ergometer::motion::{MotionSource, PaddlerMotion};
@@ -93,7 +94,7 @@ fn screening_skips_steps_far_from_switches_and_changes_nothing() {
 fn indicator_of(model: &ErgometerModel, ev: &Event, m: &PaddlerMotion) -> f64 {
     let g = model.indicators(&ev.state, m);
     let k = (0..g.len)
-        .find(|&k| g.target[k] == ev.to)
+        .find(|&k| g.target[k] == Switch::Brake(ev.to))
         .expect("transition exists");
     g.value[k]
 }

@@ -32,4 +32,5 @@ mod ik;
 mod kinematics;
 mod motion_cache;
 mod no_alloc;
+mod ropes;
 mod simulation;
