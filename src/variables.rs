@@ -2055,6 +2055,14 @@ weights, and <code>diagnostics.contactViolation</code> tells how far it is from 
 of model 1. A negative seat vertical force is reported by <code>diagnostics.seatLift</code>.</li>
 <li>The paper's configuration: every <code>ik.weight.*</code> = 1,
 <code>ik.term.rangeBarrier</code> = 0, <code>contact.model</code> = 0.</li>
+<li>Ropes (<code>rope.model</code>): 0, the default and the paper's, inextensible; 1 compliant,
+each rope a damped linear spring between its tip and its pulley (after Hiley &amp; Yeadon 2003):
+stretch s = l &minus; l<sub>0</sub> &minus; R (&phi; &minus; &phi;<sub>0</sub>), tension
+k s + c &#7661; while taut and 0 while slack (both switches located as events), the pulley angles
+and speeds become states. <code>rope.stiffness</code> 2e4 N/m and <code>rope.damping</code>
+1000 N&middot;s/m are estimated (a 3 m cord of 4 mm braid; the catch critically damped). The
+catch's force step becomes a rise over about 23 ms, but its height stays: the prescribed tips
+must still accelerate the shaft.</li>
 </ul>
 <h2>Capabilities</h2>
 <ul>
