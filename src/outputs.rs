@@ -126,6 +126,13 @@ pub struct Outputs {
     /// Power dissipated in the compliant ropes, Σ D_i ≥ 0 [W].
     #[serde(default)]
     pub rope_damping_power: f64,
+    /// Rigid paddle: force of the left half-paddle on the right one at the middle, W [N].
+    #[serde(default)]
+    pub junction_force: [f64; 3],
+    /// Rigid paddle: moment of the left half-paddle on the right one about the middle, W
+    /// [N·m].
+    #[serde(default)]
+    pub junction_moment: [f64; 3],
 }
 
 impl Default for Outputs {
@@ -168,6 +175,8 @@ impl Default for Outputs {
             rope_stretch: [0.0; 2],
             tip_power: [0.0; 2],
             rope_damping_power: 0.0,
+            junction_force: [0.0; 3],
+            junction_moment: [0.0; 3],
         }
     }
 }

@@ -377,6 +377,35 @@ pub struct SolverParams {
     pub motion_cache: bool,
 }
 
+/// How the two half-paddles are joined (`paddle.junction`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum PaddleJunction {
+    /// 0: the loop is cut at the paddle middle, no force between the halves (the paper's).
+    #[default]
+    Cut,
+    /// 1: a rigid paddle: the halves exchange a wrench at the middle, chosen to minimise the
+    /// sum of the squared arm joint torques.
+    Rigid,
+}
+
+impl PaddleJunction {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            PaddleJunction::Cut => 0,
+            PaddleJunction::Rigid => 1,
+        }
+    }
+    /// The junction of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(PaddleJunction::Cut),
+            1 => Some(PaddleJunction::Rigid),
+            _ => None,
+        }
+    }
+}
+
 /// Contact model selector (`contact.model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ContactModel {
@@ -432,6 +461,9 @@ pub struct ContactParams {
     /// Inclination of the footrest plate from the vertical, its normal on the foot being
     /// n = (−cos α, 0, sin α) in T [rad].
     pub footrest_angle: f64,
+    /// How the half-paddles are joined (`paddle.junction`).
+    #[serde(default)]
+    pub junction: PaddleJunction,
 }
 
 /// The complete parameter set.
@@ -642,6 +674,7 @@ impl Default for ContactParams {
             seat_yaw_speed: 0.05,
             seat_roll_arm: 0.1,
             footrest_angle: 0.6,
+            junction: PaddleJunction::Cut,
         }
     }
 }

@@ -746,6 +746,8 @@ impl Simulation {
         o.rope_stretch = e.stretch;
         o.tip_power = e.tip_power;
         o.rope_damping_power = e.damper_power;
+        o.junction_force = c.junction_force.into();
+        o.junction_moment = c.junction_moment.into();
         o.brake_power = e.brake_power;
         o.joint_power = (0..c.torque.len()).map(|i| c.torque[i] * qd[i + 2]).sum();
         o.task_residual = k.residual;

@@ -32,7 +32,8 @@ use quick_xml::Writer;
 use crate::fmi2::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{
-    ContactModel, Params, RopeModel, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES,
+    ContactModel, PaddleJunction, Params, RopeModel, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES,
+    TASK_NAMES,
 };
 use crate::simulation::TaskInputs;
 
@@ -1367,6 +1368,33 @@ fn build_table() -> Vec<Variable> {
         "Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)",
         contact.footrest_angle
     );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "paddle.junction".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().contact.junction.code()),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "Half-paddle junction: 0 the loop cut at the paddle middle, no force between the halves (the paper's); 1 a rigid paddle, the halves exchanging the wrench at the middle that minimises the sum of the squared arm joint torques (force.paddleJunction, moment.paddleJunction)".into(),
+            access: Access::ParamInteger(
+                |p, _| p.contact.junction.code(),
+                |p, _, v| {
+                    p.contact.junction = PaddleJunction::from_code(v)
+                        .ok_or("must be 0 (cut at the middle) or 1 (rigid paddle)")?;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+        });
+    }
 
     // --- outputs
     b.group(VR_OUTPUT_BASE);
@@ -1512,6 +1540,24 @@ fn build_table() -> Vec<Variable> {
             ),
             |o, s| o.rope_stretch[s],
             s,
+        );
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.out_real(
+            &format!("force.paddleJunction.{axis}"),
+            "N",
+            &format!("Force of the left half-paddle on the right one at the paddle middle, {axis} in W (paddle.junction = 1; 0 when the loop is cut)"),
+            |o, k| o.junction_force[k],
+            k,
+        );
+    }
+    for (k, axis) in AXES.iter().enumerate() {
+        b.out_real(
+            &format!("moment.paddleJunction.{axis}"),
+            "N.m",
+            &format!("Moment of the left half-paddle on the right one about the paddle middle, {axis} in W (paddle.junction = 1)"),
+            |o, k| o.junction_moment[k],
+            k,
         );
     }
     b.group(5200);
@@ -2063,6 +2109,12 @@ and speeds become states. <code>rope.stiffness</code> 2e4 N/m and <code>rope.dam
 1000 N&middot;s/m are estimated (a 3 m cord of 4 mm braid; the catch critically damped). The
 catch's force step becomes a rise over about 23 ms, but its height stays: the prescribed tips
 must still accelerate the shaft.</li>
+<li>Half-paddles (<code>paddle.junction</code>): 0, the default and the paper's, the loop cut
+at the paddle middle with no force between the hands; 1 a rigid paddle, the halves exchanging
+the wrench at the middle of least sum of squared arm torques (outputs
+<code>force.paddleJunction.*</code>, <code>moment.paddleJunction.*</code>). It is internal: the
+contacts and every torque outside the arms are unchanged; on the default run it divides the
+mean squared arm torque by 3.</li>
 </ul>
 <h2>Capabilities</h2>
 <ul>

@@ -18,6 +18,15 @@
 //!      hold.
 //! 3. A second RNEA with every external force (ropes, seat, feet) gives τ for q2..q22; the
 //!    upper loop is cut at the paddle middle (no force between the half-paddles).
+//! 4. **Rigid paddle** (`paddle.junction` = 1, the paper's 7.3): the halves exchange a wrench
+//!    w = (f_J, m_J) at the middle P, +w on the right half, −w on the left. It is internal, so
+//!    the root equations and the contacts do not change; with the loop closed it is
+//!    indeterminate, and it is chosen to minimise the sum of the squared arm torques (q11–q22,
+//!    every weight 1). Only the arm joints feel it: joint k of arm i (not shared with the other
+//!    arm) gets −σ_i s_kᵀ (m_J + P × f_J, f_J), σ_R = 1, σ_L = −1, s_k its motion axis in W
+//!    at O (an external wrench on a body lowers the torque its ancestors must give); the
+//!    shared joints get both and nothing. So τ = τ₀ + B w (B: 12 × 6) and
+//!    w = −(BᵀB)⁻¹ Bᵀ τ₀,arms (least squares), after which Bᵀ τ_arms = 0.
 //!
 //! Checks: with the contacts included F₁ = 0, and the trolley's Newton equation
 //! m_T q̈26 = λ1 + F_f − (f_S + f_R + f_L)_x holds from the outputs alone (the seat moments
@@ -33,7 +42,7 @@ use crate::algorithms::rnea::rnea_from_kinematics;
 use crate::algorithms::{Data, VecQ};
 use crate::model::{Model, NJ};
 use crate::outputs::N_TORQUES;
-use crate::params::{ContactModel, ContactParams};
+use crate::params::{ContactModel, ContactParams, PaddleJunction};
 use crate::spatial::Force;
 
 pub use contact::ContactSolver;
@@ -61,6 +70,12 @@ pub struct ContactForces {
     /// distribution (0 when every constraint holds; with the pseudo-inverse, which ignores
     /// them, how far it is from admissible) [N].
     pub violation: f64,
+    /// Rigid paddle: force of the left half-paddle on the right one at the paddle middle, W
+    /// [N] (0 when the loop is cut).
+    pub junction_force: Vector3<f64>,
+    /// Rigid paddle: moment of the left half-paddle on the right one about the paddle middle,
+    /// W [N·m].
+    pub junction_moment: Vector3<f64>,
 }
 
 /// Contact forces and joint torques for the full state q, q̇, q̈ (q26 included) and the rope
@@ -130,6 +145,18 @@ pub fn inverse_dynamics(
     for (k, t) in torque.iter_mut().enumerate() {
         *t = data.tau[k + 2];
     }
+    let (junction_force, junction_moment) = match params.junction {
+        PaddleJunction::Cut => (Vector3::zeros(), Vector3::zeros()),
+        PaddleJunction::Rigid => {
+            let j = JunctionMap::new(model, data);
+            let w = j.least_torque_wrench(&torque);
+            j.apply(&w, &mut torque);
+            (
+                Vector3::new(w[0], w[1], w[2]),
+                Vector3::new(w[3], w[4], w[5]),
+            )
+        }
+    };
     ContactForces {
         seat,
         seat_moment,
@@ -140,6 +167,98 @@ pub fn inverse_dynamics(
         root_residual: r.n.amax().max(r.f.amax()),
         pelvis_torque: data.tau[1],
         violation,
+        junction_force,
+        junction_moment,
+    }
+}
+
+/// Number of arm joints that feel the junction wrench (q11–q22).
+const N_ARM: usize = 12;
+
+/// The linear map B from the junction wrench w = (f_J, m_J) (W, at the paddle middle) to the
+/// arm joint torques (module header, step 4).
+pub struct JunctionMap {
+    /// Rows: arm joint (q index) and its 6 coefficients.
+    rows: [(usize, [f64; 6]); N_ARM],
+    /// Number of valid rows.
+    n: usize,
+    /// The paddle middle P in W (right half's) [m].
+    pub point: Vector3<f64>,
+}
+
+impl JunctionMap {
+    /// B at the current placements of `data` (forward kinematics done).
+    pub fn new(model: &Model, data: &Data) -> Self {
+        let lm = &model.landmarks;
+        let point = point_position(data, lm.hand_joint[0], &lm.paddle_middle[0]);
+        let mut chain = [[false; NJ]; 2];
+        for (side, c) in chain.iter_mut().enumerate() {
+            let mut j = Some(lm.hand_joint[side]);
+            while let Some(k) = j {
+                c[k] = true;
+                j = model.joints[k].parent;
+            }
+        }
+        let mut rows = [(0usize, [0.0; 6]); N_ARM];
+        let mut n = 0;
+        for k in 0..NJ {
+            // an external wrench F on a body lowers the torque its ancestors must give by s·F
+            let sign = match (chain[0][k], chain[1][k]) {
+                (true, false) => -1.0,
+                (false, true) => 1.0,
+                _ => continue,
+            };
+            if n == N_ARM {
+                break;
+            }
+            // s · (m + P × f, f) = (s.w × P + s.v) · f + s.w · m
+            let s = &data.s[k];
+            let cf = s.w.cross(&point) + s.v;
+            rows[n] = (
+                k,
+                [
+                    sign * cf.x,
+                    sign * cf.y,
+                    sign * cf.z,
+                    sign * s.w.x,
+                    sign * s.w.y,
+                    sign * s.w.z,
+                ],
+            );
+            n += 1;
+        }
+        Self { rows, n, point }
+    }
+
+    /// The wrench of least Σ τ_arm² for the torques `torque` (q2..q22 order) of the cut loop.
+    pub fn least_torque_wrench(&self, torque: &[f64; N_TORQUES]) -> SVector<f64, 6> {
+        let mut btb = SMatrix::<f64, 6, 6>::zeros();
+        let mut btt = SVector::<f64, 6>::zeros();
+        for &(k, b) in &self.rows[..self.n] {
+            let bv = SVector::<f64, 6>::from_column_slice(&b);
+            btb += bv * bv.transpose();
+            btt += bv * torque[k - 2];
+        }
+        // a tiny relative regularisation keeps a degenerate arm pose finite
+        let reg = 1e-12 * btb.trace().max(1e-300);
+        btb += SMatrix::<f64, 6, 6>::identity() * reg;
+        match btb.cholesky() {
+            Some(ch) => -ch.solve(&btt),
+            None => SVector::zeros(),
+        }
+    }
+
+    /// Adds B w to the arm torques.
+    pub fn apply(&self, w: &SVector<f64, 6>, torque: &mut [f64; N_TORQUES]) {
+        for &(k, b) in &self.rows[..self.n] {
+            let bv = SVector::<f64, 6>::from_column_slice(&b);
+            torque[k - 2] += bv.dot(w);
+        }
+    }
+
+    /// The arm joints (q indices) the wrench acts on.
+    pub fn joints(&self) -> impl Iterator<Item = usize> + '_ {
+        self.rows[..self.n].iter().map(|r| r.0)
     }
 }
 

@@ -29,6 +29,7 @@ mod fmi2_model_description;
 mod fmi2_state;
 mod fmi2_values;
 mod ik;
+mod junction;
 mod kinematics;
 mod motion_cache;
 mod no_alloc;
