@@ -275,7 +275,7 @@ def test_a_warning_producing_run_counts_and_lists_its_warnings(run, tmp_path):
     assert s["events"]["warnings"] == sum(w["count"] for w in s["warnings"])
     texts = [w["message"] for w in s["warnings"]]
     assert len(texts) == len(set(texts)), "deduplicated"
-    assert any("rope tension went negative" in t for t in texts)
+    assert any("a rope went slack" in t and "tension went negative" in t for t in texts)
     assert f"FMU warnings {s['events']['warnings']}" in r.stdout
     assert "FMU warning x" in r.stdout
     # not the default scenario: its scenario checks are not judged, plausibility ones are
