@@ -36,6 +36,14 @@ pub enum SimError {
     },
     /// A state snapshot could not be restored.
     State(String),
+    /// The two sides of the split system do not fit together (inconsistent parameters, or
+    /// inputs that jump): the message names the variables.
+    Coupling {
+        /// Time [s].
+        time: f64,
+        /// What does not fit.
+        reason: String,
+    },
 }
 
 impl fmt::Display for SimError {
@@ -54,6 +62,9 @@ impl fmt::Display for SimError {
                 write!(f, "integration failed at t = {time} s: {reason}")
             }
             SimError::State(reason) => write!(f, "invalid state: {reason}"),
+            SimError::Coupling { time, reason } => {
+                write!(f, "inconsistent coupling at t = {time} s: {reason}")
+            }
         }
     }
 }

@@ -9,7 +9,8 @@
 //!    switches located as events ([`ergometer`], [`integrator`]);
 //! 3. inverse dynamics: contact forces and joint torques ([`inverse_dynamics`]).
 //!
-//! The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
+//! The same code also builds the paddler and the ergometer as two separate models for
+//! co-simulation ([`coupling`]). The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
 #![deny(unsafe_code)]
 // Units are written in brackets ([m], [N·m]) in doc comments, not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
@@ -18,6 +19,7 @@
 
 pub mod algorithms;
 pub mod biomod;
+pub mod coupling;
 pub mod ergometer;
 pub mod error;
 #[allow(unsafe_code)]
@@ -34,6 +36,7 @@ pub mod params;
 pub mod plausibility;
 pub mod simulation;
 pub mod spatial;
+pub mod ssp;
 pub mod tasks;
 pub mod variables;
 

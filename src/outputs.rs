@@ -116,6 +116,30 @@ pub struct Outputs {
     /// Largest violation of the contact constraints (constrained model; 0 when they all
     /// hold) [N].
     pub contact_violation: f64,
+    /// The coupling signals of the split FMUs (KayakPaddler's outputs), filled by the
+    /// monolith too.
+    #[serde(default)]
+    pub coupling: CouplingOutputs,
+}
+
+/// The paddler's side of the coupling interface at one instant: tip kinematics relative to
+/// the trolley frame T and the paddler-and-paddle terms of the trolley equation. None of
+/// them depends on the trolley's motion or the rope forces (the motion is prescribed).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct CouplingOutputs {
+    /// Paddle-tip positions relative to T [m], `[right, left]`, each (x, y, z) in T's axes
+    /// (parallel to W's).
+    pub tip_position: [[f64; 3]; 2],
+    /// Paddle-tip velocities relative to T [m/s].
+    pub tip_velocity: [[f64; 3]; 2],
+    /// Paddle-tip accelerations relative to T [m/s²].
+    pub tip_acceleration: [[f64; 3]; 2],
+    /// Σ_b m_b a_b,x of the paddler and paddle relative to T [N] (the root row of the tree's
+    /// inverse dynamics: the x-force the trolley must give to move them as prescribed, less
+    /// what its own acceleration needs).
+    pub momentum_rate_x: f64,
+    /// Mass of the paddler and paddle [kg].
+    pub total_mass: f64,
 }
 
 impl Default for Outputs {
@@ -155,6 +179,7 @@ impl Default for Outputs {
             ik_jumps: 0,
             ik_conditioning: 0.0,
             contact_violation: 0.0,
+            coupling: CouplingOutputs::default(),
         }
     }
 }

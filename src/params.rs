@@ -395,6 +395,30 @@ pub struct Params {
     pub solver: SolverParams,
     /// Contact weights.
     pub contact: ContactParams,
+    /// Coupling of the split FMUs (used by AirBrakeErgometer only).
+    #[serde(default)]
+    pub coupling: CouplingParams,
+}
+
+/// Parameters of the ergometer side of the split system (AirBrakeErgometer): what it must
+/// know of the paddler, which it does not model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CouplingParams {
+    /// Mass of the paddler and paddle carried by the trolley, `athlete.totalMass` [kg]
+    /// (0: not set; AirBrakeErgometer requires > 0).
+    pub total_mass: f64,
+    /// Largest distance a tip position input may lie from where the previous step's
+    /// extension of the tip motion put it, `coupling.maxTipJump` [m] (> 0).
+    pub max_tip_jump: f64,
+}
+
+impl Default for CouplingParams {
+    fn default() -> Self {
+        Self {
+            total_mass: 0.0,
+            max_tip_jump: 0.01,
+        }
+    }
 }
 
 const fn deg(x: f64) -> f64 {
@@ -757,6 +781,8 @@ impl Params {
         positive("contact.seat.yawSpeed", c.seat_yaw_speed)?;
         non_negative("contact.seat.rollArm", c.seat_roll_arm)?;
         finite("contact.footrest.angle", c.footrest_angle)?;
+        non_negative("athlete.totalMass", self.coupling.total_mass)?;
+        positive("coupling.maxTipJump", self.coupling.max_tip_jump)?;
         if c.footrest_angle.abs() >= 0.5 * std::f64::consts::PI {
             return Err(SimError::InvalidParameter {
                 name: "contact.footrest.angle".into(),

@@ -11,6 +11,15 @@
 //! 3. at t + h the kinematics, the ergometer quantities and the inverse dynamics are
 //!    evaluated once more for the outputs.
 //!
+//! **Roles.** The same simulation runs the monolith ([`Role::Monolith`], steps 1–3) or the
+//! paddler side of the split system ([`Role::Paddler`], the KayakPaddler FMU): there step 2
+//! is another model's, the integrator is not used, and the trolley's motion and the rope
+//! forces at the output instant are given ([`TrolleyResponse`], set by
+//! [`Simulation::set_response`]). The inverse dynamics of step 3 then uses them as they are
+//! (q26, q̇26, q̈26 and the tip forces replace the integrated ones), so those outputs depend
+//! directly on them; the tip kinematics and Σ m_b a_b,x of [`crate::outputs::CouplingOutputs`]
+//! do not.
+//!
 //! **Differentiator** (External source without derivatives): the derivatives at the newest
 //! sample t_k come from the quadratic through the last three samples (second-order backward
 //! differences on a non-uniform grid); with two samples the slope of the last interval and no
@@ -29,7 +38,7 @@ use crate::ik::{IkSolver, Kinematics, WarmStart};
 use crate::integrator::HybridIntegrator;
 use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
 use crate::model::Model;
-use crate::motion::PaddlerMotion;
+use crate::motion::{PaddlerMotion, TrolleyResponse};
 use crate::motion_cache::MotionCache;
 use crate::outputs::Outputs;
 use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
@@ -108,6 +117,16 @@ impl StepInfo {
             .filter(move |(bit, _)| self.warnings & bit != 0)
             .map(|(_, t)| *t)
     }
+}
+
+/// What a [`Simulation`] computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Role {
+    /// Paddler, trolley and air brake together (the KayakErgometer FMU).
+    #[default]
+    Monolith,
+    /// The paddler alone, the trolley's motion and the rope forces given (KayakPaddler).
+    Paddler,
 }
 
 /// Task input values with optional time derivatives, for the External task source.
@@ -197,6 +216,15 @@ pub struct Snapshot {
     pub node: MotionNode,
     /// Outputs at the current time.
     pub outputs: Outputs,
+    /// What the simulation computes (absent in older snapshots: the monolith).
+    #[serde(default)]
+    pub role: Role,
+    /// Trolley motion and tip forces in force (paddler role).
+    #[serde(default)]
+    pub response: TrolleyResponse,
+    /// Trolley motion and tip forces given at the start (paddler role).
+    #[serde(default)]
+    pub initial_response: TrolleyResponse,
 }
 
 /// Source of the outputs' generation numbers: every evaluation of the outputs, in any
@@ -204,7 +232,7 @@ pub struct Snapshot {
 /// copied are still those in force.
 static OUTPUTS_GENERATION: AtomicU64 = AtomicU64::new(1);
 
-fn next_generation() -> u64 {
+pub(crate) fn next_generation() -> u64 {
     OUTPUTS_GENERATION.fetch_add(1, Ordering::Relaxed)
 }
 
@@ -239,6 +267,12 @@ pub struct Simulation {
     generation: u64,
     /// The last evaluation, for callers that want more than `Outputs`.
     last: Option<Evaluation>,
+    /// What the simulation computes.
+    role: Role,
+    /// Trolley motion and tip forces in force (paddler role).
+    response: TrolleyResponse,
+    /// Trolley motion and tip forces given at the start (paddler role; for `reset`).
+    initial_response: TrolleyResponse,
 }
 
 /// Everything computed at one output instant.
@@ -269,7 +303,7 @@ fn check_inputs(inputs: &TaskInputs) -> Result<(), SimError> {
 }
 
 /// Public name of the first parameter group that differs in a fixed (non-tunable) part.
-fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
+pub(crate) fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
     let mut t = *b;
     // copy the tunable parameters of b onto a's values: what remains must be equal
     t.task.stroke_rate = a.task.stroke_rate;
@@ -296,9 +330,36 @@ fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
         Some("solver.*")
     } else if t.contact != a.contact {
         Some("contact.*")
+    } else if t.coupling != a.coupling {
+        Some("athlete.totalMass / coupling.maxTipJump")
     } else {
         None
     }
+}
+
+/// The trolley and air-brake outputs of the state `s` and its evaluation `e`: time, trolley
+/// position, velocity and acceleration, shaft, pulleys, mode, event count, bungee and
+/// friction forces, rope tensions and tip forces, rope and brake power, rope slack.
+pub(crate) fn fill_ergometer_outputs(o: &mut Outputs, s: &ErgoState, e: &ErgoEval) {
+    o.time = s.t;
+    o.trolley_position = s.q26;
+    o.trolley_velocity = s.v26;
+    o.trolley_acceleration = e.trolley_acc;
+    o.shaft_angle = s.q29;
+    o.shaft_speed = e.shaft_speed;
+    o.pulley_angle = e.pulley_angle;
+    o.pulley_speed = e.pulley_speed;
+    o.brake_mode = s.mode.code();
+    o.event_count = s.event_count.min(i32::MAX as u64) as i32;
+    o.bungee_force = e.bungee_force;
+    o.friction_force = e.friction_force;
+    o.rope_tension = e.tension;
+    for side in 0..2 {
+        o.tip_force[side] = e.tip_force[side].into();
+    }
+    o.rope_power = e.rope_power;
+    o.brake_power = e.brake_power;
+    o.rope_slack = e.slack[0] || e.slack[1];
 }
 
 /// Landmarks of [`crate::outputs::POINT_NAMES`] in W from the placements in `d`.
@@ -344,7 +405,35 @@ impl Simulation {
     /// Builds a simulation at start time `t0` [s] with validated parameters and, for the
     /// External task source, the initial task inputs.
     pub fn new(params: Params, t0: f64, inputs: Option<&TaskInputs>) -> Result<Self, SimError> {
+        Self::with_role(
+            params,
+            t0,
+            inputs,
+            Role::Monolith,
+            &TrolleyResponse::default(),
+        )
+    }
+
+    /// Builds the paddler side of the split system ([`Role::Paddler`]) at `t0` [s], with the
+    /// trolley's motion and the rope forces `response` at `t0`.
+    pub fn new_paddler(
+        params: Params,
+        t0: f64,
+        inputs: Option<&TaskInputs>,
+        response: &TrolleyResponse,
+    ) -> Result<Self, SimError> {
+        Self::with_role(params, t0, inputs, Role::Paddler, response)
+    }
+
+    fn with_role(
+        params: Params,
+        t0: f64,
+        inputs: Option<&TaskInputs>,
+        role: Role,
+        response: &TrolleyResponse,
+    ) -> Result<Self, SimError> {
         params.validate()?;
+        response.check()?;
         if !t0.is_finite() {
             return Err(SimError::InvalidInput {
                 name: "startTime".into(),
@@ -377,17 +466,70 @@ impl Simulation {
             outputs: Outputs::default(),
             generation: 0,
             last: None,
+            role,
+            response: *response,
+            initial_response: *response,
         };
         sim.state.t = t0;
         sim.prepare_provider(t0);
         sim.refresh_cache();
         let (k, node, m0) = sim.solve_node(t0)?;
         sim.node = node;
-        sim.state = sim.ergo_model.initial_state(&m0);
+        sim.state = match role {
+            Role::Monolith => sim.ergo_model.initial_state(&m0),
+            Role::Paddler => ErgoState::default(),
+        };
         sim.state.t = t0;
+        sim.apply_response();
         let mut info = StepInfo::default();
         sim.evaluate_outputs(&k, &m0, &mut info)?;
         Ok(sim)
+    }
+
+    /// What the simulation computes.
+    pub fn role(&self) -> Role {
+        self.role
+    }
+
+    /// Paddler role: sets the trolley's motion and the rope forces at the current time
+    /// (non-finite values are refused with their names, nothing changed) and re-evaluates the
+    /// inverse dynamics with them, so that the outputs at the current time use them. The
+    /// kinematics are not solved again. The monolith refuses the call.
+    pub fn set_response(&mut self, response: &TrolleyResponse) -> Result<StepInfo, SimError> {
+        if self.role != Role::Paddler {
+            return Err(SimError::State(
+                "the trolley motion is an input of the paddler side only".into(),
+            ));
+        }
+        response.check()?;
+        if *response == self.response && self.last.is_some() {
+            return Ok(StepInfo::default());
+        }
+        self.response = *response;
+        self.apply_response();
+        let (k, m) = match &self.last {
+            Some(e) => (e.kinematics, e.motion),
+            None => {
+                let (k, _, m) = self.solve_node(self.state.t)?;
+                (k, m)
+            }
+        };
+        let mut info = StepInfo::default();
+        self.evaluate_outputs(&k, &m, &mut info)?;
+        Ok(info)
+    }
+
+    /// The trolley motion and tip forces in force (paddler role).
+    pub fn response(&self) -> &TrolleyResponse {
+        &self.response
+    }
+
+    /// Paddler role: the trolley state is the one given.
+    fn apply_response(&mut self) {
+        if self.role == Role::Paddler {
+            self.state.q26 = self.response.position;
+            self.state.v26 = self.response.velocity;
+        }
     }
 
     /// Parameters in force.
@@ -532,6 +674,13 @@ impl Simulation {
                 t + h * i as f64 / n_sub as f64
             };
             let (k, node, m) = self.solve_node(tb)?;
+            if self.role == Role::Paddler {
+                // no dynamics here: the trolley's motion comes from the other side
+                self.node = node;
+                self.state.t = tb;
+                last = Some((k, m));
+                continue;
+            }
             let mut source = InterpolatedSource {
                 a: self.node,
                 b: node,
@@ -622,7 +771,18 @@ impl Simulation {
         let t = self.state.t;
         let k = *k;
         let motion = *motion;
-        let e = self.ergo_model.evaluate(&self.state, &motion);
+        let e = match self.role {
+            Role::Monolith => self.ergo_model.evaluate(&self.state, &motion),
+            Role::Paddler => {
+                let f = self.response.tip_force;
+                ErgoEval::imposed(
+                    &self.state,
+                    &motion,
+                    self.response.acceleration,
+                    [f[0].into(), f[1].into()],
+                )
+            }
+        };
         let mut q = k.q;
         let mut qd = k.qd;
         let mut qdd = k.qdd;
@@ -701,21 +861,9 @@ impl Simulation {
         self.generation = next_generation();
         let s = &self.state;
         let o = &mut self.outputs;
-        o.time = s.t;
-        o.trolley_position = s.q26;
-        o.trolley_velocity = s.v26;
+        fill_ergometer_outputs(o, s, e);
         o.trolley_acceleration = qdd[0];
-        o.shaft_angle = s.q29;
-        o.shaft_speed = e.shaft_speed;
-        o.pulley_angle = e.pulley_angle;
-        o.pulley_speed = e.pulley_speed;
-        o.brake_mode = s.mode.code();
-        o.event_count = s.event_count.min(i32::MAX as u64) as i32;
-        o.bungee_force = e.bungee_force;
-        o.friction_force = e.friction_force;
-        o.rope_tension = e.tension;
         for side in 0..2 {
-            o.tip_force[side] = e.tip_force[side].into();
             o.foot_force[side] = c.foot[side].into();
             let mut tip = m.tip_pos[side];
             tip.x += s.q26;
@@ -733,13 +881,18 @@ impl Simulation {
             o.joint_acceleration[j] = qdd[j + 1];
         }
         o.joint_torque = c.torque;
-        o.rope_power = e.rope_power;
-        o.brake_power = e.brake_power;
         o.joint_power = (0..c.torque.len()).map(|i| c.torque[i] * qd[i + 2]).sum();
         o.task_residual = k.residual;
-        o.rope_slack = e.slack[0] || e.slack[1];
         o.seat_lift = c.seat.z < 0.0;
         o.ik_jumps = self.stats.jumps.min(i32::MAX as u64) as i32;
+        let c = &mut o.coupling;
+        for side in 0..2 {
+            c.tip_position[side] = m.tip_pos[side].into();
+            c.tip_velocity[side] = m.tip_vel[side].into();
+            c.tip_acceleration[side] = m.tip_acc[side].into();
+        }
+        c.momentum_rate_x = m.mass_acc_x;
+        c.total_mass = m.mass;
     }
 
     /// Outputs at the current time.
@@ -769,6 +922,9 @@ impl Simulation {
             excursions: self.excursions,
             node: self.node,
             outputs: self.outputs,
+            role: self.role,
+            response: self.response,
+            initial_response: self.initial_response,
         }
     }
 
@@ -781,10 +937,18 @@ impl Simulation {
             )));
         }
         s.params.validate()?;
-        if s.params != self.params {
-            let fresh = Self::new(s.params, s.start_time, Some(&s.initial_inputs))?;
+        if s.params != self.params || s.role != self.role {
+            let fresh = Self::with_role(
+                s.params,
+                s.start_time,
+                Some(&s.initial_inputs),
+                s.role,
+                &s.initial_response,
+            )?;
             *self = fresh;
         }
+        self.response = s.response;
+        self.initial_response = s.initial_response;
         self.start_time = s.start_time;
         self.initial_inputs = s.initial_inputs;
         self.state = s.ergo;
@@ -803,7 +967,13 @@ impl Simulation {
 
     /// Back to the start time with the parameters in force.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        *self = Self::new(self.params, self.start_time, Some(&self.initial_inputs))?;
+        *self = Self::with_role(
+            self.params,
+            self.start_time,
+            Some(&self.initial_inputs),
+            self.role,
+            &self.initial_response,
+        )?;
         Ok(())
     }
 }

@@ -34,6 +34,9 @@ use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{ContactModel, Params, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES};
 use crate::simulation::TaskInputs;
 
+use crate::coupling::CouplingInputs;
+pub use crate::coupling::ModelKind;
+
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
 pub const MODEL_IDENTIFIER: &str = "KayakErgometer";
 /// The FMU's model name.
@@ -120,6 +123,8 @@ pub enum Initial {
 pub enum Access {
     /// Task input `index` of [`TaskInputs::value`].
     Input(usize),
+    /// Coupling input `index` of [`CouplingInputs::value`] (the split FMUs).
+    Signal(usize),
     /// A Real parameter.
     ParamReal(fn(&Params, usize) -> f64, fn(&mut Params, usize, f64)),
     /// An Integer parameter; the setter refuses out-of-range values with a reason.
@@ -141,6 +146,7 @@ impl std::fmt::Debug for Access {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = match self {
             Access::Input(_) => "Input",
+            Access::Signal(_) => "Signal",
             Access::ParamReal(..) => "ParamReal",
             Access::ParamInteger(..) => "ParamInteger",
             Access::ParamBoolean(..) => "ParamBoolean",
@@ -199,6 +205,9 @@ pub struct Variable {
     /// Value reference of the output holding this output's first time derivative (served by
     /// fmi2GetRealOutputDerivatives, order 1).
     pub derivative_vr: Option<u32>,
+    /// Names of the inputs this output depends on directly (at the same instant); empty for
+    /// every output of the monolith and the ergometer side.
+    pub depends_on: &'static [&'static str],
 }
 
 impl Variable {
@@ -274,22 +283,30 @@ const fn unit(
     }
 }
 
-/// Storage of the variable table: built on first use, released when the library is
-/// unloaded ([`crate::fmi2::unload`]).
-pub(crate) static TABLE: Releasable<Vec<Variable>> = Releasable::new();
+/// Storage of the variable tables of the three models (index: `ModelKind as usize`): built
+/// on first use, released when the library is unloaded ([`crate::fmi2::unload`]).
+pub(crate) static TABLES: [Releasable<Vec<Variable>>; 3] = [const { Releasable::new() }; 3];
 
-/// The variable table (built once, then immutable), in modelDescription order.
+/// The monolith's variable table (built once, then immutable), in modelDescription order.
 pub fn table() -> &'static [Variable] {
-    TABLE.get_or_init(build_table)
+    table_of(ModelKind::Monolith)
 }
 
-/// Storage of the dense value-reference index (`vr` → 1 + table position, 0: none), built
-/// with the table and released with it.
-pub(crate) static VR_INDEX: Releasable<Vec<u16>> = Releasable::new();
+/// The variable table of model `kind`.
+pub fn table_of(kind: ModelKind) -> &'static [Variable] {
+    TABLES[kind as usize].get_or_init(|| match kind {
+        ModelKind::Monolith => build_table(),
+        _ => build_split_table(kind),
+    })
+}
 
-fn vr_index() -> &'static [u16] {
-    VR_INDEX.get_or_init(|| {
-        let t = table();
+/// Storage of the dense value-reference indexes (`vr` → 1 + table position, 0: none), built
+/// with the tables and released with them.
+pub(crate) static VR_INDEXES: [Releasable<Vec<u16>>; 3] = [const { Releasable::new() }; 3];
+
+fn vr_index(kind: ModelKind) -> &'static [u16] {
+    VR_INDEXES[kind as usize].get_or_init(|| {
+        let t = table_of(kind);
         let max = t.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
         let mut index = vec![0u16; max + 1];
         for (i, v) in t.iter().enumerate() {
@@ -299,22 +316,38 @@ fn vr_index() -> &'static [u16] {
     })
 }
 
-/// Position in the table of the entry with value reference `vr`, in O(1) (a dense index).
+/// Position in the monolith's table of the entry with value reference `vr`, in O(1).
 pub fn position(vr: u32) -> Option<usize> {
-    match vr_index().get(vr as usize) {
+    position_of(ModelKind::Monolith, vr)
+}
+
+/// Position in the table of `kind` of the entry with value reference `vr`, in O(1) (a dense
+/// index).
+pub fn position_of(kind: ModelKind, vr: u32) -> Option<usize> {
+    match vr_index(kind).get(vr as usize) {
         Some(&i) if i > 0 => Some(usize::from(i) - 1),
         _ => None,
     }
 }
 
-/// The entry with value reference `vr`, in O(1).
+/// The monolith's entry with value reference `vr`, in O(1).
 pub fn lookup(vr: u32) -> Option<&'static Variable> {
-    position(vr).map(|i| &table()[i])
+    lookup_of(ModelKind::Monolith, vr)
 }
 
-/// The entry named `name`.
+/// The entry of model `kind` with value reference `vr`, in O(1).
+pub fn lookup_of(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    position_of(kind, vr).map(|i| &table_of(kind)[i])
+}
+
+/// The monolith's entry named `name`.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    table().iter().find(|v| v.name == name)
+    by_name_of(ModelKind::Monolith, name)
+}
+
+/// The entry of model `kind` named `name`.
+pub fn by_name_of(kind: ModelKind, name: &str) -> Option<&'static Variable> {
+    table_of(kind).iter().find(|v| v.name == name)
 }
 
 /// 1-based index of the variable in the ModelVariables list.
@@ -366,6 +399,27 @@ pub fn default_inputs() -> TaskInputs {
         inputs.value[i] = c[0] + c[1] + c[3];
     }
     inputs
+}
+
+/// Start values of the coupling inputs of model `kind` (zeros for the monolith).
+pub fn default_signals(kind: ModelKind) -> CouplingInputs {
+    let mut u = CouplingInputs::default();
+    for v in table_of(kind) {
+        if let (Access::Signal(i), Start::Real(x)) = (v.access, v.start) {
+            u.value[i] = x;
+        }
+    }
+    u
+}
+
+/// The default parameter set of model `kind`: [`Params::default`], with `athlete.totalMass`
+/// the default paddler's mass for the ergometer side.
+pub fn default_params(kind: ModelKind) -> Params {
+    let mut p = Params::default();
+    if kind == ModelKind::Ergometer {
+        p.coupling.total_mass = default_paddler_motion().mass;
+    }
+    p
 }
 
 /// Reads the Real value of `v` from the parameters, inputs or outputs.
@@ -441,6 +495,7 @@ impl Builder {
             access: Access::ParamReal(get, set),
             index,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
 
@@ -474,6 +529,7 @@ impl Builder {
             access,
             index,
             derivative_vr: None,
+            depends_on: &[],
         });
         vr
     }
@@ -589,6 +645,7 @@ fn build_table() -> Vec<Variable> {
             access: Access::Input(i),
             index: i,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
 
@@ -630,6 +687,7 @@ fn build_table() -> Vec<Variable> {
             access: Access::ParamBoolean(|p, _| p.athlete.female, |p, _, v| p.athlete.female = v),
             index: 0,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
     for (i, (n, d)) in LENGTH_NAMES.iter().enumerate() {
@@ -841,6 +899,7 @@ fn build_table() -> Vec<Variable> {
             ),
             index: 0,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
     b.param_real(
@@ -918,6 +977,7 @@ fn build_table() -> Vec<Variable> {
             ),
             index: 0,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
     b.param_real(
@@ -1204,6 +1264,7 @@ fn build_table() -> Vec<Variable> {
             ),
             index: 0,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
     b.group(1700);
@@ -1256,6 +1317,7 @@ fn build_table() -> Vec<Variable> {
             ),
             index: 0,
             derivative_vr: None,
+            depends_on: &[],
         });
     }
     pf!(
@@ -1629,6 +1691,341 @@ fn build_table() -> Vec<Variable> {
 }
 
 // ----------------------------------------------------------------------------------------
+// The split FMUs' tables: the monolith's entries of each side (same names, value
+// references, units and accessors) plus the coupling signals.
+
+/// First value reference of the coupling inputs of the split FMUs.
+pub const VR_COUPLING_INPUT_BASE: u32 = 100;
+/// First value reference of the coupling parameters (AirBrakeErgometer).
+pub const VR_COUPLING_PARAMETER_BASE: u32 = 1800;
+/// First value reference of the coupling outputs (KayakPaddler).
+pub const VR_COUPLING_OUTPUT_BASE: u32 = 5900;
+
+/// Whether the monolith's parameter or output `name` belongs to the ergometer side
+/// (AirBrakeErgometer); every other one belongs to the paddler side (KayakPaddler).
+pub fn on_ergometer_side(name: &str) -> bool {
+    const PREFIXES: [&str; 14] = [
+        "rope.",
+        "trolley.",
+        "bungee.",
+        "friction.",
+        "cord.",
+        "brake.",
+        "initial.",
+        "force.bungee",
+        "force.friction",
+        "force.rope",
+        "force.tip",
+        "power.rope",
+        "power.brake",
+        "diagnostics.ropeSlack",
+    ];
+    PREFIXES.iter().any(|p| name.starts_with(p))
+        || matches!(
+            name,
+            "solver.tolerance" | "solver.eventTolerance" | "solver.maxStep"
+        )
+}
+
+/// KayakPaddler outputs that depend on `trolley.position` only (positions in W).
+fn depends_on_position(name: &str) -> bool {
+    name.starts_with("point.")
+        || name.starts_with("athlete.com.") && !name.starts_with("athlete.com.acceleration")
+        || ["tip.right.", "tip.left."]
+            .iter()
+            .any(|p| name.starts_with(p) && !name.contains("relative"))
+}
+
+/// KayakPaddler outputs of the inverse dynamics, which depend on the trolley's motion and the
+/// tip forces.
+fn depends_on_response(name: &str) -> bool {
+    name.starts_with("force.seat")
+        || name.starts_with("force.foot")
+        || name.ends_with(".torque")
+        || matches!(
+            name,
+            "power.joints" | "diagnostics.contactViolation" | "diagnostics.seatLift"
+        )
+}
+
+/// The default paddler's motion at t = 0 (the start values of AirBrakeErgometer's inputs and
+/// of its `athlete.totalMass`), from the inverse kinematics of the default tasks.
+pub fn default_paddler_motion() -> crate::motion::PaddlerMotion {
+    use crate::ik::IkSolver;
+    use crate::model::Model;
+    use crate::paddler::{motion_of, TaskProvider};
+    let p = Params::default();
+    let fallback = crate::motion::PaddlerMotion {
+        t: 0.0,
+        tip_pos: [nalgebra::Vector3::zeros(); 2],
+        tip_vel: [nalgebra::Vector3::zeros(); 2],
+        tip_acc: [nalgebra::Vector3::zeros(); 2],
+        mass: 0.0,
+        mass_acc_x: 0.0,
+    };
+    let Ok(model) = Model::new(&p) else {
+        return fallback;
+    };
+    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    let tasks = TaskProvider::fourier(p.task).tasks(0.0);
+    match ik.solve(&model, &tasks) {
+        Ok(k) => motion_of(&model, &mut ik, &k),
+        Err(_) => crate::motion::PaddlerMotion {
+            mass: model.paddler_mass,
+            ..fallback
+        },
+    }
+}
+
+/// A start value rounded to 1e-9 of its unit (start values are a default, and the rounding
+/// keeps the description independent of the last bits of the inverse kinematics).
+fn rounded(x: f64) -> f64 {
+    (x * 1e9).round() / 1e9
+}
+
+impl Builder {
+    /// Copies an entry of the monolith's table (keeping its value reference).
+    fn copy(&mut self, v: &Variable) {
+        assert!(
+            v.vr >= self.next_vr,
+            "copied entries must come in table order"
+        );
+        self.next_vr = v.vr + 1;
+        self.push(v.clone());
+    }
+
+    /// Declares a coupling input (Real, continuous) of slot `index` with start value `start`.
+    fn signal(
+        &mut self,
+        name: &str,
+        unit: &'static str,
+        start: f64,
+        description: String,
+        index: usize,
+    ) {
+        let vr = self.take_vr();
+        self.push(Variable {
+            name: name.to_string(),
+            vr,
+            var_type: VarType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            start: Start::Real(start),
+            unit: Some(unit),
+            display_unit: display_for(Some(unit)),
+            min: None,
+            max: None,
+            description,
+            access: Access::Signal(index),
+            index,
+            derivative_vr: None,
+            depends_on: &[],
+        });
+    }
+}
+
+const KIND_SUFFIX: [&str; 3] = ["position", "velocity", "acceleration"];
+const KIND_UNIT: [&str; 3] = ["m", "m/s", "m/s2"];
+
+/// Name of a relative tip signal: `tip.right.relative.x`, `tip.left.relative.velocity.z`…
+fn tip_name(side: usize, kind: usize, axis: usize) -> String {
+    let s = if side == 0 { "right" } else { "left" };
+    match kind {
+        0 => format!("tip.{s}.relative.{}", AXES[axis]),
+        _ => format!("tip.{s}.relative.{}.{}", KIND_SUFFIX[kind], AXES[axis]),
+    }
+}
+
+fn build_split_table(kind: ModelKind) -> Vec<Variable> {
+    use crate::motion::TrolleyResponse;
+    let mono = table();
+    let mut b = Builder {
+        vars: Vec::with_capacity(512),
+        next_vr: VR_INPUT_BASE,
+    };
+    let ergo = kind == ModelKind::Ergometer;
+    // --- inputs
+    if !ergo {
+        for v in mono.iter().filter(|v| v.causality == Causality::Input) {
+            b.copy(v);
+        }
+    }
+    b.group(VR_COUPLING_INPUT_BASE);
+    if ergo {
+        let m0 = default_paddler_motion();
+        for side in 0..2 {
+            for k in 0..3 {
+                for axis in 0..3 {
+                    let x = match k {
+                        0 => m0.tip_pos[side][axis],
+                        1 => m0.tip_vel[side][axis],
+                        _ => m0.tip_acc[side][axis],
+                    };
+                    let i = crate::coupling::tip_signal(side, axis) + 3 * k;
+                    b.signal(
+                        &tip_name(side, k, axis),
+                        KIND_UNIT[k],
+                        rounded(x),
+                        format!(
+                            "{} paddle-tip {} relative to the trolley frame T, {} (connect to KayakPaddler's output of the same name; the derivatives of the accelerations, when given, extend the motion inside the step)",
+                            SIDES[side], KIND_SUFFIX[k], AXES[axis]
+                        ),
+                        i,
+                    );
+                }
+            }
+        }
+        b.signal(
+            "athlete.momentumRate.x",
+            "N",
+            rounded(m0.mass_acc_x),
+            "Sum of m_b a_b,x of the paddler and paddle relative to T (connect to KayakPaddler's athlete.momentumRate.x; its derivatives, when given, extend it inside the step, else it is held)".into(),
+            crate::coupling::MOMENTUM_SIGNAL,
+        );
+        b.signal(
+            "coupling.paddlerMass",
+            "kg",
+            0.0,
+            "Paddler-and-paddle mass reported by the paddler side (connect to KayakPaddler's athlete.totalMass): it must equal the parameter athlete.totalMass; 0 = not connected, no check".into(),
+            crate::coupling::MASS_SIGNAL,
+        );
+    } else {
+        let d = Params::default();
+        for (i, name) in TrolleyResponse::NAMES.iter().enumerate() {
+            let (unit, start, desc) = match i {
+                0 => (
+                    "m",
+                    d.initial.trolley_position,
+                    "Trolley position q26 along W x (connect to the ergometer's trolley.position)"
+                        .to_string(),
+                ),
+                1 => (
+                    "m/s",
+                    0.0,
+                    "Trolley velocity (connect to the ergometer's trolley.velocity)".to_string(),
+                ),
+                2 => (
+                    "m/s2",
+                    0.0,
+                    "Trolley acceleration (connect to the ergometer's trolley.acceleration)"
+                        .to_string(),
+                ),
+                _ => {
+                    let side = if i < 6 { "right" } else { "left" };
+                    ("N", 0.0, format!(
+                        "Rope force on the {side} paddle tip, {} in W (connect to the ergometer's output of the same name)",
+                        AXES[(i - 3) % 3]
+                    ))
+                }
+            };
+            b.signal(
+                name,
+                unit,
+                start,
+                format!("{desc}; used by the inverse dynamics at once (direct feedthrough)"),
+                i,
+            );
+        }
+    }
+    // --- parameters
+    b.group(VR_PARAMETER_BASE);
+    for v in mono
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && on_ergometer_side(&v.name) == ergo)
+    {
+        b.copy(v);
+    }
+    if ergo {
+        b.group(VR_COUPLING_PARAMETER_BASE);
+        let dp = default_params(kind);
+        b.param_real(
+            "athlete.totalMass",
+            Some("kg"),
+            false,
+            "Mass of the paddler and paddle carried by the trolley (must equal KayakPaddler's output athlete.totalMass)",
+            |p, _| p.coupling.total_mass,
+            |p, _, v| p.coupling.total_mass = v,
+            0,
+        );
+        if let Some(v) = b.vars.last_mut() {
+            v.start = Start::Real(dp.coupling.total_mass);
+        }
+        pf!(
+            b,
+            "coupling.maxTipJump",
+            Some("m"),
+            false,
+            "Largest distance between a tip position input and where the previous step's extension of the tip motion put it; beyond it fmi2DoStep refuses the inputs",
+            coupling.max_tip_jump
+        );
+    }
+    // --- outputs
+    b.group(VR_OUTPUT_BASE);
+    const RESPONSE: [&str; 9] = TrolleyResponse::NAMES;
+    const POSITION: [&str; 1] = ["trolley.position"];
+    for v in mono
+        .iter()
+        .filter(|v| v.causality == Causality::Output && on_ergometer_side(&v.name) == ergo)
+    {
+        b.copy(v);
+        if !ergo {
+            let last = b.vars.last_mut().expect("just pushed");
+            if depends_on_response(&last.name) {
+                last.depends_on = &RESPONSE;
+            } else if depends_on_position(&last.name) {
+                last.depends_on = &POSITION;
+            }
+        }
+    }
+    if !ergo {
+        b.group(VR_COUPLING_OUTPUT_BASE);
+        for side in 0..2 {
+            for axis in 0..3 {
+                let mut vrs = [0; 3];
+                for k in 0..3 {
+                    let get: fn(&Outputs, usize) -> f64 = match k {
+                        0 => |o, i| o.coupling.tip_position[i / 3][i % 3],
+                        1 => |o, i| o.coupling.tip_velocity[i / 3][i % 3],
+                        _ => |o, i| o.coupling.tip_acceleration[i / 3][i % 3],
+                    };
+                    vrs[k] = b.out_real(
+                        &tip_name(side, k, axis),
+                        KIND_UNIT[k],
+                        &format!(
+                            "{} paddle-tip {} relative to the trolley frame T, {} (prescribed motion: depends on no input)",
+                            SIDES[side], KIND_SUFFIX[k], AXES[axis]
+                        ),
+                        get,
+                        3 * side + axis,
+                    );
+                }
+                b.derivative(vrs[0], vrs[1]);
+                b.derivative(vrs[1], vrs[2]);
+            }
+        }
+        b.out_real(
+            "athlete.momentumRate.x",
+            "N",
+            "Sum of m_b a_b,x of the paddler and paddle relative to T: the root row of the tree's inverse dynamics, the paddler's term of the trolley equation (prescribed motion: depends on no input)",
+            |o, _| o.coupling.momentum_rate_x,
+            0,
+        );
+        b.out_real(
+            "athlete.totalMass",
+            "kg",
+            "Mass of the paddler and paddle (from the anthropometry and paddle.mass; the ergometer side's parameter athlete.totalMass must equal it)",
+            |o, _| o.coupling.total_mass,
+            0,
+        );
+        if let Some(v) = b.vars.last_mut() {
+            v.variability = Variability::Discrete;
+        }
+    }
+    b.vars
+}
+
+// ----------------------------------------------------------------------------------------
 // modelDescription.xml, GUID, documentation.
 
 fn fmt_f64(v: f64) -> String {
@@ -1644,22 +2041,32 @@ fn bool_str(b: bool) -> &'static str {
     }
 }
 
-/// The modelDescription.xml text with the given GUID.
+/// The monolith's modelDescription.xml text with the given GUID.
 pub fn model_description_with_guid(guid: &str) -> String {
-    write_model_description(guid).expect("writing XML into a Vec cannot fail")
+    model_description_of_with_guid(ModelKind::Monolith, guid)
 }
 
-/// Storage of the GUID (as [`TABLE`]).
-pub(crate) static GUID: Releasable<String> = Releasable::new();
+/// The modelDescription.xml text of model `kind` with the given GUID.
+pub fn model_description_of_with_guid(kind: ModelKind, guid: &str) -> String {
+    write_model_description(kind, guid).expect("writing XML into a Vec cannot fail")
+}
 
-/// The GUID: a 128-bit FNV-1a hash of modelDescription.xml written with an empty GUID,
-/// formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+/// Storage of the GUIDs (as [`TABLES`]).
+pub(crate) static GUIDS: [Releasable<String>; 3] = [const { Releasable::new() }; 3];
+
+/// The monolith's GUID.
 pub fn guid() -> &'static str {
-    GUID.get_or_init(|| {
+    guid_of(ModelKind::Monolith)
+}
+
+/// The GUID of model `kind`: a 128-bit FNV-1a hash of its modelDescription.xml written with
+/// an empty GUID, formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid_of(kind: ModelKind) -> &'static str {
+    GUIDS[kind as usize].get_or_init(|| {
         // fmi2Instantiate asks for the GUID first: the value-reference index is built here
         // too, so that no later call allocates it
-        vr_index();
-        let h = fnv1a_128(model_description_with_guid("").as_bytes());
+        vr_index(kind);
+        let h = fnv1a_128(model_description_of_with_guid(kind, "").as_bytes());
         let s = format!("{h:032x}");
         format!(
             "{{{}-{}-{}-{}-{}}}",
@@ -1672,9 +2079,28 @@ pub fn guid() -> &'static str {
     })
 }
 
-/// The complete modelDescription.xml (with the GUID).
+/// The monolith's complete modelDescription.xml (with the GUID).
 pub fn model_description_xml() -> String {
-    model_description_with_guid(guid())
+    model_description_xml_of(ModelKind::Monolith)
+}
+
+/// The complete modelDescription.xml of model `kind` (with its GUID).
+pub fn model_description_xml_of(kind: ModelKind) -> String {
+    model_description_of_with_guid(kind, guid_of(kind))
+}
+
+/// The model whose GUID is `guid`.
+pub fn kind_of_guid(guid: &str) -> Option<ModelKind> {
+    ModelKind::ALL.into_iter().find(|k| guid_of(*k) == guid)
+}
+
+/// The description attribute of model `kind`.
+fn model_text(kind: ModelKind) -> &'static str {
+    match kind {
+        ModelKind::Monolith => "Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon & Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics",
+        ModelKind::Paddler => "The paddler of the kayak ergometer (Begon & Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler's momentum rate",
+        ModelKind::Ergometer => "The air-brake ergometer of the kayak ergometer (Begon & Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler's momentum rate given as inputs",
+    }
 }
 
 /// 128-bit FNV-1a.
@@ -1689,14 +2115,15 @@ pub fn fnv1a_128(data: &[u8]) -> u128 {
     h
 }
 
-fn write_model_description(guid: &str) -> io::Result<String> {
+fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let description = "Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon & Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics";
+    let description = model_text(kind);
+    let table = table_of(kind);
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_NAME),
+            ("modelName", kind.identifier()),
             ("guid", guid),
             ("description", description),
             (
@@ -1710,7 +2137,7 @@ fn write_model_description(guid: &str) -> io::Result<String> {
         .write_inner_content(|w| {
             w.create_element("CoSimulation")
                 .with_attributes([
-                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("modelIdentifier", kind.identifier()),
                     ("needsExecutionTool", "false"),
                     ("canHandleVariableCommunicationStepSize", "true"),
                     ("canInterpolateInputs", "true"),
@@ -1779,7 +2206,7 @@ fn write_model_description(guid: &str) -> io::Result<String> {
                 .write_empty()?;
             w.create_element("ModelVariables")
                 .write_inner_content(|w| {
-                    for (i, v) in table().iter().enumerate() {
+                    for (i, v) in table.iter().enumerate() {
                         w.write_event(Event::Comment(BytesText::new(&format!(
                             " Index {} ",
                             i + 1
@@ -1795,17 +2222,30 @@ fn write_model_description(guid: &str) -> io::Result<String> {
                     // that point act only on the coming step. So outputs depend on no input
                     // at the same instant (dependencies=""), and coupling the task inputs to
                     // another model fed by these outputs creates no algebraic loop.
-                    let outs: Vec<usize> = table()
+                    // The split KayakPaddler is the exception: its inverse-dynamics outputs
+                    // use the trolley motion and tip forces set at the same instant.
+                    let outs: Vec<(usize, String)> = table
                         .iter()
                         .enumerate()
                         .filter(|(_, v)| v.causality == Causality::Output)
-                        .map(|(i, _)| i + 1)
+                        .map(|(i, v)| {
+                            let deps: Vec<String> = v
+                                .depends_on
+                                .iter()
+                                .filter_map(|n| table.iter().position(|u| u.name == *n))
+                                .map(|j| (j + 1).to_string())
+                                .collect();
+                            (i + 1, deps.join(" "))
+                        })
                         .collect();
                     w.create_element("Outputs").write_inner_content(|w| {
-                        for i in &outs {
+                        for (i, deps) in &outs {
                             let idx = i.to_string();
                             w.create_element("Unknown")
-                                .with_attributes([("index", idx.as_str()), ("dependencies", "")])
+                                .with_attributes([
+                                    ("index", idx.as_str()),
+                                    ("dependencies", deps.as_str()),
+                                ])
                                 .write_empty()?;
                         }
                         Ok(())
@@ -1814,7 +2254,7 @@ fn write_model_description(guid: &str) -> io::Result<String> {
                     // no dependencies attribute = depends on all knowns.
                     w.create_element("InitialUnknowns")
                         .write_inner_content(|w| {
-                            for (i, v) in table().iter().enumerate() {
+                            for (i, v) in table.iter().enumerate() {
                                 if v.causality == Causality::Output
                                     && v.initial == Some(Initial::Calculated)
                                 {
@@ -1912,8 +2352,119 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// The FMU's documentation page (documentation/index.html), generated from the table.
+/// The monolith's documentation page (documentation/index.html), generated from the table.
 pub fn documentation_html() -> String {
+    documentation_html_of(ModelKind::Monolith)
+}
+
+/// The documentation page of a split FMU, up to its variable table.
+fn split_documentation_head(kind: ModelKind) -> String {
+    let name = kind.identifier();
+    let (title, body) = match kind {
+        ModelKind::Paddler => (
+            "the paddler of the kayak ergometer, one side of a coupled system",
+            r#"<p>The paddler of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
+Ergometer") without the ergometer: the seven kinematic tasks (Fourier series, or inputs when
+<code>task.source</code> = 1) give the joint angles by inverse kinematics; the inverse dynamics
+gives the seat and footrest forces and the joint torques against the trolley motion
+(<code>trolley.position</code>, <code>.velocity</code>, <code>.acceleration</code>, along W x)
+and the rope forces on the paddle tips (<code>force.tipRight/Left.{x,y,z}</code>, in W) given
+as inputs.</p>
+<ul>
+<li>Outputs for the ergometer side: the paddle-tip position, velocity and acceleration
+relative to the trolley frame T (<code>tip.right.relative.*</code>,
+<code>tip.left.relative.*</code>), <code>athlete.momentumRate.x</code> (the sum of
+m<sub>b</sub> a<sub>b,x</sub> of the paddler and paddle relative to T) and
+<code>athlete.totalMass</code>. The motion is prescribed, so none of them depends on an input:
+coupling them to an ergometer creates no algebraic loop.</li>
+<li>The inverse-dynamics outputs (contact forces, joint torques, joint power, contact
+violation, seat lift) use the inputs set at the same communication point (direct feedthrough,
+declared in ModelStructure); the positions in W use <code>trolley.position</code>.</li>
+<li>Derivatives of the trolley and force inputs (fmi2SetRealInputDerivatives) are accepted and
+not used; those of the task inputs are used as in KayakErgometer.</li>
+<li>The per-foot forces and the leg torques depend on the contact model; the paper reports
+that its pseudo-inverse does not reproduce measured forces.</li>
+</ul>"#,
+        ),
+        _ => (
+            "the air-brake ergometer, one side of a coupled system",
+            r#"<p>The ergometer of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
+Ergometer") without the paddler: the trolley on its rail (bungee, optional rail friction), the
+two ropes, the freewheel pulleys with their return cords and the air-brake shaft. Inputs: the
+paddle-tip position, velocity and acceleration relative to the trolley frame T
+(<code>tip.right.relative.*</code>, <code>tip.left.relative.*</code>) and
+<code>athlete.momentumRate.x</code>, the sum of m<sub>b</sub> a<sub>b,x</sub> of the paddler and
+paddle relative to T; parameter <code>athlete.totalMass</code>, the mass the trolley carries.</p>
+<ul>
+<li>Inside a communication step the tip motion is extended from its value, velocity and
+acceleration at the step start (T(t0+s) = p + v s + a s&sup2;/2, plus the derivatives of the
+acceleration inputs when the master gives them), and the momentum rate is held (or extended by
+its derivatives). The error this makes, against the monolith, is the coupling error: first
+order in the communication step.</li>
+<li>The freewheel mode switches (catch and release of each pulley, shaft stop) are events
+located inside fmi2DoStep by root finding, as in KayakErgometer.</li>
+<li>The outputs at the end of a step use the inputs at its start only: no direct
+feedthrough.</li>
+<li>Wiring checks: <code>coupling.paddlerMass</code> (connect it to the paddler's
+<code>athlete.totalMass</code>; 0 = not connected) must equal <code>athlete.totalMass</code>;
+a tip position input farther than <code>coupling.maxTipJump</code> from where the previous
+step's extension put it is refused by fmi2DoStep with an error naming the input.</li>
+</ul>"#,
+        ),
+    };
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{name} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 0.9em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+th {{ background: #eee; }}
+code {{ font-size: 0.95em; }}
+</style>
+</head>
+<body>
+<h1>{name}: {title}</h1>
+<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), one of the two sides of the split
+KayakErgometer system (KayakPaddler + AirBrakeErgometer, packaged together as
+<code>KayakSplit.ssp</code>), whose coupled run equals the monolithic KayakErgometer FMU up to
+a coupling error of first order in the communication step.</p>
+{body}
+<h2>Conventions</h2>
+<ul>
+<li>SI units; angles in rad (display unit deg).</li>
+<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
+trolley frame T is parallel to W and translates along x by <code>trolley.position</code>.</li>
+<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
+except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
+<li>Log categories: {cats}. Variable communication step size; FMU state get/set and
+serialisation; <code>fmi2Reset</code>.</li>
+</ul>
+<h2>Variables</h2>
+<table>
+<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
+"#,
+        guid = guid_of(kind),
+        cats = LOG_CATEGORIES
+            .iter()
+            .map(|c| format!("<code>{}</code>", c.0))
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+}
+
+/// The documentation page (documentation/index.html) of model `kind`, generated from its
+/// table.
+pub fn documentation_html_of(kind: ModelKind) -> String {
+    if kind != ModelKind::Monolith {
+        let mut h = split_documentation_head(kind);
+        variable_rows(&mut h, kind);
+        h.push_str("</table>\n</body>\n</html>\n");
+        return h;
+    }
     let mut h = String::new();
     let _ = write!(
         h,
@@ -2004,7 +2555,14 @@ Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li
             .collect::<Vec<_>>()
             .join(", "),
     );
-    for (i, v) in table().iter().enumerate() {
+    variable_rows(&mut h, kind);
+    h.push_str("</table>\n</body>\n</html>\n");
+    h
+}
+
+/// The rows of the variable table of the documentation page.
+fn variable_rows(h: &mut String, kind: ModelKind) {
+    for (i, v) in table_of(kind).iter().enumerate() {
         let start = match v.start {
             Start::None => String::new(),
             Start::Real(x) => fmt_f64(x),
@@ -2012,7 +2570,7 @@ Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li
             Start::Boolean(x) => bool_str(x).to_string(),
         };
         let mut desc = html_escape(&v.description);
-        if let Some(d) = v.derivative_vr.and_then(lookup) {
+        if let Some(d) = v.derivative_vr.and_then(|vr| lookup_of(kind, vr)) {
             let _ = write!(
                 desc,
                 " (time derivative: <code>{}</code>, also via fmi2GetRealOutputDerivatives)",
@@ -2033,8 +2591,6 @@ Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li
             desc
         );
     }
-    h.push_str("</table>\n</body>\n</html>\n");
-    h
 }
 
 /// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";

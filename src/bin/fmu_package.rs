@@ -1,24 +1,29 @@
-//! Packages the FMU: writes `fmu/KayakErgometer.fmu` (a zip archive) with
+//! Packages the FMUs: writes `fmu/KayakErgometer.fmu` (the monolith), the two sides of the
+//! split system `fmu/KayakPaddler.fmu` and `fmu/AirBrakeErgometer.fmu`, and the system
+//! package `fmu/KayakSplit.ssp` (`SystemStructure.ssd` and both FMUs under `resources/`, see
+//! `kayak_ergometer::ssp`). Each FMU is a zip archive with
 //!
 //! - `modelDescription.xml` (generated from the variable table),
-//! - `binaries/linux64/KayakErgometer.so` (a copy of the release cdylib
-//!   `$CARGO_TARGET_DIR/release/libkayak_ergometer.so`, `target/` when the variable is unset),
-//! - `resources/parameters.json` (the default parameter set: serde JSON of `Params::default()`,
-//!   read by fmi2Instantiate),
+//! - `binaries/linux64/MODEL.so` (a copy of the release cdylib
+//!   `$CARGO_TARGET_DIR/release/libkayak_ergometer.so`, `target/` when the variable is unset:
+//!   the same library serves the three models, fmi2Instantiate chooses the model by its GUID),
+//! - `resources/parameters.json` (the model's default parameter set: serde JSON of
+//!   `variables::default_params`, read by fmi2Instantiate),
 //! - `documentation/index.html` (generated from the variable table),
 //! - `documentation/licenses/LICENSE.txt` (the repository's `LICENSE`, MIT),
 //! - `model.png` (the schematic `fmu/model.png`, made by `fmu/make_model_png.py`).
 //!
 //! Build the library first (`scripts/build-fmu` does both).
 //!
-//! Usage: `fmu_package [--lib PATH] [--out PATH] [--png PATH]`
+//! Usage: `fmu_package [--lib PATH] [--out PATH] [--png PATH]` (`--out`: the monolith's
+//! path; the other three files go to the same folder).
 
-use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use kayak_ergometer::{variables, Params};
+use kayak_ergometer::ssp;
+use kayak_ergometer::variables::{self, ModelKind};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -35,9 +40,8 @@ fn main() -> ExitCode {
     }
 }
 
-fn write_zip(path: &Path, files: &[(String, Vec<u8>, u32)]) -> Result<(), String> {
-    let file = File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
-    let mut zip = ZipWriter::new(file);
+fn zip_bytes(files: &[(String, Vec<u8>, u32)]) -> Result<Vec<u8>, String> {
+    let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
     for (name, bytes, mode) in files {
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
@@ -47,9 +51,64 @@ fn write_zip(path: &Path, files: &[(String, Vec<u8>, u32)]) -> Result<(), String
             .map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
-    zip.finish()
-        .map_err(|e| format!("cannot finish {}: {e}", path.display()))?;
-    Ok(())
+    let cursor = zip
+        .finish()
+        .map_err(|e| format!("cannot finish a zip archive: {e}"))?;
+    Ok(cursor.into_inner())
+}
+
+/// Writes `bytes` to `path` through a per-process temporary name: concurrent packaging runs
+/// never see a half-written file.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
+    let written = std::fs::File::create(&tmp)
+        .and_then(|mut f| f.write_all(bytes))
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
+}
+
+/// The FMU archive of model `kind`.
+fn fmu_bytes(kind: ModelKind, so: &[u8], png: &[u8], license: &[u8]) -> Result<Vec<u8>, String> {
+    let params = serde_json::to_string_pretty(&variables::default_params(kind))
+        .map_err(|e| e.to_string())?;
+    let files: [(String, Vec<u8>, u32); 6] = [
+        (
+            "modelDescription.xml".into(),
+            variables::model_description_xml_of(kind).into_bytes(),
+            0o644,
+        ),
+        (
+            format!("binaries/linux64/{}.so", kind.identifier()),
+            so.to_vec(),
+            0o755,
+        ),
+        (
+            "resources/parameters.json".into(),
+            (params + "\n").into_bytes(),
+            0o644,
+        ),
+        (
+            "documentation/index.html".into(),
+            variables::documentation_html_of(kind).into_bytes(),
+            0o644,
+        ),
+        // the FMI 3 place for licenses, which FMI 2 tools accept
+        (
+            "documentation/licenses/LICENSE.txt".into(),
+            license.to_vec(),
+            0o644,
+        ),
+        ("model.png".into(), png.to_vec(), 0o644),
+    ];
+    zip_bytes(&files)
 }
 
 fn run() -> Result<PathBuf, String> {
@@ -85,44 +144,26 @@ fn run() -> Result<PathBuf, String> {
     let so = read(&lib)?;
     let png = read(&png)?;
     let license = read(&root.join("LICENSE"))?;
-    let params = serde_json::to_string_pretty(&Params::default()).map_err(|e| e.to_string())?;
-    let files: [(String, Vec<u8>, u32); 6] = [
-        (
-            "modelDescription.xml".into(),
-            variables::model_description_xml().into_bytes(),
-            0o644,
-        ),
-        (
-            format!("binaries/linux64/{}.so", variables::MODEL_IDENTIFIER),
-            so,
-            0o755,
-        ),
-        (
-            "resources/parameters.json".into(),
-            (params + "\n").into_bytes(),
-            0o644,
-        ),
-        (
-            "documentation/index.html".into(),
-            variables::documentation_html().into_bytes(),
-            0o644,
-        ),
-        // the FMI 3 place for licenses, which FMI 2 tools accept
-        ("documentation/licenses/LICENSE.txt".into(), license, 0o644),
-        ("model.png".into(), png, 0o644),
-    ];
-    if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let dir = out.parent().map(Path::to_path_buf).unwrap_or_default();
+    write_atomically(&out, &fmu_bytes(ModelKind::Monolith, &so, &png, &license)?)?;
+    let mut ssp_files = vec![(
+        "SystemStructure.ssd".to_string(),
+        ssp::system_structure().into_bytes(),
+        0o644,
+    )];
+    for kind in [ModelKind::Paddler, ModelKind::Ergometer] {
+        let bytes = fmu_bytes(kind, &so, &png, &license)?;
+        let path = dir.join(format!("{}.fmu", kind.identifier()));
+        write_atomically(&path, &bytes)?;
+        println!(
+            "wrote {} (GUID {})",
+            path.display(),
+            variables::guid_of(kind)
+        );
+        ssp_files.push((ssp::fmu_source(kind), bytes, 0o644));
     }
-    // A per-process temporary name: concurrent packaging runs never see a half-written file.
-    let tmp = out.with_extension(format!("fmu.{}.tmp", std::process::id()));
-    let written = write_zip(&tmp, &files).and_then(|_| {
-        std::fs::rename(&tmp, &out).map_err(|e| format!("cannot write {}: {e}", out.display()))
-    });
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written?;
+    let ssp_path = dir.join("KayakSplit.ssp");
+    write_atomically(&ssp_path, &zip_bytes(&ssp_files)?)?;
+    println!("wrote {}", ssp_path.display());
     Ok(out)
 }

@@ -138,6 +138,49 @@ pub struct ErgometerModel {
     trolley_mass: f64,
 }
 
+impl ErgoEval {
+    /// The ergometer as the paddler side sees it when the ergometer is another model: the
+    /// trolley in state `s` (position, velocity) with acceleration `trolley_acc` [m/s²] and the
+    /// rope forces `tip_force` on the tips (W, N) given; the tips where the motion `m`
+    /// (relative to T) puts them; every pulley, shaft and energy quantity zero, the mode free.
+    pub fn imposed(
+        s: &ErgoState,
+        m: &PaddlerMotion,
+        trolley_acc: f64,
+        tip_force: [Vector3<f64>; 2],
+    ) -> Self {
+        let shift = Vector3::new(s.q26, 0.0, 0.0);
+        let vshift = Vector3::new(s.v26, 0.0, 0.0);
+        let tension = [tip_force[RIGHT].norm(), tip_force[LEFT].norm()];
+        Self {
+            mode: BrakeMode::Free,
+            trolley_acc,
+            bungee_force: 0.0,
+            friction_force: 0.0,
+            tip_position: [m.tip_pos[RIGHT] + shift, m.tip_pos[LEFT] + shift],
+            tip_velocity: [m.tip_vel[RIGHT] + vshift, m.tip_vel[LEFT] + vshift],
+            rope_length: [0.0; 2],
+            rope_dir: [Vector3::zeros(); 2],
+            pulley_angle: [0.0; 2],
+            pulley_speed: [0.0; 2],
+            pulley_acc: [0.0; 2],
+            tension,
+            tip_force,
+            shaft_speed: 0.0,
+            shaft_acc: 0.0,
+            brake_torque: 0.0,
+            brake_power: 0.0,
+            rope_power: [0.0; 2],
+            cord_torque: [0.0; 2],
+            clutch_torque: 0.0,
+            slack: [false; 2],
+            shaft_kinetic: 0.0,
+            pulley_kinetic: [0.0; 2],
+            cord_energy: [0.0; 2],
+        }
+    }
+}
+
 impl ErgometerModel {
     /// Builds the model from a parameter set (validated first).
     pub fn new(params: &Params) -> Result<Self, SimError> {

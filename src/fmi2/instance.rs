@@ -25,12 +25,12 @@ use serde::{Deserialize, Serialize};
 
 use super::stack::{self, with_stack};
 use super::types::*;
+use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
 use crate::outputs::Outputs;
 use crate::params::Params;
 use crate::simulation::{
-    Simulation, Snapshot, TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
-    WARN_TASK_UNREACHABLE,
+    TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
 };
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
 
@@ -342,7 +342,10 @@ pub struct SavedState {
     /// Status of the last fmi2DoStep.
     pub last_step_status: i32,
     /// The simulation, once initialised.
-    pub simulation: Option<Snapshot>,
+    pub simulation: Option<EngineSnapshot>,
+    /// Coupling inputs and derivatives set for the coming step (split FMUs).
+    #[serde(default)]
+    pub signals: CouplingInputs,
 }
 
 /// One FMU instance. `#[repr(C)]` with the tag first, so that checking a pointer from the
@@ -354,20 +357,27 @@ pub struct Instance {
     pub magic: u64,
     /// Logger.
     pub logger: Logger,
+    /// Which model of the library this instance runs (chosen by the GUID).
+    kind: ModelKind,
     state: State,
     resource_defaults: Params,
     params: Params,
     inputs: TaskInputs,
+    /// Coupling inputs (split FMUs).
+    signals: CouplingInputs,
+    /// Coupling inputs set since the simulation last received them: the paddler side's
+    /// outputs depend on them directly, so they are passed on before outputs are read.
+    signals_pending: bool,
     start_time: f64,
     stop_time: Option<f64>,
     tolerance: Option<f64>,
     time: f64,
     last_successful_time: f64,
     last_step_status: fmi2Status,
-    sim: Option<Box<Simulation>>,
+    sim: Option<Box<Engine>>,
     /// Simulation built on demand in InitializationMode to answer output requests; dropped
     /// whenever a parameter, an input or the start time changes.
-    provisional: Option<Box<Simulation>>,
+    provisional: Option<Box<Engine>>,
     /// Every Real output of the simulation in force, copied once per change of its outputs.
     flat: FlatOutputs,
 }
@@ -376,6 +386,8 @@ pub struct Instance {
 /// restore) and copied from by `fmi2GetReal`.
 #[derive(Debug, Clone)]
 struct FlatOutputs {
+    /// The model whose table the slots follow.
+    kind: ModelKind,
     /// Output values, in table order of the Real outputs.
     values: Vec<f64>,
     /// For each table position, the slot of its value in `values` (`u32::MAX`: not a Real
@@ -386,8 +398,8 @@ struct FlatOutputs {
 }
 
 impl FlatOutputs {
-    fn new() -> Self {
-        let table = variables::table();
+    fn new(kind: ModelKind) -> Self {
+        let table = variables::table_of(kind);
         let mut slot = vec![u32::MAX; table.len()];
         let mut n = 0u32;
         for (i, v) in table.iter().enumerate() {
@@ -397,6 +409,7 @@ impl FlatOutputs {
             }
         }
         Self {
+            kind,
             values: vec![0.0; n as usize],
             slot,
             generation: 0,
@@ -404,13 +417,13 @@ impl FlatOutputs {
     }
 
     /// Copies the outputs of `sim` unless they are already those held.
-    fn refresh(&mut self, sim: &Simulation) {
+    fn refresh(&mut self, sim: &Engine) {
         if self.generation == sim.outputs_generation() && self.generation != 0 {
             return;
         }
         let o = sim.outputs();
         let mut k = 0;
-        for v in variables::table() {
+        for v in variables::table_of(self.kind) {
             if let Access::OutReal(g) = v.access {
                 self.values[k] = g(o, v.index);
                 k += 1;
@@ -449,10 +462,17 @@ fn mode_name(m: i32) -> &'static str {
     }
 }
 
-/// Builds a boxed simulation (on a helper thread if this thread's stack is small).
-fn build(params: Params, t0: f64, inputs: &TaskInputs) -> Result<Box<Simulation>, SimError> {
+/// Builds a boxed simulation of model `kind` (on a helper thread if this thread's stack is
+/// small).
+fn build(
+    kind: ModelKind,
+    params: Params,
+    t0: f64,
+    inputs: &TaskInputs,
+    signals: &CouplingInputs,
+) -> Result<Box<Engine>, SimError> {
     with_stack(stack::BUILD, || {
-        Simulation::new(params, t0, Some(inputs)).map(Box::new)
+        Engine::new(kind, params, t0, inputs, signals).map(Box::new)
     })
 }
 
@@ -467,14 +487,17 @@ fn opt(v: Option<f64>, unit: &str) -> String {
 impl Instance {
     /// A new instance in state Instantiated, with `defaults` as the parameter set that
     /// fmi2Reset returns to.
-    pub fn new(logger: Logger, defaults: Params) -> Self {
+    pub fn new(logger: Logger, defaults: Params, kind: ModelKind) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             logger,
+            kind,
             state: State::Instantiated,
             resource_defaults: defaults,
             params: defaults,
             inputs: variables::default_inputs(),
+            signals: variables::default_signals(kind),
+            signals_pending: false,
             start_time: variables::DEFAULT_START_TIME,
             stop_time: None,
             tolerance: None,
@@ -483,8 +506,13 @@ impl Instance {
             last_step_status: fmi2OK,
             sim: None,
             provisional: None,
-            flat: FlatOutputs::new(),
+            flat: FlatOutputs::new(kind),
         }
+    }
+
+    /// Which model the instance runs.
+    pub fn kind(&self) -> ModelKind {
+        self.kind
     }
 
     /// Current state.
@@ -609,12 +637,19 @@ impl Instance {
             self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
             let sim = match self.provisional.take() {
                 Some(s) => s,
-                None => match build(self.params, self.start_time, &self.inputs) {
+                None => match build(
+                    self.kind,
+                    self.params,
+                    self.start_time,
+                    &self.inputs,
+                    &self.signals,
+                ) {
                     Ok(s) => s,
                     Err(e) => return self.fail(F, format_args!("{e}")),
                 },
             };
             self.sim = Some(sim);
+            self.signals_pending = false;
             self.time = self.start_time;
             self.last_successful_time = self.start_time;
             self.last_step_status = fmi2OK;
@@ -643,6 +678,8 @@ impl Instance {
             self.state = State::Instantiated;
             self.params = defaults;
             self.inputs = variables::default_inputs();
+            self.signals = variables::default_signals(self.kind);
+            self.signals_pending = false;
             self.start_time = variables::DEFAULT_START_TIME;
             self.stop_time = None;
             self.tolerance = None;
@@ -665,12 +702,36 @@ impl Instance {
         self.current_outputs(func)
     }
 
-    /// Builds the provisional simulation of InitializationMode if outputs are asked for.
+    /// Builds the provisional simulation of InitializationMode if outputs are asked for, and
+    /// passes coupling inputs set since the last step to a simulation whose outputs depend on
+    /// them directly (the paddler side).
     fn prepare_outputs(&mut self, func: &str) -> Res<()> {
         if self.state == State::InitializationMode && self.provisional.is_none() {
-            match build(self.params, self.start_time, &self.inputs) {
+            match build(
+                self.kind,
+                self.params,
+                self.start_time,
+                &self.inputs,
+                &self.signals,
+            ) {
                 Ok(s) => self.provisional = Some(s),
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
+            }
+        }
+        if self.signals_pending && self.state != State::InitializationMode {
+            if let Some(sim) = self.sim.as_mut().filter(|s| s.has_feedthrough()) {
+                let (inputs, signals) = (self.inputs, self.signals);
+                match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
+                    Ok(info) => {
+                        self.signals_pending = false;
+                        if info.warnings != 0 {
+                            self.log_warnings(info.warnings);
+                        }
+                    }
+                    Err(e) => {
+                        return self.fail(func, format_args!("cannot compute the outputs: {e}"))
+                    }
+                }
             }
         }
         Ok(())
@@ -682,7 +743,7 @@ impl Instance {
     }
 
     /// The simulation whose outputs are in force (after [`Instance::prepare_outputs`]).
-    fn current_simulation(&self, func: &str) -> Res<&Simulation> {
+    fn current_simulation(&self, func: &str) -> Res<&Engine> {
         if let (State::InitializationMode, Some(p)) = (self.state, &self.provisional) {
             return Ok(p);
         }
@@ -706,7 +767,8 @@ impl Instance {
         vr: u32,
         t: VarType,
     ) -> Res<(usize, &'static variables::Variable)> {
-        let found = variables::position(vr).map(|i| (i, &variables::table()[i]));
+        let kind = self.kind;
+        let found = variables::position_of(kind, vr).map(|i| (i, &variables::table_of(kind)[i]));
         match found {
             Some((i, v)) if v.var_type == t => Ok((i, v)),
             Some((_, v)) => self.fail(
@@ -732,9 +794,11 @@ impl Instance {
             self.check(F, allowed::GET)?;
             // value references resolve in O(1); the Real outputs are copied into one array
             // once per change of the outputs (a step, a restore) and read from it
-            if self.state == State::InitializationMode
+            let kind = self.kind;
+            if (self.state == State::InitializationMode || self.signals_pending)
                 && vrs.iter().any(|vr| {
-                    variables::lookup(*vr).is_some_and(|v| matches!(v.access, Access::OutReal(_)))
+                    variables::lookup_of(kind, *vr)
+                        .is_some_and(|v| matches!(v.access, Access::OutReal(_)))
                 })
             {
                 self.prepare_outputs(F)?;
@@ -758,6 +822,7 @@ impl Instance {
                 let (pos, v) = this.var_at(F, *vr, VarType::Real)?;
                 *out = match v.access {
                     Access::Input(i) => this.inputs.value[i],
+                    Access::Signal(i) => this.signals.value[i],
                     Access::ParamReal(g, _) => g(&this.params, v.index),
                     Access::OutReal(_) => match this.flat.at(pos) {
                         Some(x) => x,
@@ -857,6 +922,7 @@ impl Instance {
         vrs: &[u32],
         params: Params,
         inputs: TaskInputs,
+        signals: CouplingInputs,
         params_changed: bool,
     ) -> Res<()> {
         if params_changed {
@@ -875,7 +941,7 @@ impl Instance {
                 let named_here = match &e {
                     SimError::InvalidParameter { name, .. } => vrs
                         .iter()
-                        .filter_map(|vr| variables::lookup(*vr))
+                        .filter_map(|vr| variables::lookup_of(self.kind, *vr))
                         .any(|v| v.name == *name),
                     _ => true,
                 };
@@ -886,6 +952,10 @@ impl Instance {
             self.params = params;
         }
         self.inputs = inputs;
+        if signals != self.signals {
+            self.signals = signals;
+            self.signals_pending = true;
+        }
         self.provisional = None;
         Ok(())
     }
@@ -896,7 +966,8 @@ impl Instance {
         const F: &str = "fmi2SetReal";
         let r = (|| {
             self.check(F, allowed::SET)?;
-            let (mut params, mut inputs, mut changed) = (self.params, self.inputs, false);
+            let (mut params, mut inputs, mut signals, mut changed) =
+                (self.params, self.inputs, self.signals, false);
             for (vr, x) in vrs.iter().zip(values) {
                 let v = self.var(F, *vr, VarType::Real)?;
                 self.check_settable(F, v)?;
@@ -905,6 +976,7 @@ impl Instance {
                 }
                 match v.access {
                     Access::Input(i) => inputs.value[i] = *x,
+                    Access::Signal(i) => signals.value[i] = *x,
                     Access::ParamReal(_, s) => {
                         s(&mut params, v.index, *x);
                         changed = true;
@@ -912,7 +984,7 @@ impl Instance {
                     _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
                 }
             }
-            self.commit(F, vrs, params, inputs, changed)
+            self.commit(F, vrs, params, inputs, signals, changed)
         })();
         status_of(r)
     }
@@ -936,8 +1008,8 @@ impl Instance {
                     _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
                 }
             }
-            let inputs = self.inputs;
-            self.commit(F, vrs, params, inputs, !vrs.is_empty())
+            let (inputs, signals) = (self.inputs, self.signals);
+            self.commit(F, vrs, params, inputs, signals, !vrs.is_empty())
         })();
         status_of(r)
     }
@@ -956,8 +1028,8 @@ impl Instance {
                     _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
                 }
             }
-            let inputs = self.inputs;
-            self.commit(F, vrs, params, inputs, !vrs.is_empty())
+            let (inputs, signals) = (self.inputs, self.signals);
+            self.commit(F, vrs, params, inputs, signals, !vrs.is_empty())
         })();
         status_of(r)
     }
@@ -973,11 +1045,25 @@ impl Instance {
         const F: &str = "fmi2SetRealInputDerivatives";
         let r = (|| {
             self.check(F, allowed::SET_INPUT_DERIVATIVES)?;
-            let mut inputs = self.inputs;
+            let (mut inputs, mut signals) = (self.inputs, self.signals);
             for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
                 let v = self.var(F, *vr, VarType::Real)?;
-                let Access::Input(i) = v.access else {
-                    return self.fail(F, format_args!("{} is not an input", v.name));
+                let (d1, d2, has_d1, has_d2, i) = match v.access {
+                    Access::Input(i) => (
+                        &mut inputs.d1[..],
+                        &mut inputs.d2[..],
+                        &mut inputs.has_d1[..],
+                        &mut inputs.has_d2[..],
+                        i,
+                    ),
+                    Access::Signal(i) => (
+                        &mut signals.d1[..],
+                        &mut signals.d2[..],
+                        &mut signals.has_d1[..],
+                        &mut signals.has_d2[..],
+                        i,
+                    ),
+                    _ => return self.fail(F, format_args!("{} is not an input", v.name)),
                 };
                 if !x.is_finite() {
                     return self.fail(
@@ -990,12 +1076,12 @@ impl Instance {
                 }
                 match order {
                     1 => {
-                        inputs.d1[i] = *x;
-                        inputs.has_d1[i] = true;
+                        d1[i] = *x;
+                        has_d1[i] = true;
                     }
                     2 => {
-                        inputs.d2[i] = *x;
-                        inputs.has_d2[i] = true;
+                        d2[i] = *x;
+                        has_d2[i] = true;
                     }
                     _ => {
                         return self.fail(
@@ -1009,6 +1095,7 @@ impl Instance {
                 }
             }
             self.inputs = inputs;
+            self.signals = signals;
             self.provisional = None;
             Ok(())
         })();
@@ -1036,7 +1123,11 @@ impl Instance {
                         ),
                     );
                 }
-                let Some(d) = v.derivative_vr.and_then(variables::lookup) else {
+                let kind = self.kind;
+                let Some(d) = v
+                    .derivative_vr
+                    .and_then(|vr| variables::lookup_of(kind, vr))
+                else {
                     return self.fail(
                         F,
                         format_args!("no time derivative is available for {}", v.name),
@@ -1060,6 +1151,7 @@ impl Instance {
     fn clear_input_derivatives(&mut self) {
         self.inputs.has_d1 = [false; 7];
         self.inputs.has_d2 = [false; 7];
+        self.signals.clear_derivatives();
     }
 
     /// fmi2DoStep.
@@ -1096,10 +1188,19 @@ impl Instance {
             let Some(sim) = self.sim.as_mut() else {
                 return self.fail(F, format_args!("no simulation"));
             };
-            if let Err(e) = sim.set_inputs(&self.inputs) {
-                let r = self.fail(F, format_args!("{e}"));
-                return r;
+            let (inputs, signals) = (self.inputs, self.signals);
+            match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
+                Ok(info) => {
+                    self.signals_pending = false;
+                    if info.warnings != 0 {
+                        self.log_warnings(info.warnings);
+                    }
+                }
+                Err(e) => return self.fail(F, format_args!("{e}")),
             }
+            let Some(sim) = self.sim.as_mut() else {
+                return self.fail(F, format_args!("no simulation"));
+            };
             match with_stack(stack::STEP, || sim.step(h)) {
                 Ok(info) => {
                     self.time = sim.time();
@@ -1224,7 +1325,7 @@ impl Instance {
     /// The complete state of the instance.
     pub fn save(&self) -> SavedState {
         SavedState {
-            guid: variables::guid().to_string(),
+            guid: variables::guid_of(self.kind).to_string(),
             state: self.state,
             params: self.params,
             inputs: self.inputs,
@@ -1235,13 +1336,14 @@ impl Instance {
             last_successful_time: self.last_successful_time,
             last_step_status: self.last_step_status,
             simulation: self.sim.as_ref().map(|s| s.snapshot()),
+            signals: self.signals,
         }
     }
 
     /// Restores a state saved by [`Instance::save`] (possibly of another instance or
     /// process); nothing is changed on failure.
     pub fn restore(&mut self, func: &str, s: &SavedState) -> Res<()> {
-        if s.guid != variables::guid() {
+        if s.guid != variables::guid_of(self.kind) {
             return self.fail(
                 func,
                 format_args!("the FMU state belongs to another model (GUID {})", s.guid),
@@ -1256,6 +1358,7 @@ impl Instance {
         if let Err(e) = s.params.validate() {
             return self.fail(func, format_args!("the FMU state is invalid: {e}"));
         }
+        let kind = self.kind;
         let sim = match &s.simulation {
             None => None,
             Some(snap) => {
@@ -1263,7 +1366,13 @@ impl Instance {
                 let base = match &self.sim {
                     // the clone is built on the stack before it moves into its box
                     Some(sim) => Ok(with_stack(stack::BUILD, || sim.clone())),
-                    None => build(snap.params, s.start_time, &s.inputs),
+                    None => build(
+                        kind,
+                        *Engine::snapshot_params(snap),
+                        s.start_time,
+                        &s.inputs,
+                        &s.signals,
+                    ),
                 };
                 let restored = base.and_then(|mut sim| {
                     with_stack(stack::BUILD, || sim.restore(snap)).map(|_| sim)
@@ -1280,6 +1389,8 @@ impl Instance {
         self.state = s.state;
         self.params = s.params;
         self.inputs = s.inputs;
+        self.signals = s.signals;
+        self.signals_pending = false;
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.tolerance = s.tolerance;

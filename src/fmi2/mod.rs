@@ -69,6 +69,7 @@ use instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
 use state::{FmuState, STATE_MAGIC};
 pub use types::*;
 
+use crate::coupling::ModelKind;
 use crate::params::Params;
 use crate::variables;
 
@@ -192,13 +193,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-fn load_defaults(logger: &Logger, location: Option<&str>) -> Params {
+fn load_defaults(logger: &Logger, location: Option<&str>, kind: ModelKind) -> Params {
     const F: &str = "fmi2Instantiate";
     let warn = |args: fmt::Arguments<'_>| {
         logger.warning(format_args!(
             "{F}: {args}; using the built-in default parameters"
         ));
-        Params::default()
+        variables::default_params(kind)
     };
     let Some(location) = location else {
         return warn(format_args!("fmuResourceLocation is NULL or not UTF-8"));
@@ -267,22 +268,28 @@ pub unsafe extern "C" fn fmi2Instantiate(
             ));
             return ptr::null_mut();
         }
-        let expected = variables::guid();
-        match unsafe { c_str(fmuGUID) } {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                logger.error(format_args!(
-                    "{F}: GUID {g} does not match the FMU's GUID {expected}"
-                ));
-                return ptr::null_mut();
-            }
+        let kind = match unsafe { c_str(fmuGUID) } {
+            Some(g) => match variables::kind_of_guid(g) {
+                Some(k) => k,
+                None => {
+                    let known: Vec<String> = ModelKind::ALL
+                        .iter()
+                        .map(|k| format!("{} {}", k.identifier(), variables::guid_of(*k)))
+                        .collect();
+                    logger.error(format_args!(
+                        "{F}: GUID {g} does not match the GUID of any model of this binary ({}): the modelDescription.xml does not belong to this binary",
+                        known.join(", ")
+                    ));
+                    return ptr::null_mut();
+                }
+            },
             None => {
                 logger.error(format_args!("{F}: fmuGUID is NULL or not UTF-8"));
                 return ptr::null_mut();
             }
-        }
-        let defaults = load_defaults(&logger, unsafe { c_str(fmuResourceLocation) });
-        Box::into_raw(Box::new(Instance::new(logger, defaults))) as fmi2Component
+        };
+        let defaults = load_defaults(&logger, unsafe { c_str(fmuResourceLocation) }, kind);
+        Box::into_raw(Box::new(Instance::new(logger, defaults, kind))) as fmi2Component
     });
     r.unwrap_or(ptr::null_mut())
 }
@@ -639,7 +646,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             return null_arg(inst, F, "serializedState");
         };
         match state::deserialize(bytes) {
-            Ok(saved) if saved.guid == variables::guid() => {
+            Ok(saved) if saved.guid == variables::guid_of(inst.kind()) => {
                 unsafe {
                     *FMUstate = Box::into_raw(Box::new(FmuState::new(saved))) as fmi2FMUstate
                 };

@@ -80,9 +80,11 @@ extern "C" fn release_at_unload() {
         // SAFETY: the loader runs this when the library is unloaded (or at exit): no FMU
         // function runs any more, so no reference into the table or the GUID is in use.
         unsafe {
-            crate::variables::VR_INDEX.release();
-            crate::variables::TABLE.release();
-            crate::variables::GUID.release();
+            for k in 0..3 {
+                crate::variables::VR_INDEXES[k].release();
+                crate::variables::TABLES[k].release();
+                crate::variables::GUIDS[k].release();
+            }
         }
     });
 }

@@ -1,0 +1,1904 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{7183de41-5147-08f4-bc18-4912ab5244dd}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/min">
+      <BaseUnit s="-1" factor="0.016666666666666666"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m2">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="rev">
+      <BaseUnit rad="1" factor="6.283185307179586"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep (time, modes)"/>
+    <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
+    <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
+    <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- Index 1 -->
+    <ScalarVariable name="task.paddle.x" valueReference="1" description="Paddle middle position x in the trolley frame T (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="m" start="0.41"/>
+    </ScalarVariable>
+    <!-- Index 2 -->
+    <ScalarVariable name="task.paddle.y" valueReference="2" description="Paddle middle position y in the trolley frame T (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 3 -->
+    <ScalarVariable name="task.paddle.z" valueReference="3" description="Paddle middle position z in the trolley frame T (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="m" start="0.45999999999999996"/>
+    </ScalarVariable>
+    <!-- Index 4 -->
+    <ScalarVariable name="task.paddle.azimuth" valueReference="4" description="Paddle azimuth psi (positive: right tip forward) (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    </ScalarVariable>
+    <!-- Index 5 -->
+    <ScalarVariable name="task.paddle.elevation" valueReference="5" description="Paddle elevation theta (positive: right tip up) (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.2"/>
+    </ScalarVariable>
+    <!-- Index 6 -->
+    <ScalarVariable name="task.pelvis.rotation" valueReference="6" description="Pelvis axial rotation q1 (positive about +z) (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.17"/>
+    </ScalarVariable>
+    <!-- Index 7 -->
+    <ScalarVariable name="task.thorax.rotation" valueReference="7" description="Thorax axial rotation q10 (positive about +z) (used when task.source = 1, External; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.35"/>
+    </ScalarVariable>
+    <!-- Index 8 -->
+    <ScalarVariable name="trolley.position" valueReference="100" description="Trolley position q26 along W x (connect to the ergometer&apos;s trolley.position); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="m" start="0.35"/>
+    </ScalarVariable>
+    <!-- Index 9 -->
+    <ScalarVariable name="trolley.velocity" valueReference="101" description="Trolley velocity (connect to the ergometer&apos;s trolley.velocity); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 10 -->
+    <ScalarVariable name="trolley.acceleration" valueReference="102" description="Trolley acceleration (connect to the ergometer&apos;s trolley.acceleration); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 11 -->
+    <ScalarVariable name="force.tipRight.x" valueReference="103" description="Rope force on the right paddle tip, x in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 12 -->
+    <ScalarVariable name="force.tipRight.y" valueReference="104" description="Rope force on the right paddle tip, y in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 13 -->
+    <ScalarVariable name="force.tipRight.z" valueReference="105" description="Rope force on the right paddle tip, z in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 14 -->
+    <ScalarVariable name="force.tipLeft.x" valueReference="106" description="Rope force on the left paddle tip, x in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 15 -->
+    <ScalarVariable name="force.tipLeft.y" valueReference="107" description="Rope force on the left paddle tip, y in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 16 -->
+    <ScalarVariable name="force.tipLeft.z" valueReference="108" description="Rope force on the left paddle tip, z in W (connect to the ergometer&apos;s output of the same name); used by the inverse dynamics at once (direct feedthrough)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 17 -->
+    <ScalarVariable name="athlete.mass" valueReference="1000" description="Body mass (de Leva 1996 segment masses scale with it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="75.0"/>
+    </ScalarVariable>
+    <!-- Index 18 -->
+    <ScalarVariable name="athlete.stature" valueReference="1001" description="Stature (de Leva segment lengths scale with stature / reference stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.8"/>
+    </ScalarVariable>
+    <!-- Index 19 -->
+    <ScalarVariable name="athlete.female" valueReference="1002" description="Sex selecting the de Leva column (false: male)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- Index 20 -->
+    <ScalarVariable name="athlete.length.head" valueReference="1003" description="Head length VERT-MIDG (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 21 -->
+    <ScalarVariable name="athlete.length.upperTrunk" valueReference="1004" description="Upper trunk length SUPR-XYPH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 22 -->
+    <ScalarVariable name="athlete.length.middleTrunk" valueReference="1005" description="Middle trunk length XYPH-OMPH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 23 -->
+    <ScalarVariable name="athlete.length.lowerTrunk" valueReference="1006" description="Lower trunk (pelvis) length OMPH-MIDH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="athlete.length.upperArm" valueReference="1007" description="Upper arm length SJC-EJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 25 -->
+    <ScalarVariable name="athlete.length.forearm" valueReference="1008" description="Forearm length EJC-WJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 26 -->
+    <ScalarVariable name="athlete.length.hand" valueReference="1009" description="Hand length WJC-MET3 (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 27 -->
+    <ScalarVariable name="athlete.length.thigh" valueReference="1010" description="Thigh length HJC-KJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 28 -->
+    <ScalarVariable name="athlete.length.shank" valueReference="1011" description="Shank length KJC-LMAL (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 29 -->
+    <ScalarVariable name="athlete.length.foot" valueReference="1012" description="Foot length HEEL-TTIP (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 30 -->
+    <ScalarVariable name="geometry.hipHalfWidth" valueReference="1100" description="Half distance between the hip joint centres (pelvis frame y)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.085"/>
+    </ScalarVariable>
+    <!-- Index 31 -->
+    <ScalarVariable name="geometry.lumbarHeight" valueReference="1101" description="Height of the lumbar joint above the mid-hip point (pelvis frame z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.15"/>
+    </ScalarVariable>
+    <!-- Index 32 -->
+    <ScalarVariable name="geometry.shoulderHalfWidth" valueReference="1102" description="Half distance between the shoulder joint centres (thorax frame y)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.19"/>
+    </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="geometry.shoulderHeight" valueReference="1103" description="Height of the shoulder joint centres above the lumbar joint (thorax frame z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.4"/>
+    </ScalarVariable>
+    <!-- Index 34 -->
+    <ScalarVariable name="geometry.neckHeight" valueReference="1104" description="Height of the neck base (head MIDG point) above the shoulder line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="geometry.seatZ" valueReference="1105" description="Seat contact point S below the mid-hip point (pelvis frame z, negative down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.08"/>
+    </ScalarVariable>
+    <!-- Index 36 -->
+    <ScalarVariable name="geometry.footrest.x" valueReference="1106" description="Footrest: ankle joint centre x in T" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.72"/>
+    </ScalarVariable>
+    <!-- Index 37 -->
+    <ScalarVariable name="geometry.footrest.halfWidth" valueReference="1107" description="Footrest: ankle joint centre |y| in T" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.12"/>
+    </ScalarVariable>
+    <!-- Index 38 -->
+    <ScalarVariable name="geometry.footrest.z" valueReference="1108" description="Footrest: ankle joint centre z in T" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.12"/>
+    </ScalarVariable>
+    <!-- Index 39 -->
+    <ScalarVariable name="geometry.heelX" valueReference="1109" description="Heel position relative to the ankle joint centre along the foot (negative: behind)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.05"/>
+    </ScalarVariable>
+    <!-- Index 40 -->
+    <ScalarVariable name="geometry.heelZ" valueReference="1110" description="Heel position below the ankle joint centre (negative: below)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.06"/>
+    </ScalarVariable>
+    <!-- Index 41 -->
+    <ScalarVariable name="paddle.length" valueReference="1111" description="Paddle tip-to-tip length (Begon&apos;s thesis Tab 2.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.645"/>
+    </ScalarVariable>
+    <!-- Index 42 -->
+    <ScalarVariable name="paddle.gripHalfSpacing" valueReference="1112" description="Distance of each grip from the paddle middle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.32"/>
+    </ScalarVariable>
+    <!-- Index 43 -->
+    <ScalarVariable name="paddle.gripPalmOffset" valueReference="1113" description="Offset of the paddle shaft from the hand&apos;s long axis towards the palm" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02"/>
+    </ScalarVariable>
+    <!-- Index 44 -->
+    <ScalarVariable name="paddle.mass" valueReference="1114" description="Paddle mass, split evenly between the half-paddles (uniform rods)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.8"/>
+    </ScalarVariable>
+    <!-- Index 45 -->
+    <ScalarVariable name="task.source" valueReference="1200" description="Task source: 0 Fourier series of eq. 2 (task.*.c1..c5), 1 External (the seven task inputs)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- Index 46 -->
+    <ScalarVariable name="task.strokeRate" valueReference="1201" description="Stroke rate in strokes per minute; one cycle (right + left stroke) lasts 120 / rate seconds" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/min" start="92.0"/>
+    </ScalarVariable>
+    <!-- Index 47 -->
+    <ScalarVariable name="task.paddle.x.c1" valueReference="1202" description="Fourier coefficient c1 (constant) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.35"/>
+    </ScalarVariable>
+    <!-- Index 48 -->
+    <ScalarVariable name="task.paddle.x.c2" valueReference="1203" description="Fourier coefficient c2 (cos(beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 49 -->
+    <ScalarVariable name="task.paddle.x.c3" valueReference="1204" description="Fourier coefficient c3 (sin(beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 50 -->
+    <ScalarVariable name="task.paddle.x.c4" valueReference="1205" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.06"/>
+    </ScalarVariable>
+    <!-- Index 51 -->
+    <ScalarVariable name="task.paddle.x.c5" valueReference="1206" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 52 -->
+    <ScalarVariable name="task.paddle.y.c1" valueReference="1207" description="Fourier coefficient c1 (constant) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 53 -->
+    <ScalarVariable name="task.paddle.y.c2" valueReference="1208" description="Fourier coefficient c2 (cos(beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 54 -->
+    <ScalarVariable name="task.paddle.y.c3" valueReference="1209" description="Fourier coefficient c3 (sin(beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.08"/>
+    </ScalarVariable>
+    <!-- Index 55 -->
+    <ScalarVariable name="task.paddle.y.c4" valueReference="1210" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 56 -->
+    <ScalarVariable name="task.paddle.y.c5" valueReference="1211" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 57 -->
+    <ScalarVariable name="task.paddle.z.c1" valueReference="1212" description="Fourier coefficient c1 (constant) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.42"/>
+    </ScalarVariable>
+    <!-- Index 58 -->
+    <ScalarVariable name="task.paddle.z.c2" valueReference="1213" description="Fourier coefficient c2 (cos(beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 59 -->
+    <ScalarVariable name="task.paddle.z.c3" valueReference="1214" description="Fourier coefficient c3 (sin(beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 60 -->
+    <ScalarVariable name="task.paddle.z.c4" valueReference="1215" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.04"/>
+    </ScalarVariable>
+    <!-- Index 61 -->
+    <ScalarVariable name="task.paddle.z.c5" valueReference="1216" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 62 -->
+    <ScalarVariable name="task.paddle.azimuth.c1" valueReference="1217" description="Fourier coefficient c1 (constant) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 63 -->
+    <ScalarVariable name="task.paddle.azimuth.c2" valueReference="1218" description="Fourier coefficient c2 (cos(beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    </ScalarVariable>
+    <!-- Index 64 -->
+    <ScalarVariable name="task.paddle.azimuth.c3" valueReference="1219" description="Fourier coefficient c3 (sin(beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 65 -->
+    <ScalarVariable name="task.paddle.azimuth.c4" valueReference="1220" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 66 -->
+    <ScalarVariable name="task.paddle.azimuth.c5" valueReference="1221" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 67 -->
+    <ScalarVariable name="task.paddle.elevation.c1" valueReference="1222" description="Fourier coefficient c1 (constant) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 68 -->
+    <ScalarVariable name="task.paddle.elevation.c2" valueReference="1223" description="Fourier coefficient c2 (cos(beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.2"/>
+    </ScalarVariable>
+    <!-- Index 69 -->
+    <ScalarVariable name="task.paddle.elevation.c3" valueReference="1224" description="Fourier coefficient c3 (sin(beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.55"/>
+    </ScalarVariable>
+    <!-- Index 70 -->
+    <ScalarVariable name="task.paddle.elevation.c4" valueReference="1225" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 71 -->
+    <ScalarVariable name="task.paddle.elevation.c5" valueReference="1226" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 72 -->
+    <ScalarVariable name="task.pelvis.rotation.c1" valueReference="1227" description="Fourier coefficient c1 (constant) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 73 -->
+    <ScalarVariable name="task.pelvis.rotation.c2" valueReference="1228" description="Fourier coefficient c2 (cos(beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.17"/>
+    </ScalarVariable>
+    <!-- Index 74 -->
+    <ScalarVariable name="task.pelvis.rotation.c3" valueReference="1229" description="Fourier coefficient c3 (sin(beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 75 -->
+    <ScalarVariable name="task.pelvis.rotation.c4" valueReference="1230" description="Fourier coefficient c4 (cos(2 beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 76 -->
+    <ScalarVariable name="task.pelvis.rotation.c5" valueReference="1231" description="Fourier coefficient c5 (sin(2 beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 77 -->
+    <ScalarVariable name="task.thorax.rotation.c1" valueReference="1232" description="Fourier coefficient c1 (constant) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 78 -->
+    <ScalarVariable name="task.thorax.rotation.c2" valueReference="1233" description="Fourier coefficient c2 (cos(beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.35"/>
+    </ScalarVariable>
+    <!-- Index 79 -->
+    <ScalarVariable name="task.thorax.rotation.c3" valueReference="1234" description="Fourier coefficient c3 (sin(beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 80 -->
+    <ScalarVariable name="task.thorax.rotation.c4" valueReference="1235" description="Fourier coefficient c4 (cos(2 beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 81 -->
+    <ScalarVariable name="task.thorax.rotation.c5" valueReference="1236" description="Fourier coefficient c5 (sin(2 beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 82 -->
+    <ScalarVariable name="ik.damping" valueReference="1300" description="Damping lambda of the upper-limb damped pseudo-inverse" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.001"/>
+    </ScalarVariable>
+    <!-- Index 83 -->
+    <ScalarVariable name="ik.tolerance" valueReference="1301" description="Inverse-kinematics convergence tolerance on the task residual and projected gradient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1e-12"/>
+    </ScalarVariable>
+    <!-- Index 84 -->
+    <ScalarVariable name="ik.maxIterations" valueReference="1302" description="Maximum iterations per inverse-kinematics solve" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="60"/>
+    </ScalarVariable>
+    <!-- Index 85 -->
+    <ScalarVariable name="ik.jumpThreshold" valueReference="1303" description="A converged joint step beyond this, relative to the warm-start prediction, counts as a branch jump" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.15"/>
+    </ScalarVariable>
+    <!-- Index 86 -->
+    <ScalarVariable name="joint.pelvisRotation.min" valueReference="1304" description="Lower limit of the pelvisRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
+    </ScalarVariable>
+    <!-- Index 87 -->
+    <ScalarVariable name="joint.pelvisRotation.max" valueReference="1305" description="Upper limit of the pelvisRotation joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6108652381980153"/>
+    </ScalarVariable>
+    <!-- Index 88 -->
+    <ScalarVariable name="joint.hipFlexionRight.min" valueReference="1306" description="Lower limit of the hipFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6981317007977318"/>
+    </ScalarVariable>
+    <!-- Index 89 -->
+    <ScalarVariable name="joint.hipFlexionRight.max" valueReference="1307" description="Upper limit of the hipFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
+    </ScalarVariable>
+    <!-- Index 90 -->
+    <ScalarVariable name="joint.hipAbductionRight.min" valueReference="1308" description="Lower limit of the hipAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
+    </ScalarVariable>
+    <!-- Index 91 -->
+    <ScalarVariable name="joint.hipAbductionRight.max" valueReference="1309" description="Upper limit of the hipAbductionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <!-- Index 92 -->
+    <ScalarVariable name="joint.kneeFlexionRight.min" valueReference="1310" description="Lower limit of the kneeFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 93 -->
+    <ScalarVariable name="joint.kneeFlexionRight.max" valueReference="1311" description="Upper limit of the kneeFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 94 -->
+    <ScalarVariable name="joint.hipFlexionLeft.min" valueReference="1312" description="Lower limit of the hipFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6981317007977318"/>
+    </ScalarVariable>
+    <!-- Index 95 -->
+    <ScalarVariable name="joint.hipFlexionLeft.max" valueReference="1313" description="Upper limit of the hipFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
+    </ScalarVariable>
+    <!-- Index 96 -->
+    <ScalarVariable name="joint.hipAbductionLeft.min" valueReference="1314" description="Lower limit of the hipAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
+    </ScalarVariable>
+    <!-- Index 97 -->
+    <ScalarVariable name="joint.hipAbductionLeft.max" valueReference="1315" description="Upper limit of the hipAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <!-- Index 98 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.min" valueReference="1316" description="Lower limit of the kneeFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 99 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.max" valueReference="1317" description="Upper limit of the kneeFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 100 -->
+    <ScalarVariable name="joint.thoraxFlexion.min" valueReference="1318" description="Lower limit of the thoraxFlexion joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- Index 101 -->
+    <ScalarVariable name="joint.thoraxFlexion.max" valueReference="1319" description="Upper limit of the thoraxFlexion joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <!-- Index 102 -->
+    <ScalarVariable name="joint.thoraxLateralBending.min" valueReference="1320" description="Lower limit of the thoraxLateralBending joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
+    </ScalarVariable>
+    <!-- Index 103 -->
+    <ScalarVariable name="joint.thoraxLateralBending.max" valueReference="1321" description="Upper limit of the thoraxLateralBending joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6108652381980153"/>
+    </ScalarVariable>
+    <!-- Index 104 -->
+    <ScalarVariable name="joint.thoraxRotation.min" valueReference="1322" description="Lower limit of the thoraxRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    </ScalarVariable>
+    <!-- Index 105 -->
+    <ScalarVariable name="joint.thoraxRotation.max" valueReference="1323" description="Upper limit of the thoraxRotation joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.8726646259971648"/>
+    </ScalarVariable>
+    <!-- Index 106 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.min" valueReference="1324" description="Lower limit of the shoulderFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    </ScalarVariable>
+    <!-- Index 107 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.max" valueReference="1325" description="Upper limit of the shoulderFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- Index 108 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.min" valueReference="1326" description="Lower limit of the shoulderAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- Index 109 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.max" valueReference="1327" description="Upper limit of the shoulderAbductionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 110 -->
+    <ScalarVariable name="joint.shoulderRotationRight.min" valueReference="1328" description="Lower limit of the shoulderRotationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 111 -->
+    <ScalarVariable name="joint.shoulderRotationRight.max" valueReference="1329" description="Upper limit of the shoulderRotationRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 112 -->
+    <ScalarVariable name="joint.elbowFlexionRight.min" valueReference="1330" description="Lower limit of the elbowFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 113 -->
+    <ScalarVariable name="joint.elbowFlexionRight.max" valueReference="1331" description="Upper limit of the elbowFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 114 -->
+    <ScalarVariable name="joint.forearmPronationRight.min" valueReference="1332" description="Lower limit of the forearmPronationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 115 -->
+    <ScalarVariable name="joint.forearmPronationRight.max" valueReference="1333" description="Upper limit of the forearmPronationRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 116 -->
+    <ScalarVariable name="joint.wristFlexionRight.min" valueReference="1334" description="Lower limit of the wristFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
+    </ScalarVariable>
+    <!-- Index 117 -->
+    <ScalarVariable name="joint.wristFlexionRight.max" valueReference="1335" description="Upper limit of the wristFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.3962634015954636"/>
+    </ScalarVariable>
+    <!-- Index 118 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.min" valueReference="1336" description="Lower limit of the shoulderFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    </ScalarVariable>
+    <!-- Index 119 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.max" valueReference="1337" description="Upper limit of the shoulderFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- Index 120 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.min" valueReference="1338" description="Lower limit of the shoulderAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- Index 121 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.max" valueReference="1339" description="Upper limit of the shoulderAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 122 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.min" valueReference="1340" description="Lower limit of the shoulderRotationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 123 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.max" valueReference="1341" description="Upper limit of the shoulderRotationLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 124 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.min" valueReference="1342" description="Lower limit of the elbowFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 125 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.max" valueReference="1343" description="Upper limit of the elbowFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 126 -->
+    <ScalarVariable name="joint.forearmPronationLeft.min" valueReference="1344" description="Lower limit of the forearmPronationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 127 -->
+    <ScalarVariable name="joint.forearmPronationLeft.max" valueReference="1345" description="Upper limit of the forearmPronationLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 128 -->
+    <ScalarVariable name="joint.wristFlexionLeft.min" valueReference="1346" description="Lower limit of the wristFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
+    </ScalarVariable>
+    <!-- Index 129 -->
+    <ScalarVariable name="joint.wristFlexionLeft.max" valueReference="1347" description="Upper limit of the wristFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.3962634015954636"/>
+    </ScalarVariable>
+    <!-- Index 130 -->
+    <ScalarVariable name="ik.weight.thoraxFlexion" valueReference="1348" description="Weight w of the thoraxFlexion term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 131 -->
+    <ScalarVariable name="ik.weight.thoraxLateralBending" valueReference="1349" description="Weight w of the thoraxLateralBending term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="6.0"/>
+    </ScalarVariable>
+    <!-- Index 132 -->
+    <ScalarVariable name="ik.weight.shoulderFlexionRight" valueReference="1350" description="Weight w of the shoulderFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 133 -->
+    <ScalarVariable name="ik.weight.shoulderAbductionRight" valueReference="1351" description="Weight w of the shoulderAbductionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 134 -->
+    <ScalarVariable name="ik.weight.shoulderRotationRight" valueReference="1352" description="Weight w of the shoulderRotationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.0"/>
+    </ScalarVariable>
+    <!-- Index 135 -->
+    <ScalarVariable name="ik.weight.elbowFlexionRight" valueReference="1353" description="Weight w of the elbowFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 136 -->
+    <ScalarVariable name="ik.weight.forearmPronationRight" valueReference="1354" description="Weight w of the forearmPronationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 137 -->
+    <ScalarVariable name="ik.weight.wristFlexionRight" valueReference="1355" description="Weight w of the wristFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 138 -->
+    <ScalarVariable name="ik.weight.shoulderFlexionLeft" valueReference="1356" description="Weight w of the shoulderFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 139 -->
+    <ScalarVariable name="ik.weight.shoulderAbductionLeft" valueReference="1357" description="Weight w of the shoulderAbductionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 140 -->
+    <ScalarVariable name="ik.weight.shoulderRotationLeft" valueReference="1358" description="Weight w of the shoulderRotationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.0"/>
+    </ScalarVariable>
+    <!-- Index 141 -->
+    <ScalarVariable name="ik.weight.elbowFlexionLeft" valueReference="1359" description="Weight w of the elbowFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 142 -->
+    <ScalarVariable name="ik.weight.forearmPronationLeft" valueReference="1360" description="Weight w of the forearmPronationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 143 -->
+    <ScalarVariable name="ik.weight.wristFlexionLeft" valueReference="1361" description="Weight w of the wristFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 144 -->
+    <ScalarVariable name="ik.term.rangeBarrier" valueReference="1362" description="Weight kappa of the range barrier term kappa sum ((q - mid-range) / half-range)^8 of the criterion H, over the 14 free upper-body joints (0: off, the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2"/>
+    </ScalarVariable>
+    <!-- Index 145 -->
+    <ScalarVariable name="solver.kinematicsStep" valueReference="1603" description="Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.002"/>
+    </ScalarVariable>
+    <!-- Index 146 -->
+    <ScalarVariable name="solver.motionCache" valueReference="1604" description="Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- Index 147 -->
+    <ScalarVariable name="contact.seat.weight.x" valueReference="1700" description="Weight of the seat force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100.0"/>
+    </ScalarVariable>
+    <!-- Index 148 -->
+    <ScalarVariable name="contact.seat.weight.y" valueReference="1701" description="Weight of the seat force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="100.0"/>
+    </ScalarVariable>
+    <!-- Index 149 -->
+    <ScalarVariable name="contact.seat.weight.z" valueReference="1702" description="Weight of the seat force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 150 -->
+    <ScalarVariable name="contact.foot.weight.x" valueReference="1703" description="Weight of each foot force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 151 -->
+    <ScalarVariable name="contact.foot.weight.y" valueReference="1704" description="Weight of each foot force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 152 -->
+    <ScalarVariable name="contact.foot.weight.z" valueReference="1705" description="Weight of each foot force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 153 -->
+    <ScalarVariable name="contact.model" valueReference="1706" description="Contact-force distribution: 0 the paper&apos;s weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- Index 154 -->
+    <ScalarVariable name="contact.seat.weight.momentX" valueReference="1707" description="Weight of the seat&apos;s roll (x) moment in the constrained distribution (contact.model = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- Index 155 -->
+    <ScalarVariable name="contact.seat.friction" valueReference="1708" description="Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| &lt;= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5"/>
+    </ScalarVariable>
+    <!-- Index 156 -->
+    <ScalarVariable name="contact.seat.yawRadius" valueReference="1709" description="Effective radius r_seat of the seat&apos;s yaw friction torque (constrained model; 0: no yaw moment)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <!-- Index 157 -->
+    <ScalarVariable name="contact.seat.yawSpeed" valueReference="1710" description="Regularisation speed of the seat&apos;s yaw friction torque (constrained model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
+    </ScalarVariable>
+    <!-- Index 158 -->
+    <ScalarVariable name="contact.seat.rollArm" valueReference="1711" description="Lateral reach d of the seat&apos;s centre of pressure: |M_x| &lt;= d F_z (constrained model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <!-- Index 159 -->
+    <ScalarVariable name="contact.foot.friction" valueReference="1712" description="Footrest friction coefficient mu_foot (constrained model)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.8"/>
+    </ScalarVariable>
+    <!-- Index 160 -->
+    <ScalarVariable name="contact.foot.strapForce" valueReference="1713" description="Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="300.0"/>
+    </ScalarVariable>
+    <!-- Index 161 -->
+    <ScalarVariable name="contact.footrest.angle" valueReference="1714" description="Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    </ScalarVariable>
+    <!-- Index 162 -->
+    <ScalarVariable name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 163 -->
+    <ScalarVariable name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 164 -->
+    <ScalarVariable name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 165 -->
+    <ScalarVariable name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 166 -->
+    <ScalarVariable name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 167 -->
+    <ScalarVariable name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 168 -->
+    <ScalarVariable name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 169 -->
+    <ScalarVariable name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 170 -->
+    <ScalarVariable name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 171 -->
+    <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 172 -->
+    <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 173 -->
+    <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 174 -->
+    <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 175 -->
+    <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 176 -->
+    <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 177 -->
+    <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 178 -->
+    <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 179 -->
+    <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 180 -->
+    <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 181 -->
+    <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 182 -->
+    <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 183 -->
+    <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 184 -->
+    <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 185 -->
+    <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 186 -->
+    <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 187 -->
+    <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 188 -->
+    <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 189 -->
+    <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 190 -->
+    <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 191 -->
+    <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 192 -->
+    <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 193 -->
+    <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 194 -->
+    <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 195 -->
+    <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 196 -->
+    <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 197 -->
+    <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 198 -->
+    <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 199 -->
+    <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 200 -->
+    <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 201 -->
+    <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 202 -->
+    <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 203 -->
+    <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 204 -->
+    <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 205 -->
+    <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 206 -->
+    <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 207 -->
+    <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 208 -->
+    <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 209 -->
+    <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 210 -->
+    <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 211 -->
+    <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 212 -->
+    <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 213 -->
+    <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 214 -->
+    <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 215 -->
+    <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 216 -->
+    <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 217 -->
+    <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 218 -->
+    <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 219 -->
+    <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 220 -->
+    <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 221 -->
+    <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 222 -->
+    <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 223 -->
+    <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 224 -->
+    <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 225 -->
+    <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 226 -->
+    <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 227 -->
+    <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 228 -->
+    <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 229 -->
+    <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 230 -->
+    <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 231 -->
+    <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 232 -->
+    <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 233 -->
+    <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 234 -->
+    <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 235 -->
+    <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 236 -->
+    <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 237 -->
+    <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 238 -->
+    <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 239 -->
+    <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 240 -->
+    <ScalarVariable name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 241 -->
+    <ScalarVariable name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 242 -->
+    <ScalarVariable name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 243 -->
+    <ScalarVariable name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 244 -->
+    <ScalarVariable name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 245 -->
+    <ScalarVariable name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 246 -->
+    <ScalarVariable name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 247 -->
+    <ScalarVariable name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 248 -->
+    <ScalarVariable name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 249 -->
+    <ScalarVariable name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 250 -->
+    <ScalarVariable name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 251 -->
+    <ScalarVariable name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 252 -->
+    <ScalarVariable name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 253 -->
+    <ScalarVariable name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 254 -->
+    <ScalarVariable name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 255 -->
+    <ScalarVariable name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 256 -->
+    <ScalarVariable name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 257 -->
+    <ScalarVariable name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 258 -->
+    <ScalarVariable name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 259 -->
+    <ScalarVariable name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 260 -->
+    <ScalarVariable name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 261 -->
+    <ScalarVariable name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 262 -->
+    <ScalarVariable name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 263 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 264 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 265 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 266 -->
+    <ScalarVariable name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 267 -->
+    <ScalarVariable name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 268 -->
+    <ScalarVariable name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 269 -->
+    <ScalarVariable name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 270 -->
+    <ScalarVariable name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 271 -->
+    <ScalarVariable name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 272 -->
+    <ScalarVariable name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 273 -->
+    <ScalarVariable name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 274 -->
+    <ScalarVariable name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 275 -->
+    <ScalarVariable name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 276 -->
+    <ScalarVariable name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 277 -->
+    <ScalarVariable name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 278 -->
+    <ScalarVariable name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 279 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 280 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 281 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 282 -->
+    <ScalarVariable name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 283 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 284 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 285 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 286 -->
+    <ScalarVariable name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 287 -->
+    <ScalarVariable name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 288 -->
+    <ScalarVariable name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 289 -->
+    <ScalarVariable name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 290 -->
+    <ScalarVariable name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 291 -->
+    <ScalarVariable name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 292 -->
+    <ScalarVariable name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 293 -->
+    <ScalarVariable name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 294 -->
+    <ScalarVariable name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 295 -->
+    <ScalarVariable name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 296 -->
+    <ScalarVariable name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 297 -->
+    <ScalarVariable name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 298 -->
+    <ScalarVariable name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 299 -->
+    <ScalarVariable name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 300 -->
+    <ScalarVariable name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 301 -->
+    <ScalarVariable name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 302 -->
+    <ScalarVariable name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 303 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 304 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 305 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 306 -->
+    <ScalarVariable name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 307 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 308 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 309 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 310 -->
+    <ScalarVariable name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 311 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 312 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 313 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 314 -->
+    <ScalarVariable name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 315 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 316 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 317 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 318 -->
+    <ScalarVariable name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 319 -->
+    <ScalarVariable name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 320 -->
+    <ScalarVariable name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 321 -->
+    <ScalarVariable name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 322 -->
+    <ScalarVariable name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 323 -->
+    <ScalarVariable name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- Index 324 -->
+    <ScalarVariable name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- Index 325 -->
+    <ScalarVariable name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 326 -->
+    <ScalarVariable name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 327 -->
+    <ScalarVariable name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- Index 328 -->
+    <ScalarVariable name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 329 -->
+    <ScalarVariable name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- Index 330 -->
+    <ScalarVariable name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 331 -->
+    <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 332 -->
+    <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 333 -->
+    <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 334 -->
+    <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 335 -->
+    <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 336 -->
+    <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- Index 337 -->
+    <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 338 -->
+    <ScalarVariable name="tip.right.relative.x" valueReference="5900" description="Right paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 339 -->
+    <ScalarVariable name="tip.right.relative.velocity.x" valueReference="5901" description="Right paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 340 -->
+    <ScalarVariable name="tip.right.relative.acceleration.x" valueReference="5902" description="Right paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 341 -->
+    <ScalarVariable name="tip.right.relative.y" valueReference="5903" description="Right paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 342 -->
+    <ScalarVariable name="tip.right.relative.velocity.y" valueReference="5904" description="Right paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 343 -->
+    <ScalarVariable name="tip.right.relative.acceleration.y" valueReference="5905" description="Right paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 344 -->
+    <ScalarVariable name="tip.right.relative.z" valueReference="5906" description="Right paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 345 -->
+    <ScalarVariable name="tip.right.relative.velocity.z" valueReference="5907" description="Right paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 346 -->
+    <ScalarVariable name="tip.right.relative.acceleration.z" valueReference="5908" description="Right paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 347 -->
+    <ScalarVariable name="tip.left.relative.x" valueReference="5909" description="Left paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 348 -->
+    <ScalarVariable name="tip.left.relative.velocity.x" valueReference="5910" description="Left paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 349 -->
+    <ScalarVariable name="tip.left.relative.acceleration.x" valueReference="5911" description="Left paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 350 -->
+    <ScalarVariable name="tip.left.relative.y" valueReference="5912" description="Left paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 351 -->
+    <ScalarVariable name="tip.left.relative.velocity.y" valueReference="5913" description="Left paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 352 -->
+    <ScalarVariable name="tip.left.relative.acceleration.y" valueReference="5914" description="Left paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 353 -->
+    <ScalarVariable name="tip.left.relative.z" valueReference="5915" description="Left paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 354 -->
+    <ScalarVariable name="tip.left.relative.velocity.z" valueReference="5916" description="Left paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- Index 355 -->
+    <ScalarVariable name="tip.left.relative.acceleration.z" valueReference="5917" description="Left paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- Index 356 -->
+    <ScalarVariable name="athlete.momentumRate.x" valueReference="5918" description="Sum of m_b a_b,x of the paddler and paddle relative to T: the root row of the tree&apos;s inverse dynamics, the paddler&apos;s term of the trolley equation (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- Index 357 -->
+    <ScalarVariable name="athlete.totalMass" valueReference="5919" description="Mass of the paddler and paddle (from the anthropometry and paddle.mass; the ergometer side&apos;s parameter athlete.totalMass must equal it)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="162" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="163" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="164" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="165" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="166" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="167" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="168" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="169" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="170" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="171" dependencies="8"/>
+      <Unknown index="172" dependencies="8"/>
+      <Unknown index="173" dependencies="8"/>
+      <Unknown index="174" dependencies="8"/>
+      <Unknown index="175" dependencies="8"/>
+      <Unknown index="176" dependencies="8"/>
+      <Unknown index="177" dependencies="8"/>
+      <Unknown index="178" dependencies="8"/>
+      <Unknown index="179" dependencies="8"/>
+      <Unknown index="180" dependencies="8"/>
+      <Unknown index="181" dependencies="8"/>
+      <Unknown index="182" dependencies="8"/>
+      <Unknown index="183" dependencies="8"/>
+      <Unknown index="184" dependencies="8"/>
+      <Unknown index="185" dependencies="8"/>
+      <Unknown index="186" dependencies="8"/>
+      <Unknown index="187" dependencies="8"/>
+      <Unknown index="188" dependencies="8"/>
+      <Unknown index="189" dependencies="8"/>
+      <Unknown index="190" dependencies="8"/>
+      <Unknown index="191" dependencies="8"/>
+      <Unknown index="192" dependencies="8"/>
+      <Unknown index="193" dependencies="8"/>
+      <Unknown index="194" dependencies="8"/>
+      <Unknown index="195" dependencies="8"/>
+      <Unknown index="196" dependencies="8"/>
+      <Unknown index="197" dependencies="8"/>
+      <Unknown index="198" dependencies="8"/>
+      <Unknown index="199" dependencies="8"/>
+      <Unknown index="200" dependencies="8"/>
+      <Unknown index="201" dependencies="8"/>
+      <Unknown index="202" dependencies="8"/>
+      <Unknown index="203" dependencies="8"/>
+      <Unknown index="204" dependencies="8"/>
+      <Unknown index="205" dependencies="8"/>
+      <Unknown index="206" dependencies="8"/>
+      <Unknown index="207" dependencies="8"/>
+      <Unknown index="208" dependencies="8"/>
+      <Unknown index="209" dependencies="8"/>
+      <Unknown index="210" dependencies="8"/>
+      <Unknown index="211" dependencies="8"/>
+      <Unknown index="212" dependencies="8"/>
+      <Unknown index="213" dependencies="8"/>
+      <Unknown index="214" dependencies="8"/>
+      <Unknown index="215" dependencies="8"/>
+      <Unknown index="216" dependencies="8"/>
+      <Unknown index="217" dependencies="8"/>
+      <Unknown index="218" dependencies="8"/>
+      <Unknown index="219" dependencies="8"/>
+      <Unknown index="220" dependencies="8"/>
+      <Unknown index="221" dependencies="8"/>
+      <Unknown index="222" dependencies="8"/>
+      <Unknown index="223" dependencies="8"/>
+      <Unknown index="224" dependencies="8"/>
+      <Unknown index="225" dependencies="8"/>
+      <Unknown index="226" dependencies="8"/>
+      <Unknown index="227" dependencies="8"/>
+      <Unknown index="228" dependencies="8"/>
+      <Unknown index="229" dependencies="8"/>
+      <Unknown index="230" dependencies="8"/>
+      <Unknown index="231" dependencies="8"/>
+      <Unknown index="232" dependencies="8"/>
+      <Unknown index="233" dependencies="8"/>
+      <Unknown index="234" dependencies="8"/>
+      <Unknown index="235" dependencies="8"/>
+      <Unknown index="236" dependencies="8"/>
+      <Unknown index="237" dependencies="8"/>
+      <Unknown index="238" dependencies="8"/>
+      <Unknown index="239" dependencies="8"/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="327" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="335" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,250 @@
+//! The split system as an SSP 1.0 package (`KayakSplit.ssp`): its `SystemStructure.ssd`,
+//! written from the two variable tables, with
+//!
+//! - the components `paddler` (`resources/KayakPaddler.fmu`) and `ergometer`
+//!   (`resources/AirBrakeErgometer.fmu`), each with its connectors (every input and output);
+//! - the connections of [`connections`]: the 18 relative tip signals, the momentum rate and the
+//!   mass check from the paddler to the ergometer, the trolley's motion and the six tip
+//!   forces back;
+//! - one parameter set per component, `default`, with every parameter at its default value
+//!   (`athlete.totalMass` of the ergometer equal to the default paddler's mass);
+//! - a default experiment of 10 s with a fixed step of 1 ms (SSP's DefaultExperiment plus the
+//!   Open Simulation Platform's FixedStepAlgorithm annotation, which libcosim reads).
+
+use std::io;
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use crate::coupling::{ModelKind, ERGOMETER_INPUTS, MASS_SIGNAL};
+use crate::motion::TrolleyResponse;
+use crate::variables::{self, Access, Causality, VarType};
+
+/// Element name of the paddler side in the system.
+pub const PADDLER: &str = "paddler";
+/// Element name of the ergometer side in the system.
+pub const ERGOMETER: &str = "ergometer";
+/// Default experiment: stop time [s].
+pub const STOP_TIME: f64 = 10.0;
+/// Default experiment: communication step [s].
+pub const STEP_SIZE: f64 = 0.001;
+
+/// One connection: (start element, start connector, end element, end connector).
+pub type Connection = (&'static str, &'static str, &'static str, &'static str);
+
+/// The connections of the split system, outputs to inputs.
+pub fn connections() -> Vec<Connection> {
+    let mut c = Vec::new();
+    for (i, name) in ERGOMETER_INPUTS.iter().enumerate() {
+        let from = if i == MASS_SIGNAL {
+            "athlete.totalMass"
+        } else {
+            name
+        };
+        c.push((PADDLER, from, ERGOMETER, *name));
+    }
+    for name in TrolleyResponse::NAMES {
+        c.push((ERGOMETER, name, PADDLER, name));
+    }
+    c
+}
+
+/// The file name of the FMU of `kind` inside the package.
+pub fn fmu_source(kind: ModelKind) -> String {
+    format!("resources/{}.fmu", kind.identifier())
+}
+
+fn type_tag(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+    }
+}
+
+fn write_component(w: &mut Writer<Vec<u8>>, name: &str, kind: ModelKind) -> io::Result<()> {
+    let table = variables::table_of(kind);
+    let params = variables::default_params(kind);
+    let source = fmu_source(kind);
+    w.create_element("ssd:Component")
+        .with_attributes([
+            ("name", name),
+            ("type", "application/x-fmu-sharedlibrary"),
+            ("source", source.as_str()),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:Connectors")
+                .write_inner_content(|w| {
+                    for v in table {
+                        let kind = match v.causality {
+                            Causality::Input => "input",
+                            Causality::Output => "output",
+                            Causality::Parameter => continue,
+                        };
+                        w.create_element("ssd:Connector")
+                            .with_attributes([("name", v.name.as_str()), ("kind", kind)])
+                            .write_inner_content(|w| {
+                                let tag = format!("ssc:{}", type_tag(v.var_type));
+                                let mut e = w.create_element(tag.as_str());
+                                if let Some(u) = v.unit {
+                                    e = e.with_attribute(("unit", u));
+                                }
+                                e.write_empty()?;
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ssd:ParameterBindings")
+                .write_inner_content(|w| {
+                    w.create_element("ssd:ParameterBinding")
+                        .write_inner_content(|w| {
+                            w.create_element("ssd:ParameterValues")
+                                .write_inner_content(|w| {
+                                    w.create_element("ssv:ParameterSet")
+                                        .with_attributes([("version", "1.0"), ("name", "default")])
+                                        .write_inner_content(|w| {
+                                            w.create_element("ssv:Parameters")
+                                                .write_inner_content(|w| {
+                                                    for v in table.iter().filter(|v| {
+                                                        v.causality == Causality::Parameter
+                                                    }) {
+                                                        let value = match v.access {
+                                                            Access::ParamReal(g, _) => {
+                                                                format!("{:?}", g(&params, v.index))
+                                                            }
+                                                            Access::ParamInteger(g, _) => {
+                                                                g(&params, v.index).to_string()
+                                                            }
+                                                            Access::ParamBoolean(g, _) => {
+                                                                g(&params, v.index).to_string()
+                                                            }
+                                                            _ => continue,
+                                                        };
+                                                        let tag =
+                                                            format!("ssv:{}", type_tag(v.var_type));
+                                                        w.create_element("ssv:Parameter")
+                                                            .with_attribute((
+                                                                "name",
+                                                                v.name.as_str(),
+                                                            ))
+                                                            .write_inner_content(|w| {
+                                                                w.create_element(tag.as_str())
+                                                                    .with_attribute((
+                                                                        "value",
+                                                                        value.as_str(),
+                                                                    ))
+                                                                    .write_empty()?;
+                                                                Ok(())
+                                                            })?;
+                                                    }
+                                                    Ok(())
+                                                })?;
+                                            Ok(())
+                                        })?;
+                                    Ok(())
+                                })?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The `SystemStructure.ssd` of `KayakSplit.ssp`.
+pub fn system_structure() -> String {
+    write_ssd().expect("writing XML into a Vec cannot fail")
+}
+
+fn write_ssd() -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (stop, step) = (format!("{STOP_TIME:?}"), format!("{STEP_SIZE:?}"));
+    w.create_element("ssd:SystemStructureDescription")
+        .with_attributes([
+            (
+                "xmlns:ssc",
+                "http://ssp-standard.org/SSP1/SystemStructureCommon",
+            ),
+            (
+                "xmlns:ssd",
+                "http://ssp-standard.org/SSP1/SystemStructureDescription",
+            ),
+            (
+                "xmlns:ssv",
+                "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+            ),
+            (
+                "xmlns:osp",
+                "http://opensimulationplatform.com/SSP/OSPAnnotations",
+            ),
+            ("version", "1.0"),
+            ("name", "KayakSplit"),
+            (
+                "generationTool",
+                concat!("kayak_ergometer ", env!("CARGO_PKG_VERSION")),
+            ),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:System")
+                .with_attributes([
+                    ("name", "KayakSplit"),
+                    (
+                        "description",
+                        "The kayak ergometer split into the paddler (KayakPaddler) and the air-brake ergometer (AirBrakeErgometer); equal to the monolithic KayakErgometer up to a coupling error of first order in the communication step",
+                    ),
+                ])
+                .write_inner_content(|w| {
+                    w.create_element("ssd:Elements").write_inner_content(|w| {
+                        write_component(w, PADDLER, ModelKind::Paddler)?;
+                        write_component(w, ERGOMETER, ModelKind::Ergometer)?;
+                        Ok(())
+                    })?;
+                    w.create_element("ssd:Connections")
+                        .write_inner_content(|w| {
+                            for (a, ac, b, bc) in connections() {
+                                w.create_element("ssd:Connection")
+                                    .with_attributes([
+                                        ("startElement", a),
+                                        ("startConnector", ac),
+                                        ("endElement", b),
+                                        ("endConnector", bc),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            w.create_element("ssd:DefaultExperiment")
+                .with_attributes([("startTime", "0.0"), ("stopTime", stop.as_str())])
+                .write_inner_content(|w| {
+                    w.create_element("ssd:Annotations")
+                        .write_inner_content(|w| {
+                            w.create_element("ssc:Annotation")
+                                .with_attribute(("type", "com.opensimulationplatform"))
+                                .write_inner_content(|w| {
+                                    w.create_element("osp:Algorithm")
+                                        .write_inner_content(|w| {
+                                            w.create_element("osp:FixedStepAlgorithm")
+                                                .with_attribute((
+                                                    "baseStepSize",
+                                                    step.as_str(),
+                                                ))
+                                                .write_empty()?;
+                                            Ok(())
+                                        })?;
+                                    Ok(())
+                                })?;
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    s.push('\n');
+    Ok(s)
+}
