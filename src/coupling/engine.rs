@@ -12,6 +12,9 @@ use crate::params::Params;
 use crate::simulation::{Role, Simulation, Snapshot, StepInfo, TaskInputs};
 
 /// A running model.
+// The FMI layer keeps its engine in a Box: boxing the large variant too would add an
+// indirection to every call for nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Engine {
     /// The monolith or the paddler side.

@@ -182,7 +182,7 @@ impl ErgometerSimulation {
     /// and the inputs `inputs` at `t0` (ERGOMETER_INPUTS order).
     pub fn new(params: Params, t0: f64, inputs: &CouplingInputs) -> Result<Self, SimError> {
         params.validate()?;
-        if !(params.coupling.total_mass > 0.0) {
+        if params.coupling.total_mass.is_nan() || params.coupling.total_mass <= 0.0 {
             return Err(SimError::InvalidParameter {
                 name: "athlete.totalMass".into(),
                 reason: format!(

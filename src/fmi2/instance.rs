@@ -487,7 +487,12 @@ fn opt(v: Option<f64>, unit: &str) -> String {
 impl Instance {
     /// A new instance in state Instantiated, with `defaults` as the parameter set that
     /// fmi2Reset returns to.
-    pub fn new(logger: Logger, defaults: Params, kind: ModelKind) -> Self {
+    pub fn new(logger: Logger, defaults: Params) -> Self {
+        Self::of_kind(logger, defaults, ModelKind::Monolith)
+    }
+
+    /// A new instance of model `kind` (see [`Instance::new`]).
+    pub fn of_kind(logger: Logger, defaults: Params, kind: ModelKind) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             logger,

@@ -289,7 +289,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
         };
         let defaults = load_defaults(&logger, unsafe { c_str(fmuResourceLocation) }, kind);
-        Box::into_raw(Box::new(Instance::new(logger, defaults, kind))) as fmi2Component
+        Box::into_raw(Box::new(Instance::of_kind(logger, defaults, kind))) as fmi2Component
     });
     r.unwrap_or(ptr::null_mut())
 }

@@ -93,6 +93,24 @@ fn changed(a: &Value, b: &Value) -> Vec<String> {
         .collect()
 }
 
+/// The variables of the three models (the monolith, KayakPaddler, AirBrakeErgometer), each
+/// name and causality once: a variable shared by two models is the same entry (same
+/// accessor); a name may be an output of one side and an input or parameter of the other.
+fn all_models() -> Vec<&'static variables::Variable> {
+    let mut out: Vec<&'static variables::Variable> = Vec::new();
+    for kind in variables::ModelKind::ALL {
+        for v in variables::table_of(kind) {
+            if !out
+                .iter()
+                .any(|u| u.name == v.name && u.causality == v.causality)
+            {
+                out.push(v);
+            }
+        }
+    }
+    out
+}
+
 #[test]
 fn every_params_field_has_exactly_one_parameter_variable() {
     let d = Params::default();
@@ -100,8 +118,8 @@ fn every_params_field_has_exactly_one_parameter_variable() {
     let mut all = BTreeMap::new();
     leaves("", &base, &mut all);
     let mut seen = BTreeMap::new();
-    for v in variables::table()
-        .iter()
+    for v in all_models()
+        .into_iter()
         .filter(|v| v.causality == Causality::Parameter)
     {
         let mut p = d;
@@ -177,18 +195,24 @@ fn every_outputs_field_has_exactly_one_output_variable() {
     fill(&mut json, &mut k);
     json["time"] = serde_json::json!(-5);
     let o: Outputs = serde_json::from_value(json).unwrap();
-    let mut buf = vec![0.0; variables::n_outputs()];
-    variables::output_values(&o, &mut buf);
-    let reals: Vec<f64> = variables::outputs()
-        .zip(&buf)
-        .filter(|(v, _)| v.var_type != VarType::Boolean)
-        .map(|(_, x)| *x)
+    let outputs: Vec<&variables::Variable> = all_models()
+        .into_iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let reals: Vec<f64> = outputs
+        .iter()
+        .filter_map(|v| match v.access {
+            variables::Access::OutReal(g) => Some(g(&o, v.index)),
+            variables::Access::OutInteger(g) => Some(f64::from(g(&o, v.index))),
+            _ => None,
+        })
         .collect();
     let mut sorted = reals.clone();
     sorted.sort_by(f64::total_cmp);
     sorted.dedup();
     assert_eq!(sorted.len(), reals.len(), "two outputs read the same field");
-    let bools = variables::outputs()
+    let bools = outputs
+        .iter()
         .filter(|v| v.var_type == VarType::Boolean)
         .count();
     assert_eq!(

@@ -14,6 +14,7 @@ mod fmi2_common;
 mod athletes;
 mod cli;
 mod contact;
+mod coupling;
 mod dynamics;
 mod ergometer_alloc;
 mod ergometer_coasting;

@@ -274,3 +274,16 @@ pub fn vr(name: &str) -> u32 {
         .unwrap_or_else(|| panic!("no variable {name}"))
         .vr
 }
+
+/// An instance of model `kind` of the library, with its default resources; freed on drop.
+pub fn fmu_of(kind: variables::ModelKind) -> Fmu {
+    let (_dir, uri) = custom_resources("resources", &variables::default_params(kind));
+    Fmu::with(Some(&uri), variables::guid_of(kind), fmi2CoSimulation, true).expect("instantiate")
+}
+
+/// Value reference of a variable of model `kind` by name.
+pub fn vr_of(kind: variables::ModelKind, name: &str) -> u32 {
+    variables::by_name_of(kind, name)
+        .unwrap_or_else(|| panic!("no variable {name} in {kind:?}"))
+        .vr
+}
