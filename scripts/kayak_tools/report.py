@@ -387,8 +387,11 @@ def run_title(sets: dict, paper: bool = False) -> str:
     return "KayakErgometer, " + ", ".join(parts)
 
 
-def figure(cols, summary, path, title="KayakErgometer, default scenario"):
-    """The multi-panel figure of the analysis window, saved to `path` (PNG)."""
+def figure(cols, summary, path, title="KayakErgometer, default scenario", diff=None):
+    """The multi-panel figure of the analysis window, saved to `path` (PNG). With `diff` (a
+    dict of columns: time, trolley.position, force.ropeRight.tension,
+    force.ropeLeft.tension, each split minus monolith) one more panel, across the page,
+    shows that difference over the whole run."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -402,8 +405,13 @@ def figure(cols, summary, path, title="KayakErgometer, default scenario"):
     def c(n):
         return cols[n][m]
 
-    fig, axs = plt.subplots(4, 2, figsize=(14, 14), sharex=True)
-    axs = axs.ravel()
+    if diff is None:
+        fig, axs = plt.subplots(4, 2, figsize=(14, 14), sharex=True)
+        axs = axs.ravel()
+    else:
+        fig = plt.figure(figsize=(14, 17))
+        grid = fig.add_gridspec(5, 2)
+        axs = [fig.add_subplot(grid[i // 2, i % 2]) for i in range(8)]
 
     ax = axs[0]
     ax.plot(t, c("trolley.position"), "k")
@@ -482,6 +490,21 @@ def figure(cols, summary, path, title="KayakErgometer, default scenario"):
     for ax in axs:
         ax.grid(alpha=0.3)
         ax.set_xlim(t[0], t[-1])
+    if diff is not None:
+        ax = fig.add_subplot(grid[4, :])
+        td = diff["time"]
+        ax.plot(td, 1e3 * diff["trolley.position"], "k", label="trolley position [mm]")
+        ax.set_ylabel("trolley position difference [mm]")
+        ax.set_xlabel("time [s] (whole run)")
+        ax2 = ax.twinx()
+        ax2.plot(td, diff["force.ropeRight.tension"], color=RIGHT, lw=0.7, label="right rope")
+        ax2.plot(td, diff["force.ropeLeft.tension"], color=LEFT, lw=0.7, label="left rope")
+        ax2.set_ylabel("rope tension difference [N]")
+        ax2.legend(loc="upper right", fontsize=8)
+        ax.set_title("Split (KayakPaddler + AirBrakeErgometer, libcosim) minus monolith: "
+                     "trolley position (black) and rope tensions")
+        ax.grid(alpha=0.3)
+        ax.set_xlim(td[0], td[-1])
     mt = summary["metrics"]
     fig.suptitle(
         f"{title}: last {win['cycles']:g} cycle(s), {mt['stroke_rate']:g} strokes/min — "

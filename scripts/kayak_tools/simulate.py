@@ -4,7 +4,11 @@ default scenario.
 
     python -m kayak_tools.simulate [--duration S] [--step S] [--stroke-rate N]
         [--set NAME=VALUE ...] [--paper] [--output DIR] [--no-animation] [--fmu PATH]
-        [--window S]
+        [--window S] [--split]
+
+With --split the split system (KayakPaddler + AirBrakeErgometer, fmu/KayakSplit.ssp) runs
+through libcosim instead, the monolith runs too, and the figure gets one more panel: the
+split-minus-monolith difference; the summary gets the coupling error against the bounds.
 """
 from __future__ import annotations
 
@@ -34,6 +38,9 @@ def parse_args(argv=None):
     p.add_argument("--window", type=float, default=5.0,
                    help="analysis window [s]: whole cycles ending at the end of the run (5)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--split", action="store_true",
+                   help="run the split system fmu/KayakSplit.ssp through libcosim and compare "
+                        "it with the monolith")
     a = p.parse_args(argv)
     if not (a.duration > 0 and a.step > 0 and a.step <= a.duration):
         p.error("--duration and --step must be > 0 and step <= duration")
@@ -48,6 +55,77 @@ def paper_preset(md) -> list:
     specs = [f"{n}=1" for n in names if n.startswith("ik.weight.")]
     specs += [f"{n}=0" for n in names if n.startswith("ik.term.")]
     return specs + ["contact.model=0"]
+
+
+def run_split(a, sets, mono_names, mono_data):
+    """The split system through libcosim with the same parameters (each given to the side
+    that has it; the ergometer's athlete.totalMass set to the paddler's), the columns in the
+    monolith's order (the coupling signals after them), the difference with the monolith run
+    and the coupling error."""
+    import numpy as np
+
+    from . import split
+
+    values = split.side_parameters(sets)
+    if values["paddler"]:
+        values["ergometer"]["athlete.totalMass"] = split.paddler_mass(values["paddler"])
+    versions = split.engine_versions()
+    print(f"scripts/simulate: running {split.DEFAULT_SSP.name} through libcosim "
+          f"{versions['libcosim']} (libcosimpy {versions['libcosimpy']})", file=sys.stderr)
+    t0 = time.perf_counter()
+    run = split.run_libcosim(split.DEFAULT_SSP, a.duration, a.step, values=values)
+    t_sim = time.perf_counter() - t0
+    order = [n for n in mono_names if n in run.names]
+    order += [n for n in run.names if n not in order]
+    data = np.column_stack([run.col(n) for n in order])
+    mono = split.Run(mono_names, mono_data, [])
+    # the monolith's switches at communication-point resolution, as libcosim's
+    ev, mode, tm = mono.col("brake.eventCount"), mono.col("brake.mode"), mono.col("time")
+    for i in range(1, len(ev)):
+        for _ in range(int(ev[i] - ev[i - 1])):
+            mono.switches.append((tm[i], int(mode[i - 1]), int(mode[i])))
+    err = split.compare(run, mono)
+    diff = {"time": run.col("time")}
+    key = {round(t, 9): i for i, t in enumerate(tm)}
+    mi = np.array([key[round(t, 9)] for t in run.col("time")])
+    for n in ("trolley.position", "force.ropeRight.tension", "force.ropeLeft.tension"):
+        diff[n] = run.col(n) - mono.col(n)[mi]
+    summary = {"engine": versions, "ssp": str(split.DEFAULT_SSP), "error": err,
+               "bounds": split.BOUNDS, "missed": split.within_bounds(err, jacobi=True),
+               "note": "FMU warnings are not collected through libcosim; the monolith's "
+                       "are listed. The paddler's joint torques lag one communication step "
+                       "behind the rope forces under libcosim's Jacobi algorithm (see "
+                       "docs/COUPLING.md)."}
+    return order, data, [], {"summary": summary, "diff": diff}, t_sim
+
+
+def split_table(c) -> str:
+    e = c["error"]
+    rows = [
+        ("trolley position, largest difference", f"{1e3 * e['trolley_position']:.3f} mm",
+         f"{1e3 * c['bounds']['trolley_position']:g} mm"),
+        ("peak rope tension, relative", f"{100 * e['peak_tension']:.2f} %",
+         f"{100 * c['bounds']['peak_tension']:g} %"),
+        ("mean rope power, relative", f"{100 * e['mean_rope_power']:.2f} %",
+         f"{100 * c['bounds']['mean_rope_power']:g} %"),
+        ("mode switches split / monolith", f"{e['switches_split']} / {e['switches_monolith']}",
+         "equal"),
+        ("mode switch times, largest difference", f"{1e3 * e['switch_time']:.2f} ms",
+         f"{1e3 * c['bounds']['switch_time']:g} ms"),
+        ("joint torques, largest difference / peak", f"{100 * e['joint_torque']:.1f} %",
+         "see below"),
+        (f"  outside the {e['points_after_switches']} points right after a switch",
+         f"{100 * e['joint_torque_outside_switches']:.1f} %",
+         f"{100 * c['bounds']['joint_torque']:g} %"),
+    ]
+    w = max(len(r[0]) for r in rows)
+    lines = [f"\nsplit system (libcosim {c['engine']['libcosim']}) minus monolith:"]
+    lines += [f"  {r[0]:<{w}}  {r[1]:>12}  (bound {r[2]})" for r in rows]
+    lines.append("  (libcosim steps the two sides in parallel: the paddler's torques get each "
+                 "jump of the rope force, at a catch or release, one communication step late)")
+    if c["missed"]:
+        lines.append("  outside the bounds: " + "; ".join(c["missed"]))
+    return "\n".join(lines)
 
 
 def main(argv=None) -> int:
@@ -81,12 +159,20 @@ def main(argv=None) -> int:
     messages = []
     t0 = time.perf_counter()
     try:
-        names, data = fmu_run.run(fmu, a.duration, a.step, sets, progress=not a.no_progress,
+        names, data = fmu_run.run(fmu, a.duration, a.step, sets,
+                                  progress=not a.no_progress and not a.split,
                                   messages=messages)
     except fmu_run.FMUError as e:
         print(f"scripts/simulate: {e}", file=sys.stderr)
         return 2
     t_sim = time.perf_counter() - t0
+    coupling = None
+    if a.split:
+        try:
+            names, data, messages, coupling, t_sim = run_split(a, sets, names, data)
+        except fmu_run.FMUError as e:
+            print(f"scripts/simulate: {e}", file=sys.stderr)
+            return 2
     warnings = fmu_run.dedup_warnings(messages)
     for w in warnings:
         print(f"FMU warning x{w['count']}: {w['message']}", file=sys.stderr)
@@ -104,12 +190,17 @@ def main(argv=None) -> int:
                                default_scenario=not scenario,
                                footrest_angle=params.get("contact.footrest.angle", 0.6))
     summary["run"] = {"paper_configuration": a.paper}
+    if coupling is not None:
+        summary["coupling"] = coupling["summary"]
     summary["run"].update({"fmu": str(fmu), "duration": a.duration, "step": a.step,
                            "parameters_set": sets, "points": len(data),
                            "wall_time_simulation": t_sim})
     summary["targets"] = report.targets_json(summary)
-    report.figure(cols, summary, out / "default.png",
-                  title=report.run_title(scenario, paper=a.paper))
+    title = report.run_title(scenario, paper=a.paper)
+    if coupling is not None:
+        title = "Split system through libcosim; " + title
+    report.figure(cols, summary, out / "default.png", title=title,
+                  diff=None if coupling is None else coupling["diff"])
 
     # biorbd export: the model and the generalized-coordinate trajectory of this run
     biomod_note = None
@@ -153,6 +244,8 @@ def main(argv=None) -> int:
     with open(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     print(report.table(summary))
+    if coupling is not None:
+        print(split_table(coupling["summary"]))
     files = ["default.csv", "default.png"] + ([] if a.no_animation else ["paddler.gif"]) + [
         "kayak.bioMod", "q_trajectory.csv", "summary.json"]
     print(f"\nwrote {', '.join(str(out / f) for f in files if (out / f).exists())}")

@@ -217,11 +217,69 @@ def run_master(duration=10.0, step=1e-3, paddler_values=None, ergometer_values=N
     return Run(["time"] + order, np.array(rows), _events(log, "ergometer"), log)
 
 
-def run_libcosim(ssp=DEFAULT_SSP, duration=10.0, step=None, quiet=True) -> Run:
+def engine_versions() -> dict:
+    """Versions of libcosimpy and of the libcosim and libcosimc libraries it ships."""
+    import ctypes
+    import os
+
+    import libcosimpy
+    from libcosimpy.__about__ import __version__
+
+    lib = ctypes.CDLL(os.path.join(os.path.dirname(libcosimpy.__file__), "libcosimc",
+                                   "libcosimc.so"))
+
+    class Version(ctypes.Structure):
+        _fields_ = [("major", ctypes.c_int), ("minor", ctypes.c_int), ("patch", ctypes.c_int)]
+
+    out = {"libcosimpy": __version__}
+    for name in ("libcosim", "libcosimc"):
+        f = getattr(lib, f"cosim_{name}_version")
+        f.restype = Version
+        v = f()
+        out[name] = f"{v.major}.{v.minor}.{v.patch}"
+    return out
+
+
+def side_parameters(sets: dict) -> dict:
+    """Parameter values of the monolith (`--set`) split by side: {"paddler": {...},
+    "ergometer": {...}}, each name given to the FMU that has it."""
+    from fmpy import read_model_description
+    out = {}
+    for side, fmu in (("paddler", PADDLER_FMU), ("ergometer", ERGOMETER_FMU)):
+        names = {v.name for v in read_model_description(str(fmu)).modelVariables
+                 if v.causality == "parameter"}
+        out[side] = {k: v for k, v in sets.items() if k in names}
+    missing = set(sets) - set(out["paddler"]) - set(out["ergometer"])
+    if missing:
+        raise FMUError(f"no side of the split system has the parameter(s) {sorted(missing)}")
+    return out
+
+
+def paddler_mass(paddler_values: dict) -> float:
+    """athlete.totalMass of KayakPaddler with these parameters (what the ergometer's
+    parameter of the same name must be)."""
+    log: list = []
+    with tempfile.TemporaryDirectory(prefix="kayak-mass-") as d:
+        p = _Slave(PADDLER_FMU, d, "paddler", log, logging=())
+        try:
+            p.fmu.setupExperiment(startTime=0.0)
+            p.fmu.enterInitializationMode()
+            p.set(paddler_values)
+            p.fmu.exitInitializationMode()
+            return p.get(["athlete.totalMass"])[0]
+        except Exception as e:  # noqa: BLE001 - fmpy raises plain Exceptions
+            raise _fail(log, e) from None
+        finally:
+            p.close()
+
+
+def run_libcosim(ssp=DEFAULT_SSP, duration=10.0, step=None, quiet=True, values=None) -> Run:
     """The system package with libcosim (libcosimpy): its fixed-step algorithm, the
     connections and parameter sets of the SSD, `step` [s] (None: the package's default
-    experiment, 1 ms). One row per communication point from 0 to `duration`; the mode
-    switches are the communication points where brake.eventCount increased."""
+    experiment, 1 ms). `values` = {"paddler": {name: value}, "ergometer": {...}} overrides
+    parameters as initial values. One row per communication point from the first step to
+    `duration`; the mode switches are the communication points where brake.eventCount
+    increased."""
     from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -231,6 +289,20 @@ def run_libcosim(ssp=DEFAULT_SSP, duration=10.0, step=None, quiet=True) -> Run:
         log_output_level(CosimLogLevel.ERROR)
     step_ns = None if step is None else int(round(step * 1e9))
     ex = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=step_ns)
+    for side, vals in (values or {}).items():
+        idx = ex.slave_index_from_instance_name(side)
+        refs = {v.name.decode(): v for v in ex.slave_variables(idx)}
+        for name, x in vals.items():
+            v = refs[name]
+            t = CosimVariableType(v.type)
+            if t == CosimVariableType.REAL:
+                ok = ex.real_initial_value(idx, v.reference, float(x))
+            elif t == CosimVariableType.INTEGER:
+                ok = ex.integer_initial_value(idx, v.reference, int(x))
+            else:
+                ok = ex.boolean_initial_value(idx, v.reference, bool(x))
+            if not ok:
+                raise FMUError(f"libcosim refused the initial value {side}.{name} = {x}")
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     h = (step if step is not None else 1e-3)
@@ -329,20 +401,37 @@ def compare(split: Run, mono: Run, window=None) -> dict:
     else:
         out["switch_time"] = float("inf")
         out["switch_modes_equal"] = False
-    worst, worst_name = 0.0, None
-    for n in torque_names(mono.names):
-        a, b = both(n)
-        rel = float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-9))
-        if rel > worst:
-            worst, worst_name = rel, n
-    out["joint_torque"], out["joint_torque_worst"] = worst, worst_name
+    # the communication point at (or right after) each of the split's mode switches: there the
+    # rope force jumps (rigid rope), and a master that steps the two sides in parallel
+    # (libcosim's Jacobi algorithm) hands the new force to the paddler one step later
+    t_split = split.col("time")[si]
+    after = np.zeros(len(si), bool)
+    for ts_ in (s[0] for s in sw_s):
+        j = np.searchsorted(t_split, ts_ - 1e-9)
+        if j < len(after):
+            after[j] = True
+    out["points_after_switches"] = int(after.sum())
+    for key, mask in (("joint_torque", np.ones(len(si), bool)),
+                      ("joint_torque_outside_switches", ~after)):
+        worst, worst_name = 0.0, None
+        for n in torque_names(mono.names):
+            a, b = both(n)
+            rel = float(np.max(np.abs(a - b)[mask]) / max(np.max(np.abs(b)), 1e-9))
+            if rel > worst:
+                worst, worst_name = rel, n
+        out[key], out[key + "_worst"] = worst, worst_name
     return out
 
 
-def within_bounds(err: dict) -> list:
-    """The bounds that `err` (from compare) misses, as text (empty: all met)."""
+def within_bounds(err: dict, jacobi=False) -> list:
+    """The bounds that `err` (from compare) misses, as text (empty: all met). `jacobi`: the
+    run comes from a master that steps the sides in parallel (libcosim), whose paddler gets
+    each rope-force jump one step late: the torque bound is then checked outside the
+    communication points right after the mode switches."""
     bad = []
     for k, bound in BOUNDS.items():
+        if jacobi and k == "joint_torque":
+            k = "joint_torque_outside_switches"
         if not err[k] <= bound:
             bad.append(f"{k} = {err[k]:.3g} > {bound:g}")
     if err["switches_split"] != err["switches_monolith"]:
