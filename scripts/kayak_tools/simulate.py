@@ -84,14 +84,14 @@ def run_split(a, sets, mono_names, mono_data):
     for i in range(1, len(ev)):
         for _ in range(int(ev[i] - ev[i - 1])):
             mono.switches.append((tm[i], int(mode[i - 1]), int(mode[i])))
-    err = split.compare(run, mono)
+    err = split.compare(run, mono, jacobi=True)
     diff = {"time": run.col("time")}
     key = {round(t, 9): i for i, t in enumerate(tm)}
     mi = np.array([key[round(t, 9)] for t in run.col("time")])
     for n in ("trolley.position", "force.ropeRight.tension", "force.ropeLeft.tension"):
         diff[n] = run.col(n) - mono.col(n)[mi]
     summary = {"engine": versions, "ssp": str(split.DEFAULT_SSP), "error": err,
-               "bounds": split.BOUNDS, "missed": split.within_bounds(err, jacobi=True),
+               "bounds": split.BOUNDS, "missed": split.within_bounds(err),
                "note": "FMU warnings are not collected through libcosim; the monolith's "
                        "are listed. The paddler's joint torques lag one communication step "
                        "behind the rope forces under libcosim's Jacobi algorithm (see "
@@ -113,16 +113,17 @@ def split_table(c) -> str:
         ("mode switch times, largest difference", f"{1e3 * e['switch_time']:.2f} ms",
          f"{1e3 * c['bounds']['switch_time']:g} ms"),
         ("joint torques, largest difference / peak", f"{100 * e['joint_torque']:.1f} %",
-         "see below"),
-        (f"  outside the {e['points_after_switches']} points right after a switch",
-         f"{100 * e['joint_torque_outside_switches']:.1f} %",
          f"{100 * c['bounds']['joint_torque']:g} %"),
+        (f"  (at the {e['torque_points_left_out']} points left out)",
+         f"{100 * e['joint_torque_everywhere']:.1f} %", "-"),
     ]
     w = max(len(r[0]) for r in rows)
     lines = [f"\nsplit system (libcosim {c['engine']['libcosim']}) minus monolith:"]
     lines += [f"  {r[0]:<{w}}  {r[1]:>12}  (bound {r[2]})" for r in rows]
-    lines.append("  (libcosim steps the two sides in parallel: the paddler's torques get each "
-                 "jump of the rope force, at a catch or release, one communication step late)")
+    lines.append("  (torques: left out are the points where the two runs are in different "
+                 "freewheel modes, and the point after each switch, since libcosim steps the "
+                 "two sides in parallel and the paddler gets each jump of the rope force one "
+                 "step late)")
     if c["missed"]:
         lines.append("  outside the bounds: " + "; ".join(c["missed"]))
     return "\n".join(lines)

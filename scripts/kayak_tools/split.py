@@ -164,14 +164,16 @@ def run_monolith(duration=10.0, step=1e-3, start_values=None, fmu=MONOLITH_FMU) 
 
 
 def run_master(duration=10.0, step=1e-3, paddler_values=None, ergometer_values=None,
-               wiring=None, paddler_fmu=PADDLER_FMU, ergometer_fmu=ERGOMETER_FMU) -> Run:
+               wiring=None, initial_transfer=True, paddler_fmu=PADDLER_FMU,
+               ergometer_fmu=ERGOMETER_FMU) -> Run:
     """The two FMUs with a fixed-step master of our own, in the order the dependencies ask
     for at each communication point t_k: the paddler's tip and momentum outputs (which depend
     on no input) go to the ergometer, the ergometer's trolley motion and tip forces (computed
     at the end of its last step) go to the paddler, whose inverse dynamics then uses them at
     once; then both step to t_k + h. `wiring` replaces the SSP's connections (for the
     bad-wiring tests). The ergometer's inputs are set in initialization mode, so that its
-    initial state uses the paddler's initial tip motion."""
+    initial state uses the paddler's initial tip motion (`initial_transfer=False` skips that,
+    as a master that does not propagate the initial values would)."""
     wiring = wiring if wiring is not None else connections()
     to_ergo = [(a, b) for s, a, e, b in wiring if s == "paddler" and e == "ergometer"]
     to_pad = [(a, b) for s, a, e, b in wiring if s == "ergometer" and e == "paddler"]
@@ -193,7 +195,8 @@ def run_master(duration=10.0, step=1e-3, paddler_values=None, ergometer_values=N
                 s.fmu.enterInitializationMode()
                 s.set(vals or {})
             pad.fmu.exitInitializationMode()
-            ergo.fmu.setReal(te_in, pad.fmu.getReal(te_out))
+            if initial_transfer:
+                ergo.fmu.setReal(te_in, pad.fmu.getReal(te_out))
             ergo.fmu.exitInitializationMode()
             rows = []
             n = int(round(duration / step))
@@ -289,84 +292,89 @@ def run_libcosim(ssp=DEFAULT_SSP, duration=10.0, step=None, quiet=True, values=N
         log_output_level(CosimLogLevel.ERROR)
     step_ns = None if step is None else int(round(step * 1e9))
     ex = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=step_ns)
-    for side, vals in (values or {}).items():
-        idx = ex.slave_index_from_instance_name(side)
-        refs = {v.name.decode(): v for v in ex.slave_variables(idx)}
-        for name, x in vals.items():
-            v = refs[name]
-            t = CosimVariableType(v.type)
-            if t == CosimVariableType.REAL:
-                ok = ex.real_initial_value(idx, v.reference, float(x))
-            elif t == CosimVariableType.INTEGER:
-                ok = ex.integer_initial_value(idx, v.reference, int(x))
-            else:
-                ok = ex.boolean_initial_value(idx, v.reference, bool(x))
-            if not ok:
-                raise FMUError(f"libcosim refused the initial value {side}.{name} = {x}")
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(obs)
-    h = (step if step is not None else 1e-3)
-    readers = []
-    names = ["time"]
-    for side in ("ergometer", "paddler"):
-        idx = ex.slave_index_from_instance_name(side)
-        groups = {CosimVariableType.REAL: [], CosimVariableType.INTEGER: [],
-                  CosimVariableType.BOOLEAN: []}
-        gnames = {k: [] for k in groups}
-        for v in ex.slave_variables(idx):
-            if v.causality != 2:  # output (cosim_variable_causality: 2 = output)
-                continue
-            t = CosimVariableType(v.type)
-            if t in groups:
-                groups[t].append(v.reference)
-                gnames[t].append(v.name.decode())
-        for t in groups:
-            names += gnames[t]
-            readers.append((idx, t, groups[t]))
+    obs = None
+    try:
+        for side, vals in (values or {}).items():
+            idx = ex.slave_index_from_instance_name(side)
+            refs = {v.name.decode(): v for v in ex.slave_variables(idx)}
+            for name, x in vals.items():
+                v = refs[name]
+                t = CosimVariableType(v.type)
+                if t == CosimVariableType.REAL:
+                    ok = ex.real_initial_value(idx, v.reference, float(x))
+                elif t == CosimVariableType.INTEGER:
+                    ok = ex.integer_initial_value(idx, v.reference, int(x))
+                else:
+                    ok = ex.boolean_initial_value(idx, v.reference, bool(x))
+                if not ok:
+                    raise FMUError(f"libcosim refused the initial value {side}.{name} = {x}")
+        obs = CosimObserver.create_last_value()
+        ex.add_observer(obs)
+        h = (step if step is not None else 1e-3)
+        readers = []
+        names = ["time"]
+        for side in ("ergometer", "paddler"):
+            idx = ex.slave_index_from_instance_name(side)
+            groups = {CosimVariableType.REAL: [], CosimVariableType.INTEGER: [],
+                      CosimVariableType.BOOLEAN: []}
+            gnames = {k: [] for k in groups}
+            for v in ex.slave_variables(idx):
+                if v.causality != 2:  # output (cosim_variable_causality: 2 = output)
+                    continue
+                t = CosimVariableType(v.type)
+                if t in groups:
+                    groups[t].append(v.reference)
+                    gnames[t].append(v.name.decode())
+            for t in groups:
+                names += gnames[t]
+                readers.append((idx, t, groups[t]))
 
-    def row(t):
-        out = [t]
-        for idx, typ, refs in readers:
-            if not refs:
-                continue
-            if typ == CosimVariableType.REAL:
-                out += list(obs.last_real_values(idx, refs))
-            elif typ == CosimVariableType.INTEGER:
-                out += [float(x) for x in obs.last_integer_values(idx, refs)]
-            else:
-                out += [float(x) for x in obs.last_boolean_values(idx, refs)]
-        return out
+        def row(t):
+            out = [t]
+            for idx, typ, refs in readers:
+                if not refs:
+                    continue
+                if typ == CosimVariableType.REAL:
+                    out += list(obs.last_real_values(idx, refs))
+                elif typ == CosimVariableType.INTEGER:
+                    out += [float(x) for x in obs.last_integer_values(idx, refs)]
+                else:
+                    out += [float(x) for x in obs.last_boolean_values(idx, refs)]
+            return out
 
-    n = int(round(duration / h))
-    rows = []
-    for k in range(1, n + 1):
-        if not ex.step():
-            raise FMUError(f"libcosim failed at step {k} (t = {k * h} s): {ex.status()}")
-        rows.append(row(k * h))
-    data = np.array(rows)
-    names = names
-    cols = {nm: data[:, i] for i, nm in enumerate(names)}
-    ev = cols["brake.eventCount"]
-    mode = cols["brake.mode"]
-    switches = []
-    prev_count, prev_mode = 0.0, None
-    for i in range(len(ev)):
-        if ev[i] > prev_count:
-            for _ in range(int(ev[i] - prev_count)):
-                switches.append((data[i, 0], int(prev_mode if prev_mode is not None else -1),
-                                 int(mode[i])))
-        prev_count, prev_mode = ev[i], mode[i]
-    return Run(names, data, switches)
+        n = int(round(duration / h))
+        rows = []
+        for k in range(1, n + 1):
+            if not ex.step():
+                raise FMUError(f"libcosim failed at step {k} (t = {k * h} s): {ex.status()}")
+            rows.append(row(k * h))
+        data = np.array(rows)
+        cols = {nm: data[:, i] for i, nm in enumerate(names)}
+        ev = cols["brake.eventCount"]
+        mode = cols["brake.mode"]
+        switches = []
+        prev_count, prev_mode = 0.0, None
+        for i in range(len(ev)):
+            if ev[i] > prev_count:
+                for _ in range(int(ev[i] - prev_count)):
+                    switches.append((data[i, 0], int(prev_mode if prev_mode is not None else -1),
+                                     int(mode[i])))
+            prev_count, prev_mode = ev[i], mode[i]
+        return Run(names, data, switches)
+    finally:
+        # release the execution now, also on failure: it removes its temporary folder
+        ex = obs = None
 
 
 def torque_names(names):
     return [n for n in names if n.startswith("joint.") and n.endswith(".torque")]
 
 
-def compare(split: Run, mono: Run, window=None) -> dict:
+def compare(split: Run, mono: Run, window=None, jacobi=False) -> dict:
     """The coupling error of `split` against `mono` at their common communication points
     (times matched to 1e-9 s): the quantities of the bounds (BOUNDS) and a few more.
-    `window` = (t0, t1) restricts it to that interval."""
+    `window` = (t0, t1) restricts it to that interval; `jacobi`: `split` comes from a master
+    that steps the two sides in parallel (libcosim)."""
     ts, tm = split.col("time"), mono.col("time")
     key_m = {round(t, 9): i for i, t in enumerate(tm)}
     pairs = [(i, key_m[round(t, 9)]) for i, t in enumerate(ts) if round(t, 9) in key_m]
@@ -401,18 +409,18 @@ def compare(split: Run, mono: Run, window=None) -> dict:
     else:
         out["switch_time"] = float("inf")
         out["switch_modes_equal"] = False
-    # the communication point at (or right after) each of the split's mode switches: there the
-    # rope force jumps (rigid rope), and a master that steps the two sides in parallel
-    # (libcosim's Jacobi algorithm) hands the new force to the paddler one step later
-    t_split = split.col("time")[si]
-    after = np.zeros(len(si), bool)
-    for ts_ in (s[0] for s in sw_s):
-        j = np.searchsorted(t_split, ts_ - 1e-9)
-        if j < len(after):
-            after[j] = True
-    out["points_after_switches"] = int(after.sum())
-    for key, mask in (("joint_torque", np.ones(len(si), bool)),
-                      ("joint_torque_outside_switches", ~after)):
+    # Where the two runs are in different freewheel modes (a switch time between them,
+    # within the switch-time error) the rope forces differ by the jump of a catch or a release
+    # (rigid rope), and so do the torques: the torque error is taken where the modes agree.
+    # A master that steps the sides in parallel (libcosim's Jacobi algorithm) hands each jump
+    # to the paddler one step late: with `jacobi` the point after each of the split's
+    # switches is left out too.
+    ms, mm = both("brake.mode")
+    keep = ms == mm
+    if jacobi:
+        keep[1:] &= ms[1:] == ms[:-1]
+    out["torque_points_left_out"] = int((~keep).sum())
+    for key, mask in (("joint_torque", keep), ("joint_torque_everywhere", np.ones(len(si), bool))):
         worst, worst_name = 0.0, None
         for n in torque_names(mono.names):
             a, b = both(n)
@@ -423,15 +431,10 @@ def compare(split: Run, mono: Run, window=None) -> dict:
     return out
 
 
-def within_bounds(err: dict, jacobi=False) -> list:
-    """The bounds that `err` (from compare) misses, as text (empty: all met). `jacobi`: the
-    run comes from a master that steps the sides in parallel (libcosim), whose paddler gets
-    each rope-force jump one step late: the torque bound is then checked outside the
-    communication points right after the mode switches."""
+def within_bounds(err: dict) -> list:
+    """The bounds that `err` (from compare) misses, as text (empty: all met)."""
     bad = []
     for k, bound in BOUNDS.items():
-        if jacobi and k == "joint_torque":
-            k = "joint_torque_outside_switches"
         if not err[k] <= bound:
             bad.append(f"{k} = {err[k]:.3g} > {bound:g}")
     if err["switches_split"] != err["switches_monolith"]:

@@ -179,7 +179,10 @@ pub struct ErgometerSimulation {
 
 impl ErgometerSimulation {
     /// Builds the ergometer at `t0` [s] with validated parameters (`athlete.totalMass` > 0)
-    /// and the inputs `inputs` at `t0` (ERGOMETER_INPUTS order).
+    /// and the inputs `inputs` at `t0` (ERGOMETER_INPUTS order, finite). The consistency of
+    /// the inputs with this side (the mass) is checked by [`ErgometerSimulation::set_inputs`]
+    /// and before every step, not here: outputs can be computed (for a master's
+    /// initialisation) while the inputs are still being connected.
     pub fn new(params: Params, t0: f64, inputs: &CouplingInputs) -> Result<Self, SimError> {
         params.validate()?;
         if params.coupling.total_mass.is_nan() || params.coupling.total_mass <= 0.0 {
@@ -212,7 +215,7 @@ impl ErgometerSimulation {
             generation: 0,
         };
         sim.state.t = t0;
-        sim.check_inputs(inputs)?;
+        inputs.check(&ERGOMETER_INPUTS)?;
         let m0 = TaylorSource::new(t0, inputs, params.coupling.total_mass).at(t0);
         sim.state = sim.model.initial_state(&m0);
         sim.state.t = t0;
@@ -317,7 +320,8 @@ impl ErgometerSimulation {
         Ok(())
     }
 
-    /// Advances by one communication step `h` [s] > 0 with the inputs in force.
+    /// Advances by one communication step `h` [s] > 0 with the inputs in force (checked
+    /// first: nothing changes when they do not fit).
     pub fn step(&mut self, h: f64) -> Result<StepInfo, SimError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::Integration {
@@ -325,6 +329,7 @@ impl ErgometerSimulation {
                 reason: format!("communication step must be finite and > 0, got {h}"),
             });
         }
+        self.check_inputs(&self.inputs)?;
         let t_end = self.state.t + h;
         let mut source =
             TaylorSource::new(self.state.t, &self.inputs, self.params.coupling.total_mass);

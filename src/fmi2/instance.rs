@@ -638,9 +638,10 @@ impl Instance {
     /// fmi2ExitInitializationMode: builds the simulation (or adopts the provisional one).
     pub fn exit_initialization_mode(&mut self) -> fmi2Status {
         const F: &str = "fmi2ExitInitializationMode";
+        let mut warned = false;
         let r = (|| {
             self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
-            let sim = match self.provisional.take() {
+            let mut sim = match self.provisional.take() {
                 Some(s) => s,
                 None => match build(
                     self.kind,
@@ -653,6 +654,24 @@ impl Instance {
                     Err(e) => return self.fail(F, format_args!("{e}")),
                 },
             };
+            // the coupling inputs must fit this side (the split FMUs: the masses); that they
+            // do not is a warning here and an error of fmi2DoStep, so that a master that
+            // cannot recover from a failed initialisation (libcosim 0.11 aborts the process)
+            // reports it cleanly
+            let (inputs, signals) = (self.inputs, self.signals);
+            match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
+                Ok(_) => {}
+                Err(e @ SimError::Coupling { .. }) => {
+                    self.logger.warning(format_args!(
+                        "{F}: {e}; fmi2DoStep refuses to step until the inputs fit"
+                    ));
+                    warned = true;
+                }
+                Err(e) => {
+                    self.provisional = Some(sim);
+                    return self.fail(F, format_args!("{e}"));
+                }
+            }
             self.sim = Some(sim);
             self.signals_pending = false;
             self.time = self.start_time;
@@ -662,7 +681,10 @@ impl Instance {
             self.state = State::StepComplete;
             Ok(())
         })();
-        status_of(r)
+        match r {
+            Ok(()) if warned => fmi2Warning,
+            r => status_of(r),
+        }
     }
 
     /// fmi2Terminate.

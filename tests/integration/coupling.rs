@@ -414,21 +414,24 @@ fn an_inconsistent_mass_is_refused_naming_both_variables() {
     let mass = variables::default_params(ERGO).coupling.total_mass;
     let m = vr_of(ERGO, "coupling.paddlerMass");
     assert_eq!(fmu.set_real(&[m], &[mass + 5.0]), fmi2OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, fmi2Error);
+    // a warning at the initialisation (a master may still be connecting), an error of the
+    // step
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, fmi2Warning);
     let text = fmu.log.text();
     assert!(
         text.contains("coupling.paddlerMass") && text.contains("athlete.totalMass"),
         "{text}"
     );
-    // corrected, it initialises
-    assert_eq!(fmu.set_real(&[m], &[mass]), fmi2OK);
-    assert_eq!(
-        unsafe { fmi2ExitInitializationMode(fmu.c) },
-        fmi2OK,
+    fmu.log.take();
+    assert_eq!(fmu.step(0.0, 1e-3), fmi2Error);
+    assert!(
+        fmu.log.contains("coupling.paddlerMass"),
         "{}",
         fmu.log.text()
     );
-    assert_eq!(fmu.step(0.0, 1e-3), fmi2OK);
+    // corrected, it steps
+    assert_eq!(fmu.set_real(&[m], &[mass]), fmi2OK);
+    assert_eq!(fmu.step(0.0, 1e-3), fmi2OK, "{}", fmu.log.text());
     // a mismatch set later fails the step, and the instance keeps working
     assert_eq!(fmu.set_real(&[m], &[mass * 0.5]), fmi2OK);
     assert_eq!(fmu.step(1e-3, 1e-3), fmi2Error);
