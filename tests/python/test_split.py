@@ -18,6 +18,7 @@ the monolithic KayakErgometer.
   variables named, from our master and from libcosim, and never a crash;
 - scripts/simulate --split writes the CSV, figure and summary with the coupling error."""
 import csv
+import importlib.util
 import json
 import re
 import subprocess
@@ -36,8 +37,11 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from kayak_tools import split  # noqa: E402
 from kayak_tools.fmu_run import FMUError  # noqa: E402
 
-if sys.version_info < (3, 11):  # libcosimpy's wheels need Python 3.11
-    pytest.importorskip("libcosimpy")
+# libcosimpy's wheels need Python 3.11: on 3.10 the libcosim tests are skipped, on 3.11 and
+# newer it is installed by scripts/setup-venv and they run
+needs_libcosim = pytest.mark.skipif(
+    sys.version_info < (3, 11) and importlib.util.find_spec("libcosimpy") is None,
+    reason="libcosimpy needs Python 3.11 or newer")
 
 SIDES = {"KayakPaddler": split.PADDLER_FMU, "AirBrakeErgometer": split.ERGOMETER_FMU}
 
@@ -126,6 +130,7 @@ def test_the_package_has_both_fmus_the_connections_and_one_parameter_set(built):
     assert float(algo.get("baseStepSize")) == 0.001
 
 
+@needs_libcosim
 def test_libcosim_runs_the_package_within_the_bounds_of_the_monolith(monolith, libcosim):
     err = split.compare(libcosim, monolith, jacobi=True)
     print("libcosim", split.engine_versions(), err)
@@ -237,6 +242,7 @@ def test_bad_wiring_is_refused_with_the_variables_named(built):
     assert run.col("time")[-1] == pytest.approx(0.05)
 
 
+@needs_libcosim
 def test_libcosim_reports_an_inconsistent_mass_without_crashing(built, tmp_path):
     """The package with the ergometer's athlete.totalMass 10 kg off: the ergometer warns at
     the initialisation and refuses the first step, naming both variables; libcosim reports
@@ -271,6 +277,7 @@ def test_libcosim_reports_an_inconsistent_mass_without_crashing(built, tmp_path)
     assert "coupling.paddlerMass" in out and "athlete.totalMass" in out, out
 
 
+@needs_libcosim
 def test_simulate_split_writes_the_outputs_and_the_coupling_error(built, tmp_path):
     out = tmp_path / "out"
     r = subprocess.run(
