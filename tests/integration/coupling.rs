@@ -544,3 +544,86 @@ fn an_ergometer_state_restores_and_continues_identically() {
     assert_eq!(first, again);
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut s) }, fmi2OK);
 }
+
+/// Serialises the FMU state of `fmu`.
+fn serialized(fmu: &Fmu) -> Vec<u8> {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, fmi2OK);
+    let mut n = 0usize;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(fmu.c, s, &mut n) },
+        fmi2OK
+    );
+    let mut buf = vec![0u8; n];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(fmu.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) },
+        fmi2OK
+    );
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut s) }, fmi2OK);
+    buf
+}
+
+#[test]
+fn split_states_restore_in_another_instance_and_reset_works() {
+    let h = 1e-3;
+    for (kind, input, output) in [
+        (PADDLER, "force.tipLeft.x", "joint.elbowFlexionLeft.torque"),
+        (ERGO, "athlete.momentumRate.x", "brake.shaft.speed"),
+    ] {
+        let (u, y) = (vr_of(kind, input), vr_of(kind, output));
+        let drive = |fmu: &Fmu, from: usize, to: usize| -> Vec<u64> {
+            (from..to)
+                .map(|k| {
+                    assert_eq!(fmu.set_real(&[u], &[-150.0 + k as f64]), fmi2OK);
+                    assert_eq!(fmu.step(k as f64 * h, h), fmi2OK, "{}", fmu.log.text());
+                    fmu.get_real(&[y]).unwrap()[0].to_bits()
+                })
+                .collect()
+        };
+        let a = fmu_of(kind);
+        a.init();
+        let first = drive(&a, 0, 30);
+        let bytes = serialized(&a);
+        let cont_a = drive(&a, 30, 60);
+        let b = fmu_of(kind);
+        let mut sb: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe {
+                fmi2DeSerializeFMUstate(
+                    b.c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    &mut sb,
+                )
+            },
+            fmi2OK
+        );
+        assert_eq!(
+            unsafe { fmi2SetFMUstate(b.c, sb) },
+            fmi2OK,
+            "{}",
+            b.log.text()
+        );
+        assert_eq!(drive(&b, 30, 60), cont_a, "{kind:?}");
+        assert_eq!(unsafe { fmi2FreeFMUstate(b.c, &mut sb) }, fmi2OK);
+        // a state of one model is refused by the other
+        let other = fmu_of(if kind == PADDLER { ERGO } else { PADDLER });
+        let mut so: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe {
+                fmi2DeSerializeFMUstate(
+                    other.c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    &mut so,
+                )
+            },
+            fmi2Error
+        );
+        assert!(other.log.contains("another model"), "{}", other.log.text());
+        // after fmi2Reset the same run again
+        assert_eq!(unsafe { fmi2Reset(a.c) }, fmi2OK);
+        a.init();
+        assert_eq!(drive(&a, 0, 30), first, "{kind:?} after fmi2Reset");
+    }
+}
