@@ -199,9 +199,9 @@ fn the_paddler_side_fed_by_the_monolith_gives_the_monolith_outputs() {
     assert!(worst <= 1e-9 * peak, "torques differ by {worst} N·m");
 }
 
-/// A tip motion quadratic in time (relative to T) and a momentum rate linear in time: the
-/// ergometer's extension represents the first exactly, and with the rate's derivative given
-/// also the second.
+/// A tip motion cubic in time (relative to T) and a momentum rate linear in time: with the
+/// derivatives of the acceleration and momentum inputs given (as a master may, through
+/// fmi2SetRealInputDerivatives), the ergometer's extension represents both exactly.
 #[derive(Clone, Copy)]
 struct Quadratic {
     mass: f64,
@@ -215,6 +215,7 @@ impl Quadratic {
         ];
         let v0 = [Vector3::new(0.8, 0.1, -0.2), Vector3::new(-0.3, 0.0, 0.2)];
         let a0 = [Vector3::new(-3.0, 0.5, 0.4), Vector3::new(2.0, -0.3, -0.5)];
+        let j = Self::JERK;
         let mut m = PaddlerMotion {
             t,
             tip_pos: [Vector3::zeros(); 2],
@@ -224,12 +225,14 @@ impl Quadratic {
             mass_acc_x: -150.0 + 400.0 * t,
         };
         for s in 0..2 {
-            m.tip_pos[s] = p0[s] + v0[s] * t + a0[s] * (0.5 * t * t);
-            m.tip_vel[s] = v0[s] + a0[s] * t;
-            m.tip_acc[s] = a0[s];
+            m.tip_pos[s] = p0[s] + v0[s] * t + a0[s] * (0.5 * t * t) + j[s] * (t * t * t / 6.0);
+            m.tip_vel[s] = v0[s] + a0[s] * t + j[s] * (0.5 * t * t);
+            m.tip_acc[s] = a0[s] + j[s] * t;
         }
         m
     }
+
+    const JERK: [Vector3<f64>; 2] = [Vector3::new(1.0, -0.5, 0.2), Vector3::new(-1.5, 0.5, 0.3)];
 
     fn inputs(&self, t: f64) -> CouplingInputs {
         let m = self.at(t);
@@ -240,6 +243,8 @@ impl Quadratic {
                 u.value[i] = m.tip_pos[s][k];
                 u.value[i + 3] = m.tip_vel[s][k];
                 u.value[i + 6] = m.tip_acc[s][k];
+                u.d1[i + 6] = Self::JERK[s][k];
+                u.has_d1[i + 6] = true;
             }
         }
         u.value[kayak_ergometer::coupling::MOMENTUM_SIGNAL] = m.mass_acc_x;
@@ -266,6 +271,12 @@ fn the_ergometer_side_is_the_monolith_dynamics_for_a_motion_it_represents() {
     let ext = TaylorSource::new(0.2, &motion.inputs(0.2), motion.mass);
     let (a, b) = (ext.at(0.7), motion.at(0.7));
     assert!((a.tip_pos[1] - b.tip_pos[1]).norm() < 1e-12);
+    assert!((a.tip_acc[0] - b.tip_acc[0]).norm() < 1e-12);
+    // without the derivatives the acceleration is held: the extension is only quadratic
+    let mut held = motion.inputs(0.2);
+    held.clear_derivatives();
+    let c = TaylorSource::new(0.2, &held, motion.mass).at(0.7);
+    assert!((c.tip_acc[0] - b.tip_acc[0]).norm() > 0.25);
     assert!((a.mass_acc_x - b.mass_acc_x).abs() < 1e-9);
     p.solver.tolerance = 1e-8;
     let mut split = ErgometerSimulation::new(p, 0.0, &motion.inputs(0.0)).unwrap();
@@ -626,4 +637,25 @@ fn split_states_restore_in_another_instance_and_reset_works() {
         a.init();
         assert_eq!(drive(&a, 0, 30), first, "{kind:?} after fmi2Reset");
     }
+}
+
+#[test]
+fn the_ergometer_takes_input_derivatives_of_its_coupling_inputs() {
+    let fmu = fmu_of(ERGO);
+    fmu.init();
+    let a = vr_of(ERGO, "tip.right.relative.acceleration.x");
+    let set = |order: i32, x: f64| unsafe { fmi2SetRealInputDerivatives(fmu.c, &a, 1, &order, &x) };
+    assert_eq!(set(1, 12.0), fmi2OK);
+    assert_eq!(set(2, -3.0), fmi2OK);
+    assert_eq!(set(3, 1.0), fmi2Error);
+    assert!(fmu.log.contains("orders 1 and 2"), "{}", fmu.log.text());
+    assert_eq!(set(1, f64::NAN), fmi2Error);
+    assert_eq!(fmu.step(0.0, 1e-3), fmi2OK, "{}", fmu.log.text());
+    // an output is not an input
+    let out = vr_of(ERGO, "trolley.position");
+    let one = 1;
+    assert_eq!(
+        unsafe { fmi2SetRealInputDerivatives(fmu.c, &out, 1, &one, &1.0) },
+        fmi2Error
+    );
 }
