@@ -1,6 +1,14 @@
-//! The single variable table of the FMU: names, value references, types, causality,
+//! The variable tables of the FMUs: names, value references, types, causality,
 //! variability, initial, start values, units, descriptions and the accessors into
-//! [`Params`], [`TaskInputs`] and [`Outputs`].
+//! [`Params`], [`TaskInputs`], [`CouplingInputs`] and [`Outputs`].
+//!
+//! One builder makes the tables of the three models of the library ([`ModelKind`]): the
+//! monolith KayakErgometer ([`table`]) and the two sides of the split system,
+//! KayakPaddler and AirBrakeErgometer ([`table_of`]). A split table copies the monolith's
+//! entries of its side ([`on_ergometer_side`]: same names, value references, units and
+//! accessors) and adds the coupling signals (inputs from 100, the ergometer's parameters
+//! from 1800, the paddler's outputs from 5900). Each model has its own description, GUID and
+//! documentation page; the functions without `_of` are the monolith's.
 //!
 //! Everything public about the FMU's variables comes from [`table`]:
 //! - the get/set dispatch of the FMI layer ([`crate::fmi2`]) looks value references up here

@@ -1,6 +1,11 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation state machine, the logger, parameters and
-//! inputs, and the [`Simulation`] it drives. Everything here is safe Rust on plain slices;
-//! the pointer handling lives in [`super`].
+//! inputs, and the [`Engine`] it drives (the monolith's or the paddler side's
+//! [`crate::Simulation`], or the ergometer side). Everything here is safe Rust on plain
+//! slices; the pointer handling lives in [`super`].
+//!
+//! The paddler side's inverse-dynamics outputs depend directly on its coupling inputs: the
+//! coupling inputs set at a communication point are passed to the simulation before outputs
+//! are read (and before the step), so that the outputs use them.
 //!
 //! Decisions (see also the module documentation of [`super`]):
 //! - A *usage* error (illegal call for the state, unknown value reference, wrong type,

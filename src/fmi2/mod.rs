@@ -26,6 +26,12 @@
 //!   switches every category; otherwise the named ones. All categories are on after
 //!   fmi2Instantiate (so `loggingOn` alone decides) and again after fmi2Reset. The message
 //!   is always passed as the argument of a `"%s"` format.
+//! - One library, three models: fmi2Instantiate picks KayakErgometer, KayakPaddler or
+//!   AirBrakeErgometer by the GUID it is given (each model's own, see
+//!   [`crate::variables::guid_of`]) and refuses any other GUID with a log line listing the
+//!   three; the instance then uses that model's variable table and engine
+//!   ([`crate::coupling::Engine`]). The library is copied into each FMU under the model's
+//!   identifier.
 //! - The instance is built at fmi2Instantiate from the default parameter set read from
 //!   `resources/parameters.json` (serde JSON of [`crate::Params`]); a NULL or unparsable
 //!   resource location, or a missing or invalid file, falls back to `Params::default()` with
