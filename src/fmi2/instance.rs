@@ -1422,7 +1422,8 @@ impl Instance {
         self.params = s.params;
         self.inputs = s.inputs;
         self.signals = s.signals;
-        self.signals_pending = false;
+        // coupling inputs set before the state was taken may not have reached its simulation
+        self.signals_pending = sim.is_some();
         self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.tolerance = s.tolerance;
