@@ -133,6 +133,30 @@ pub struct Outputs {
     /// [N·m].
     #[serde(default)]
     pub junction_moment: [f64; 3],
+    /// The coupling signals of the split FMUs (KayakPaddler's outputs), filled by the
+    /// monolith too.
+    #[serde(default)]
+    pub coupling: CouplingOutputs,
+}
+
+/// The paddler's side of the coupling interface at one instant: tip kinematics relative to
+/// the trolley frame T and the paddler-and-paddle terms of the trolley equation. None of
+/// them depends on the trolley's motion or the rope forces (the motion is prescribed).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct CouplingOutputs {
+    /// Paddle-tip positions relative to T [m], `[right, left]`, each (x, y, z) in T's axes
+    /// (parallel to W's).
+    pub tip_position: [[f64; 3]; 2],
+    /// Paddle-tip velocities relative to T [m/s].
+    pub tip_velocity: [[f64; 3]; 2],
+    /// Paddle-tip accelerations relative to T [m/s²].
+    pub tip_acceleration: [[f64; 3]; 2],
+    /// Σ_b m_b a_b,x of the paddler and paddle relative to T [N] (the root row of the tree's
+    /// inverse dynamics: the x-force the trolley must give to move them as prescribed, less
+    /// what its own acceleration needs).
+    pub momentum_rate_x: f64,
+    /// Mass of the paddler and paddle [kg].
+    pub total_mass: f64,
 }
 
 impl Default for Outputs {
@@ -177,6 +201,7 @@ impl Default for Outputs {
             rope_damping_power: 0.0,
             junction_force: [0.0; 3],
             junction_moment: [0.0; 3],
+            coupling: CouplingOutputs::default(),
         }
     }
 }
