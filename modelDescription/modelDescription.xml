@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{2908f70e-e0dd-fe61-507f-d59f30339f2b}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{d68ee44b-fb72-9378-609a-bdc7b17395ec}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -239,8 +239,8 @@
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="task.source" valueReference="1200" description="Task source: 0 Fourier series of eq. 2 (task.*.c1..c5), 1 External (the seven task inputs)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="task.source" valueReference="1200" description="Task source: 0 Fourier series of eq. 2 (task.*.c1..c5, up to c21 with task.harmonics), 1 External (the seven task inputs), 2 Table (a periodic C2 cubic spline of the cycle phase read from task.file)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- Index 43 -->
     <ScalarVariable name="task.strokeRate" valueReference="1201" description="Stroke rate in strokes per minute; one cycle (right + left stroke) lasts 120 / rate seconds" causality="parameter" variability="tunable" initial="exact">
@@ -387,1350 +387,1692 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 79 -->
+    <ScalarVariable name="task.harmonics" valueReference="1237" description="Number N of harmonics of the Fourier task series (task.source = 0): x = c1 + sum over k = 1..N of c(2k) cos(k beta) + c(2k+1) sin(k beta); 2 is eq. 2 (c1..c5), up to 10 (c1..c21); coefficients above c(2N+1) are ignored" causality="parameter" variability="tunable" initial="exact">
+      <Integer min="0" max="10" start="2"/>
+    </ScalarVariable>
+    <!-- Index 80 -->
+    <ScalarVariable name="task.file" valueReference="1238" description="Task table of task.source = 2 (Table): a path, resolved against the FMU&apos;s resources directory when relative (the FMU ships sample-tasks.csv there). Text file: &apos;#&apos; comment lines, a header &apos;phase&apos; + the seven task input names, rows of the phase u in [0, 1] (fraction of a cycle, strictly increasing from 0 to 1, the last row repeating the first) and the seven values (m, rad); the FMU uses the periodic cubic spline through the rows (C2), at u = frac(beta / 2 pi) with the cycle phase of task.strokeRate. Read and checked at initialisation; errors name the file and the line" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- Index 81 -->
     <ScalarVariable name="ik.damping" valueReference="1300" description="Damping lambda of the upper-limb damped pseudo-inverse" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.001"/>
     </ScalarVariable>
-    <!-- Index 80 -->
+    <!-- Index 82 -->
     <ScalarVariable name="ik.tolerance" valueReference="1301" description="Inverse-kinematics convergence tolerance on the task residual and projected gradient" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1e-12"/>
     </ScalarVariable>
-    <!-- Index 81 -->
+    <!-- Index 83 -->
     <ScalarVariable name="ik.maxIterations" valueReference="1302" description="Maximum iterations per inverse-kinematics solve" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" start="60"/>
     </ScalarVariable>
-    <!-- Index 82 -->
+    <!-- Index 84 -->
     <ScalarVariable name="ik.jumpThreshold" valueReference="1303" description="A converged joint step beyond this, relative to the warm-start prediction, counts as a branch jump" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.15"/>
     </ScalarVariable>
-    <!-- Index 83 -->
+    <!-- Index 85 -->
     <ScalarVariable name="joint.pelvisRotation.min" valueReference="1304" description="Lower limit of the pelvisRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
     </ScalarVariable>
-    <!-- Index 84 -->
+    <!-- Index 86 -->
     <ScalarVariable name="joint.pelvisRotation.max" valueReference="1305" description="Upper limit of the pelvisRotation joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6108652381980153"/>
     </ScalarVariable>
-    <!-- Index 85 -->
+    <!-- Index 87 -->
     <ScalarVariable name="joint.hipFlexionRight.min" valueReference="1306" description="Lower limit of the hipFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6981317007977318"/>
     </ScalarVariable>
-    <!-- Index 86 -->
+    <!-- Index 88 -->
     <ScalarVariable name="joint.hipFlexionRight.max" valueReference="1307" description="Upper limit of the hipFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
     </ScalarVariable>
-    <!-- Index 87 -->
+    <!-- Index 89 -->
     <ScalarVariable name="joint.hipAbductionRight.min" valueReference="1308" description="Lower limit of the hipAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <!-- Index 88 -->
+    <!-- Index 90 -->
     <ScalarVariable name="joint.hipAbductionRight.max" valueReference="1309" description="Upper limit of the hipAbductionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- Index 89 -->
+    <!-- Index 91 -->
     <ScalarVariable name="joint.kneeFlexionRight.min" valueReference="1310" description="Lower limit of the kneeFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 90 -->
+    <!-- Index 92 -->
     <ScalarVariable name="joint.kneeFlexionRight.max" valueReference="1311" description="Upper limit of the kneeFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 91 -->
+    <!-- Index 93 -->
     <ScalarVariable name="joint.hipFlexionLeft.min" valueReference="1312" description="Lower limit of the hipFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6981317007977318"/>
     </ScalarVariable>
-    <!-- Index 92 -->
+    <!-- Index 94 -->
     <ScalarVariable name="joint.hipFlexionLeft.max" valueReference="1313" description="Upper limit of the hipFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
     </ScalarVariable>
-    <!-- Index 93 -->
+    <!-- Index 95 -->
     <ScalarVariable name="joint.hipAbductionLeft.min" valueReference="1314" description="Lower limit of the hipAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
     </ScalarVariable>
-    <!-- Index 94 -->
+    <!-- Index 96 -->
     <ScalarVariable name="joint.hipAbductionLeft.max" valueReference="1315" description="Upper limit of the hipAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- Index 95 -->
+    <!-- Index 97 -->
     <ScalarVariable name="joint.kneeFlexionLeft.min" valueReference="1316" description="Lower limit of the kneeFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 96 -->
+    <!-- Index 98 -->
     <ScalarVariable name="joint.kneeFlexionLeft.max" valueReference="1317" description="Upper limit of the kneeFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 97 -->
+    <!-- Index 99 -->
     <ScalarVariable name="joint.thoraxFlexion.min" valueReference="1318" description="Lower limit of the thoraxFlexion joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
-    <!-- Index 98 -->
+    <!-- Index 100 -->
     <ScalarVariable name="joint.thoraxFlexion.max" valueReference="1319" description="Upper limit of the thoraxFlexion joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
     </ScalarVariable>
-    <!-- Index 99 -->
+    <!-- Index 101 -->
     <ScalarVariable name="joint.thoraxLateralBending.min" valueReference="1320" description="Lower limit of the thoraxLateralBending joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
     </ScalarVariable>
-    <!-- Index 100 -->
+    <!-- Index 102 -->
     <ScalarVariable name="joint.thoraxLateralBending.max" valueReference="1321" description="Upper limit of the thoraxLateralBending joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6108652381980153"/>
     </ScalarVariable>
-    <!-- Index 101 -->
+    <!-- Index 103 -->
     <ScalarVariable name="joint.thoraxRotation.min" valueReference="1322" description="Lower limit of the thoraxRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
     </ScalarVariable>
-    <!-- Index 102 -->
+    <!-- Index 104 -->
     <ScalarVariable name="joint.thoraxRotation.max" valueReference="1323" description="Upper limit of the thoraxRotation joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.8726646259971648"/>
     </ScalarVariable>
-    <!-- Index 103 -->
+    <!-- Index 105 -->
     <ScalarVariable name="joint.shoulderFlexionRight.min" valueReference="1324" description="Lower limit of the shoulderFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
     </ScalarVariable>
-    <!-- Index 104 -->
+    <!-- Index 106 -->
     <ScalarVariable name="joint.shoulderFlexionRight.max" valueReference="1325" description="Upper limit of the shoulderFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
-    <!-- Index 105 -->
+    <!-- Index 107 -->
     <ScalarVariable name="joint.shoulderAbductionRight.min" valueReference="1326" description="Lower limit of the shoulderAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
-    <!-- Index 106 -->
+    <!-- Index 108 -->
     <ScalarVariable name="joint.shoulderAbductionRight.max" valueReference="1327" description="Upper limit of the shoulderAbductionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 107 -->
+    <!-- Index 109 -->
     <ScalarVariable name="joint.shoulderRotationRight.min" valueReference="1328" description="Lower limit of the shoulderRotationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 108 -->
+    <!-- Index 110 -->
     <ScalarVariable name="joint.shoulderRotationRight.max" valueReference="1329" description="Upper limit of the shoulderRotationRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 109 -->
+    <!-- Index 111 -->
     <ScalarVariable name="joint.elbowFlexionRight.min" valueReference="1330" description="Lower limit of the elbowFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 110 -->
+    <!-- Index 112 -->
     <ScalarVariable name="joint.elbowFlexionRight.max" valueReference="1331" description="Upper limit of the elbowFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 111 -->
+    <!-- Index 113 -->
     <ScalarVariable name="joint.forearmPronationRight.min" valueReference="1332" description="Lower limit of the forearmPronationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 112 -->
+    <!-- Index 114 -->
     <ScalarVariable name="joint.forearmPronationRight.max" valueReference="1333" description="Upper limit of the forearmPronationRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 113 -->
+    <!-- Index 115 -->
     <ScalarVariable name="joint.wristFlexionRight.min" valueReference="1334" description="Lower limit of the wristFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
     </ScalarVariable>
-    <!-- Index 114 -->
+    <!-- Index 116 -->
     <ScalarVariable name="joint.wristFlexionRight.max" valueReference="1335" description="Upper limit of the wristFlexionRight joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.3962634015954636"/>
     </ScalarVariable>
-    <!-- Index 115 -->
+    <!-- Index 117 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.min" valueReference="1336" description="Lower limit of the shoulderFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
     </ScalarVariable>
-    <!-- Index 116 -->
+    <!-- Index 118 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.max" valueReference="1337" description="Upper limit of the shoulderFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
-    <!-- Index 117 -->
+    <!-- Index 119 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.min" valueReference="1338" description="Lower limit of the shoulderAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
-    <!-- Index 118 -->
+    <!-- Index 120 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.max" valueReference="1339" description="Upper limit of the shoulderAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 119 -->
+    <!-- Index 121 -->
     <ScalarVariable name="joint.shoulderRotationLeft.min" valueReference="1340" description="Lower limit of the shoulderRotationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 120 -->
+    <!-- Index 122 -->
     <ScalarVariable name="joint.shoulderRotationLeft.max" valueReference="1341" description="Upper limit of the shoulderRotationLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 121 -->
+    <!-- Index 123 -->
     <ScalarVariable name="joint.elbowFlexionLeft.min" valueReference="1342" description="Lower limit of the elbowFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 122 -->
+    <!-- Index 124 -->
     <ScalarVariable name="joint.elbowFlexionLeft.max" valueReference="1343" description="Upper limit of the elbowFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
-    <!-- Index 123 -->
+    <!-- Index 125 -->
     <ScalarVariable name="joint.forearmPronationLeft.min" valueReference="1344" description="Lower limit of the forearmPronationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 124 -->
+    <!-- Index 126 -->
     <ScalarVariable name="joint.forearmPronationLeft.max" valueReference="1345" description="Upper limit of the forearmPronationLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- Index 125 -->
+    <!-- Index 127 -->
     <ScalarVariable name="joint.wristFlexionLeft.min" valueReference="1346" description="Lower limit of the wristFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
     </ScalarVariable>
-    <!-- Index 126 -->
+    <!-- Index 128 -->
     <ScalarVariable name="joint.wristFlexionLeft.max" valueReference="1347" description="Upper limit of the wristFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.3962634015954636"/>
     </ScalarVariable>
-    <!-- Index 127 -->
+    <!-- Index 129 -->
     <ScalarVariable name="ik.weight.thoraxFlexion" valueReference="1348" description="Weight w of the thoraxFlexion term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 128 -->
+    <!-- Index 130 -->
     <ScalarVariable name="ik.weight.thoraxLateralBending" valueReference="1349" description="Weight w of the thoraxLateralBending term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="6.0"/>
     </ScalarVariable>
-    <!-- Index 129 -->
+    <!-- Index 131 -->
     <ScalarVariable name="ik.weight.shoulderFlexionRight" valueReference="1350" description="Weight w of the shoulderFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 130 -->
+    <!-- Index 132 -->
     <ScalarVariable name="ik.weight.shoulderAbductionRight" valueReference="1351" description="Weight w of the shoulderAbductionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 131 -->
+    <!-- Index 133 -->
     <ScalarVariable name="ik.weight.shoulderRotationRight" valueReference="1352" description="Weight w of the shoulderRotationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.0"/>
     </ScalarVariable>
-    <!-- Index 132 -->
+    <!-- Index 134 -->
     <ScalarVariable name="ik.weight.elbowFlexionRight" valueReference="1353" description="Weight w of the elbowFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 133 -->
+    <!-- Index 135 -->
     <ScalarVariable name="ik.weight.forearmPronationRight" valueReference="1354" description="Weight w of the forearmPronationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 134 -->
+    <!-- Index 136 -->
     <ScalarVariable name="ik.weight.wristFlexionRight" valueReference="1355" description="Weight w of the wristFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 135 -->
+    <!-- Index 137 -->
     <ScalarVariable name="ik.weight.shoulderFlexionLeft" valueReference="1356" description="Weight w of the shoulderFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 136 -->
+    <!-- Index 138 -->
     <ScalarVariable name="ik.weight.shoulderAbductionLeft" valueReference="1357" description="Weight w of the shoulderAbductionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 137 -->
+    <!-- Index 139 -->
     <ScalarVariable name="ik.weight.shoulderRotationLeft" valueReference="1358" description="Weight w of the shoulderRotationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="3.0"/>
     </ScalarVariable>
-    <!-- Index 138 -->
+    <!-- Index 140 -->
     <ScalarVariable name="ik.weight.elbowFlexionLeft" valueReference="1359" description="Weight w of the elbowFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 139 -->
+    <!-- Index 141 -->
     <ScalarVariable name="ik.weight.forearmPronationLeft" valueReference="1360" description="Weight w of the forearmPronationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 140 -->
+    <!-- Index 142 -->
     <ScalarVariable name="ik.weight.wristFlexionLeft" valueReference="1361" description="Weight w of the wristFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 141 -->
+    <!-- Index 143 -->
     <ScalarVariable name="ik.term.rangeBarrier" valueReference="1362" description="Weight kappa of the range barrier term kappa sum ((q - mid-range) / half-range)^8 of the criterion H, over the 14 free upper-body joints (0: off, the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.2"/>
     </ScalarVariable>
-    <!-- Index 142 -->
+    <!-- Index 144 -->
     <ScalarVariable name="bungee.a1" valueReference="1400" description="Bungee force eq. 4, linear coefficient a1 (force on the trolley for q26 &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="-300.0"/>
     </ScalarVariable>
-    <!-- Index 143 -->
+    <!-- Index 145 -->
     <ScalarVariable name="bungee.a2" valueReference="1401" description="Bungee force eq. 4, quadratic coefficient a2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m2" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 144 -->
+    <!-- Index 146 -->
     <ScalarVariable name="bungee.a3" valueReference="1402" description="Bungee force eq. 4, cubic coefficient a3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m3" start="-50.0"/>
     </ScalarVariable>
-    <!-- Index 145 -->
+    <!-- Index 147 -->
     <ScalarVariable name="friction.coulomb" valueReference="1403" description="Coulomb rail friction F_c (0: the paper&apos;s frictionless model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 146 -->
+    <!-- Index 148 -->
     <ScalarVariable name="friction.viscous" valueReference="1404" description="Viscous rail friction c" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 147 -->
+    <!-- Index 149 -->
     <ScalarVariable name="friction.speed" valueReference="1405" description="Coulomb friction regularisation speed v_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.01"/>
     </ScalarVariable>
-    <!-- Index 148 -->
+    <!-- Index 150 -->
     <ScalarVariable name="cord.k1" valueReference="1406" description="Return-cord torque eq. 8, first Gaussian amplitude k1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0.6"/>
     </ScalarVariable>
-    <!-- Index 149 -->
+    <!-- Index 151 -->
     <ScalarVariable name="cord.n1" valueReference="1407" description="Return-cord torque, first Gaussian centre n1 [turns]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rev" start="6.0"/>
     </ScalarVariable>
-    <!-- Index 150 -->
+    <!-- Index 152 -->
     <ScalarVariable name="cord.w1" valueReference="1408" description="Return-cord torque, first Gaussian width w1 [turns]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rev" start="4.0"/>
     </ScalarVariable>
-    <!-- Index 151 -->
+    <!-- Index 153 -->
     <ScalarVariable name="cord.k2" valueReference="1409" description="Return-cord torque, second Gaussian amplitude k2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" start="0.4"/>
     </ScalarVariable>
-    <!-- Index 152 -->
+    <!-- Index 154 -->
     <ScalarVariable name="cord.n2" valueReference="1410" description="Return-cord torque, second Gaussian centre n2 [turns]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rev" start="12.0"/>
     </ScalarVariable>
-    <!-- Index 153 -->
+    <!-- Index 155 -->
     <ScalarVariable name="cord.w2" valueReference="1411" description="Return-cord torque, second Gaussian width w2 [turns]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rev" start="6.0"/>
     </ScalarVariable>
-    <!-- Index 154 -->
+    <!-- Index 156 -->
     <ScalarVariable name="cord.initialTurns" valueReference="1412" description="Cord turns on each pulley at the start [turns]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rev" start="2.0"/>
     </ScalarVariable>
-    <!-- Index 155 -->
+    <!-- Index 157 -->
     <ScalarVariable name="brake.p0" valueReference="1413" description="Air-brake torque eq. 9, constant term p0 (negative: resisting)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" start="-0.05"/>
     </ScalarVariable>
-    <!-- Index 156 -->
+    <!-- Index 158 -->
     <ScalarVariable name="brake.p1" valueReference="1414" description="Air-brake torque eq. 9, linear term p1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s" start="-0.001"/>
     </ScalarVariable>
-    <!-- Index 157 -->
+    <!-- Index 159 -->
     <ScalarVariable name="brake.p2" valueReference="1415" description="Air-brake torque eq. 9, quadratic term p2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s2" start="-0.002"/>
     </ScalarVariable>
-    <!-- Index 158 -->
+    <!-- Index 160 -->
     <ScalarVariable name="brake.shaft.inertia" valueReference="1416" description="Flywheel + fan inertia about the shaft I29" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.015"/>
     </ScalarVariable>
-    <!-- Index 159 -->
+    <!-- Index 161 -->
     <ScalarVariable name="brake.pulley.inertia" valueReference="1417" description="Inertia of each rope pulley I30 = I31" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0.0002"/>
     </ScalarVariable>
-    <!-- Index 160 -->
+    <!-- Index 162 -->
     <ScalarVariable name="brake.pulleyRadius" valueReference="1418" description="Radius of each rope pulley R30 = R31" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.035"/>
     </ScalarVariable>
-    <!-- Index 161 -->
+    <!-- Index 163 -->
     <ScalarVariable name="initial.trolley.position" valueReference="1500" description="Trolley position q26 at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.35"/>
     </ScalarVariable>
-    <!-- Index 162 -->
+    <!-- Index 164 -->
     <ScalarVariable name="initial.trolley.velocity" valueReference="1501" description="Trolley velocity at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 163 -->
+    <!-- Index 165 -->
     <ScalarVariable name="initial.shaft.angle" valueReference="1502" description="Shaft angle q29 at the start time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 164 -->
+    <!-- Index 166 -->
     <ScalarVariable name="initial.shaft.speed" valueReference="1503" description="Requested shaft speed at the start (raised to the fastest paying-out pulley)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 165 -->
+    <!-- Index 167 -->
     <ScalarVariable name="solver.tolerance" valueReference="1600" description="Local error tolerance of the embedded Runge-Kutta method (set by fmi2SetupExperiment when toleranceDefined)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1e-6"/>
     </ScalarVariable>
-    <!-- Index 166 -->
+    <!-- Index 168 -->
     <ScalarVariable name="solver.eventTolerance" valueReference="1601" description="Time tolerance of the mode-switch event location" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1e-12"/>
     </ScalarVariable>
-    <!-- Index 167 -->
+    <!-- Index 169 -->
     <ScalarVariable name="solver.maxStep" valueReference="1602" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.01"/>
     </ScalarVariable>
-    <!-- Index 168 -->
+    <!-- Index 170 -->
     <ScalarVariable name="solver.kinematicsStep" valueReference="1603" description="Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <!-- Index 169 -->
+    <!-- Index 171 -->
     <ScalarVariable name="solver.motionCache" valueReference="1604" description="Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- Index 170 -->
+    <!-- Index 172 -->
     <ScalarVariable name="contact.seat.weight.x" valueReference="1700" description="Weight of the seat force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 171 -->
+    <!-- Index 173 -->
     <ScalarVariable name="contact.seat.weight.y" valueReference="1701" description="Weight of the seat force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 172 -->
+    <!-- Index 174 -->
     <ScalarVariable name="contact.seat.weight.z" valueReference="1702" description="Weight of the seat force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 173 -->
+    <!-- Index 175 -->
     <ScalarVariable name="contact.foot.weight.x" valueReference="1703" description="Weight of each foot force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 174 -->
+    <!-- Index 176 -->
     <ScalarVariable name="contact.foot.weight.y" valueReference="1704" description="Weight of each foot force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 175 -->
+    <!-- Index 177 -->
     <ScalarVariable name="contact.foot.weight.z" valueReference="1705" description="Weight of each foot force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 176 -->
+    <!-- Index 178 -->
     <ScalarVariable name="contact.model" valueReference="1706" description="Contact-force distribution: 0 the paper&apos;s weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- Index 177 -->
+    <!-- Index 179 -->
     <ScalarVariable name="contact.seat.weight.momentX" valueReference="1707" description="Weight of the seat&apos;s roll (x) moment in the constrained distribution (contact.model = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 178 -->
+    <!-- Index 180 -->
     <ScalarVariable name="contact.seat.friction" valueReference="1708" description="Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| &lt;= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <!-- Index 179 -->
+    <!-- Index 181 -->
     <ScalarVariable name="contact.seat.yawRadius" valueReference="1709" description="Effective radius r_seat of the seat&apos;s yaw friction torque (constrained model; 0: no yaw moment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 180 -->
+    <!-- Index 182 -->
     <ScalarVariable name="contact.seat.yawSpeed" valueReference="1710" description="Regularisation speed of the seat&apos;s yaw friction torque (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
     </ScalarVariable>
-    <!-- Index 181 -->
+    <!-- Index 183 -->
     <ScalarVariable name="contact.seat.rollArm" valueReference="1711" description="Lateral reach d of the seat&apos;s centre of pressure: |M_x| &lt;= d F_z (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 182 -->
+    <!-- Index 184 -->
     <ScalarVariable name="contact.foot.friction" valueReference="1712" description="Footrest friction coefficient mu_foot (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <!-- Index 183 -->
+    <!-- Index 185 -->
     <ScalarVariable name="contact.foot.strapForce" valueReference="1713" description="Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="300.0"/>
     </ScalarVariable>
-    <!-- Index 184 -->
+    <!-- Index 186 -->
     <ScalarVariable name="contact.footrest.angle" valueReference="1714" description="Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
-    <!-- Index 185 -->
+    <!-- Index 187 -->
+    <ScalarVariable name="task.paddle.x.c6" valueReference="4000" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 188 -->
+    <ScalarVariable name="task.paddle.x.c7" valueReference="4001" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 189 -->
+    <ScalarVariable name="task.paddle.x.c8" valueReference="4002" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 190 -->
+    <ScalarVariable name="task.paddle.x.c9" valueReference="4003" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 191 -->
+    <ScalarVariable name="task.paddle.x.c10" valueReference="4004" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 192 -->
+    <ScalarVariable name="task.paddle.x.c11" valueReference="4005" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 193 -->
+    <ScalarVariable name="task.paddle.x.c12" valueReference="4006" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 194 -->
+    <ScalarVariable name="task.paddle.x.c13" valueReference="4007" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 195 -->
+    <ScalarVariable name="task.paddle.x.c14" valueReference="4008" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 196 -->
+    <ScalarVariable name="task.paddle.x.c15" valueReference="4009" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 197 -->
+    <ScalarVariable name="task.paddle.x.c16" valueReference="4010" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 198 -->
+    <ScalarVariable name="task.paddle.x.c17" valueReference="4011" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 199 -->
+    <ScalarVariable name="task.paddle.x.c18" valueReference="4012" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 200 -->
+    <ScalarVariable name="task.paddle.x.c19" valueReference="4013" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 201 -->
+    <ScalarVariable name="task.paddle.x.c20" valueReference="4014" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 202 -->
+    <ScalarVariable name="task.paddle.x.c21" valueReference="4015" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 203 -->
+    <ScalarVariable name="task.paddle.y.c6" valueReference="4016" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 204 -->
+    <ScalarVariable name="task.paddle.y.c7" valueReference="4017" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 205 -->
+    <ScalarVariable name="task.paddle.y.c8" valueReference="4018" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 206 -->
+    <ScalarVariable name="task.paddle.y.c9" valueReference="4019" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 207 -->
+    <ScalarVariable name="task.paddle.y.c10" valueReference="4020" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 208 -->
+    <ScalarVariable name="task.paddle.y.c11" valueReference="4021" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 209 -->
+    <ScalarVariable name="task.paddle.y.c12" valueReference="4022" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 210 -->
+    <ScalarVariable name="task.paddle.y.c13" valueReference="4023" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 211 -->
+    <ScalarVariable name="task.paddle.y.c14" valueReference="4024" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 212 -->
+    <ScalarVariable name="task.paddle.y.c15" valueReference="4025" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 213 -->
+    <ScalarVariable name="task.paddle.y.c16" valueReference="4026" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 214 -->
+    <ScalarVariable name="task.paddle.y.c17" valueReference="4027" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 215 -->
+    <ScalarVariable name="task.paddle.y.c18" valueReference="4028" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 216 -->
+    <ScalarVariable name="task.paddle.y.c19" valueReference="4029" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 217 -->
+    <ScalarVariable name="task.paddle.y.c20" valueReference="4030" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 218 -->
+    <ScalarVariable name="task.paddle.y.c21" valueReference="4031" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 219 -->
+    <ScalarVariable name="task.paddle.z.c6" valueReference="4032" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 220 -->
+    <ScalarVariable name="task.paddle.z.c7" valueReference="4033" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 221 -->
+    <ScalarVariable name="task.paddle.z.c8" valueReference="4034" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 222 -->
+    <ScalarVariable name="task.paddle.z.c9" valueReference="4035" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 223 -->
+    <ScalarVariable name="task.paddle.z.c10" valueReference="4036" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 224 -->
+    <ScalarVariable name="task.paddle.z.c11" valueReference="4037" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 225 -->
+    <ScalarVariable name="task.paddle.z.c12" valueReference="4038" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 226 -->
+    <ScalarVariable name="task.paddle.z.c13" valueReference="4039" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 227 -->
+    <ScalarVariable name="task.paddle.z.c14" valueReference="4040" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 228 -->
+    <ScalarVariable name="task.paddle.z.c15" valueReference="4041" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 229 -->
+    <ScalarVariable name="task.paddle.z.c16" valueReference="4042" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 230 -->
+    <ScalarVariable name="task.paddle.z.c17" valueReference="4043" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 231 -->
+    <ScalarVariable name="task.paddle.z.c18" valueReference="4044" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 232 -->
+    <ScalarVariable name="task.paddle.z.c19" valueReference="4045" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 233 -->
+    <ScalarVariable name="task.paddle.z.c20" valueReference="4046" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 234 -->
+    <ScalarVariable name="task.paddle.z.c21" valueReference="4047" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 235 -->
+    <ScalarVariable name="task.paddle.azimuth.c6" valueReference="4048" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 236 -->
+    <ScalarVariable name="task.paddle.azimuth.c7" valueReference="4049" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 237 -->
+    <ScalarVariable name="task.paddle.azimuth.c8" valueReference="4050" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 238 -->
+    <ScalarVariable name="task.paddle.azimuth.c9" valueReference="4051" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 239 -->
+    <ScalarVariable name="task.paddle.azimuth.c10" valueReference="4052" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 240 -->
+    <ScalarVariable name="task.paddle.azimuth.c11" valueReference="4053" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 241 -->
+    <ScalarVariable name="task.paddle.azimuth.c12" valueReference="4054" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 242 -->
+    <ScalarVariable name="task.paddle.azimuth.c13" valueReference="4055" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 243 -->
+    <ScalarVariable name="task.paddle.azimuth.c14" valueReference="4056" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 244 -->
+    <ScalarVariable name="task.paddle.azimuth.c15" valueReference="4057" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 245 -->
+    <ScalarVariable name="task.paddle.azimuth.c16" valueReference="4058" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 246 -->
+    <ScalarVariable name="task.paddle.azimuth.c17" valueReference="4059" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 247 -->
+    <ScalarVariable name="task.paddle.azimuth.c18" valueReference="4060" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 248 -->
+    <ScalarVariable name="task.paddle.azimuth.c19" valueReference="4061" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 249 -->
+    <ScalarVariable name="task.paddle.azimuth.c20" valueReference="4062" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 250 -->
+    <ScalarVariable name="task.paddle.azimuth.c21" valueReference="4063" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 251 -->
+    <ScalarVariable name="task.paddle.elevation.c6" valueReference="4064" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 252 -->
+    <ScalarVariable name="task.paddle.elevation.c7" valueReference="4065" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 253 -->
+    <ScalarVariable name="task.paddle.elevation.c8" valueReference="4066" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 254 -->
+    <ScalarVariable name="task.paddle.elevation.c9" valueReference="4067" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 255 -->
+    <ScalarVariable name="task.paddle.elevation.c10" valueReference="4068" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 256 -->
+    <ScalarVariable name="task.paddle.elevation.c11" valueReference="4069" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 257 -->
+    <ScalarVariable name="task.paddle.elevation.c12" valueReference="4070" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 258 -->
+    <ScalarVariable name="task.paddle.elevation.c13" valueReference="4071" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 259 -->
+    <ScalarVariable name="task.paddle.elevation.c14" valueReference="4072" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 260 -->
+    <ScalarVariable name="task.paddle.elevation.c15" valueReference="4073" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 261 -->
+    <ScalarVariable name="task.paddle.elevation.c16" valueReference="4074" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 262 -->
+    <ScalarVariable name="task.paddle.elevation.c17" valueReference="4075" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 263 -->
+    <ScalarVariable name="task.paddle.elevation.c18" valueReference="4076" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 264 -->
+    <ScalarVariable name="task.paddle.elevation.c19" valueReference="4077" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 265 -->
+    <ScalarVariable name="task.paddle.elevation.c20" valueReference="4078" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 266 -->
+    <ScalarVariable name="task.paddle.elevation.c21" valueReference="4079" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 267 -->
+    <ScalarVariable name="task.pelvis.rotation.c6" valueReference="4080" description="Fourier coefficient c6 (cos(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 268 -->
+    <ScalarVariable name="task.pelvis.rotation.c7" valueReference="4081" description="Fourier coefficient c7 (sin(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 269 -->
+    <ScalarVariable name="task.pelvis.rotation.c8" valueReference="4082" description="Fourier coefficient c8 (cos(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 270 -->
+    <ScalarVariable name="task.pelvis.rotation.c9" valueReference="4083" description="Fourier coefficient c9 (sin(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 271 -->
+    <ScalarVariable name="task.pelvis.rotation.c10" valueReference="4084" description="Fourier coefficient c10 (cos(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 272 -->
+    <ScalarVariable name="task.pelvis.rotation.c11" valueReference="4085" description="Fourier coefficient c11 (sin(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 273 -->
+    <ScalarVariable name="task.pelvis.rotation.c12" valueReference="4086" description="Fourier coefficient c12 (cos(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 274 -->
+    <ScalarVariable name="task.pelvis.rotation.c13" valueReference="4087" description="Fourier coefficient c13 (sin(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 275 -->
+    <ScalarVariable name="task.pelvis.rotation.c14" valueReference="4088" description="Fourier coefficient c14 (cos(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 276 -->
+    <ScalarVariable name="task.pelvis.rotation.c15" valueReference="4089" description="Fourier coefficient c15 (sin(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 277 -->
+    <ScalarVariable name="task.pelvis.rotation.c16" valueReference="4090" description="Fourier coefficient c16 (cos(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 278 -->
+    <ScalarVariable name="task.pelvis.rotation.c17" valueReference="4091" description="Fourier coefficient c17 (sin(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 279 -->
+    <ScalarVariable name="task.pelvis.rotation.c18" valueReference="4092" description="Fourier coefficient c18 (cos(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 280 -->
+    <ScalarVariable name="task.pelvis.rotation.c19" valueReference="4093" description="Fourier coefficient c19 (sin(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 281 -->
+    <ScalarVariable name="task.pelvis.rotation.c20" valueReference="4094" description="Fourier coefficient c20 (cos(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 282 -->
+    <ScalarVariable name="task.pelvis.rotation.c21" valueReference="4095" description="Fourier coefficient c21 (sin(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 283 -->
+    <ScalarVariable name="task.thorax.rotation.c6" valueReference="4096" description="Fourier coefficient c6 (cos(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 284 -->
+    <ScalarVariable name="task.thorax.rotation.c7" valueReference="4097" description="Fourier coefficient c7 (sin(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 285 -->
+    <ScalarVariable name="task.thorax.rotation.c8" valueReference="4098" description="Fourier coefficient c8 (cos(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 286 -->
+    <ScalarVariable name="task.thorax.rotation.c9" valueReference="4099" description="Fourier coefficient c9 (sin(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 287 -->
+    <ScalarVariable name="task.thorax.rotation.c10" valueReference="4100" description="Fourier coefficient c10 (cos(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 288 -->
+    <ScalarVariable name="task.thorax.rotation.c11" valueReference="4101" description="Fourier coefficient c11 (sin(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 289 -->
+    <ScalarVariable name="task.thorax.rotation.c12" valueReference="4102" description="Fourier coefficient c12 (cos(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 290 -->
+    <ScalarVariable name="task.thorax.rotation.c13" valueReference="4103" description="Fourier coefficient c13 (sin(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 291 -->
+    <ScalarVariable name="task.thorax.rotation.c14" valueReference="4104" description="Fourier coefficient c14 (cos(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 292 -->
+    <ScalarVariable name="task.thorax.rotation.c15" valueReference="4105" description="Fourier coefficient c15 (sin(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 293 -->
+    <ScalarVariable name="task.thorax.rotation.c16" valueReference="4106" description="Fourier coefficient c16 (cos(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 294 -->
+    <ScalarVariable name="task.thorax.rotation.c17" valueReference="4107" description="Fourier coefficient c17 (sin(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 295 -->
+    <ScalarVariable name="task.thorax.rotation.c18" valueReference="4108" description="Fourier coefficient c18 (cos(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 296 -->
+    <ScalarVariable name="task.thorax.rotation.c19" valueReference="4109" description="Fourier coefficient c19 (sin(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 297 -->
+    <ScalarVariable name="task.thorax.rotation.c20" valueReference="4110" description="Fourier coefficient c20 (cos(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 298 -->
+    <ScalarVariable name="task.thorax.rotation.c21" valueReference="4111" description="Fourier coefficient c21 (sin(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 299 -->
     <ScalarVariable name="trolley.position" valueReference="5000" description="Trolley position q26 (0: bungee unstretched)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 186 -->
+    <!-- Index 300 -->
     <ScalarVariable name="trolley.velocity" valueReference="5001" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 187 -->
+    <!-- Index 301 -->
     <ScalarVariable name="trolley.acceleration" valueReference="5002" description="Trolley acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 188 -->
+    <!-- Index 302 -->
     <ScalarVariable name="brake.shaft.angle" valueReference="5003" description="Air-brake shaft angle q29" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 189 -->
+    <!-- Index 303 -->
     <ScalarVariable name="brake.shaft.speed" valueReference="5004" description="Air-brake shaft speed omega" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 190 -->
+    <!-- Index 304 -->
     <ScalarVariable name="brake.pulleyRight.angle" valueReference="5005" description="Right rope pulley angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 191 -->
+    <!-- Index 305 -->
     <ScalarVariable name="brake.pulleyRight.speed" valueReference="5006" description="Right rope pulley speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 192 -->
+    <!-- Index 306 -->
     <ScalarVariable name="brake.pulleyLeft.angle" valueReference="5007" description="Left rope pulley angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 193 -->
+    <!-- Index 307 -->
     <ScalarVariable name="brake.pulleyLeft.speed" valueReference="5008" description="Left rope pulley speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 194 -->
+    <!-- Index 308 -->
     <ScalarVariable name="brake.mode" valueReference="5009" description="Freewheel mode: 0 free, 1 right pulley drives, 2 left pulley drives, 3 shaft stopped" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 195 -->
+    <!-- Index 309 -->
     <ScalarVariable name="brake.eventCount" valueReference="5010" description="Number of air-brake mode switches since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 196 -->
+    <!-- Index 310 -->
     <ScalarVariable name="force.bungee" valueReference="5100" description="Bungee force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 197 -->
+    <!-- Index 311 -->
     <ScalarVariable name="force.friction" valueReference="5101" description="Rail friction force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 198 -->
+    <!-- Index 312 -->
     <ScalarVariable name="force.ropeRight.tension" valueReference="5102" description="Right rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 199 -->
+    <!-- Index 313 -->
     <ScalarVariable name="force.ropeLeft.tension" valueReference="5103" description="Left rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 200 -->
+    <!-- Index 314 -->
     <ScalarVariable name="force.tipRight.x" valueReference="5104" description="Rope force on the right paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 201 -->
+    <!-- Index 315 -->
     <ScalarVariable name="force.tipRight.y" valueReference="5105" description="Rope force on the right paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 202 -->
+    <!-- Index 316 -->
     <ScalarVariable name="force.tipRight.z" valueReference="5106" description="Rope force on the right paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 203 -->
+    <!-- Index 317 -->
     <ScalarVariable name="force.tipLeft.x" valueReference="5107" description="Rope force on the left paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 204 -->
+    <!-- Index 318 -->
     <ScalarVariable name="force.tipLeft.y" valueReference="5108" description="Rope force on the left paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 205 -->
+    <!-- Index 319 -->
     <ScalarVariable name="force.tipLeft.z" valueReference="5109" description="Rope force on the left paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 206 -->
+    <!-- Index 320 -->
     <ScalarVariable name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 207 -->
+    <!-- Index 321 -->
     <ScalarVariable name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 208 -->
+    <!-- Index 322 -->
     <ScalarVariable name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 209 -->
+    <!-- Index 323 -->
     <ScalarVariable name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 210 -->
+    <!-- Index 324 -->
     <ScalarVariable name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 211 -->
+    <!-- Index 325 -->
     <ScalarVariable name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 212 -->
+    <!-- Index 326 -->
     <ScalarVariable name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 213 -->
+    <!-- Index 327 -->
     <ScalarVariable name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 214 -->
+    <!-- Index 328 -->
     <ScalarVariable name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 215 -->
+    <!-- Index 329 -->
     <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 216 -->
+    <!-- Index 330 -->
     <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 217 -->
+    <!-- Index 331 -->
     <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 218 -->
+    <!-- Index 332 -->
     <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 219 -->
+    <!-- Index 333 -->
     <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 220 -->
+    <!-- Index 334 -->
     <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 221 -->
+    <!-- Index 335 -->
     <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 222 -->
+    <!-- Index 336 -->
     <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 223 -->
+    <!-- Index 337 -->
     <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 224 -->
+    <!-- Index 338 -->
     <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 225 -->
+    <!-- Index 339 -->
     <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 226 -->
+    <!-- Index 340 -->
     <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 227 -->
+    <!-- Index 341 -->
     <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 228 -->
+    <!-- Index 342 -->
     <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 229 -->
+    <!-- Index 343 -->
     <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 230 -->
+    <!-- Index 344 -->
     <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 231 -->
+    <!-- Index 345 -->
     <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 232 -->
+    <!-- Index 346 -->
     <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 233 -->
+    <!-- Index 347 -->
     <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 234 -->
+    <!-- Index 348 -->
     <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 235 -->
+    <!-- Index 349 -->
     <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 236 -->
+    <!-- Index 350 -->
     <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 237 -->
+    <!-- Index 351 -->
     <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 238 -->
+    <!-- Index 352 -->
     <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 239 -->
+    <!-- Index 353 -->
     <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 240 -->
+    <!-- Index 354 -->
     <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 241 -->
+    <!-- Index 355 -->
     <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 242 -->
+    <!-- Index 356 -->
     <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 243 -->
+    <!-- Index 357 -->
     <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 244 -->
+    <!-- Index 358 -->
     <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 245 -->
+    <!-- Index 359 -->
     <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 246 -->
+    <!-- Index 360 -->
     <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 247 -->
+    <!-- Index 361 -->
     <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 248 -->
+    <!-- Index 362 -->
     <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 249 -->
+    <!-- Index 363 -->
     <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 250 -->
+    <!-- Index 364 -->
     <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 251 -->
+    <!-- Index 365 -->
     <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 252 -->
+    <!-- Index 366 -->
     <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 253 -->
+    <!-- Index 367 -->
     <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 254 -->
+    <!-- Index 368 -->
     <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 255 -->
+    <!-- Index 369 -->
     <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 256 -->
+    <!-- Index 370 -->
     <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 257 -->
+    <!-- Index 371 -->
     <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 258 -->
+    <!-- Index 372 -->
     <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 259 -->
+    <!-- Index 373 -->
     <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 260 -->
+    <!-- Index 374 -->
     <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 261 -->
+    <!-- Index 375 -->
     <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 262 -->
+    <!-- Index 376 -->
     <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 263 -->
+    <!-- Index 377 -->
     <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 264 -->
+    <!-- Index 378 -->
     <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 265 -->
+    <!-- Index 379 -->
     <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 266 -->
+    <!-- Index 380 -->
     <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 267 -->
+    <!-- Index 381 -->
     <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 268 -->
+    <!-- Index 382 -->
     <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 269 -->
+    <!-- Index 383 -->
     <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 270 -->
+    <!-- Index 384 -->
     <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 271 -->
+    <!-- Index 385 -->
     <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 272 -->
+    <!-- Index 386 -->
     <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 273 -->
+    <!-- Index 387 -->
     <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 274 -->
+    <!-- Index 388 -->
     <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 275 -->
+    <!-- Index 389 -->
     <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 276 -->
+    <!-- Index 390 -->
     <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 277 -->
+    <!-- Index 391 -->
     <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 278 -->
+    <!-- Index 392 -->
     <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 279 -->
+    <!-- Index 393 -->
     <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 280 -->
+    <!-- Index 394 -->
     <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 281 -->
+    <!-- Index 395 -->
     <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 282 -->
+    <!-- Index 396 -->
     <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 283 -->
+    <!-- Index 397 -->
     <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 284 -->
+    <!-- Index 398 -->
     <ScalarVariable name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 285 -->
+    <!-- Index 399 -->
     <ScalarVariable name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 286 -->
+    <!-- Index 400 -->
     <ScalarVariable name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 287 -->
+    <!-- Index 401 -->
     <ScalarVariable name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 288 -->
+    <!-- Index 402 -->
     <ScalarVariable name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 289 -->
+    <!-- Index 403 -->
     <ScalarVariable name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 290 -->
+    <!-- Index 404 -->
     <ScalarVariable name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 291 -->
+    <!-- Index 405 -->
     <ScalarVariable name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 292 -->
+    <!-- Index 406 -->
     <ScalarVariable name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 293 -->
+    <!-- Index 407 -->
     <ScalarVariable name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 294 -->
+    <!-- Index 408 -->
     <ScalarVariable name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 295 -->
+    <!-- Index 409 -->
     <ScalarVariable name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 296 -->
+    <!-- Index 410 -->
     <ScalarVariable name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 297 -->
+    <!-- Index 411 -->
     <ScalarVariable name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 298 -->
+    <!-- Index 412 -->
     <ScalarVariable name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 299 -->
+    <!-- Index 413 -->
     <ScalarVariable name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 300 -->
+    <!-- Index 414 -->
     <ScalarVariable name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 301 -->
+    <!-- Index 415 -->
     <ScalarVariable name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 302 -->
+    <!-- Index 416 -->
     <ScalarVariable name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 303 -->
+    <!-- Index 417 -->
     <ScalarVariable name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 304 -->
+    <!-- Index 418 -->
     <ScalarVariable name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 305 -->
+    <!-- Index 419 -->
     <ScalarVariable name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 306 -->
+    <!-- Index 420 -->
     <ScalarVariable name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 307 -->
+    <!-- Index 421 -->
     <ScalarVariable name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 308 -->
+    <!-- Index 422 -->
     <ScalarVariable name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 309 -->
+    <!-- Index 423 -->
     <ScalarVariable name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 310 -->
+    <!-- Index 424 -->
     <ScalarVariable name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 311 -->
+    <!-- Index 425 -->
     <ScalarVariable name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 312 -->
+    <!-- Index 426 -->
     <ScalarVariable name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 313 -->
+    <!-- Index 427 -->
     <ScalarVariable name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 314 -->
+    <!-- Index 428 -->
     <ScalarVariable name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 315 -->
+    <!-- Index 429 -->
     <ScalarVariable name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 316 -->
+    <!-- Index 430 -->
     <ScalarVariable name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 317 -->
+    <!-- Index 431 -->
     <ScalarVariable name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 318 -->
+    <!-- Index 432 -->
     <ScalarVariable name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 319 -->
+    <!-- Index 433 -->
     <ScalarVariable name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 320 -->
+    <!-- Index 434 -->
     <ScalarVariable name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 321 -->
+    <!-- Index 435 -->
     <ScalarVariable name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 322 -->
+    <!-- Index 436 -->
     <ScalarVariable name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 323 -->
+    <!-- Index 437 -->
     <ScalarVariable name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 324 -->
+    <!-- Index 438 -->
     <ScalarVariable name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 325 -->
+    <!-- Index 439 -->
     <ScalarVariable name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 326 -->
+    <!-- Index 440 -->
     <ScalarVariable name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 327 -->
+    <!-- Index 441 -->
     <ScalarVariable name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 328 -->
+    <!-- Index 442 -->
     <ScalarVariable name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 329 -->
+    <!-- Index 443 -->
     <ScalarVariable name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 330 -->
+    <!-- Index 444 -->
     <ScalarVariable name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 331 -->
+    <!-- Index 445 -->
     <ScalarVariable name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 332 -->
+    <!-- Index 446 -->
     <ScalarVariable name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 333 -->
+    <!-- Index 447 -->
     <ScalarVariable name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 334 -->
+    <!-- Index 448 -->
     <ScalarVariable name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 335 -->
+    <!-- Index 449 -->
     <ScalarVariable name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 336 -->
+    <!-- Index 450 -->
     <ScalarVariable name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 337 -->
+    <!-- Index 451 -->
     <ScalarVariable name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 338 -->
+    <!-- Index 452 -->
     <ScalarVariable name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 339 -->
+    <!-- Index 453 -->
     <ScalarVariable name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 340 -->
+    <!-- Index 454 -->
     <ScalarVariable name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 341 -->
+    <!-- Index 455 -->
     <ScalarVariable name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 342 -->
+    <!-- Index 456 -->
     <ScalarVariable name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 343 -->
+    <!-- Index 457 -->
     <ScalarVariable name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 344 -->
+    <!-- Index 458 -->
     <ScalarVariable name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 345 -->
+    <!-- Index 459 -->
     <ScalarVariable name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 346 -->
+    <!-- Index 460 -->
     <ScalarVariable name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 347 -->
+    <!-- Index 461 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 348 -->
+    <!-- Index 462 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 349 -->
+    <!-- Index 463 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 350 -->
+    <!-- Index 464 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 351 -->
+    <!-- Index 465 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 352 -->
+    <!-- Index 466 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 353 -->
+    <!-- Index 467 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 354 -->
+    <!-- Index 468 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 355 -->
+    <!-- Index 469 -->
     <ScalarVariable name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 356 -->
+    <!-- Index 470 -->
     <ScalarVariable name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 357 -->
+    <!-- Index 471 -->
     <ScalarVariable name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 358 -->
+    <!-- Index 472 -->
     <ScalarVariable name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 359 -->
+    <!-- Index 473 -->
     <ScalarVariable name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 360 -->
+    <!-- Index 474 -->
     <ScalarVariable name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 361 -->
+    <!-- Index 475 -->
     <ScalarVariable name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 362 -->
+    <!-- Index 476 -->
     <ScalarVariable name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 363 -->
+    <!-- Index 477 -->
     <ScalarVariable name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 364 -->
+    <!-- Index 478 -->
     <ScalarVariable name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 365 -->
+    <!-- Index 479 -->
     <ScalarVariable name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 366 -->
+    <!-- Index 480 -->
     <ScalarVariable name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 367 -->
+    <!-- Index 481 -->
     <ScalarVariable name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 368 -->
+    <!-- Index 482 -->
     <ScalarVariable name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 369 -->
+    <!-- Index 483 -->
     <ScalarVariable name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 370 -->
+    <!-- Index 484 -->
     <ScalarVariable name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 371 -->
+    <!-- Index 485 -->
     <ScalarVariable name="power.ropeRight" valueReference="5600" description="Power delivered by the right rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 372 -->
+    <!-- Index 486 -->
     <ScalarVariable name="power.ropeLeft" valueReference="5601" description="Power delivered by the left rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 373 -->
+    <!-- Index 487 -->
     <ScalarVariable name="power.brake" valueReference="5602" description="Power dissipated by the air brake (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 374 -->
+    <!-- Index 488 -->
     <ScalarVariable name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 375 -->
+    <!-- Index 489 -->
     <ScalarVariable name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 376 -->
+    <!-- Index 490 -->
     <ScalarVariable name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope tension is negative (taut-rope assumption fails)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 377 -->
+    <!-- Index 491 -->
     <ScalarVariable name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 378 -->
+    <!-- Index 492 -->
     <ScalarVariable name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 379 -->
+    <!-- Index 493 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 380 -->
+    <!-- Index 494 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 381 -->
+    <!-- Index 495 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 382 -->
+    <!-- Index 496 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 383 -->
+    <!-- Index 497 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 384 -->
+    <!-- Index 498 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 385 -->
+    <!-- Index 499 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies=""/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies=""/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies=""/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies=""/>
-      <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies=""/>
-      <Unknown index="255" dependencies=""/>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies=""/>
-      <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies=""/>
-      <Unknown index="263" dependencies=""/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
-      <Unknown index="266" dependencies=""/>
-      <Unknown index="267" dependencies=""/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
-      <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
-      <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
-      <Unknown index="279" dependencies=""/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies=""/>
-      <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
-      <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies=""/>
-      <Unknown index="298" dependencies=""/>
       <Unknown index="299" dependencies=""/>
       <Unknown index="300" dependencies=""/>
       <Unknown index="301" dependencies=""/>
@@ -1818,122 +2160,122 @@
       <Unknown index="383" dependencies=""/>
       <Unknown index="384" dependencies=""/>
       <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies=""/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies=""/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies=""/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies=""/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies=""/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies=""/>
+      <Unknown index="446" dependencies=""/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies=""/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies=""/>
+      <Unknown index="451" dependencies=""/>
+      <Unknown index="452" dependencies=""/>
+      <Unknown index="453" dependencies=""/>
+      <Unknown index="454" dependencies=""/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies=""/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies=""/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
+      <Unknown index="480" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies=""/>
+      <Unknown index="485" dependencies=""/>
+      <Unknown index="486" dependencies=""/>
+      <Unknown index="487" dependencies=""/>
+      <Unknown index="488" dependencies=""/>
+      <Unknown index="489" dependencies=""/>
+      <Unknown index="490" dependencies=""/>
+      <Unknown index="491" dependencies=""/>
+      <Unknown index="492" dependencies=""/>
+      <Unknown index="493" dependencies=""/>
+      <Unknown index="494" dependencies=""/>
+      <Unknown index="495" dependencies=""/>
+      <Unknown index="496" dependencies=""/>
+      <Unknown index="497" dependencies=""/>
+      <Unknown index="498" dependencies=""/>
+      <Unknown index="499" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
       <Unknown index="299"/>
       <Unknown index="300"/>
       <Unknown index="301"/>
@@ -2021,6 +2363,120 @@
       <Unknown index="383"/>
       <Unknown index="384"/>
       <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

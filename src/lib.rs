@@ -34,6 +34,7 @@ pub mod params;
 pub mod plausibility;
 pub mod simulation;
 pub mod spatial;
+pub mod task_table;
 pub mod tasks;
 pub mod variables;
 

@@ -22,8 +22,19 @@ use crate::ik::{IkSolver, Kinematics, WarmStart, NT};
 use crate::model::{Model, NQ};
 use crate::motion::PaddlerMotion;
 use crate::paddler::{hermite5, MotionNode};
-use crate::params::TaskParams;
+use crate::params::{TaskParams, MAX_HARMONICS, N_HIGHER};
 use crate::tasks::{cycle_frequency, fourier_with_phase, Tasks};
+
+/// What the motion depends on among the task parameters (the higher coefficients that the
+/// number of harmonics switches off are zeroed).
+fn key(task: &TaskParams) -> ([[f64; 5]; 7], u32, [[f64; N_HIGHER]; 7]) {
+    let mut higher = task.higher;
+    let used = 2 * (task.harmonics.min(MAX_HARMONICS) as usize).saturating_sub(2);
+    for row in higher.iter_mut() {
+        row[used..].fill(0.0);
+    }
+    (task.coefficients, task.harmonics, higher)
+}
 
 /// Phase nodes per cycle.
 pub const N_NODES: usize = 8192;
@@ -51,8 +62,9 @@ pub struct MotionCache {
     nodes: Vec<Node>,
     /// Whether the nodes hold a closed, fold-free cycle of `coefficients`.
     valid: bool,
-    /// The task coefficients the nodes were solved for.
-    coefficients: [[f64; 5]; 7],
+    /// The task coefficients the nodes were solved for: c1..c5, the number of harmonics and
+    /// c6.. (those of harmonics above the number are ignored by the series, and here).
+    coefficients: ([[f64; 5]; 7], u32, [[f64; N_HIGHER]; 7]),
     /// Paddler + paddle mass [kg].
     mass: f64,
 }
@@ -69,14 +81,14 @@ impl MotionCache {
         Self {
             nodes: vec![Node::default(); N_NODES],
             valid: false,
-            coefficients: [[f64::NAN; 5]; 7],
+            coefficients: ([[f64::NAN; 5]; 7], 0, [[f64::NAN; N_HIGHER]; 7]),
             mass: 0.0,
         }
     }
 
     /// Whether the cache holds the motion of `task`'s coefficients.
     pub fn holds(&self, task: &TaskParams) -> bool {
-        self.valid && self.coefficients == task.coefficients
+        self.valid && self.coefficients == key(task)
     }
 
     /// Forgets the nodes.
@@ -92,7 +104,7 @@ impl MotionCache {
         unit.stroke_rate = 120.0 / (2.0 * std::f64::consts::PI);
         let h = 2.0 * std::f64::consts::PI / N_NODES as f64;
         self.valid = false;
-        self.coefficients = task.coefficients;
+        self.coefficients = key(task);
         self.mass = model.paddler_mass;
         ik.clear_warm_start();
         let mut start = [0.0; NQ];

@@ -5,6 +5,8 @@
 //! and no external force: the x-force the trolley joint would have to transmit to move the
 //! paddler and paddle as prescribed (the paper's M21 q̈1 + N2 q̇ + G2).
 
+use std::sync::Arc;
+
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -16,10 +18,11 @@ use crate::model::{Model, NJ};
 use crate::motion::{MotionSource, PaddlerMotion};
 use crate::params::TaskParams;
 use crate::spatial::Force;
-use crate::tasks::{external, fourier_with_phase, Tasks};
+use crate::task_table::TaskTable;
+use crate::tasks::{cycle_frequency, external, fourier_with_phase, Tasks};
 
 /// Where the seven task signals come from.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum TaskProvider {
     /// Fourier series (eq. 2) with the cycle phase β = Ω t + `phase0`.
     Fourier {
@@ -39,6 +42,16 @@ pub enum TaskProvider {
         /// Second derivatives.
         d2: [f64; 7],
     },
+    /// A periodic table of the phase β = Ω t + `phase0` (Ω from the stroke rate of `params`).
+    Table {
+        /// The table (shared: copies of the provider do not copy it; a serialised provider
+        /// holds it, so that a saved state is complete).
+        table: Arc<TaskTable>,
+        /// Stroke rate (the coefficients are not used).
+        params: TaskParams,
+        /// Phase offset β0 [rad].
+        phase0: f64,
+    },
 }
 
 impl TaskProvider {
@@ -50,11 +63,24 @@ impl TaskProvider {
         }
     }
 
+    /// The table of the Table source.
+    pub fn table(&self) -> Option<Arc<TaskTable>> {
+        match self {
+            TaskProvider::Table { table, .. } => Some(table.clone()),
+            _ => None,
+        }
+    }
+
     /// The task jets at time `t` [s].
     pub fn tasks(&self, t: f64) -> Tasks {
         match self {
             TaskProvider::Fourier { params, phase0 } => fourier_with_phase(params, t, *phase0),
             TaskProvider::External { t0, value, d1, d2 } => external(*t0, value, d1, d2, t),
+            TaskProvider::Table {
+                table,
+                params,
+                phase0,
+            } => table.tasks(t, cycle_frequency(params), *phase0),
         }
     }
 }

@@ -192,6 +192,9 @@ pub enum TaskSource {
     Fourier = 0,
     /// Seven values (and derivatives) supplied by the caller at every instant.
     External = 1,
+    /// A periodic table of one cycle read from the file named by the FMU parameter
+    /// `task.file` (see [`crate::task_table`]).
+    Table = 2,
 }
 
 /// Kinematic task parameters (DESIGN §5).
@@ -204,6 +207,42 @@ pub struct TaskParams {
     /// Fourier coefficients c1..c5 of eq. 2 for the seven tasks, in `TASK_NAMES` order
     /// (m for the paddle position, rad for the angles).
     pub coefficients: [[f64; 5]; 7],
+    /// Number N of harmonics of the Fourier series (0..=[`MAX_HARMONICS`]; 2 is eq. 2):
+    /// harmonic k uses c(2k) cos kβ + c(2k+1) sin kβ; coefficients above c(2N+1) are ignored.
+    #[serde(default = "default_harmonics")]
+    pub harmonics: u32,
+    /// Coefficients c6..c21 (harmonics 3..=10: c(2k) of cos kβ, c(2k+1) of sin kβ), rows in
+    /// `TASK_NAMES` order; `higher[i][j]` is c(j + 6) of task i.
+    #[serde(default)]
+    pub higher: [[f64; N_HIGHER]; 7],
+}
+
+/// Largest number of harmonics of the Fourier task series.
+pub const MAX_HARMONICS: u32 = 10;
+/// Number of coefficients beyond c5 per task signal (harmonics 3..=[`MAX_HARMONICS`]).
+pub const N_HIGHER: usize = 2 * (MAX_HARMONICS as usize - 2);
+
+fn default_harmonics() -> u32 {
+    2
+}
+
+impl TaskParams {
+    /// Fourier coefficient c`n` (1-based, 1..=2·MAX_HARMONICS+1) of task `i`.
+    pub fn coefficient(&self, i: usize, n: usize) -> f64 {
+        if n <= 5 {
+            self.coefficients[i][n - 1]
+        } else {
+            self.higher[i][n - 6]
+        }
+    }
+    /// Sets Fourier coefficient c`n` (1-based) of task `i`.
+    pub fn set_coefficient(&mut self, i: usize, n: usize, v: f64) {
+        if n <= 5 {
+            self.coefficients[i][n - 1] = v;
+        } else {
+            self.higher[i][n - 6] = v;
+        }
+    }
 }
 
 /// Joint range of one paddler DoF [rad].
@@ -500,6 +539,8 @@ impl Default for TaskParams {
             source: TaskSource::Fourier,
             stroke_rate: 92.0,
             coefficients: DEFAULT_COEFFICIENTS,
+            harmonics: 2,
+            higher: [[0.0; N_HIGHER]; 7],
         }
     }
 }
@@ -672,6 +713,19 @@ impl Params {
             for (k, c) in row.iter().enumerate() {
                 if !c.is_finite() {
                     finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
+                }
+            }
+        }
+        if t.harmonics > MAX_HARMONICS {
+            return Err(SimError::InvalidParameter {
+                name: "task.harmonics".into(),
+                reason: format!("must be 0..={MAX_HARMONICS}, got {}", t.harmonics),
+            });
+        }
+        for (i, row) in t.higher.iter().enumerate() {
+            for (k, c) in row.iter().enumerate() {
+                if !c.is_finite() {
+                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 6), *c)?;
                 }
             }
         }

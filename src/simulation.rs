@@ -18,6 +18,7 @@
 //! signal and per order, for the coming step only.
 
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +35,7 @@ use crate::motion_cache::MotionCache;
 use crate::outputs::Outputs;
 use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
+use crate::task_table::TaskTable;
 use crate::tasks::cycle_frequency;
 
 /// Maximum number of mode switches reported by one `step` (more are counted in
@@ -279,6 +281,8 @@ fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static str> {
     // copy the tunable parameters of b onto a's values: what remains must be equal
     t.task.stroke_rate = a.task.stroke_rate;
     t.task.coefficients = a.task.coefficients;
+    t.task.harmonics = a.task.harmonics;
+    t.task.higher = a.task.higher;
     t.ergometer.brake_p0 = a.ergometer.brake_p0;
     t.ergometer.brake_p1 = a.ergometer.brake_p1;
     t.ergometer.brake_p2 = a.ergometer.brake_p2;
@@ -347,9 +351,35 @@ pub fn landmark_points(model: &Model, d: &Data) -> [[f64; 3]; crate::outputs::N_
 
 impl Simulation {
     /// Builds a simulation at start time `t0` [s] with validated parameters and, for the
-    /// External task source, the initial task inputs.
+    /// External task source, the initial task inputs. The Table task source needs
+    /// [`Simulation::with_table`].
     pub fn new(params: Params, t0: f64, inputs: Option<&TaskInputs>) -> Result<Self, SimError> {
+        Self::with_table(params, t0, inputs, None)
+    }
+
+    /// As [`Simulation::new`], with the task table of the Table source (`task.source` = 2;
+    /// ignored by the other sources).
+    pub fn with_table(
+        params: Params,
+        t0: f64,
+        inputs: Option<&TaskInputs>,
+        table: Option<Arc<TaskTable>>,
+    ) -> Result<Self, SimError> {
         params.validate()?;
+        let provider = match (params.task.source, table) {
+            (TaskSource::Table, Some(table)) => TaskProvider::Table {
+                table,
+                params: params.task,
+                phase0: 0.0,
+            },
+            (TaskSource::Table, None) => {
+                return Err(SimError::InvalidParameter {
+                    name: crate::task_table::FILE_PARAMETER.into(),
+                    reason: "task.source = 2 (Table) needs a task table file".into(),
+                })
+            }
+            _ => TaskProvider::fourier(params.task),
+        };
         if !t0.is_finite() {
             return Err(SimError::InvalidInput {
                 name: "startTime".into(),
@@ -373,7 +403,7 @@ impl Simulation {
             start_time: t0,
             initial_inputs,
             state: ErgoState::default(),
-            provider: TaskProvider::fourier(params.task),
+            provider,
             inputs: initial_inputs,
             history: InputHistory::default(),
             stats: IkStats::default(),
@@ -437,22 +467,32 @@ impl Simulation {
         let ergo_model = ErgometerModel::new(&params)?;
         let t = self.state.t;
         let motion_changed = params.task != self.params.task;
-        let saved = (self.provider, self.params, self.ergo_model, self.state);
+        let saved = (
+            self.provider.clone(),
+            self.params,
+            self.ergo_model,
+            self.state,
+        );
         let warm = *self.ik.warm_start();
-        if let TaskProvider::Fourier {
-            params: old,
-            phase0,
-        } = self.provider
-        {
-            let phase = cycle_frequency(&old) * t + phase0;
-            self.provider = TaskProvider::Fourier {
-                params: params.task,
-                phase0: phase - cycle_frequency(&params.task) * t,
-            };
+        match &mut self.provider {
+            TaskProvider::Fourier {
+                params: old,
+                phase0,
+            }
+            | TaskProvider::Table {
+                params: old,
+                phase0,
+                ..
+            } => {
+                let phase = cycle_frequency(old) * t + *phase0;
+                *phase0 = phase - cycle_frequency(&params.task) * t;
+                *old = params.task;
+            }
+            TaskProvider::External { .. } => {}
         }
         self.params = params;
         self.ergo_model = ergo_model;
-        if motion_changed && self.params.task.source == TaskSource::Fourier {
+        if motion_changed && self.params.task.source != TaskSource::External {
             // the prescribed motion changes at t: the next step starts from the new motion's
             // exact node, and the freewheels are made consistent with it
             self.refresh_cache();
@@ -485,11 +525,16 @@ impl Simulation {
     }
 
     fn prepare_provider(&mut self, t: f64) {
-        if self.params.task.source != TaskSource::External {
-            if !matches!(self.provider, TaskProvider::Fourier { .. }) {
-                self.provider = TaskProvider::fourier(self.params.task);
+        match self.params.task.source {
+            TaskSource::Fourier => {
+                if !matches!(self.provider, TaskProvider::Fourier { .. }) {
+                    self.provider = TaskProvider::fourier(self.params.task);
+                }
+                return;
             }
-            return;
+            // the table provider is set at construction and kept
+            TaskSource::Table => return,
+            TaskSource::External => {}
         }
         self.history.push(t, &self.inputs.value);
         let mut d1 = [0.0; 7];
@@ -767,7 +812,7 @@ impl Simulation {
             initial_inputs: self.initial_inputs,
             ergo: self.state,
             warm: *self.ik.warm_start(),
-            provider: self.provider,
+            provider: self.provider.clone(),
             inputs: self.inputs,
             history: self.history,
             stats: self.stats,
@@ -788,14 +833,19 @@ impl Simulation {
         }
         s.params.validate()?;
         if s.params != self.params {
-            let fresh = Self::new(s.params, s.start_time, Some(&s.initial_inputs))?;
+            let fresh = Self::with_table(
+                s.params,
+                s.start_time,
+                Some(&s.initial_inputs),
+                s.provider.table(),
+            )?;
             *self = fresh;
         }
         self.start_time = s.start_time;
         self.initial_inputs = s.initial_inputs;
         self.state = s.ergo;
         self.ik.set_warm_start(s.warm);
-        self.provider = s.provider;
+        self.provider = s.provider.clone();
         self.inputs = s.inputs;
         self.history = s.history;
         self.stats = s.stats;
@@ -810,7 +860,12 @@ impl Simulation {
 
     /// Back to the start time with the parameters in force.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        *self = Self::new(self.params, self.start_time, Some(&self.initial_inputs))?;
+        *self = Self::with_table(
+            self.params,
+            self.start_time,
+            Some(&self.initial_inputs),
+            self.provider.table(),
+        )?;
         Ok(())
     }
 }

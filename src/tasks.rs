@@ -5,6 +5,10 @@
 //!   x  = c1 + c2 cos β + c3 sin β + c4 cos 2β + c5 sin 2β
 //!   ẋ  = Ω (−c2 sin β + c3 cos β − 2 c4 sin 2β + 2 c5 cos 2β)
 //!   ẍ  = −Ω² (c2 cos β + c3 sin β + 4 c4 cos 2β + 4 c5 sin 2β)
+//! extended to N = `task.harmonics` harmonics (0..=10, default 2 = eq. 2):
+//!   x  = c1 + Σ_{k=1..N} (c_{2k} cos kβ + c_{2k+1} sin kβ),
+//!   ẋ  = Ω Σ k (−c_{2k} sin kβ + c_{2k+1} cos kβ),   ẍ = −Ω² Σ k² (c_{2k} cos kβ + c_{2k+1} sin kβ).
+//! Table source: a periodic cubic spline of the phase, see [`crate::task_table`].
 //! External source: a quadratic in τ = t − t_k from the last communication point t_k,
 //!   x(t) = x_k + ẋ_k τ + ẍ_k τ²/2,
 //! with the caller's derivatives or, where none are given, those of the differentiator in
@@ -19,7 +23,7 @@ use std::f64::consts::PI;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::params::TaskParams;
+use crate::params::{TaskParams, MAX_HARMONICS};
 
 /// A value with its first and second time derivatives (second-order jet).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -163,6 +167,10 @@ pub fn fourier_with_phase(p: &TaskParams, t: f64, phase0: f64) -> Tasks {
     let b = omega * t + phase0;
     let (s1, c1) = b.sin_cos();
     let (s2, c2) = (2.0 * b).sin_cos();
+    let n = p.harmonics.min(MAX_HARMONICS) as usize;
+    // harmonics 1 and 2 switched off below N (eq. 2 is N = 2: factors 1, bit for bit)
+    let (w1, w2) = (f64::from(u8::from(n >= 1)), f64::from(u8::from(n >= 2)));
+    let (c1, s1, c2, s2) = (c1 * w1, s1 * w1, c2 * w2, s2 * w2);
     let mut x = [Jet::default(); 7];
     for (k, c) in p.coefficients.iter().enumerate() {
         x[k] = Jet::new(
@@ -170,6 +178,16 @@ pub fn fourier_with_phase(p: &TaskParams, t: f64, phase0: f64) -> Tasks {
             omega * (-c[1] * s1 + c[2] * c1 - 2.0 * c[3] * s2 + 2.0 * c[4] * c2),
             -omega * omega * (c[1] * c1 + c[2] * s1 + 4.0 * c[3] * c2 + 4.0 * c[4] * s2),
         );
+    }
+    for m in 3..=n {
+        let (sm, cm) = (m as f64 * b).sin_cos();
+        let fm = m as f64;
+        for (k, c) in p.higher.iter().enumerate() {
+            let (a, bb) = (c[2 * (m - 3)], c[2 * (m - 3) + 1]);
+            x[k].v += a * cm + bb * sm;
+            x[k].d += omega * fm * (-a * sm + bb * cm);
+            x[k].dd -= omega * omega * fm * fm * (a * cm + bb * sm);
+        }
     }
     Tasks { t, x }
 }
@@ -200,6 +218,38 @@ mod tests {
                 assert!((d - b.x[k].d).abs() < 1e-7, "task {k} d");
                 assert!((dd - b.x[k].dd).abs() < 1e-5, "task {k} dd");
             }
+        }
+    }
+
+    #[test]
+    fn higher_harmonics_derivatives_match_finite_differences_and_n_switches_terms() {
+        let mut p = TaskParams {
+            harmonics: MAX_HARMONICS,
+            ..Default::default()
+        };
+        for (i, row) in p.higher.iter_mut().enumerate() {
+            for (j, c) in row.iter_mut().enumerate() {
+                *c = 0.01 * ((i * 16 + j) as f64).sin();
+            }
+        }
+        let h = 1e-6;
+        for &t in &[0.0, 0.3, 0.77, 1.2] {
+            let (a, b, c) = (fourier(&p, t - h), fourier(&p, t), fourier(&p, t + h));
+            for k in 0..7 {
+                let scale = 1.0 + b.x[k].dd.abs();
+                assert!(((c.x[k].v - a.x[k].v) / (2.0 * h) - b.x[k].d).abs() < 1e-7 * scale);
+                assert!(((c.x[k].d - a.x[k].d) / (2.0 * h) - b.x[k].dd).abs() < 1e-5 * scale);
+            }
+        }
+        // N = 2 ignores c6.. and is eq. 2 bit for bit
+        p.harmonics = 2;
+        let d = TaskParams::default();
+        assert_eq!(fourier(&p, 0.41), fourier(&d, 0.41));
+        // N = 0 leaves the constants
+        p.harmonics = 0;
+        let z = fourier(&p, 0.41);
+        for k in 0..7 {
+            assert_eq!(z.x[k], Jet::constant(p.coefficients[k][0]));
         }
     }
 

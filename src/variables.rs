@@ -14,8 +14,9 @@
 //! Value references are unique across types and grouped: inputs from 1, parameters from
 //! 1000, outputs from 5000, and within those by topic (athlete 1000, geometry 1100, tasks
 //! 1200, IK and joint ranges 1300, ergometer 1400, initial state 1500, solver 1600, contact
-//! weights 1700; trolley and brake 5000, forces 5100, tips and centre of mass 5200,
-//! landmarks 5300, joints 5400, power 5600, diagnostics 5700), each group numbered in table
+//! weights 1700, Fourier coefficients c6..c21 of harmonics 3..10 4000; trolley and brake
+//! 5000, forces 5100, tips and centre of mass 5200, landmarks 5300, joints 5400, power 5600,
+//! diagnostics 5700), each group numbered in table
 //! order, so that adding a variable to one group leaves the others' references unchanged. The table is built once per
 //! process on first use (lazily initialised, afterwards immutable, released at unload).
 //!
@@ -31,7 +32,10 @@ use quick_xml::Writer;
 
 use crate::fmi2::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
-use crate::params::{ContactModel, Params, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, TASK_NAMES};
+use crate::params::{
+    ContactModel, Params, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, MAX_HARMONICS, N_HIGHER,
+    TASK_NAMES,
+};
 use crate::simulation::TaskInputs;
 
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
@@ -69,6 +73,12 @@ pub const VR_INPUT_BASE: u32 = 1;
 pub const VR_PARAMETER_BASE: u32 = 1000;
 /// First value reference of the outputs.
 pub const VR_OUTPUT_BASE: u32 = 5000;
+/// First value reference of the Fourier coefficients c6..c21 (harmonics 3..10).
+pub const VR_HIGHER_HARMONICS_BASE: u32 = 4000;
+/// Index of `task.file` among the String parameters.
+pub const STRING_TASK_FILE: usize = 0;
+/// Start value of `task.file`.
+pub const DEFAULT_TASK_FILE: &str = "";
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,6 +89,8 @@ pub enum VarType {
     Integer,
     /// fmi2Boolean.
     Boolean,
+    /// fmi2String (held by the FMU instance, not by [`Params`]).
+    String,
 }
 
 /// FMI causality.
@@ -129,6 +141,9 @@ pub enum Access {
     ),
     /// A Boolean parameter.
     ParamBoolean(fn(&Params, usize) -> bool, fn(&mut Params, usize, bool)),
+    /// A String parameter, held by the caller (the FMU instance): `index` numbers the
+    /// String parameters ([`STRING_TASK_FILE`]).
+    ParamString,
     /// A Real output.
     OutReal(fn(&Outputs, usize) -> f64),
     /// An Integer output.
@@ -144,6 +159,7 @@ impl std::fmt::Debug for Access {
             Access::ParamReal(..) => "ParamReal",
             Access::ParamInteger(..) => "ParamInteger",
             Access::ParamBoolean(..) => "ParamBoolean",
+            Access::ParamString => "ParamString",
             Access::OutReal(_) => "OutReal",
             Access::OutInteger(_) => "OutInteger",
             Access::OutBoolean(_) => "OutBoolean",
@@ -163,6 +179,8 @@ pub enum Start {
     Integer(i32),
     /// A Boolean start value.
     Boolean(bool),
+    /// A String start value.
+    String(&'static str),
 }
 
 /// One scalar variable of the FMU.
@@ -504,6 +522,82 @@ impl Builder {
     }
 }
 
+/// `task.harmonics` and `task.file` (after the coefficients c1..c5 in the task group).
+fn task_source_extensions(b: &mut Builder) {
+    let vr = b.take_vr();
+    b.push(Variable {
+        name: "task.harmonics".into(),
+        vr,
+        var_type: VarType::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Tunable,
+        initial: Some(Initial::Exact),
+        start: Start::Integer(Params::default().task.harmonics as i32),
+        unit: None,
+        display_unit: None,
+        min: Some(0),
+        max: Some(MAX_HARMONICS as i32),
+        description: format!(
+            "Number N of harmonics of the Fourier task series (task.source = 0): x = c1 + sum over k = 1..N of c(2k) cos(k beta) + c(2k+1) sin(k beta); 2 is eq. 2 (c1..c5), up to {MAX_HARMONICS} (c1..c{}); coefficients above c(2N+1) are ignored",
+            2 * MAX_HARMONICS + 1
+        ),
+        access: Access::ParamInteger(
+            |p, _| p.task.harmonics as i32,
+            |p, _, v| {
+                if !(0..=MAX_HARMONICS as i32).contains(&v) {
+                    return Err("must be 0..=10");
+                }
+                p.task.harmonics = v as u32;
+                Ok(())
+            },
+        ),
+        index: 0,
+        derivative_vr: None,
+    });
+    let vr = b.take_vr();
+    b.push(Variable {
+        name: "task.file".into(),
+        vr,
+        var_type: VarType::String,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        start: Start::String(DEFAULT_TASK_FILE),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description: "Task table of task.source = 2 (Table): a path, resolved against the FMU's resources directory when relative (the FMU ships sample-tasks.csv there). Text file: '#' comment lines, a header 'phase' + the seven task input names, rows of the phase u in [0, 1] (fraction of a cycle, strictly increasing from 0 to 1, the last row repeating the first) and the seven values (m, rad); the FMU uses the periodic cubic spline through the rows (C2), at u = frac(beta / 2 pi) with the cycle phase of task.strokeRate. Read and checked at initialisation; errors name the file and the line".into(),
+        access: Access::ParamString,
+        index: STRING_TASK_FILE,
+        derivative_vr: None,
+    });
+}
+
+/// The Fourier coefficients c6..c21 of harmonics 3..10 (own group, after the other
+/// parameters).
+fn higher_harmonics(b: &mut Builder) {
+    b.group(VR_HIGHER_HARMONICS_BASE);
+    for (i, task) in TASK_NAMES.iter().enumerate() {
+        for j in 0..N_HIGHER {
+            let n = j + 6;
+            let k = n / 2;
+            let term = if n % 2 == 0 { "cos" } else { "sin" };
+            b.param_real(
+                &format!("{task}.c{n}"),
+                Some(task_unit(i)),
+                true,
+                &format!(
+                    "Fourier coefficient c{n} ({term}({k} beta)) of {task}; used when task.harmonics >= {k}"
+                ),
+                |p, j| p.task.higher[j / N_HIGHER][j % N_HIGHER],
+                |p, j, v| p.task.higher[j / N_HIGHER][j % N_HIGHER] = v,
+                N_HIGHER * i + j,
+            );
+        }
+    }
+}
+
 fn display_for(unit: Option<&'static str>) -> Option<&'static str> {
     unit.and_then(|u| UNITS.iter().find(|d| d.name == u))
         .and_then(|d| d.display.map(|x| x.0))
@@ -826,15 +920,16 @@ fn build_table() -> Vec<Variable> {
             unit: None,
             display_unit: None,
             min: Some(0),
-            max: Some(1),
-            description: "Task source: 0 Fourier series of eq. 2 (task.*.c1..c5), 1 External (the seven task inputs)".into(),
+            max: Some(2),
+            description: "Task source: 0 Fourier series of eq. 2 (task.*.c1..c5, up to c21 with task.harmonics), 1 External (the seven task inputs), 2 Table (a periodic C2 cubic spline of the cycle phase read from task.file)".into(),
             access: Access::ParamInteger(
                 |p, _| p.task.source as i32,
                 |p, _, v| {
                     p.task.source = match v {
                         0 => TaskSource::Fourier,
                         1 => TaskSource::External,
-                        _ => return Err("must be 0 (Fourier) or 1 (External)"),
+                        2 => TaskSource::Table,
+                        _ => return Err("must be 0 (Fourier), 1 (External) or 2 (Table)"),
                     };
                     Ok(())
                 },
@@ -872,6 +967,7 @@ fn build_table() -> Vec<Variable> {
             );
         }
     }
+    task_source_extensions(&mut b);
     b.group(1300);
     b.param_real(
         "ik.damping",
@@ -1322,6 +1418,8 @@ fn build_table() -> Vec<Variable> {
         "Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)",
         contact.footrest_angle
     );
+
+    higher_harmonics(&mut b);
 
     // --- outputs
     b.group(VR_OUTPUT_BASE);
@@ -1873,6 +1971,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         Start::Real(x) => Some(fmt_f64(x)),
         Start::Integer(x) => Some(x.to_string()),
         Start::Boolean(x) => Some(bool_str(x).to_string()),
+        Start::String(x) => Some(x.to_string()),
     };
     let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
     w.create_element("ScalarVariable")
@@ -1882,6 +1981,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
                 VarType::Real => "Real",
                 VarType::Integer => "Integer",
                 VarType::Boolean => "Boolean",
+                VarType::String => "String",
             };
             let mut e = w.create_element(tag);
             if let Some(u) = v.unit {
@@ -1938,8 +2038,11 @@ code {{ font-size: 0.95em; }}
 fore-aft on the ergometer's rail, held back by a bungee cord. Two ropes run from the paddle tips
 to two pulleys that drive an air-brake flywheel through freewheels. The paddler's motion is
 prescribed by seven kinematic tasks (paddle middle position, paddle azimuth and elevation,
-pelvis and thorax axial rotation), either as the paper's Fourier series (parameter
-<code>task.source</code> = 0) or as FMU inputs (<code>task.source</code> = 1). The FMU computes
+pelvis and thorax axial rotation), as the paper's Fourier series (parameter
+<code>task.source</code> = 0, with <code>task.harmonics</code> harmonics), as FMU inputs
+(<code>task.source</code> = 1) or as a periodic table of one cycle read from a file
+(<code>task.source</code> = 2, <code>task.file</code>; <code>scripts/fit-tasks</code> of the
+project writes one from measured task signals). The FMU computes
 the joint angles by inverse kinematics, the trolley and air-brake motion by forward dynamics
 (freewheel mode switches are located as internal events inside <code>fmi2DoStep</code>) and the
 contact forces and joint torques by inverse dynamics.</p>
@@ -1990,8 +2093,19 @@ also an output (marked below).</li>
 <li>FMU state get/set/free and serialisation (versioned, portable byte format);
 <code>fmi2Reset</code>.</li>
 <li>Log categories: {cats}.</li>
-<li>Tunable parameters (settable at communication points): <code>task.strokeRate</code>, the 35
-Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li>
+<li>Tunable parameters (settable at communication points): <code>task.strokeRate</code>,
+<code>task.harmonics</code>, the Fourier coefficients, <code>brake.p0..p2</code>,
+<code>bungee.a1..a3</code>.</li>
+<li>Task table (<code>task.source</code> = 2): <code>task.file</code> names a text file, relative
+paths resolved against the FMU's <code>resources</code> directory. Lines starting with
+<code>#</code> are comments; the header is <code>phase</code> and the seven task input names (any
+order); each row holds the phase u (fraction of a cycle; strictly increasing from 0 to 1, the
+last row repeating the first) and the seven values (m, rad). The FMU uses the periodic cubic
+spline through the rows (continuous second derivatives, exact derivatives) at
+u = frac(&beta;/2&pi;), &beta; the cycle phase of <code>task.strokeRate</code> (u = 0 at t = 0).
+The file is read and checked at <code>fmi2ExitInitializationMode</code>: a missing file, wrong
+columns, a cycle that does not close and non-finite values give fmi2Error with a message
+naming the file and the line. The table is part of a saved FMU state.</li>
 </ul>
 <h2>Variables</h2>
 <table>
@@ -2010,6 +2124,7 @@ Fourier coefficients, <code>brake.p0..p2</code>, <code>bungee.a1..a3</code>.</li
             Start::Real(x) => fmt_f64(x),
             Start::Integer(x) => x.to_string(),
             Start::Boolean(x) => bool_str(x).to_string(),
+            Start::String(x) => format!("\"{}\"", html_escape(x)),
         };
         let mut desc = html_escape(&v.description);
         if let Some(d) = v.derivative_vr.and_then(lookup) {
@@ -2080,6 +2195,11 @@ pub fn set_parameter_by_name(p: &mut Params, name: &str, value: &str) -> Result<
                 _ => return Err(bad("true or false")),
             };
             set(p, v.index, x);
+        }
+        Access::ParamString => {
+            return Err(format!(
+                "'{name}' is a String parameter of the FMU; this command does not take it"
+            ))
         }
         _ => return Err(format!("'{name}' is not a parameter")),
     }

@@ -20,6 +20,8 @@
 
 use std::ffi::CString;
 use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -27,11 +29,12 @@ use super::stack::{self, with_stack};
 use super::types::*;
 use crate::error::SimError;
 use crate::outputs::Outputs;
-use crate::params::Params;
+use crate::params::{Params, TaskSource};
 use crate::simulation::{
     Simulation, Snapshot, TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
     WARN_TASK_UNREACHABLE,
 };
+use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
 
 /// Marks a live instance (checked on every call: catches a pointer of another kind).
@@ -93,6 +96,7 @@ fn type_name(t: VarType) -> &'static str {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
         VarType::Boolean => "Boolean",
+        VarType::String => "String",
     }
 }
 
@@ -343,6 +347,9 @@ pub struct SavedState {
     pub last_step_status: i32,
     /// The simulation, once initialised.
     pub simulation: Option<Snapshot>,
+    /// `task.file` (the table itself is in the simulation's snapshot).
+    #[serde(default)]
+    pub task_file: String,
 }
 
 /// One FMU instance. `#[repr(C)]` with the tag first, so that checking a pointer from the
@@ -356,6 +363,10 @@ pub struct Instance {
     pub logger: Logger,
     state: State,
     resource_defaults: Params,
+    /// The FMU's resources directory (from fmuResourceLocation), when it is a local file URI.
+    resource_dir: Option<PathBuf>,
+    /// `task.file`, NUL-terminated for fmi2GetString.
+    task_file: CString,
     params: Params,
     inputs: TaskInputs,
     start_time: f64,
@@ -450,10 +461,39 @@ fn mode_name(m: i32) -> &'static str {
 }
 
 /// Builds a boxed simulation (on a helper thread if this thread's stack is small).
-fn build(params: Params, t0: f64, inputs: &TaskInputs) -> Result<Box<Simulation>, SimError> {
+fn build(
+    params: Params,
+    t0: f64,
+    inputs: &TaskInputs,
+    table: Option<Arc<TaskTable>>,
+) -> Result<Box<Simulation>, SimError> {
     with_stack(stack::BUILD, || {
-        Simulation::new(params, t0, Some(inputs)).map(Box::new)
+        Simulation::with_table(params, t0, Some(inputs), table).map(Box::new)
     })
+}
+
+/// The path named by `task.file`: as given when absolute, else below the resources directory.
+pub fn resolve_task_file(file: &str, resource_dir: Option<&Path>) -> Result<PathBuf, SimError> {
+    let err = |reason: String| SimError::InvalidParameter {
+        name: FILE_PARAMETER.into(),
+        reason,
+    };
+    if file.is_empty() {
+        return Err(err(
+            "no file given: task.source = 2 (Table) needs the path of a task table file".into(),
+        ));
+    }
+    let path = Path::new(file);
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    match resource_dir {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(err(format!(
+            "'{file}' is relative, and the FMU has no local resource location to resolve it \
+             against: give an absolute path"
+        ))),
+    }
 }
 
 /// Text of an optional time or tolerance for a log line.
@@ -468,11 +508,19 @@ impl Instance {
     /// A new instance in state Instantiated, with `defaults` as the parameter set that
     /// fmi2Reset returns to.
     pub fn new(logger: Logger, defaults: Params) -> Self {
+        Self::with_resources(logger, defaults, None)
+    }
+
+    /// As [`Instance::new`], with the resources directory that a relative `task.file` is
+    /// resolved against.
+    pub fn with_resources(logger: Logger, defaults: Params, resource_dir: Option<PathBuf>) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             logger,
             state: State::Instantiated,
             resource_defaults: defaults,
+            resource_dir,
+            task_file: CString::new(variables::DEFAULT_TASK_FILE).unwrap_or_default(),
             params: defaults,
             inputs: variables::default_inputs(),
             start_time: variables::DEFAULT_START_TIME,
@@ -609,7 +657,10 @@ impl Instance {
             self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
             let sim = match self.provisional.take() {
                 Some(s) => s,
-                None => match build(self.params, self.start_time, &self.inputs) {
+                None => match self
+                    .load_table()
+                    .and_then(|t| build(self.params, self.start_time, &self.inputs, t))
+                {
                     Ok(s) => s,
                     Err(e) => return self.fail(F, format_args!("{e}")),
                 },
@@ -642,6 +693,7 @@ impl Instance {
             let defaults = self.resource_defaults;
             self.state = State::Instantiated;
             self.params = defaults;
+            self.task_file = CString::new(variables::DEFAULT_TASK_FILE).unwrap_or_default();
             self.inputs = variables::default_inputs();
             self.start_time = variables::DEFAULT_START_TIME;
             self.stop_time = None;
@@ -668,7 +720,10 @@ impl Instance {
     /// Builds the provisional simulation of InitializationMode if outputs are asked for.
     fn prepare_outputs(&mut self, func: &str) -> Res<()> {
         if self.state == State::InitializationMode && self.provisional.is_none() {
-            match build(self.params, self.start_time, &self.inputs) {
+            match self
+                .load_table()
+                .and_then(|t| build(self.params, self.start_time, &self.inputs, t))
+            {
                 Ok(s) => self.provisional = Some(s),
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
             }
@@ -813,15 +868,67 @@ impl Instance {
         status_of(r)
     }
 
-    /// fmi2GetString / fmi2SetString: the FMU has no String variables.
-    pub fn no_strings(&self, func: &str, vrs: &[u32], allowed: u16) -> fmi2Status {
+    /// The table of the Table task source (`task.file`), read and checked now; `None` for
+    /// the other sources.
+    fn load_table(&self) -> Result<Option<Arc<TaskTable>>, SimError> {
+        if self.params.task.source != TaskSource::Table {
+            return Ok(None);
+        }
+        let file = self.task_file.to_str().unwrap_or_default();
+        let path = resolve_task_file(file, self.resource_dir.as_deref())?;
+        TaskTable::load(&path).map(|t| Some(Arc::new(t)))
+    }
+
+    /// `task.file` as set.
+    pub fn task_file(&self) -> &str {
+        self.task_file.to_str().unwrap_or_default()
+    }
+
+    /// fmi2GetString: `out[i]` receives a pointer to the value, valid until the string is set
+    /// again or the instance is freed.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
+        const F: &str = "fmi2GetString";
         let r = (|| {
-            self.check(func, allowed)?;
-            if let Some(vr) = vrs.first() {
-                return self.fail(
-                    func,
-                    format_args!("unknown value reference {vr} for type String"),
-                );
+            self.check(F, allowed::GET)?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                let v = self.var(F, *vr, VarType::String)?;
+                *o = match v.access {
+                    Access::ParamString => self.task_file.as_ptr(),
+                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                };
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetString: `task.file` (before initialisation). `values[i]` is `None` for a NULL or
+    /// non-UTF-8 string, which is refused; all or nothing.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> fmi2Status {
+        const F: &str = "fmi2SetString";
+        let r = (|| {
+            self.check(F, allowed::SET)?;
+            let mut file = None;
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = self.var(F, *vr, VarType::String)?;
+                self.check_settable(F, v)?;
+                let Some(x) = x else {
+                    return self.fail(F, format_args!("{}: NULL or not UTF-8 refused", v.name));
+                };
+                match v.access {
+                    Access::ParamString => file = Some(*x),
+                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                }
+            }
+            if let Some(x) = file {
+                let Ok(c) = CString::new(x) else {
+                    return self.fail(F, format_args!("task.file contains a NUL character"));
+                };
+                if self.logger.enabled(fmi2OK, Category::All) {
+                    self.trace(format_args!("{F}: task.file = \"{x}\""));
+                }
+                self.task_file = c;
+                self.provisional = None;
             }
             Ok(())
         })();
@@ -1235,6 +1342,7 @@ impl Instance {
             last_successful_time: self.last_successful_time,
             last_step_status: self.last_step_status,
             simulation: self.sim.as_ref().map(|s| s.snapshot()),
+            task_file: self.task_file().to_string(),
         }
     }
 
@@ -1256,6 +1364,12 @@ impl Instance {
         if let Err(e) = s.params.validate() {
             return self.fail(func, format_args!("the FMU state is invalid: {e}"));
         }
+        let Ok(task_file) = CString::new(s.task_file.as_str()) else {
+            return self.fail(
+                func,
+                format_args!("the FMU state is invalid: task.file holds NUL"),
+            );
+        };
         let sim = match &s.simulation {
             None => None,
             Some(snap) => {
@@ -1263,7 +1377,7 @@ impl Instance {
                 let base = match &self.sim {
                     // the clone is built on the stack before it moves into its box
                     Some(sim) => Ok(with_stack(stack::BUILD, || sim.clone())),
-                    None => build(snap.params, s.start_time, &s.inputs),
+                    None => build(snap.params, s.start_time, &s.inputs, snap.provider.table()),
                 };
                 let restored = base.and_then(|mut sim| {
                     with_stack(stack::BUILD, || sim.restore(snap)).map(|_| sim)
@@ -1287,6 +1401,7 @@ impl Instance {
         self.last_successful_time = s.last_successful_time;
         self.last_step_status = s.last_step_status;
         self.sim = sim;
+        self.task_file = task_file;
         self.provisional = None;
         Ok(())
     }

@@ -281,8 +281,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return ptr::null_mut();
             }
         }
-        let defaults = load_defaults(&logger, unsafe { c_str(fmuResourceLocation) });
-        Box::into_raw(Box::new(Instance::new(logger, defaults))) as fmi2Component
+        let location = unsafe { c_str(fmuResourceLocation) };
+        let defaults = load_defaults(&logger, location);
+        let dir = location.and_then(uri::resource_dir);
+        Box::into_raw(Box::new(Instance::with_resources(logger, defaults, dir))) as fmi2Component
     });
     r.unwrap_or(ptr::null_mut())
 }
@@ -422,7 +424,7 @@ setter!(
     fmi2SetBoolean, fmi2Boolean, set_boolean
 );
 
-/// fmi2GetString: the FMU has no String variables (any value reference is unknown).
+/// fmi2GetString: `task.file` (pointers valid until it is set again or the instance freed).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
@@ -432,14 +434,14 @@ pub unsafe extern "C" fn fmi2GetString(
 ) -> fmi2Status {
     const F: &str = "fmi2GetString";
     call(c, F, |inst| {
-        let (Some(vr), Some(_)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
+        let (Some(vr), Some(value)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
             return null_arg(inst, F, "vr or value");
         };
-        inst.no_strings(F, vr, allowed::GET)
+        inst.get_string(vr, value)
     })
 }
 
-/// fmi2SetString: the FMU has no String variables.
+/// fmi2SetString: `task.file` (before initialisation); a NULL or non-UTF-8 value is refused.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
@@ -449,10 +451,13 @@ pub unsafe extern "C" fn fmi2SetString(
 ) -> fmi2Status {
     const F: &str = "fmi2SetString";
     call(c, F, |inst| {
-        let (Some(vr), Some(_)) = (slice(vr, nvr), slice(value, nvr)) else {
+        let (Some(vr), Some(value)) = (slice(vr, nvr), slice(value, nvr)) else {
             return null_arg(inst, F, "vr or value");
         };
-        inst.no_strings(F, vr, allowed::SET)
+        // SAFETY: each entry is NULL or a NUL-terminated string of the master, valid for the
+        // call (the standard); the text is copied by the instance.
+        let texts: Vec<Option<&str>> = value.iter().map(|p| unsafe { c_str(*p) }).collect();
+        inst.set_string(vr, &texts)
     })
 }
 
@@ -638,17 +643,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let Some(bytes) = (unsafe { slice(serializedState as *const u8, size) }) else {
             return null_arg(inst, F, "serializedState");
         };
-        match state::deserialize(bytes) {
-            Ok(saved) if saved.guid == variables::guid() => {
-                unsafe {
-                    *FMUstate = Box::into_raw(Box::new(FmuState::new(saved))) as fmi2FMUstate
-                };
+        // the derived deserialiser keeps several copies of the large parts of the state on the
+        // stack: parsed on the helper thread when this one has little stack left, boxed there
+        let parsed = stack::with_stack(stack::BUILD, || {
+            state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
+        });
+        match parsed {
+            Ok(saved) if saved.saved.guid == variables::guid() => {
+                unsafe { *FMUstate = Box::into_raw(saved) as fmi2FMUstate };
                 fmi2OK
             }
             Ok(saved) => {
                 inst.logger.error(format_args!(
                     "{F}: the serialised state belongs to another model (GUID {})",
-                    saved.guid
+                    saved.saved.guid
                 ));
                 fmi2Error
             }

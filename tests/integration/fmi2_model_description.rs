@@ -114,6 +114,8 @@ fn every_params_field_has_exactly_one_parameter_variable() {
                     .unwrap()
             }
             variables::Access::ParamBoolean(g, s) => s(&mut p, v.index, !g(&d, v.index)),
+            // task.file is held by the instance, not by Params
+            variables::Access::ParamString => continue,
             _ => panic!("{} has a parameter access", v.name),
         }
         let diff = changed(&base, &serde_json::to_value(p).unwrap());

@@ -62,6 +62,15 @@ fn every_parameter_reads_its_start_value() {
             variables::VarType::Boolean => {
                 variables::Start::Boolean(fmu.get_boolean(&[v.vr]).unwrap()[0] != 0)
             }
+            variables::VarType::String => {
+                let text = fmu.get_string(v.vr).unwrap();
+                assert!(
+                    matches!(v.start, variables::Start::String(s) if s == text),
+                    "{}",
+                    v.name
+                );
+                continue;
+            }
         };
         assert_eq!(got, v.start, "{}", v.name);
     }
@@ -89,8 +98,10 @@ fn refused_values_change_nothing_and_are_logged() {
         fmu.set_real(&[stature, mass], &[1.9, f64::INFINITY]),
         fmi2Error
     );
-    assert_eq!(fmu.set_integer(&[vr("task.source")], &[2]), fmi2Error);
-    assert!(fmu.log.contains("task.source = 2 refused"));
+    assert_eq!(fmu.set_integer(&[vr("task.source")], &[3]), fmi2Error);
+    assert!(fmu.log.contains("task.source = 3 refused"));
+    assert_eq!(fmu.set_integer(&[vr("task.harmonics")], &[11]), fmi2Error);
+    assert!(fmu.log.contains("task.harmonics = 11 refused"));
     assert_eq!(fmu.set_integer(&[vr("ik.maxIterations")], &[0]), fmi2Error);
     // Unknown value references and wrong types.
     assert_eq!(fmu.set_real(&[999_999], &[1.0]), fmi2Error);
@@ -100,7 +111,7 @@ fn refused_values_change_nothing_and_are_logged() {
     // Outputs cannot be set.
     assert_eq!(fmu.set_real(&[vr("trolley.position")], &[1.0]), fmi2Error);
     assert!(fmu.log.contains("is an output"));
-    // String variables do not exist.
+    // A Real is not a String (wrong type: refused).
     let vrs = [mass];
     let mut s: [fmi2String; 1] = [ptr::null()];
     unsafe {
@@ -163,6 +174,8 @@ fn only_tunable_parameters_and_inputs_change_at_communication_points() {
         "task.strokeRate",
         "task.paddle.x.c1",
         "task.thorax.rotation.c5",
+        "task.paddle.x.c6",
+        "task.thorax.rotation.c21",
         "brake.p0",
         "brake.p1",
         "brake.p2",
@@ -190,7 +203,9 @@ fn only_tunable_parameters_and_inputs_change_at_communication_points() {
         .filter(|v| v.variability == variables::Variability::Tunable)
         .map(|v| v.name.as_str())
         .collect();
-    assert_eq!(declared.len(), 1 + 35 + 3 + 3, "{declared:?}");
+    // stroke rate, harmonics count, c1..c21 of the seven tasks, brake, bungee
+    let coefficients = 7 * (2 * kayak_ergometer::params::MAX_HARMONICS as usize + 1);
+    assert_eq!(declared.len(), 1 + 1 + coefficients + 3 + 3, "{declared:?}");
 }
 
 #[test]

@@ -33,3 +33,4 @@ mod kinematics;
 mod motion_cache;
 mod no_alloc;
 mod simulation;
+mod task_table;

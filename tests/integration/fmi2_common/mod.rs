@@ -248,8 +248,25 @@ impl Fmu {
                 variables::VarType::Real => self.get_real(&[v.vr]).unwrap()[0],
                 variables::VarType::Integer => self.get_integer(&[v.vr]).unwrap()[0] as f64,
                 variables::VarType::Boolean => self.get_boolean(&[v.vr]).unwrap()[0] as f64,
+                variables::VarType::String => f64::NAN,
             })
             .collect()
+    }
+
+    /// fmi2SetString of one variable.
+    pub fn set_string(&self, vr: u32, value: &str) -> fmi2Status {
+        let c = CString::new(value).unwrap();
+        let p = c.as_ptr();
+        unsafe { fmi2SetString(self.c, &vr, 1, &p) }
+    }
+
+    /// fmi2GetString of one variable (copied).
+    pub fn get_string(&self, vr: u32) -> Result<String, fmi2Status> {
+        let mut p: fmi2String = ptr::null();
+        match unsafe { fmi2GetString(self.c, &vr, 1, &mut p) } {
+            fmi2OK => Ok(unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()),
+            s => Err(s),
+        }
     }
 
     pub fn last_successful_time(&self) -> f64 {
