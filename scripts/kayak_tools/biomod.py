@@ -38,7 +38,9 @@ def write_biomod(path, sets=None) -> str | None:
     exe = kayak_binary()
     cmd = [str(exe), "biomod", "--output", str(path)]
     # the FMU's spelling of each value (true/false, round-trip decimals)
-    extra = [a for k, v in (sets or {}).items() for a in ("--set", f"{k}={fmu_text(v)}")]
+    # (String parameters, task.file, do not change the model and the command has none)
+    extra = [a for k, v in (sets or {}).items() if not isinstance(v, str)
+             for a in ("--set", f"{k}={fmu_text(v)}")]
     if extra:
         r = subprocess.run(cmd + extra, capture_output=True, text=True)
         if r.returncode == 0:

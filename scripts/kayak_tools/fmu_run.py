@@ -166,6 +166,27 @@ def parse_sets(md, specs) -> dict:
     return values
 
 
+def read_set_file(path) -> list:
+    """The NAME=VALUE specs of a parameter file: one per line, optionally written as
+    `--set NAME=VALUE`; blank lines and '#' comments are skipped. A line that is not a spec
+    raises ParameterError naming the file and the line."""
+    specs = []
+    try:
+        lines = pathlib.Path(path).read_text().splitlines()
+    except OSError as e:
+        raise ParameterError(f"--set-file {path}: {e.strerror}") from None
+    for n, line in enumerate(lines, start=1):
+        s = line.strip()
+        if not s or s.startswith("#"):
+            continue
+        if s.startswith("--set "):
+            s = s[len("--set "):].strip()
+        if "=" not in s:
+            raise ParameterError(f"--set-file {path}, line {n}: expected NAME=VALUE, got '{s}'")
+        specs.append(s)
+    return specs
+
+
 class _Progress:
     """A progress bar over simulated time, updated every `every` simulated seconds."""
 

@@ -3,7 +3,8 @@ bioMod + q trajectory, and the summary against the literature values and the che
 default scenario.
 
     python -m kayak_tools.simulate [--duration S] [--step S] [--stroke-rate N]
-        [--set NAME=VALUE ...] [--paper] [--output DIR] [--no-animation] [--fmu PATH]
+        [--set NAME=VALUE ...] [--set-file FILE ...] [--paper] [--output DIR]
+        [--no-animation] [--fmu PATH]
         [--window S]
 """
 from __future__ import annotations
@@ -25,6 +26,10 @@ def parse_args(argv=None):
                    help="strokes/min (sets task.strokeRate; default 92)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="any FMU parameter, repeatable (e.g. --set bungee.a1=-400)")
+    p.add_argument("--set-file", action="append", default=[], metavar="FILE",
+                   help="parameters from a file: one NAME=VALUE (or --set NAME=VALUE) per "
+                        "line, '#' comments (e.g. the tasks.set of scripts/fit-tasks); "
+                        "--set given on the command line wins")
     p.add_argument("--paper", action="store_true",
                    help="the paper's configuration: every ik.weight.* = 1, "
                         "ik.term.rangeBarrier = 0, contact.model = 0 (pseudo-inverse)")
@@ -56,7 +61,8 @@ def main(argv=None) -> int:
     md = fmu_run.model_description(fmu)
     preset = paper_preset(md) if a.paper else []
     try:
-        sets = fmu_run.parse_sets(md, preset + a.set)
+        file_specs = [spec for f in a.set_file for spec in fmu_run.read_set_file(f)]
+        sets = fmu_run.parse_sets(md, preset + file_specs + a.set)
     except fmu_run.ParameterError as e:
         print(f"scripts/simulate: {e}", file=sys.stderr)
         return 2

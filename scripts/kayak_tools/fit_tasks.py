@@ -1,0 +1,543 @@
+"""Fits the FMU's kinematic tasks to measured task signals: finds the cycles and the stroke
+rate, averages the cycles, and fits either a Fourier series with N harmonics or a phase-wise
+periodic cubic spline (catch, drive, exit, recovery of each stroke), C^2 everywhere.
+
+    python -m kayak_tools.fit_tasks DATA.csv --output DIR [--fit phases|fourier]
+        [--harmonics N] [--knots-per-phase K] [--stroke-rate R] [--phases u1,...,u8]
+
+DATA.csv: '#' comment lines, a header with `time` [s] and the seven task columns named as the
+FMU inputs (task.paddle.x, .y, .z [m] in the trolley frame; task.paddle.azimuth, .elevation,
+task.pelvis.rotation, task.thorax.rotation [rad]), several cycles; an empty or `nan` cell is a
+missing sample, missing rows are gaps. Writes
+    DIR/tasks.ssv        SSP 1.0 parameter values for the FMU (stroke rate included),
+    DIR/tasks.set        the same as `--set NAME=VALUE` lines (scripts/simulate --set-file),
+    DIR/tasks-table.csv  the phase-wise fit as a task table (task.source = 2, task.file),
+    DIR/average-cycle.csv the cycle average (phase bins) of the data,
+    DIR/fit.json         stroke rate, cycles, phases, coefficients with standard errors,
+                         the residual RMS of both fits per signal,
+    DIR/fit.png          the fits against the data with the residual per signal.
+
+Method (the equations are in docs/MODEL.md, section "Tasks from measured data"):
+1. cycles: the downward crossings of the paddle elevation through its mean (with hysteresis),
+   one per cycle (the right blade going down); the median interval is the first period;
+2. period and Fourier fit: all samples of all signals at once, x_j(t) = c_j1 +
+   sum_k c_j,2k cos(k 2 pi t/T) + c_j,2k+1 sin(k 2 pi t/T), weighted by each signal's noise
+   level, by Gauss-Newton on T and the coefficients (exact for noise-free Fourier data); the
+   phase origin is the data's t = 0, as the FMU's;
+3. averaging: the samples folded into phase u = frac(t/T), mean per phase bin;
+4. phases: from the Fourier fit of the elevation theta, blade depth proxy
+   D_R = -(theta - mean)/max, D_L = (theta - mean)/max; per side, catch while D rises from
+   0.25 to 0.75, drive while D > 0.75, exit while D falls from 0.75 to 0.25, recovery until the
+   other side's catch;
+5. phase-wise fit: the least-squares periodic cubic spline with knots at the 8 phase
+   boundaries and K equally spaced knots inside each phase.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+from .tasktable import TASK_NAMES, PeriodicSpline, basis, table_rows, write_table
+
+MAX_HARMONICS = 10  # the FMU's task.harmonics limit
+PHASE_NAMES = ["catch right", "drive right", "exit right", "recovery right",
+               "catch left", "drive left", "exit left", "recovery left"]
+DEPTH_ENTRY, DEPTH_IMMERSED = 0.25, 0.75
+
+
+class FitError(ValueError):
+    """Unusable input: the message names the file and, where it applies, the line."""
+
+
+# ------------------------------------------------------------------------------ reading
+
+def read_data(path):
+    """(t (n,), x (n, 7) with NaN for missing samples) of a task CSV; FitError names the
+    file and the line of any problem."""
+    path = pathlib.Path(path)
+    try:
+        f = open(path, newline="")
+    except OSError as e:
+        raise FitError(f"{path}: cannot read: {e.strerror}") from None
+    with f:
+        header, rows = None, []
+        for lineno, fields in enumerate(csv.reader(f), start=1):
+            if not fields or all(not x.strip() for x in fields) or fields[0].lstrip().startswith("#"):
+                continue
+            fields = [x.strip() for x in fields]
+            if header is None:
+                header, header_line = fields, lineno
+                missing = [n for n in ["time"] + TASK_NAMES if n not in header]
+                if missing:
+                    raise FitError(f"{path}, line {lineno}: missing column(s) {', '.join(missing)} "
+                                   f"(expected time and {', '.join(TASK_NAMES)})")
+                dup = sorted({n for n in header if header.count(n) > 1})
+                if dup:
+                    raise FitError(f"{path}, line {lineno}: column(s) {', '.join(dup)} appear twice")
+                cols = [header.index(n) for n in ["time"] + TASK_NAMES]
+                continue
+            if len(fields) != len(header):
+                raise FitError(f"{path}, line {lineno}: {len(fields)} fields, the header "
+                               f"(line {header_line}) has {len(header)}")
+            row = []
+            for name, c in zip(["time"] + TASK_NAMES, cols):
+                text = fields[c]
+                if text == "" or text.lower() == "nan":
+                    if name == "time":
+                        raise FitError(f"{path}, line {lineno}: time is missing")
+                    row.append(math.nan)
+                    continue
+                try:
+                    v = float(text)
+                except ValueError:
+                    raise FitError(f"{path}, line {lineno}: {name}: '{text}' is not a number") from None
+                if not math.isfinite(v):
+                    raise FitError(f"{path}, line {lineno}: {name}: {text} is not finite")
+                row.append(v)
+            rows.append((lineno, row))
+    if header is None:
+        raise FitError(f"{path}: no header line (time and the seven task names)")
+    if len(rows) < 10:
+        raise FitError(f"{path}: {len(rows)} data rows: too few to fit")
+    data = np.array([r for _, r in rows])
+    t = data[:, 0]
+    bad = np.nonzero(np.diff(t) <= 0)[0]
+    if len(bad):
+        i = bad[0] + 1
+        raise FitError(f"{path}, line {rows[i][0]}: time {t[i]} does not increase "
+                       f"(previous {t[i - 1]})")
+    x = data[:, 1:]
+    for j, n in enumerate(TASK_NAMES):
+        if np.sum(np.isfinite(x[:, j])) < 10:
+            raise FitError(f"{path}: {n} has fewer than 10 samples")
+    return t, x
+
+
+# ------------------------------------------------------------------------------ cycles
+
+def find_cycles(t, theta):
+    """Times of the downward crossings of the elevation through its mean (hysteresis
+    +-30 % of its half range: noise cannot make a second crossing), linearly interpolated;
+    crossings across a gap (a missing sample next to them) are dropped."""
+    ok = np.isfinite(theta)
+    tt, th = t[ok], theta[ok]
+    mid = np.mean(th)
+    half = 0.5 * (np.percentile(th, 98) - np.percentile(th, 2))
+    hi, lo = mid + 0.3 * half, mid - 0.3 * half
+    dt = np.median(np.diff(t))
+    out, armed = [], False
+    for i in range(len(th)):
+        if th[i] > hi:
+            armed = True
+        if armed and th[i] < lo:
+            # the crossing of `mid` between the last sample above it and this one
+            j = i
+            while j > 0 and th[j - 1] < mid:
+                j -= 1
+            if j > 0 and tt[j] - tt[j - 1] < 1.5 * dt:
+                a, b = th[j - 1] - mid, th[j] - mid
+                out.append(tt[j - 1] + (tt[j] - tt[j - 1]) * a / (a - b))
+            armed = False
+    return np.array(out)
+
+
+def first_period(t, x, path):
+    cross = find_cycles(t, x[:, 4])
+    if len(cross) < 3:
+        raise FitError(f"{path}: found {len(cross)} cycles (downward crossings of "
+                       "task.paddle.elevation through its mean): at least 3 are needed")
+    d = np.diff(cross)
+    T0 = float(np.median(d))
+    # intervals across a gap are multiples of the period
+    n = np.maximum(1, np.round(d / T0))
+    return float(np.median(d / n)), cross
+
+
+# ------------------------------------------------------------------------------ Fourier fit
+
+def fourier_design(t, T, N):
+    b = 2.0 * np.pi * t / T
+    cols = [np.ones_like(t)]
+    for k in range(1, N + 1):
+        cols += [np.cos(k * b), np.sin(k * b)]
+    return np.column_stack(cols)
+
+
+def fourier_eval(c, u, der=0):
+    """Series with coefficients c (2N+1,) at phase u (fraction of the cycle), derivative
+    `der` with respect to u."""
+    u = np.asarray(u, float)
+    b = 2.0 * np.pi * u
+    N = (len(c) - 1) // 2
+    out = np.full_like(u, c[0] if der == 0 else 0.0)
+    for k in range(1, N + 1):
+        w = 2.0 * np.pi * k
+        cs, sn = np.cos(k * b), np.sin(k * b)
+        if der == 0:
+            out += c[2 * k - 1] * cs + c[2 * k] * sn
+        elif der == 1:
+            out += w * (-c[2 * k - 1] * sn + c[2 * k] * cs)
+        else:
+            out += -w * w * (c[2 * k - 1] * cs + c[2 * k] * sn)
+    return out
+
+
+def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30):
+    """Joint weighted least squares of the period and the 7 x (2N+1) coefficients
+    (Gauss-Newton, variable projection start). Returns dict(T, coef (7, 2N+1), sigma (7,),
+    se_coef, se_T)."""
+    valid = [np.isfinite(x[:, j]) for j in range(7)]
+    # rounding-level floor of the noise level (noise-free data)
+    floor = [1e-15 * max(1.0, float(np.max(np.abs(x[valid[j], j])))) for j in range(7)]
+    T = T0
+
+    def linear(T, w):
+        coef = np.zeros((7, 2 * N + 1))
+        for j in range(7):
+            A = fourier_design(t[valid[j]], T, N)
+            coef[j] = np.linalg.lstsq(A, x[valid[j], j], rcond=None)[0]
+        return coef
+
+    def residuals(T, coef):
+        return [x[valid[j], j] - fourier_design(t[valid[j]], T, N) @ coef[j] for j in range(7)]
+
+    w = np.ones(7)
+    coef = linear(T, w)
+    # noise level per signal from the first residuals (the weights)
+    for _ in range(2 if not fixed_period else 1):
+        r = residuals(T, coef)
+        sigma = np.array([max(np.sqrt(np.mean(ri ** 2)), floor[j]) for j, ri in enumerate(r)])
+        if fixed_period:
+            break
+        for _ in range(iterations):
+            # normal equations of the weighted Gauss-Newton step, assembled per signal (the
+            # Jacobian is block diagonal in the coefficients plus the column of T)
+            p = 2 * N + 1
+            JtJ = np.zeros((7 * p + 1, 7 * p + 1))
+            Jtr = np.zeros(7 * p + 1)
+            for j in range(7):
+                tj = t[valid[j]]
+                A = fourier_design(tj, T, N)
+                # d model / d T = sum_k k (-c_2k sin + c_2k+1 cos) * d beta/dT, d beta/dT = -beta/T
+                b = 2.0 * np.pi * tj / T
+                dm = np.zeros_like(tj)
+                for k in range(1, N + 1):
+                    dm += k * (-coef[j, 2 * k - 1] * np.sin(k * b) + coef[j, 2 * k] * np.cos(k * b))
+                dT = dm * (-b / T)
+                w = 1.0 / sigma[j] ** 2
+                r = x[valid[j], j] - A @ coef[j]
+                sl = slice(j * p, (j + 1) * p)
+                JtJ[sl, sl] = w * (A.T @ A)
+                JtJ[sl, -1] = JtJ[-1, sl] = w * (A.T @ dT)
+                JtJ[-1, -1] += w * (dT @ dT)
+                Jtr[sl] = w * (A.T @ r)
+                Jtr[-1] += w * (dT @ r)
+            step = np.linalg.solve(JtJ, Jtr)
+            coef = coef + step[:-1].reshape(7, p)
+            T = T + step[-1]
+            if abs(step[-1]) <= 1e-14 * T:
+                break
+        r = residuals(T, coef)
+        sigma = np.array([max(np.sqrt(np.mean(ri ** 2)), floor[j]) for j, ri in enumerate(r)])
+    # standard errors: sigma_hat^2 (J'WJ)^-1 at the solution (J from the last iteration)
+    p = 2 * N + 1
+    if fixed_period:
+        se = np.zeros((7, p))
+        for j in range(7):
+            A = fourier_design(t[valid[j]], T, N)
+            se[j] = sigma[j] * np.sqrt(np.diag(np.linalg.inv(A.T @ A)))
+        se_T = 0.0
+    else:
+        cov = np.linalg.inv(JtJ)
+        d = np.sqrt(np.diag(cov))
+        se, se_T = d[:-1].reshape(7, p), float(d[-1])
+    return {"T": float(T), "coef": coef, "sigma": sigma, "se_coef": se, "se_T": se_T,
+            "n": [int(v.sum()) for v in valid]}
+
+
+# ------------------------------------------------------------------------------ phases
+
+def crossing(u, f, level, rising):
+    """Phases in [0, 1) where the periodic samples f(u) cross `level` (up if rising)."""
+    g = f - level
+    g2 = np.roll(g, -1)
+    idx = np.nonzero((g < 0) & (g2 >= 0) if rising else (g >= 0) & (g2 < 0))[0]
+    du = u[1] - u[0]
+    return [(u[i] + du * g[i] / (g[i] - g2[i])) % 1.0 for i in idx]
+
+
+def find_phases(theta_coef):
+    """The 8 phase boundaries (catch R, drive R, exit R, recovery R, then left) from the
+    Fourier fit of the elevation."""
+    u = np.arange(4000) / 4000.0
+    th = fourier_eval(theta_coef, u)
+    mid = theta_coef[0]
+    bounds = []
+    for side in (-1.0, 1.0):  # right blade down: theta below its mean
+        depth = side * (th - mid)
+        depth = depth / depth.max()
+        marks = [crossing(u, depth, DEPTH_ENTRY, True), crossing(u, depth, DEPTH_IMMERSED, True),
+                 crossing(u, depth, DEPTH_IMMERSED, False), crossing(u, depth, DEPTH_ENTRY, False)]
+        if any(len(m) != 1 for m in marks):
+            raise FitError("cannot find the stroke phases: the paddle elevation of the fit does "
+                           "not cross each depth level once per side (give --phases)")
+        bounds += [m[0] for m in marks]
+    # order: right catch first; the sequence must go once around the cycle
+    b = np.array(bounds)
+    rel = (b - b[0]) % 1.0
+    if not np.all(np.diff(rel) > 0):
+        raise FitError("cannot find the stroke phases: the phase boundaries are not in the "
+                       "order catch, drive, exit, recovery, right then left (give --phases)")
+    return [float(v) for v in b]
+
+
+def phase_knots(bounds, K):
+    """Knots in [0, 1): the boundaries and K equally spaced knots inside each phase."""
+    b = np.asarray(bounds, float)
+    nxt = np.roll(b, -1)
+    length = (nxt - b) % 1.0
+    knots = []
+    for i in range(len(b)):
+        for m in range(K + 1):
+            knots.append((b[i] + length[i] * m / (K + 1)) % 1.0)
+    return np.sort(np.array(knots))
+
+
+def fit_phases(t, x, T, bounds, K):
+    """Least-squares periodic cubic spline per signal on the phase knots."""
+    knots = phase_knots(bounds, K)
+    B = basis(knots, np.mod(t / T, 1.0))
+    values = np.zeros((len(knots), 7))
+    for j in range(7):
+        ok = np.isfinite(x[:, j])
+        values[:, j] = np.linalg.lstsq(B[ok], x[ok, j], rcond=None)[0]
+    return PeriodicSpline(knots, values)
+
+
+# ------------------------------------------------------------------------------ outputs
+
+def average_cycle(t, x, T, bins=100):
+    u = np.mod(t / T, 1.0)
+    k = np.minimum((u * bins).astype(int), bins - 1)
+    mean = np.full((bins, 7), np.nan)
+    std = np.full((bins, 7), np.nan)
+    for j in range(7):
+        ok = np.isfinite(x[:, j])
+        for b in range(bins):
+            sel = ok & (k == b)
+            if sel.any():
+                mean[b, j] = x[sel, j].mean()
+                std[b, j] = x[sel, j].std()
+    return (np.arange(bins) + 0.5) / bins, mean, std
+
+
+def ssv_text(params: dict) -> str:
+    """SSP 1.0 parameter values (SystemStructureParameterValues) for the FMU's variables."""
+    from xml.sax.saxutils import quoteattr
+
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"'
+             ' version="1.0" name="fit-tasks">',
+             "  <ssv:Parameters>"]
+    for name, v in params.items():
+        if isinstance(v, str):
+            val = f"<ssv:String value={quoteattr(v)}/>"
+        elif isinstance(v, (int, np.integer)) and not isinstance(v, bool):
+            val = f'<ssv:Integer value="{int(v)}"/>'
+        else:
+            val = f'<ssv:Real value="{float(v)!r}"/>'
+        lines.append(f"    <ssv:Parameter name={quoteattr(name)}>{val}</ssv:Parameter>")
+    lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
+    return "\n".join(lines)
+
+
+def set_text(params: dict, header: str) -> str:
+    out = [f"# {line}" for line in header.splitlines()]
+    for name, v in params.items():
+        out.append(f"--set {name}={v!r}" if isinstance(v, float) else f"--set {name}={v}")
+    return "\n".join(out) + "\n"
+
+
+def figure(path, t, x, T, fourier, spline, bounds, chosen, rms):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    u = np.mod(t / T, 1.0)
+    uu = np.linspace(0, 1, 801)
+    fig, axes = plt.subplots(7, 2, figsize=(13, 19), sharex=True,
+                             gridspec_kw={"width_ratios": [3, 2]})
+    for j, name in enumerate(TASK_NAMES):
+        ok = np.isfinite(x[:, j])
+        ax, axr = axes[j]
+        unit = "m" if j < 3 else "rad"
+        ax.plot(u[ok], x[ok, j], ".", ms=1.5, color="0.65", label="data (folded)")
+        fs = fourier_eval(fourier["coef"][j], uu)
+        ps = spline(uu)[:, j]
+        ax.plot(uu, fs, "-" if chosen == "fourier" else "--", color="C0", lw=1.3,
+                label=f"Fourier N={(len(fourier['coef'][j]) - 1) // 2}")
+        ax.plot(uu, ps, "-" if chosen == "phases" else "--", color="C3", lw=1.3,
+                label="phase-wise spline")
+        ax.set_ylabel(f"{name}\n[{unit}]", fontsize=8)
+        rf = x[ok, j] - fourier_eval(fourier["coef"][j], u[ok])
+        rp = x[ok, j] - spline(u[ok])[:, j]
+        axr.plot(u[ok], rf, ".", ms=1.2, color="C0", alpha=0.5)
+        axr.plot(u[ok], rp, ".", ms=1.2, color="C3", alpha=0.5)
+        axr.axhline(0, color="k", lw=0.5)
+        axr.set_title(f"residual RMS: Fourier {rms['fourier'][name]:.3g}, "
+                      f"phase-wise {rms['phases'][name]:.3g} {unit}", fontsize=8)
+        for b in bounds:
+            ax.axvline(b, color="0.85", lw=0.7, zorder=0)
+            axr.axvline(b, color="0.85", lw=0.7, zorder=0)
+        if j == 0:
+            ax.legend(fontsize=7, loc="best")
+            for b, n in zip(bounds, PHASE_NAMES):
+                ax.text(b, 1.02, n, transform=ax.get_xaxis_transform(), fontsize=6,
+                        rotation=45, ha="left", va="bottom")
+    axes[-1, 0].set_xlabel("cycle phase u = frac(t / T)")
+    axes[-1, 1].set_xlabel("cycle phase u")
+    fig.suptitle(f"fit-tasks: period T = {T:.5f} s ({120 / T:.3f} strokes/min); "
+                 f"written: {chosen}", y=0.995)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------------------------ main
+
+def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
+    """Everything but the files: dict with the period, both fits, the phases and the
+    residual RMS per signal."""
+    t, x = read_data(path)
+    if not 1 <= harmonics <= MAX_HARMONICS:
+        raise FitError(f"--harmonics must be 1..{MAX_HARMONICS}, got {harmonics}")
+    if stroke_rate is not None:
+        T0, cycles = 120.0 / stroke_rate, find_cycles(t, x[:, 4])
+    else:
+        T0, cycles = first_period(t, x, path)
+    if t[-1] - t[0] < 2 * T0:
+        raise FitError(f"{path}: {t[-1] - t[0]:.3g} s of data, less than two cycles "
+                       f"({T0:.3g} s each)")
+    fourier = fit_fourier(t, x, harmonics, T0, fixed_period=stroke_rate is not None)
+    T = fourier["T"]
+    if phases is not None:
+        bounds = sorted(float(v) % 1.0 for v in phases)
+        if len(bounds) != 8:
+            raise FitError("--phases needs 8 phase boundaries")
+    else:
+        bounds = find_phases(fourier["coef"][4])
+    spline = fit_phases(t, x, T, bounds, knots_per_phase)
+    u = np.mod(t / T, 1.0)
+    rms = {"fourier": {}, "phases": {}}
+    for j, n in enumerate(TASK_NAMES):
+        ok = np.isfinite(x[:, j])
+        rms["fourier"][n] = float(np.sqrt(np.mean(
+            (x[ok, j] - fourier_eval(fourier["coef"][j], u[ok])) ** 2)))
+        rms["phases"][n] = float(np.sqrt(np.mean((x[ok, j] - spline(u[ok])[:, j]) ** 2)))
+    return {"t": t, "x": x, "T": T, "cycles": cycles, "fourier": fourier, "spline": spline,
+            "bounds": bounds, "rms": rms}
+
+
+def fourier_parameters(res):
+    c = res["fourier"]["coef"]
+    N = (c.shape[1] - 1) // 2
+    p = {"task.source": 0, "task.strokeRate": 120.0 / res["T"], "task.harmonics": N}
+    for j, n in enumerate(TASK_NAMES):
+        for m in range(2 * MAX_HARMONICS + 1):
+            p[f"{n}.c{m + 1}"] = float(c[j, m]) if m < c.shape[1] else 0.0
+    return p
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="scripts/fit-tasks", description=__doc__.split("\n\n")[0])
+    ap.add_argument("data", help="CSV of measured task signals (time + the seven task columns)")
+    ap.add_argument("--output", required=True, help="output folder")
+    ap.add_argument("--fit", choices=["phases", "fourier"], default="phases",
+                    help="which fit tasks.ssv and tasks.set select (phases: task.source = 2 "
+                         "with tasks-table.csv; fourier: task.source = 0); both are computed")
+    ap.add_argument("--harmonics", type=int, default=4,
+                    help=f"harmonics N of the Fourier fit (1..{MAX_HARMONICS}, 4)")
+    ap.add_argument("--knots-per-phase", type=int, default=3,
+                    help="spline knots inside each of the 8 phases (3)")
+    ap.add_argument("--stroke-rate", type=float, default=None,
+                    help="known stroke rate [strokes/min] instead of the detected one")
+    ap.add_argument("--phases", default=None,
+                    help="8 phase boundaries u1,...,u8 (fractions of the cycle) instead of "
+                         "the detected ones")
+    a = ap.parse_args(argv)
+    if a.knots_per_phase < 0:
+        ap.error("--knots-per-phase must be >= 0")
+    if a.stroke_rate is not None and not a.stroke_rate > 0:
+        ap.error("--stroke-rate must be > 0")
+    phases = None
+    if a.phases:
+        try:
+            phases = [float(v) for v in a.phases.split(",")]
+        except ValueError:
+            ap.error("--phases: 8 comma-separated numbers")
+    try:
+        res = fit(a.data, a.harmonics, a.knots_per_phase, a.stroke_rate, phases)
+    except FitError as e:
+        print(f"scripts/fit-tasks: {e}", file=sys.stderr)
+        return 2
+    out = pathlib.Path(a.output)
+    out.mkdir(parents=True, exist_ok=True)
+    T = res["T"]
+    rate = 120.0 / T
+    table = (out / "tasks-table.csv").resolve()
+    ph, vals = table_rows(res["spline"])
+    write_table(table, ph, vals, comment=(
+        f"task table written by scripts/fit-tasks from {a.data}\n"
+        f"phase-wise periodic cubic spline (C2), {len(res['spline'].knots)} knots; "
+        f"stroke rate {rate!r} strokes/min (set task.strokeRate)"))
+    if a.fit == "phases":
+        params = {"task.source": 2, "task.strokeRate": rate, "task.file": str(table)}
+    else:
+        params = fourier_parameters(res)
+    (out / "tasks.ssv").write_text(ssv_text(params))
+    (out / "tasks.set").write_text(set_text(params, (
+        f"written by scripts/fit-tasks from {a.data} ({a.fit} fit); use with\n"
+        f"scripts/simulate --set-file {out / 'tasks.set'}")))
+    uc, mean, std = average_cycle(res["t"], res["x"], T)
+    with open(out / "average-cycle.csv", "w") as f:
+        f.write(",".join(["phase"] + TASK_NAMES + [n + ".std" for n in TASK_NAMES]) + "\n")
+        for i in range(len(uc)):
+            f.write(",".join(f"{v:.10g}" for v in [uc[i], *mean[i], *std[i]]) + "\n")
+    fo = res["fourier"]
+    summary = {
+        "data": str(a.data), "fit_written": a.fit,
+        "period": T, "stroke_rate": rate,
+        "stroke_rate_standard_error": 120.0 / T ** 2 * fo["se_T"],
+        "cycles_found": len(res["cycles"]),
+        "cycle_starts": [float(v) for v in res["cycles"]],
+        "phase_boundaries": dict(zip(PHASE_NAMES, res["bounds"])),
+        "noise_estimate": dict(zip(TASK_NAMES, map(float, fo["sigma"]))),
+        "samples": dict(zip(TASK_NAMES, fo["n"])),
+        "fourier": {"harmonics": a.harmonics,
+                    "coefficients": {n: [float(v) for v in fo["coef"][j]]
+                                     for j, n in enumerate(TASK_NAMES)},
+                    "standard_errors": {n: [float(v) for v in fo["se_coef"][j]]
+                                        for j, n in enumerate(TASK_NAMES)}},
+        "phases": {"knots": [float(v) for v in res["spline"].knots], "table": str(table)},
+        "residual_rms": res["rms"],
+    }
+    (out / "fit.json").write_text(json.dumps(summary, indent=2))
+    figure(out / "fit.png", res["t"], res["x"], T, fo, res["spline"], res["bounds"], a.fit,
+           res["rms"])
+    print(f"stroke rate {rate:.3f} strokes/min (period {T:.5f} s), {len(res['cycles'])} cycles")
+    print(f"{'signal':24s} {'RMS Fourier':>12s} {'RMS phases':>12s}")
+    for n in TASK_NAMES:
+        print(f"{n:24s} {res['rms']['fourier'][n]:12.4g} {res['rms']['phases'][n]:12.4g}")
+    print(f"wrote {', '.join(str(out / f) for f in ['tasks.ssv', 'tasks.set', 'tasks-table.csv', 'average-cycle.csv', 'fit.json', 'fit.png'])}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,246 @@
+"""scripts/fit-tasks (issue 12): Fourier data is fitted exactly; noisy data from known
+coefficients is recovered within a bound derived from the noise level; the phase-wise fit is
+C2 at the phase boundaries; bad files give errors naming the file and the line; the written
+files are usable (SSP XML, --set-file lines, a task table the FMU reads and follows)."""
+import json
+import math
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from kayak_tools import fit_tasks as ft  # noqa: E402
+from kayak_tools import fmu_run, sample_data, tasktable  # noqa: E402
+
+SCRIPT = ROOT / "scripts" / "fit-tasks"
+SAMPLE = ROOT / "data" / "synthetic-paddling" / "tasks.csv"
+
+
+def write_csv(path, t, x, header=None):
+    names = header or ["time"] + tasktable.TASK_NAMES
+    with open(path, "w") as f:
+        f.write(",".join(names) + "\n")
+        for i in range(len(t)):
+            f.write(",".join("" if np.isnan(v) else repr(float(v)) for v in [t[i], *x[i]]) + "\n")
+    return path
+
+
+def test_a_fourier_fit_of_fourier_data_is_exact(tmp_path):
+    # the sample's motion without noise, with its gaps: the stroke rate is detected, and the
+    # Gauss-Newton fit of the period and the coefficients converges to them to rounding
+    c = sample_data.coefficients()
+    t, x = sample_data.make(c, 86.0, 20.0, 100.0, [0.0] * 7, sample_data.GAPS, 0.0, 1)
+    res = ft.fit(write_csv(tmp_path / "exact.csv", t, x), harmonics=sample_data.HARMONICS)
+    T = 120.0 / 86.0
+    assert abs(res["T"] - T) <= 1e-12 * T
+    assert np.max(np.abs(res["fourier"]["coef"] - c)) <= 1e-12
+    for j in range(7):
+        assert res["rms"]["fourier"][tasktable.TASK_NAMES[j]] <= 1e-12
+
+
+def test_noisy_data_recovers_the_known_coefficients_within_the_noise_bound(tmp_path):
+    """Bound: with the period known, the least-squares Fourier coefficients of n samples
+    spread evenly over whole cycles have the covariance sigma^2 (A'A)^-1 ~ sigma^2 diag(1/n,
+    2/n, 2/n, ...), so a standard error sigma sqrt(2/n) at most; estimating the period as
+    well couples it with the phase and at most doubles that (the Cramer-Rao bound of the phase
+    of a sinusoid of unknown frequency, time origin at the record's start, is 4 times the
+    known-frequency one). Each coefficient must be within 5 such standard errors:
+    |c_hat - c| <= 5 * 2 * sigma * sqrt(2 / n) (a false failure has odds below 1e-5 for the
+    49 coefficients). The tool's own standard errors must agree with that scale."""
+    c = sample_data.coefficients()
+    sigma = np.array(sample_data.NOISE)
+    t, x = sample_data.make(c, 86.0, 40.0, 100.0, sigma, sample_data.GAPS, 0.01, 7)
+    res = ft.fit(write_csv(tmp_path / "noisy.csv", t, x), harmonics=sample_data.HARMONICS)
+    fo = res["fourier"]
+    n = np.array(fo["n"], float)
+    bound = 5.0 * 2.0 * sigma * np.sqrt(2.0 / n)
+    err = np.abs(fo["coef"] - c)
+    assert np.all(err <= bound[:, None]), (err / bound[:, None]).max()
+    # the errors are of the size the noise predicts (not much smaller: the test can fail)
+    assert np.median(err / (sigma * np.sqrt(1.0 / n))[:, None]) > 0.1
+    # noise level estimated within 5 % (n ~ 4000 samples: relative sd of sigma_hat 1.1 %)
+    np.testing.assert_allclose(fo["sigma"], sigma, rtol=0.05)
+    assert np.all(fo["se_coef"] <= 2.0 * sigma[:, None] * np.sqrt(2.0 / n)[:, None] * 1.1)
+    # stroke rate within 5 of its standard errors
+    assert abs(res["T"] - 120.0 / 86.0) <= 5.0 * fo["se_T"]
+    # residual RMS at the noise level for both fits (the phase-wise spline has ~32 knots)
+    for j, name in enumerate(tasktable.TASK_NAMES):
+        for kind in ("fourier", "phases"):
+            assert 0.9 * sigma[j] <= res["rms"][kind][name] <= 1.1 * sigma[j], (kind, name)
+
+
+def test_the_phase_wise_fit_is_c2_at_the_phase_boundaries_and_its_table_reproduces_it(tmp_path):
+    res = ft.fit(SAMPLE)
+    s = res["spline"]
+    # the 8 phase boundaries are knots, in the order catch, drive, exit, recovery (R, L)
+    for b in res["bounds"]:
+        assert np.min(np.abs(s.knots - b)) <= 1e-15
+    rel = (np.array(res["bounds"]) - res["bounds"][0]) % 1.0
+    assert np.all(np.diff(rel) > 0)
+    # C2: value, first and second phase derivative continuous at every knot (phase
+    # boundaries included), across the cycle's end too; the third derivative is not
+    # (the check can fail)
+    jumps = s.jumps()
+    scale = np.max(np.abs(s.pieces), axis=(0, 1))
+    assert np.max(np.abs(jumps) / scale) <= 1e-9, np.max(np.abs(jumps) / scale)
+    third = np.abs(s.piece(np.arange(len(s.knots)), np.zeros(len(s.knots)), 3)
+                   - s.piece((np.arange(len(s.knots)) - 1) % len(s.knots),
+                             s.h[(np.arange(len(s.knots)) - 1) % len(s.knots)], 3))
+    assert np.max(third) > 1e-6
+    # derivatives exact against finite differences
+    u, h = np.array([0.11, 0.47, 0.83]), 1e-6
+    np.testing.assert_allclose((s(u + h) - s(u - h)) / (2 * h), s(u, 1), atol=1e-6)
+    np.testing.assert_allclose((s(u + h, 1) - s(u - h, 1)) / (2 * h), s(u, 2), atol=1e-3)
+    # periodic to rounding
+    np.testing.assert_allclose(s(u + 3.0), s(u), rtol=0, atol=1e-13)
+    # the table written for the FMU (knots, u = 0, closing row) gives the same spline
+    phases, values = tasktable.table_rows(s)
+    path = tmp_path / "t.csv"
+    tasktable.write_table(path, phases, values)
+    p2, v2 = tasktable.read_table(path)
+    assert p2[0] == 0.0 and p2[-1] == 1.0 and np.all(v2[-1] == v2[0])
+    s2 = tasktable.PeriodicSpline(p2[:-1], v2[:-1])
+    uu = np.linspace(0, 1, 997)
+    for der in range(3):
+        np.testing.assert_allclose(s2(uu, der), s(uu, der), rtol=0,
+                                   atol=1e-10 * max(1.0, np.max(np.abs(s(uu, der)))))
+
+
+@pytest.mark.parametrize("edit, needles", [
+    (lambda L: [L[0].replace("task.paddle.y", "task.paddle.why")] + L[1:],
+     ["line 1", "missing column", "task.paddle.y"]),
+    (lambda L: L[:5] + [L[5].replace(L[5].split(",")[3], "abc", 1)] + L[6:],
+     ["line 6", "task.paddle.z", "'abc' is not a number"]),
+    (lambda L: L[:8] + [L[8].replace(L[8].split(",")[2], "inf", 1)] + L[9:],
+     ["line 9", "task.paddle.y", "not finite"]),
+    (lambda L: L[:10] + [L[3]] + L[11:], ["line 11", "time", "does not increase"]),
+    (lambda L: L[:20] + [L[20] + ",1"] + L[21:], ["line 21", "9 fields"]),
+    (lambda L: L[:40], ["cycles", "at least 3"]),
+])
+def test_bad_files_give_errors_naming_the_file_and_the_line(tmp_path, edit, needles):
+    c = sample_data.coefficients()
+    t, x = sample_data.make(c, 86.0, 10.0, 20.0, [0.0] * 7, [], 0.0, 1)
+    good = write_csv(tmp_path / "good.csv", t, x).read_text().splitlines()
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(edit(good)) + "\n")
+    with pytest.raises(ft.FitError) as e:
+        ft.fit(bad)
+    msg = str(e.value)
+    assert str(bad) in msg
+    for n in needles:
+        assert n in msg, msg
+    # the command says the same and fails with status 2, writing nothing
+    r = subprocess.run([str(SCRIPT), str(bad), "--output", str(tmp_path / "o")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and str(bad) in r.stderr and needles[0] in r.stderr, r.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_missing_file_is_named(tmp_path):
+    with pytest.raises(ft.FitError, match="nothere.csv: cannot read"):
+        ft.fit(tmp_path / "nothere.csv")
+
+
+@pytest.fixture(scope="module")
+def cli(tmp_path_factory):
+    out = tmp_path_factory.mktemp("fit") / "out"
+    r = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out)],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out, r.stdout
+
+
+def test_the_command_writes_its_files(cli, md):
+    out, stdout = cli
+    for name in ["tasks.ssv", "tasks.set", "tasks-table.csv", "average-cycle.csv", "fit.json",
+                 "fit.png"]:
+        assert (out / name).stat().st_size > 0, name
+    assert (out / "fit.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    summary = json.loads((out / "fit.json").read_text())
+    truth = json.loads((SAMPLE.parent / "truth.json").read_text())
+    assert abs(summary["stroke_rate"] - truth["stroke_rate"]) <= 5 * summary["stroke_rate_standard_error"]
+    assert summary["cycles_found"] >= 20
+    for name in tasktable.TASK_NAMES:
+        for kind in ("fourier", "phases"):
+            assert summary["residual_rms"][kind][name] <= 1.1 * truth["noise_sd"][name]
+        assert f"{name}" in stdout
+    # tasks.ssv: SSP parameter values naming FMU parameters, the same set as tasks.set
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    root = ET.parse(out / "tasks.ssv").getroot()
+    ssv = {}
+    for p in root.findall("ssv:Parameters/ssv:Parameter", ns):
+        (v,) = list(p)
+        ssv[p.get("name")] = v.get("value")
+    names = {v.name for v in md.modelVariables if v.causality == "parameter"}
+    assert set(ssv) <= names
+    assert ssv["task.source"] == "2" and ssv["task.file"] == str((out / "tasks-table.csv").resolve())
+    assert math.isclose(float(ssv["task.strokeRate"]), summary["stroke_rate"], rel_tol=1e-15)
+    sets = fmu_run.parse_sets(md, fmu_run.read_set_file(out / "tasks.set"))
+    assert {k: str(v) if not isinstance(v, float) else v for k, v in sets.items()} == {
+        k: (float(v) if k == "task.strokeRate" else v) for k, v in ssv.items()}
+
+
+def _paddle_middle_follows(fmu_path, sets, table_path, duration=0.6):
+    """Runs the FMU with `sets` and checks its paddle middle (the tips' midpoint relative to
+    the trolley) against the Python spline of the table at the phase of the stroke rate."""
+    names, data = fmu_run.run(fmu_path, duration, 0.01, sets)
+    col = fmu_run.columns(names, data)
+    T = 120.0 / sets["task.strokeRate"]
+    p, v = tasktable.read_table(table_path)
+    s = tasktable.PeriodicSpline(p[:-1], v[:-1])
+    want = s(col["time"] / T)
+    mid = [(col[f"tip.right.{a}"] + col[f"tip.left.{a}"]) / 2 for a in "xyz"]
+    mid[0] = mid[0] - col["trolley.position"]
+    for k in range(3):
+        np.testing.assert_allclose(mid[k], want[:, k], rtol=0, atol=1e-9)
+    assert np.max(col["diagnostics.taskResidual"]) <= 1e-9
+
+
+def test_the_fmu_follows_the_fitted_table(cli, fmu_path, md):
+    """The FMU driven by tasks.set (Table source, absolute task.file) runs, and follows the
+    fitted spline: the Rust and the Python spline agree."""
+    out, _ = cli
+    sets = fmu_run.parse_sets(md, fmu_run.read_set_file(out / "tasks.set"))
+    _paddle_middle_follows(fmu_path, sets, sets["task.file"])
+
+
+def test_the_fmu_runs_its_shipped_sample_table(fmu_path):
+    """A relative task.file is found in the FMU's resources: the shipped sample table."""
+    sets = {"task.source": 2, "task.file": "sample-tasks.csv", "task.strokeRate": 86.0}
+    _paddle_middle_follows(fmu_path, sets, SAMPLE.parent / "tasks-table.csv", duration=0.3)
+
+
+def test_the_shipped_sample_is_synthetic_and_its_table_is_its_fit():
+    head = SAMPLE.read_text().splitlines()[0]
+    assert "SYNTHETIC" in head and "NOT a measurement" in head
+    truth = json.loads((SAMPLE.parent / "truth.json").read_text())
+    assert "synthetic" in truth["note"]
+    # the file is what scripts/make-sample-data makes (to its 6 decimals)
+    t, x = sample_data.make(sample_data.coefficients(), truth["stroke_rate"], truth["duration"],
+                            truth["sample_rate_hz"], list(truth["noise_sd"].values()),
+                            truth["gaps"], truth["missing_cells"], truth["seed"])
+    t2, x2 = ft.read_data(SAMPLE)
+    np.testing.assert_allclose(t2, t, atol=5e-4)
+    assert np.array_equal(np.isnan(x2), np.isnan(x))
+    np.testing.assert_allclose(x2[~np.isnan(x)], x[~np.isnan(x)], atol=5.1e-7)
+    # the shipped table is the phase-wise fit of the sample
+    res = ft.fit(SAMPLE)
+    phases, values = tasktable.table_rows(res["spline"])
+    p, v = tasktable.read_table(SAMPLE.parent / "tasks-table.csv")
+    np.testing.assert_allclose(p, phases, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v, values, rtol=0, atol=1e-9)
+
+
+def test_set_file_lines(tmp_path, md):
+    f = tmp_path / "p.set"
+    f.write_text("# comment\n\n--set task.strokeRate=90\nbungee.a1 = -300\n")
+    assert fmu_run.parse_sets(md, fmu_run.read_set_file(f)) == {
+        "task.strokeRate": 90.0, "bungee.a1": -300.0}
+    f.write_text("task.strokeRate\n")
+    with pytest.raises(fmu_run.ParameterError, match="p.set, line 1"):
+        fmu_run.read_set_file(f)
