@@ -5,6 +5,8 @@
 //!   `$CARGO_TARGET_DIR/release/libkayak_ergometer.so`, `target/` when the variable is unset),
 //! - `resources/parameters.json` (the default parameter set: serde JSON of `Params::default()`,
 //!   read by fmi2Instantiate),
+//! - `resources/sample-tasks.csv` (a task table for `task.source` = 2: the phase-wise fit of
+//!   the project's synthetic sample, `data/synthetic-paddling/tasks-table.csv`),
 //! - `documentation/index.html` (generated from the variable table),
 //! - `documentation/licenses/LICENSE.txt` (the repository's `LICENSE`, MIT),
 //! - `model.png` (the schematic `fmu/model.png`, made by `fmu/make_model_png.py`).
@@ -85,8 +87,9 @@ fn run() -> Result<PathBuf, String> {
     let so = read(&lib)?;
     let png = read(&png)?;
     let license = read(&root.join("LICENSE"))?;
+    let sample_tasks = read(&root.join("data/synthetic-paddling/tasks-table.csv"))?;
     let params = serde_json::to_string_pretty(&Params::default()).map_err(|e| e.to_string())?;
-    let files: [(String, Vec<u8>, u32); 6] = [
+    let files: [(String, Vec<u8>, u32); 7] = [
         (
             "modelDescription.xml".into(),
             variables::model_description_xml().into_bytes(),
@@ -102,6 +105,7 @@ fn run() -> Result<PathBuf, String> {
             (params + "\n").into_bytes(),
             0o644,
         ),
+        ("resources/sample-tasks.csv".into(), sample_tasks, 0o644),
         (
             "documentation/index.html".into(),
             variables::documentation_html().into_bytes(),
