@@ -215,6 +215,29 @@ def test_the_fmu_runs_its_shipped_sample_table(fmu_path):
     _paddle_middle_follows(fmu_path, sets, SAMPLE.parent / "tasks-table.csv", duration=0.3)
 
 
+def test_a_fourier_fit_drives_the_fmu_with_its_harmonics(tmp_path, fmu_path, md):
+    """--fit fourier: the FMU's Fourier source with task.harmonics = N and c1..c(2N+1) is the
+    fitted series (the coefficient convention c_2k cos k beta + c_2k+1 sin k beta agrees
+    between the tool and the FMU, harmonics above 2 included)."""
+    out = tmp_path / "f"
+    r = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--fit", "fourier",
+                        "--harmonics", "5"], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    sets = fmu_run.parse_sets(md, fmu_run.read_set_file(out / "tasks.set"))
+    assert sets["task.source"] == 0 and sets["task.harmonics"] == 5
+    coef = json.loads((out / "fit.json").read_text())["fourier"]["coefficients"]
+    assert sets["task.paddle.x.c11"] == coef["task.paddle.x"][10] != 0.0
+    assert sets["task.paddle.x.c12"] == 0.0
+    names, data = fmu_run.run(fmu_path, 0.3, 0.01, sets)
+    col = fmu_run.columns(names, data)
+    u = col["time"] * sets["task.strokeRate"] / 120.0
+    mid = [(col[f"tip.right.{a}"] + col[f"tip.left.{a}"]) / 2 for a in "xyz"]
+    mid[0] = mid[0] - col["trolley.position"]
+    for k, name in enumerate(tasktable.TASK_NAMES[:3]):
+        want = ft.fourier_eval(np.array(coef[name]), u)
+        np.testing.assert_allclose(mid[k], want, rtol=0, atol=1e-9)
+
+
 def test_the_shipped_sample_is_synthetic_and_its_table_is_its_fit():
     head = SAMPLE.read_text().splitlines()[0]
     assert "SYNTHETIC" in head and "NOT a measurement" in head
