@@ -15,6 +15,8 @@
 //! or branch jump, converge everywhere and return to its start (|ΔQ| ≤ 1e-9 rad). Otherwise the simulation keeps solving the IK at every node.
 //! It depends on the task coefficients, the anthropometry and the IK parameters, not on the
 //! stroke rate; it is never serialised (a function of the parameters, rebuilt on demand).
+//! The tasks of a task table (the Table source) are a function of the same phase, and are
+//! cached the same way (keyed by the table's content fingerprint).
 
 use nalgebra::Vector3;
 
@@ -23,17 +25,34 @@ use crate::model::{Model, NQ};
 use crate::motion::PaddlerMotion;
 use crate::paddler::{hermite5, MotionNode};
 use crate::params::{TaskParams, MAX_HARMONICS, N_HIGHER};
+use crate::task_table::TaskTable;
 use crate::tasks::{cycle_frequency, fourier_with_phase, Tasks};
 
-/// What the motion depends on among the task parameters (the higher coefficients that the
-/// number of harmonics switches off are zeroed).
-fn key(task: &TaskParams) -> ([[f64; 5]; 7], u32, [[f64; N_HIGHER]; 7]) {
+/// What the cached motion is a function of.
+// one per cache and built on the stack by `holds`: boxing the large variant would allocate
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Key {
+    /// Nothing solved yet.
+    None,
+    /// Fourier tasks: c1..c5, the number of harmonics and c6.. (those of harmonics above
+    /// the number zeroed: the series ignores them).
+    Fourier([[f64; 5]; 7], u32, [[f64; N_HIGHER]; 7]),
+    /// A task table: its content fingerprint and number of intervals.
+    Table(u64, usize),
+}
+
+fn key(task: &TaskParams) -> Key {
     let mut higher = task.higher;
     let used = 2 * (task.harmonics.min(MAX_HARMONICS) as usize).saturating_sub(2);
     for row in higher.iter_mut() {
         row[used..].fill(0.0);
     }
-    (task.coefficients, task.harmonics, higher)
+    Key::Fourier(task.coefficients, task.harmonics, higher)
+}
+
+fn table_key(table: &TaskTable) -> Key {
+    Key::Table(table.fingerprint(), table.intervals())
 }
 
 /// Phase nodes per cycle.
@@ -62,9 +81,8 @@ pub struct MotionCache {
     nodes: Vec<Node>,
     /// Whether the nodes hold a closed, fold-free cycle of `coefficients`.
     valid: bool,
-    /// The task coefficients the nodes were solved for: c1..c5, the number of harmonics and
-    /// c6.. (those of harmonics above the number are ignored by the series, and here).
-    coefficients: ([[f64; 5]; 7], u32, [[f64; N_HIGHER]; 7]),
+    /// The tasks the nodes were solved for.
+    key: Key,
     /// Paddler + paddle mass [kg].
     mass: f64,
 }
@@ -81,19 +99,24 @@ impl MotionCache {
         Self {
             nodes: vec![Node::default(); N_NODES],
             valid: false,
-            coefficients: ([[f64::NAN; 5]; 7], 0, [[f64::NAN; N_HIGHER]; 7]),
+            key: Key::None,
             mass: 0.0,
         }
     }
 
     /// Whether the cache holds the motion of `task`'s coefficients.
     pub fn holds(&self, task: &TaskParams) -> bool {
-        self.valid && self.coefficients == key(task)
+        self.valid && self.key == key(task)
     }
 
     /// Forgets the nodes.
     pub fn invalidate(&mut self) {
         self.valid = false;
+    }
+
+    /// Whether the cache holds the motion of the task table `table`.
+    pub fn holds_table(&self, table: &TaskTable) -> bool {
+        self.valid && self.key == table_key(table)
     }
 
     /// Solves the nodes for `task`'s coefficients with `ik` (its warm start is consumed).
@@ -102,9 +125,26 @@ impl MotionCache {
         let mut unit = *task;
         // Ω = 2π rate / 120 = 1 rad/s: time is the phase, rates are phase derivatives
         unit.stroke_rate = 120.0 / (2.0 * std::f64::consts::PI);
+        self.build_with(model, ik, key(task), |t| fourier_with_phase(&unit, t, 0.0))
+    }
+
+    /// As [`MotionCache::build`], for the tasks of a task table (the Table source, whose
+    /// phase β is the Fourier source's).
+    pub fn build_table(&mut self, model: &Model, ik: &mut IkSolver, table: &TaskTable) -> bool {
+        self.build_with(model, ik, table_key(table), |t| table.tasks(t, 1.0, 0.0))
+    }
+
+    /// Solves the nodes for the tasks `at(β)` at unit phase rate.
+    fn build_with(
+        &mut self,
+        model: &Model,
+        ik: &mut IkSolver,
+        key: Key,
+        at: impl Fn(f64) -> Tasks,
+    ) -> bool {
         let h = 2.0 * std::f64::consts::PI / N_NODES as f64;
         self.valid = false;
-        self.coefficients = key(task);
+        self.key = key;
         self.mass = model.paddler_mass;
         ik.clear_warm_start();
         let mut start = [0.0; NQ];
@@ -112,7 +152,7 @@ impl MotionCache {
             let stride = if lap == 0 { WARM_UP_STRIDE } else { 1 };
             for k in (0..N_NODES).step_by(stride) {
                 let t = (lap * N_NODES + k) as f64 * h;
-                let Ok(kin) = ik.solve(model, &fourier_with_phase(&unit, t, 0.0)) else {
+                let Ok(kin) = ik.solve(model, &at(t)) else {
                     return false;
                 };
                 if lap == 0 {

@@ -619,11 +619,22 @@ impl Simulation {
     }
 
     /// Rebuilds the motion cache when it is on, the tasks are Fourier and their coefficients
-    /// changed (the stroke rate does not matter); otherwise leaves it, or forgets it when it
-    /// is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
+    /// changed, or the tasks are a table it does not hold (the stroke rate does not matter);
+    /// otherwise leaves it, or forgets it when it is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
     /// was: every node is then solved directly.
     fn refresh_cache(&mut self) {
         let task = self.params.task;
+        if let (true, TaskProvider::Table { table, .. }) =
+            (self.params.solver.motion_cache, &self.provider)
+        {
+            if !self.cache.holds_table(table) {
+                let warm = *self.ik.warm_start();
+                if !self.cache.build_table(&self.model, &mut self.ik, table) {
+                    self.ik.set_warm_start(warm);
+                }
+            }
+            return;
+        }
         if !(self.params.solver.motion_cache && task.source == TaskSource::Fourier) {
             self.cache.invalidate();
             return;
@@ -638,18 +649,27 @@ impl Simulation {
     }
 
     /// Exact kinematics at a node time: IK solve (statistics gathered), the node and the
-    /// motion; from the motion cache when it holds the Fourier tasks in force.
+    /// motion; from the motion cache when it holds the Fourier tasks or the table in force.
     fn solve_node(&mut self, t: f64) -> Result<(Kinematics, MotionNode, PaddlerMotion), SimError> {
         let tk = self.provider.tasks(t);
-        if let TaskProvider::Fourier { params, phase0 } = self.provider {
-            if self.cache.holds(&params) {
-                let (k, node, m, warm) = self.cache.evaluate(&params, &tk, phase0);
-                self.ik.set_warm_start(warm);
-                let s = &mut self.stats;
-                s.evaluations += 1;
-                s.max_residual = s.max_residual.max(k.residual);
-                return Ok((k, node, m));
+        let cached = match &self.provider {
+            TaskProvider::Fourier { params, phase0 } if self.cache.holds(params) => {
+                Some((*params, *phase0))
             }
+            TaskProvider::Table {
+                table,
+                params,
+                phase0,
+            } if self.cache.holds_table(table) => Some((*params, *phase0)),
+            _ => None,
+        };
+        if let Some((params, phase0)) = cached {
+            let (k, node, m, warm) = self.cache.evaluate(&params, &tk, phase0);
+            self.ik.set_warm_start(warm);
+            let s = &mut self.stats;
+            s.evaluations += 1;
+            s.max_residual = s.max_residual.max(k.residual);
+            return Ok((k, node, m));
         }
         let k = self.ik.solve(&self.model, &tk)?;
         let s = &mut self.stats;
@@ -853,6 +873,11 @@ impl Simulation {
         self.node = s.node;
         self.outputs = s.outputs;
         self.contact.qp.qp.set_active_hint(&s.contact_hint);
+        if matches!(self.provider, TaskProvider::Table { .. }) {
+            // the snapshot's table may be another one than the cache holds (same parameters)
+            self.refresh_cache();
+            self.ik.set_warm_start(s.warm);
+        }
         self.generation = next_generation();
         self.last = None;
         Ok(())

@@ -56,6 +56,8 @@ pub struct TaskTable {
     pieces: Vec<[[f64; 4]; 7]>,
     /// Whether the knots are equally spaced (to rounding): O(1) interval lookup.
     uniform: bool,
+    /// FNV-1a hash of the knots' and the pieces' bits (identifies the content cheaply).
+    fingerprint: u64,
 }
 
 fn file_error(source: &str, line: Option<usize>, reason: impl std::fmt::Display) -> SimError {
@@ -303,12 +305,28 @@ impl TaskTable {
         }
         let h0 = 1.0 / n as f64;
         let uniform = (0..=n).all(|i| (phases[i] - i as f64 * h0).abs() <= 1e-12);
+        let mut fingerprint: u64 = 0xcbf2_9ce4_8422_2325;
+        let words = phases
+            .iter()
+            .chain(pieces.iter().flatten().flatten())
+            .map(|x| x.to_bits());
+        for w in words {
+            for b in w.to_le_bytes() {
+                fingerprint = (fingerprint ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+            }
+        }
         Ok(Self {
             source: source.to_string(),
             knots: phases.to_vec(),
             pieces,
             uniform,
+            fingerprint,
         })
+    }
+
+    /// A hash of the table's content (knots and polynomial pieces).
+    pub fn fingerprint(&self) -> u64 {
+        self.fingerprint
     }
 
     /// The knots u_0 = 0 … u_n = 1.

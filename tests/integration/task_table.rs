@@ -65,22 +65,17 @@ fn use_table(fmu: &Fmu, file: &str) {
     );
 }
 
-#[test]
-fn a_table_of_the_fourier_motion_reproduces_the_fourier_run() {
-    // 1024 knots. The spline's error in the second derivative of harmonic k is
-    // O((2πk h)²) pointwise but oscillates about zero from knot to knot, so the trolley (the
-    // tasks' accelerations integrated twice) converges faster: measured largest differences
-    // over this run 5.4e-6 m (32 knots), 4.0e-8 m (128), 3.6e-10 m (512), 9.4e-13 m (4096)
+/// Largest trolley difference between the Table source (a 1024-row table of the default
+/// Fourier motion) and the Fourier source over 2.5 s with a stroke-rate change, through the
+/// FMU, both with or both without the motion cache; and the trolley's travel.
+fn table_against_fourier(cache: bool) -> (f64, f64) {
     let text = fourier_table_text(1024);
     let (_dir, table) = fmu_with_files(&[("fourier-tasks.csv", &text)]);
     let fourier = Fmu::new();
-    // the Fourier run solves the IK at every node, as the table run does (no motion cache)
+    let on = if cache { fmi2True } else { fmi2False };
     for f in [&table, &fourier] {
         enter(f);
-        assert_eq!(
-            f.set_boolean(&[vr("solver.motionCache")], &[fmi2False]),
-            fmi2OK
-        );
+        assert_eq!(f.set_boolean(&[vr("solver.motionCache")], &[on]), fmi2OK);
     }
     // a relative task.file is resolved against the resources directory
     use_table(&table, "fourier-tasks.csv");
@@ -114,11 +109,27 @@ fn a_table_of_the_fourier_motion_reproduces_the_fourier_run() {
         moved = moved.max((b - start).abs());
     }
     eprintln!(
-        "Table vs Fourier source, {} s: largest trolley difference {worst:.3e} m (trolley travel {moved:.3} m)",
+        "Table vs Fourier source, {} s, motion cache {cache}: largest trolley difference {worst:.3e} m (trolley travel {moved:.3} m)",
         h * steps as f64
     );
-    assert!(moved > 0.01, "the trolley moved ({moved} m)");
-    assert!(worst <= 1e-8, "trolley difference {worst:e} m");
+    (worst, moved)
+}
+
+#[test]
+fn a_table_of_the_fourier_motion_reproduces_the_fourier_run() {
+    // 1024 knots. The spline's error in the second derivative of harmonic k is
+    // O((2πk h)²) pointwise but oscillates about zero from knot to knot, so the trolley (the
+    // tasks' accelerations integrated twice) converges faster: measured largest differences
+    // without the cache 5.4e-6 m (32 knots), 4.0e-8 m (128), 3.6e-10 m (512), 4.7e-11 m
+    // (1024), 9.4e-13 m (4096)
+    for cache in [false, true] {
+        let (worst, moved) = table_against_fourier(cache);
+        assert!(moved > 0.01, "the trolley moved ({moved} m)");
+        assert!(
+            worst <= 1e-8,
+            "motion cache {cache}: trolley difference {worst:e} m"
+        );
+    }
 }
 
 #[test]
@@ -293,27 +304,35 @@ fn table_state_restores_bit_for_bit_and_reset_clears_the_file() {
 
 #[test]
 fn table_steps_do_not_allocate() {
-    let table = TaskTable::parse(&fourier_table_text(256), "memory").unwrap();
+    let table = Arc::new(TaskTable::parse(&fourier_table_text(256), "memory").unwrap());
     let mut p = Params::default();
     p.task.source = TaskSource::Table;
     assert!(
         Simulation::new(p, 0.0, None).is_err(),
         "Table without a table is refused"
     );
-    let mut sim = Simulation::with_table(p, 0.0, None, Some(Arc::new(table))).unwrap();
-    for _ in 0..20 {
-        sim.step(1e-3).unwrap();
-    }
-    let n = allocations(|| {
-        for _ in 0..200 {
+    // with the motion cache (the default) and with an IK solve at every node
+    for cache in [true, false] {
+        p.solver.motion_cache = cache;
+        let mut sim = Simulation::with_table(p, 0.0, None, Some(table.clone())).unwrap();
+        for _ in 0..20 {
             sim.step(1e-3).unwrap();
         }
-    });
-    assert_eq!(
-        n, 0,
-        "allocations in Simulation::step with the Table source"
-    );
-    // a reset keeps the table
-    sim.reset().unwrap();
-    sim.step(1e-3).unwrap();
+        let n = allocations(|| {
+            for _ in 0..200 {
+                sim.step(1e-3).unwrap();
+            }
+        });
+        assert_eq!(
+            n, 0,
+            "allocations in Simulation::step, Table source, cache {cache}"
+        );
+        // a reset keeps the table: the run repeats bit for bit
+        let at = sim.ergo_state().q26;
+        sim.reset().unwrap();
+        for _ in 0..220 {
+            sim.step(1e-3).unwrap();
+        }
+        assert_eq!(sim.ergo_state().q26.to_bits(), at.to_bits());
+    }
 }
