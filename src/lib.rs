@@ -37,6 +37,7 @@ pub mod plausibility;
 pub mod simulation;
 pub mod spatial;
 pub mod ssp;
+pub mod task_table;
 pub mod tasks;
 pub mod variables;
 

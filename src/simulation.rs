@@ -27,6 +27,7 @@
 //! signal and per order, for the coming step only.
 
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -44,6 +45,7 @@ use crate::motion_cache::MotionCache;
 use crate::outputs::Outputs;
 use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
+use crate::task_table::TaskTable;
 use crate::tasks::cycle_frequency;
 
 /// Maximum number of mode switches reported by one `step` (more are counted in
@@ -314,6 +316,8 @@ pub(crate) fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static 
     // copy the tunable parameters of b onto a's values: what remains must be equal
     t.task.stroke_rate = a.task.stroke_rate;
     t.task.coefficients = a.task.coefficients;
+    t.task.harmonics = a.task.harmonics;
+    t.task.higher = a.task.higher;
     t.ergometer.brake_p0 = a.ergometer.brake_p0;
     t.ergometer.brake_p1 = a.ergometer.brake_p1;
     t.ergometer.brake_p2 = a.ergometer.brake_p2;
@@ -412,14 +416,34 @@ pub fn landmark_points(model: &Model, d: &Data) -> [[f64; 3]; crate::outputs::N_
 
 impl Simulation {
     /// Builds a simulation at start time `t0` [s] with validated parameters and, for the
-    /// External task source, the initial task inputs.
+    /// External task source, the initial task inputs. The Table task source needs
+    /// [`Simulation::with_table`].
     pub fn new(params: Params, t0: f64, inputs: Option<&TaskInputs>) -> Result<Self, SimError> {
-        Self::with_role(
+        Self::build(
             params,
             t0,
             inputs,
             Role::Monolith,
             &TrolleyResponse::default(),
+            None,
+        )
+    }
+
+    /// As [`Simulation::new`], with the task table of the Table source (`task.source` = 2;
+    /// ignored by the other sources).
+    pub fn with_table(
+        params: Params,
+        t0: f64,
+        inputs: Option<&TaskInputs>,
+        table: Option<Arc<TaskTable>>,
+    ) -> Result<Self, SimError> {
+        Self::build(
+            params,
+            t0,
+            inputs,
+            Role::Monolith,
+            &TrolleyResponse::default(),
+            table,
         )
     }
 
@@ -431,18 +455,44 @@ impl Simulation {
         inputs: Option<&TaskInputs>,
         response: &TrolleyResponse,
     ) -> Result<Self, SimError> {
-        Self::with_role(params, t0, inputs, Role::Paddler, response)
+        Self::build(params, t0, inputs, Role::Paddler, response, None)
     }
 
-    fn with_role(
+    /// As [`Simulation::new_paddler`], with the task table of the Table source.
+    pub fn new_paddler_with_table(
+        params: Params,
+        t0: f64,
+        inputs: Option<&TaskInputs>,
+        response: &TrolleyResponse,
+        table: Option<Arc<TaskTable>>,
+    ) -> Result<Self, SimError> {
+        Self::build(params, t0, inputs, Role::Paddler, response, table)
+    }
+
+    fn build(
         params: Params,
         t0: f64,
         inputs: Option<&TaskInputs>,
         role: Role,
         response: &TrolleyResponse,
+        table: Option<Arc<TaskTable>>,
     ) -> Result<Self, SimError> {
         params.validate()?;
         response.check()?;
+        let provider = match (params.task.source, table) {
+            (TaskSource::Table, Some(table)) => TaskProvider::Table {
+                table,
+                params: params.task,
+                phase0: 0.0,
+            },
+            (TaskSource::Table, None) => {
+                return Err(SimError::InvalidParameter {
+                    name: crate::task_table::FILE_PARAMETER.into(),
+                    reason: "task.source = 2 (Table) needs a task table file".into(),
+                })
+            }
+            _ => TaskProvider::fourier(params.task),
+        };
         if !t0.is_finite() {
             return Err(SimError::InvalidInput {
                 name: "startTime".into(),
@@ -466,7 +516,7 @@ impl Simulation {
             start_time: t0,
             initial_inputs,
             state: ErgoState::default(),
-            provider: TaskProvider::fourier(params.task),
+            provider,
             inputs: initial_inputs,
             history: InputHistory::default(),
             stats: IkStats::default(),
@@ -583,22 +633,32 @@ impl Simulation {
         let ergo_model = ErgometerModel::new(&params)?;
         let t = self.state.t;
         let motion_changed = params.task != self.params.task;
-        let saved = (self.provider, self.params, self.ergo_model, self.state);
+        let saved = (
+            self.provider.clone(),
+            self.params,
+            self.ergo_model,
+            self.state,
+        );
         let warm = *self.ik.warm_start();
-        if let TaskProvider::Fourier {
-            params: old,
-            phase0,
-        } = self.provider
-        {
-            let phase = cycle_frequency(&old) * t + phase0;
-            self.provider = TaskProvider::Fourier {
-                params: params.task,
-                phase0: phase - cycle_frequency(&params.task) * t,
-            };
+        match &mut self.provider {
+            TaskProvider::Fourier {
+                params: old,
+                phase0,
+            }
+            | TaskProvider::Table {
+                params: old,
+                phase0,
+                ..
+            } => {
+                let phase = cycle_frequency(old) * t + *phase0;
+                *phase0 = phase - cycle_frequency(&params.task) * t;
+                *old = params.task;
+            }
+            TaskProvider::External { .. } => {}
         }
         self.params = params;
         self.ergo_model = ergo_model;
-        if motion_changed && self.params.task.source == TaskSource::Fourier {
+        if motion_changed && self.params.task.source != TaskSource::External {
             // the prescribed motion changes at t: the next step starts from the new motion's
             // exact node, and the freewheels are made consistent with it
             self.refresh_cache();
@@ -631,11 +691,16 @@ impl Simulation {
     }
 
     fn prepare_provider(&mut self, t: f64) {
-        if self.params.task.source != TaskSource::External {
-            if !matches!(self.provider, TaskProvider::Fourier { .. }) {
-                self.provider = TaskProvider::fourier(self.params.task);
+        match self.params.task.source {
+            TaskSource::Fourier => {
+                if !matches!(self.provider, TaskProvider::Fourier { .. }) {
+                    self.provider = TaskProvider::fourier(self.params.task);
+                }
+                return;
             }
-            return;
+            // the table provider is set at construction and kept
+            TaskSource::Table => return,
+            TaskSource::External => {}
         }
         self.history.push(t, &self.inputs.value);
         let mut d1 = [0.0; 7];
@@ -730,11 +795,22 @@ impl Simulation {
     }
 
     /// Rebuilds the motion cache when it is on, the tasks are Fourier and their coefficients
-    /// changed (the stroke rate does not matter); otherwise leaves it, or forgets it when it
-    /// is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
+    /// changed, or the tasks are a table it does not hold (the stroke rate does not matter);
+    /// otherwise leaves it, or forgets it when it is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
     /// was: every node is then solved directly.
     fn refresh_cache(&mut self) {
         let task = self.params.task;
+        if let (true, TaskProvider::Table { table, .. }) =
+            (self.params.solver.motion_cache, &self.provider)
+        {
+            if !self.cache.holds_table(table) {
+                let warm = *self.ik.warm_start();
+                if !self.cache.build_table(&self.model, &mut self.ik, table) {
+                    self.ik.set_warm_start(warm);
+                }
+            }
+            return;
+        }
         if !(self.params.solver.motion_cache && task.source == TaskSource::Fourier) {
             self.cache.invalidate();
             return;
@@ -749,18 +825,27 @@ impl Simulation {
     }
 
     /// Exact kinematics at a node time: IK solve (statistics gathered), the node and the
-    /// motion; from the motion cache when it holds the Fourier tasks in force.
+    /// motion; from the motion cache when it holds the Fourier tasks or the table in force.
     fn solve_node(&mut self, t: f64) -> Result<(Kinematics, MotionNode, PaddlerMotion), SimError> {
         let tk = self.provider.tasks(t);
-        if let TaskProvider::Fourier { params, phase0 } = self.provider {
-            if self.cache.holds(&params) {
-                let (k, node, m, warm) = self.cache.evaluate(&params, &tk, phase0);
-                self.ik.set_warm_start(warm);
-                let s = &mut self.stats;
-                s.evaluations += 1;
-                s.max_residual = s.max_residual.max(k.residual);
-                return Ok((k, node, m));
+        let cached = match &self.provider {
+            TaskProvider::Fourier { params, phase0 } if self.cache.holds(params) => {
+                Some((*params, *phase0))
             }
+            TaskProvider::Table {
+                table,
+                params,
+                phase0,
+            } if self.cache.holds_table(table) => Some((*params, *phase0)),
+            _ => None,
+        };
+        if let Some((params, phase0)) = cached {
+            let (k, node, m, warm) = self.cache.evaluate(&params, &tk, phase0);
+            self.ik.set_warm_start(warm);
+            let s = &mut self.stats;
+            s.evaluations += 1;
+            s.max_residual = s.max_residual.max(k.residual);
+            return Ok((k, node, m));
         }
         let k = self.ik.solve(&self.model, &tk)?;
         let s = &mut self.stats;
@@ -929,7 +1014,7 @@ impl Simulation {
             initial_inputs: self.initial_inputs,
             ergo: self.state,
             warm: *self.ik.warm_start(),
-            provider: self.provider,
+            provider: self.provider.clone(),
             inputs: self.inputs,
             history: self.history,
             stats: self.stats,
@@ -953,12 +1038,13 @@ impl Simulation {
         }
         s.params.validate()?;
         if s.params != self.params || s.role != self.role {
-            let fresh = Self::with_role(
+            let fresh = Self::build(
                 s.params,
                 s.start_time,
                 Some(&s.initial_inputs),
                 s.role,
                 &s.initial_response,
+                s.provider.table(),
             )?;
             *self = fresh;
         }
@@ -968,7 +1054,7 @@ impl Simulation {
         self.initial_inputs = s.initial_inputs;
         self.state = s.ergo;
         self.ik.set_warm_start(s.warm);
-        self.provider = s.provider;
+        self.provider = s.provider.clone();
         self.inputs = s.inputs;
         self.history = s.history;
         self.stats = s.stats;
@@ -976,6 +1062,11 @@ impl Simulation {
         self.node = s.node;
         self.outputs = s.outputs;
         self.contact.qp.qp.set_active_hint(&s.contact_hint);
+        if matches!(self.provider, TaskProvider::Table { .. }) {
+            // the snapshot's table may be another one than the cache holds (same parameters)
+            self.refresh_cache();
+            self.ik.set_warm_start(s.warm);
+        }
         self.generation = next_generation();
         self.last = None;
         Ok(())
@@ -983,12 +1074,13 @@ impl Simulation {
 
     /// Back to the start time with the parameters in force.
     pub fn reset(&mut self) -> Result<(), SimError> {
-        *self = Self::with_role(
+        *self = Self::build(
             self.params,
             self.start_time,
             Some(&self.initial_inputs),
             self.role,
             &self.initial_response,
+            self.provider.table(),
         )?;
         Ok(())
     }

@@ -9,6 +9,9 @@
 //!   the same library serves the three models, fmi2Instantiate chooses the model by its GUID),
 //! - `resources/parameters.json` (the model's default parameter set: serde JSON of
 //!   `variables::default_params`, read by fmi2Instantiate),
+//! - `resources/sample-tasks.csv` (the models with tasks: a task table for `task.source` = 2,
+//!   the phase-wise fit of the project's synthetic sample,
+//!   `data/synthetic-paddling/tasks-table.csv`),
 //! - `documentation/index.html` (generated from the variable table),
 //! - `documentation/licenses/LICENSE.txt` (the repository's `LICENSE`, MIT),
 //! - `model.png` (the schematic `fmu/model.png`, made by `fmu/make_model_png.py`).
@@ -76,10 +79,16 @@ fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
 }
 
 /// The FMU archive of model `kind`.
-fn fmu_bytes(kind: ModelKind, so: &[u8], png: &[u8], license: &[u8]) -> Result<Vec<u8>, String> {
+fn fmu_bytes(
+    kind: ModelKind,
+    so: &[u8],
+    png: &[u8],
+    license: &[u8],
+    sample_tasks: &[u8],
+) -> Result<Vec<u8>, String> {
     let params = serde_json::to_string_pretty(&variables::default_params(kind))
         .map_err(|e| e.to_string())?;
-    let files: [(String, Vec<u8>, u32); 6] = [
+    let mut files: Vec<(String, Vec<u8>, u32)> = vec![
         (
             "modelDescription.xml".into(),
             variables::model_description_xml_of(kind).into_bytes(),
@@ -108,6 +117,13 @@ fn fmu_bytes(kind: ModelKind, so: &[u8], png: &[u8], license: &[u8]) -> Result<V
         ),
         ("model.png".into(), png.to_vec(), 0o644),
     ];
+    if kind != ModelKind::Ergometer {
+        files.push((
+            "resources/sample-tasks.csv".into(),
+            sample_tasks.to_vec(),
+            0o644,
+        ));
+    }
     zip_bytes(&files)
 }
 
@@ -144,15 +160,19 @@ fn run() -> Result<PathBuf, String> {
     let so = read(&lib)?;
     let png = read(&png)?;
     let license = read(&root.join("LICENSE"))?;
+    let sample_tasks = read(&root.join("data/synthetic-paddling/tasks-table.csv"))?;
     let dir = out.parent().map(Path::to_path_buf).unwrap_or_default();
-    write_atomically(&out, &fmu_bytes(ModelKind::Monolith, &so, &png, &license)?)?;
+    write_atomically(
+        &out,
+        &fmu_bytes(ModelKind::Monolith, &so, &png, &license, &sample_tasks)?,
+    )?;
     let mut ssp_files = vec![(
         "SystemStructure.ssd".to_string(),
         ssp::system_structure().into_bytes(),
         0o644,
     )];
     for kind in [ModelKind::Paddler, ModelKind::Ergometer] {
-        let bytes = fmu_bytes(kind, &so, &png, &license)?;
+        let bytes = fmu_bytes(kind, &so, &png, &license, &sample_tasks)?;
         let path = dir.join(format!("{}.fmu", kind.identifier()));
         write_atomically(&path, &bytes)?;
         println!(

@@ -2,6 +2,8 @@
 //! step, read outputs, snapshot and restore. The monolith and KayakPaddler are a
 //! [`Simulation`] (in its two roles), AirBrakeErgometer an [`ErgometerSimulation`].
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use super::{CouplingInputs, ErgoSnapshot, ErgometerSimulation, ModelKind};
@@ -10,6 +12,7 @@ use crate::motion::TrolleyResponse;
 use crate::outputs::Outputs;
 use crate::params::Params;
 use crate::simulation::{Role, Simulation, Snapshot, StepInfo, TaskInputs};
+use crate::task_table::TaskTable;
 
 /// A running model.
 // The FMI layer keeps its engine in a Box: boxing the large variant too would add an
@@ -41,22 +44,27 @@ fn response_of(u: &CouplingInputs) -> TrolleyResponse {
 }
 
 impl Engine {
-    /// Builds model `kind` at `t0` [s] with the task inputs `tasks` (monolith, paddler) and the
-    /// coupling inputs `signals` (paddler, ergometer).
+    /// Builds model `kind` at `t0` [s] with the task inputs `tasks` and the task table of the
+    /// Table source (monolith, paddler) and the coupling inputs `signals` (paddler,
+    /// ergometer).
     pub fn new(
         kind: ModelKind,
         params: Params,
         t0: f64,
         tasks: &TaskInputs,
         signals: &CouplingInputs,
+        table: Option<Arc<TaskTable>>,
     ) -> Result<Self, SimError> {
         Ok(match kind {
-            ModelKind::Monolith => Engine::Kayak(Simulation::new(params, t0, Some(tasks))?),
-            ModelKind::Paddler => Engine::Kayak(Simulation::new_paddler(
+            ModelKind::Monolith => {
+                Engine::Kayak(Simulation::with_table(params, t0, Some(tasks), table)?)
+            }
+            ModelKind::Paddler => Engine::Kayak(Simulation::new_paddler_with_table(
                 params,
                 t0,
                 Some(tasks),
                 &response_of(signals),
+                table,
             )?),
             ModelKind::Ergometer => {
                 Engine::Ergometer(ErgometerSimulation::new(params, t0, signals)?)
@@ -161,6 +169,14 @@ impl Engine {
         match s {
             EngineSnapshot::Kayak(s) => &s.params,
             EngineSnapshot::Ergometer(s) => &s.params,
+        }
+    }
+
+    /// The task table a snapshot holds (Table source), if any.
+    pub fn snapshot_table(s: &EngineSnapshot) -> Option<Arc<TaskTable>> {
+        match s {
+            EngineSnapshot::Kayak(s) => s.provider.table(),
+            EngineSnapshot::Ergometer(_) => None,
         }
     }
 }

@@ -25,6 +25,8 @@
 
 use std::ffi::CString;
 use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -33,10 +35,11 @@ use super::types::*;
 use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
 use crate::outputs::Outputs;
-use crate::params::Params;
+use crate::params::{Params, TaskSource};
 use crate::simulation::{
     TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
 };
+use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
 
 /// Marks a live instance (checked on every call: catches a pointer of another kind).
@@ -98,6 +101,7 @@ fn type_name(t: VarType) -> &'static str {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
         VarType::Boolean => "Boolean",
+        VarType::String => "String",
     }
 }
 
@@ -351,6 +355,9 @@ pub struct SavedState {
     /// Coupling inputs and derivatives set for the coming step (split FMUs).
     #[serde(default)]
     pub signals: CouplingInputs,
+    /// `task.file` (the table itself is in the simulation's snapshot).
+    #[serde(default)]
+    pub task_file: String,
 }
 
 /// One FMU instance. `#[repr(C)]` with the tag first, so that checking a pointer from the
@@ -366,6 +373,10 @@ pub struct Instance {
     kind: ModelKind,
     state: State,
     resource_defaults: Params,
+    /// The FMU's resources directory (from fmuResourceLocation), when it is a local file URI.
+    resource_dir: Option<PathBuf>,
+    /// `task.file`, NUL-terminated for fmi2GetString.
+    task_file: CString,
     params: Params,
     inputs: TaskInputs,
     /// Coupling inputs (split FMUs).
@@ -468,17 +479,42 @@ fn mode_name(m: i32) -> &'static str {
 }
 
 /// Builds a boxed simulation of model `kind` (on a helper thread if this thread's stack is
-/// small).
+/// small), with the task table of the Table source.
 fn build(
     kind: ModelKind,
     params: Params,
     t0: f64,
     inputs: &TaskInputs,
     signals: &CouplingInputs,
+    table: Option<Arc<TaskTable>>,
 ) -> Result<Box<Engine>, SimError> {
     with_stack(stack::BUILD, || {
-        Engine::new(kind, params, t0, inputs, signals).map(Box::new)
+        Engine::new(kind, params, t0, inputs, signals, table).map(Box::new)
     })
+}
+
+/// The path named by `task.file`: as given when absolute, else below the resources directory.
+pub fn resolve_task_file(file: &str, resource_dir: Option<&Path>) -> Result<PathBuf, SimError> {
+    let err = |reason: String| SimError::InvalidParameter {
+        name: FILE_PARAMETER.into(),
+        reason,
+    };
+    if file.is_empty() {
+        return Err(err(
+            "no file given: task.source = 2 (Table) needs the path of a task table file".into(),
+        ));
+    }
+    let path = Path::new(file);
+    if path.is_absolute() {
+        return Ok(path.to_path_buf());
+    }
+    match resource_dir {
+        Some(dir) => Ok(dir.join(path)),
+        None => Err(err(format!(
+            "'{file}' is relative, and the FMU has no local resource location to resolve it \
+             against: give an absolute path"
+        ))),
+    }
 }
 
 /// Text of an optional time or tolerance for a log line.
@@ -493,17 +529,25 @@ impl Instance {
     /// A new instance in state Instantiated, with `defaults` as the parameter set that
     /// fmi2Reset returns to.
     pub fn new(logger: Logger, defaults: Params) -> Self {
-        Self::of_kind(logger, defaults, ModelKind::Monolith)
+        Self::of_kind(logger, defaults, ModelKind::Monolith, None)
     }
 
-    /// A new instance of model `kind` (see [`Instance::new`]).
-    pub fn of_kind(logger: Logger, defaults: Params, kind: ModelKind) -> Self {
+    /// A new instance of model `kind` (see [`Instance::new`]), with the resources directory
+    /// that a relative `task.file` is resolved against.
+    pub fn of_kind(
+        logger: Logger,
+        defaults: Params,
+        kind: ModelKind,
+        resource_dir: Option<PathBuf>,
+    ) -> Self {
         Self {
             magic: INSTANCE_MAGIC,
             logger,
             kind,
             state: State::Instantiated,
             resource_defaults: defaults,
+            resource_dir,
+            task_file: CString::new(variables::DEFAULT_TASK_FILE).unwrap_or_default(),
             params: defaults,
             inputs: variables::default_inputs(),
             signals: variables::default_signals(kind),
@@ -648,13 +692,16 @@ impl Instance {
             self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
             let mut sim = match self.provisional.take() {
                 Some(s) => s,
-                None => match build(
-                    self.kind,
-                    self.params,
-                    self.start_time,
-                    &self.inputs,
-                    &self.signals,
-                ) {
+                None => match self.load_table().and_then(|t| {
+                    build(
+                        self.kind,
+                        self.params,
+                        self.start_time,
+                        &self.inputs,
+                        &self.signals,
+                        t,
+                    )
+                }) {
                     Ok(s) => s,
                     Err(e) => return self.fail(F, format_args!("{e}")),
                 },
@@ -709,6 +756,7 @@ impl Instance {
             let defaults = self.resource_defaults;
             self.state = State::Instantiated;
             self.params = defaults;
+            self.task_file = CString::new(variables::DEFAULT_TASK_FILE).unwrap_or_default();
             self.inputs = variables::default_inputs();
             self.signals = variables::default_signals(self.kind);
             self.signals_pending = false;
@@ -739,13 +787,16 @@ impl Instance {
     /// them directly (the paddler side).
     fn prepare_outputs(&mut self, func: &str) -> Res<()> {
         if self.state == State::InitializationMode && self.provisional.is_none() {
-            match build(
-                self.kind,
-                self.params,
-                self.start_time,
-                &self.inputs,
-                &self.signals,
-            ) {
+            match self.load_table().and_then(|t| {
+                build(
+                    self.kind,
+                    self.params,
+                    self.start_time,
+                    &self.inputs,
+                    &self.signals,
+                    t,
+                )
+            }) {
                 Ok(s) => self.provisional = Some(s),
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
             }
@@ -910,15 +961,67 @@ impl Instance {
         status_of(r)
     }
 
-    /// fmi2GetString / fmi2SetString: the FMU has no String variables.
-    pub fn no_strings(&self, func: &str, vrs: &[u32], allowed: u16) -> fmi2Status {
+    /// The table of the Table task source (`task.file`), read and checked now; `None` for
+    /// the other sources.
+    fn load_table(&self) -> Result<Option<Arc<TaskTable>>, SimError> {
+        if self.params.task.source != TaskSource::Table {
+            return Ok(None);
+        }
+        let file = self.task_file.to_str().unwrap_or_default();
+        let path = resolve_task_file(file, self.resource_dir.as_deref())?;
+        TaskTable::load(&path).map(|t| Some(Arc::new(t)))
+    }
+
+    /// `task.file` as set.
+    pub fn task_file(&self) -> &str {
+        self.task_file.to_str().unwrap_or_default()
+    }
+
+    /// fmi2GetString: `out[i]` receives a pointer to the value, valid until the string is set
+    /// again or the instance is freed.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
+        const F: &str = "fmi2GetString";
         let r = (|| {
-            self.check(func, allowed)?;
-            if let Some(vr) = vrs.first() {
-                return self.fail(
-                    func,
-                    format_args!("unknown value reference {vr} for type String"),
-                );
+            self.check(F, allowed::GET)?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                let v = self.var(F, *vr, VarType::String)?;
+                *o = match v.access {
+                    Access::ParamString => self.task_file.as_ptr(),
+                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                };
+            }
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetString: `task.file` (before initialisation). `values[i]` is `None` for a NULL or
+    /// non-UTF-8 string, which is refused; all or nothing.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> fmi2Status {
+        const F: &str = "fmi2SetString";
+        let r = (|| {
+            self.check(F, allowed::SET)?;
+            let mut file = None;
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = self.var(F, *vr, VarType::String)?;
+                self.check_settable(F, v)?;
+                let Some(x) = x else {
+                    return self.fail(F, format_args!("{}: NULL or not UTF-8 refused", v.name));
+                };
+                match v.access {
+                    Access::ParamString => file = Some(*x),
+                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                }
+            }
+            if let Some(x) = file {
+                let Ok(c) = CString::new(x) else {
+                    return self.fail(F, format_args!("task.file contains a NUL character"));
+                };
+                if self.logger.enabled(fmi2OK, Category::All) {
+                    self.trace(format_args!("{F}: task.file = \"{x}\""));
+                }
+                self.task_file = c;
+                self.provisional = None;
             }
             Ok(())
         })();
@@ -1369,6 +1472,7 @@ impl Instance {
             last_step_status: self.last_step_status,
             simulation: self.sim.as_ref().map(|s| s.snapshot()),
             signals: self.signals,
+            task_file: self.task_file().to_string(),
         }
     }
 
@@ -1391,6 +1495,12 @@ impl Instance {
             return self.fail(func, format_args!("the FMU state is invalid: {e}"));
         }
         let kind = self.kind;
+        let Ok(task_file) = CString::new(s.task_file.as_str()) else {
+            return self.fail(
+                func,
+                format_args!("the FMU state is invalid: task.file holds NUL"),
+            );
+        };
         let sim = match &s.simulation {
             None => None,
             Some(snap) => {
@@ -1404,6 +1514,7 @@ impl Instance {
                         s.start_time,
                         &s.inputs,
                         &s.signals,
+                        Engine::snapshot_table(snap),
                     ),
                 };
                 let restored = base.and_then(|mut sim| {
@@ -1431,6 +1542,7 @@ impl Instance {
         self.last_successful_time = s.last_successful_time;
         self.last_step_status = s.last_step_status;
         self.sim = sim;
+        self.task_file = task_file;
         self.provisional = None;
         Ok(())
     }

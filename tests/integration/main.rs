@@ -36,3 +36,4 @@ mod motion_cache;
 mod no_alloc;
 mod ropes;
 mod simulation;
+mod task_table;
