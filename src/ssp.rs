@@ -120,6 +120,8 @@ fn write_component(w: &mut Writer<Vec<u8>>, name: &str, kind: ModelKind) -> io::
                                                             Access::ParamBoolean(g, _) => {
                                                                 g(&params, v.index).to_string()
                                                             }
+                                                            // String parameters (task.file) keep
+                                                            // the FMU default
                                                             _ => continue,
                                                         };
                                                         let tag =

@@ -112,7 +112,8 @@ def test_the_package_has_both_fmus_the_connections_and_one_parameter_set(built):
         for v in vs.values():
             if v.causality == "input" and not v.name.startswith("task."):
                 assert (side, v.name) in ends, v.name
-    # the parameter sets: every parameter, the same mass on both sides
+    # the parameter sets: every parameter except the String one (task.file, empty by default:
+    # it keeps the FMU's default), the same mass on both sides
     values = {}
     for comp in root.iterfind(".//ssd:Component", ns):
         sets = comp.findall(".//ssv:ParameterSet", ns)
@@ -120,7 +121,8 @@ def test_the_package_has_both_fmus_the_connections_and_one_parameter_set(built):
         values[comp.get("name")] = {
             p.get("name"): p[0].get("value") for p in sets[0].iterfind(".//ssv:Parameter", ns)}
     for side, vs in sides.items():
-        assert set(values[side]) == {n for n, v in vs.items() if v.causality == "parameter"}
+        assert set(values[side]) == {n for n, v in vs.items()
+                                     if v.causality == "parameter" and v.type != "String"}
     mass = split.paddler_mass({})
     assert float(values["ergometer"]["athlete.totalMass"]) == pytest.approx(mass, rel=1e-12)
     exp = root.find("ssd:DefaultExperiment", ns)
