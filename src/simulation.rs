@@ -37,7 +37,7 @@ use crate::ergometer::modes::Switch;
 use crate::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::error::SimError;
 use crate::ik::{IkSolver, Kinematics, WarmStart};
-use crate::integrator::HybridIntegrator;
+use crate::integrator::{HybridIntegrator, StepReport};
 use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
 use crate::model::Model;
 use crate::motion::{PaddlerMotion, TrolleyResponse};
@@ -106,6 +106,29 @@ pub struct StepInfo {
     pub switches_dropped: usize,
     /// Warning bits (`WARN_*`) of excursions that started in this step.
     pub warnings: u32,
+}
+
+impl StepInfo {
+    /// Records the freewheel switches of an integrator report (a compliant rope's taut/slack
+    /// switches are not freewheel switches), counting those beyond the capacity as dropped.
+    pub(crate) fn record_switches(&mut self, report: &StepReport) {
+        for e in report.events() {
+            if !matches!(e.switch, Switch::Brake(_)) {
+                continue;
+            }
+            if self.n_switches < MAX_SWITCHES_PER_STEP {
+                self.switches[self.n_switches] = ModeSwitch {
+                    time: e.time,
+                    from: e.from.code(),
+                    to: e.to.code(),
+                };
+                self.n_switches += 1;
+            } else {
+                self.switches_dropped += 1;
+            }
+        }
+        self.switches_dropped += report.events_dropped as usize;
+    }
 }
 
 impl StepInfo {
@@ -763,22 +786,7 @@ impl Simulation {
                 self.integrator
                     .advance(&self.ergo_model, &mut self.state, &mut source, tb)?;
             self.node = source.b;
-            for e in report.events() {
-                if !matches!(e.switch, Switch::Brake(_)) {
-                    continue; // a compliant rope's taut/slack switch: not a freewheel switch
-                }
-                if info.n_switches < MAX_SWITCHES_PER_STEP {
-                    info.switches[info.n_switches] = ModeSwitch {
-                        time: e.time,
-                        from: e.from.code(),
-                        to: e.to.code(),
-                    };
-                    info.n_switches += 1;
-                } else {
-                    info.switches_dropped += 1;
-                }
-            }
-            info.switches_dropped += report.events_dropped as usize;
+            info.record_switches(&report);
             last = Some((k, m));
         }
         let (k, m) = last.expect("at least one kinematic node per step");

@@ -33,7 +33,7 @@ use crate::outputs::Outputs;
 use crate::params::Params;
 use crate::simulation::{
     fill_ergometer_outputs, first_fixed_difference, next_generation, ModeSwitch, StepInfo,
-    MAX_SWITCHES_PER_STEP, WARN_RAIL, WARN_ROPE_SLACK,
+    WARN_RAIL, WARN_ROPE_SLACK,
 };
 
 /// Relative tolerance of the mass consistency check.
@@ -351,22 +351,7 @@ impl ErgometerSimulation {
         let report = self
             .integrator
             .advance(&self.model, &mut self.state, &mut source, t_end)?;
-        for e in report.events() {
-            if !matches!(e.switch, crate::ergometer::modes::Switch::Brake(_)) {
-                continue; // a compliant rope's taut/slack switch: not a freewheel switch
-            }
-            if info.n_switches < MAX_SWITCHES_PER_STEP {
-                info.switches[info.n_switches] = ModeSwitch {
-                    time: e.time,
-                    from: e.from.code(),
-                    to: e.to.code(),
-                };
-                info.n_switches += 1;
-            } else {
-                info.switches_dropped += 1;
-            }
-        }
-        info.switches_dropped += report.events_dropped as usize;
+        info.record_switches(&report);
         self.extension = Some(source);
         self.evaluate_outputs(&source.at(t_end), &mut info);
         if !self.outputs.trolley_acceleration.is_finite() {
