@@ -223,6 +223,9 @@ pub struct HybridIntegrator {
     y1: [f64; NY],
     ys: [f64; NY],
     rcont: [[f64; NY]; 5],
+    /// Components integrated: all `NY` with compliant ropes, the first 7 otherwise (the others
+    /// then stay 0).
+    ny: usize,
     /// Indicator values at the stages of the last attempted step (screening).
     stage_g: [[f64; MAX_INDICATORS]; 7],
     /// Steps whose dense-output event check the screening skipped (statistics).
@@ -370,6 +373,7 @@ impl HybridIntegrator {
             y1: [0.0; NY],
             ys: [0.0; NY],
             rcont: [[0.0; NY]; 5],
+            ny: NY,
             stage_g: [[0.0; MAX_INDICATORS]; 7],
             screened_steps: 0,
             t0: 0.0,
@@ -424,7 +428,7 @@ impl HybridIntegrator {
     ) -> Result<(f64, ErgoState, ErgoEval), SimError> {
         let mut last = None;
         for stage in 1..7 {
-            for c in 0..NY {
+            for c in 0..self.ny {
                 let mut acc = 0.0;
                 for (j, a) in A[stage].iter().enumerate().take(stage) {
                     acc += a * self.k[j][c];
@@ -468,7 +472,7 @@ impl HybridIntegrator {
     /// Dense-output coefficients of the accepted step [t0, t1].
     fn prepare_dense(&mut self) {
         let h = self.h;
-        for c in 0..NY {
+        for c in 0..self.ny {
             let dy = self.y1[c] - self.y0[c];
             let bspl = h * self.k[0][c] - dy;
             self.rcont[0][c] = self.y0[c];
@@ -495,7 +499,7 @@ impl HybridIntegrator {
         let th1 = 1.0 - th;
         let r = &self.rcont;
         let mut y = [0.0; NY];
-        for (c, yc) in y.iter_mut().enumerate() {
+        for (c, yc) in y.iter_mut().enumerate().take(self.ny) {
             *yc = r[0][c] + th * (r[1][c] + th1 * (r[2][c] + th * (r[3][c] + th1 * r[4][c])));
         }
         y
@@ -599,6 +603,12 @@ impl HybridIntegrator {
             return Ok(report);
         }
         let solver = *model.solver();
+        self.ny = if model.compliant() { NY } else { I_PHI[0] };
+        // the components beyond `ny` are never written by a rigid step: keep them 0
+        for c in self.ny..NY {
+            self.ys[c] = 0.0;
+            self.y1[c] = 0.0;
+        }
         let ns = self.interior_samples.min(MAX_INTERIOR_SAMPLES);
         let mut cur = *state;
         self.y0 = pack(&cur);
