@@ -232,7 +232,8 @@ def run(fmu=DEFAULT_FMU, duration=10.0, step=1e-3, start_values=None, progress=F
     `messages`, if a list, receives (status, category, message) of every FMU log line: the
     errors and, with debug logging on for `logStatusWarning` only, the warnings.
     A call the FMU refuses raises FMUError with the FMU's own message. The FMU is extracted
-    into a temporary folder that is removed also when the run fails."""
+    into a temporary folder that is removed also when the run fails; `fmu` may also be the
+    folder of an FMU unpacked already (used as it is, left in place)."""
     import tempfile
 
     from fmpy import extract, simulate_fmu
@@ -246,8 +247,16 @@ def run(fmu=DEFAULT_FMU, duration=10.0, step=1e-3, start_values=None, progress=F
         log.append((int(status), category.decode(errors="replace"),
                     message.decode(errors="replace")))
 
-    with tempfile.TemporaryDirectory(prefix="kayak-fmu-") as unzipdir:
-        extract(str(fmu), unzipdir=unzipdir)
+    import contextlib
+    import os
+
+    if os.path.isdir(fmu):  # an FMU unpacked already (a sweep worker's cached copy)
+        where = contextlib.nullcontext(str(fmu))
+    else:
+        where = tempfile.TemporaryDirectory(prefix="kayak-fmu-")
+    with where as unzipdir:
+        if not os.path.isdir(fmu):
+            extract(str(fmu), unzipdir=unzipdir)
         bar = _Progress(duration, every=0.1, enabled=progress)
         instance = None
         try:

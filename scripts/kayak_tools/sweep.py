@@ -10,6 +10,8 @@ from __future__ import annotations
 import argparse
 import csv
 import itertools
+import json
+import os
 import pathlib
 import sys
 import time
@@ -43,11 +45,15 @@ def point_metrics(summary) -> dict:
     }
 
 
+RETRIES = 2  # reruns of a point whose function raised (not an FMU error: that is a row)
+ALLOWED_FAILURES = 3  # reruns of a point whose worker died (the local cluster's setting)
+
+
 def run_point(fmu, values, duration, step=1e-3, window=5.0):
-    """One grid point (runs in a worker): the FMU with `values` as start values, then the
-    metrics of point_metrics, its status "ok" and the number of FMU warnings; a point the FMU
-    refuses gives status "failed" and the FMU's message (the other points still run).
-    Module-level so that Dask can pickle it by reference."""
+    """One grid point (runs in a worker): the FMU (a file, or the folder of an unpacked one)
+    with `values` as start values, then the metrics of point_metrics, its status "ok" and the
+    number of FMU warnings; a point the FMU refuses gives status "failed" and the FMU's
+    message (the other points still run)."""
     md = fmu_run.model_description(fmu)
     messages = []
     try:
@@ -64,7 +70,51 @@ def run_point(fmu, values, duration, step=1e-3, window=5.0):
     return r
 
 
+def unpacked_fmu(fmu_bytes, key):
+    """The folder of the FMU `fmu_bytes` unpacked on this worker (worker side): one folder
+    per FMU, `key` (GUID and content hash), in the Dask worker's local directory (removed
+    with the worker), unpacked by the first point and reused by the later ones. Outside a
+    worker: in the system's temporary folder."""
+    import io
+    import os
+    import re
+    import shutil
+    import tempfile
+    import zipfile
+
+    try:
+        from distributed import get_worker
+
+        base = get_worker().local_directory
+    except (ImportError, ValueError):
+        base = tempfile.gettempdir()
+    root = os.path.join(base, "kayak-fmu")
+    d = os.path.join(root, re.sub(r"[^0-9A-Za-z._-]", "", key))
+    if os.path.isfile(os.path.join(d, "modelDescription.xml")):
+        return d
+    os.makedirs(root, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix=".unpack-", dir=root)
+    try:
+        with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as z:
+            z.extractall(tmp)
+        try:
+            os.rename(tmp, d)  # atomic: a worker with several threads unpacks once
+        except OSError:
+            if not os.path.isfile(os.path.join(d, "modelDescription.xml")):
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return d
+
+
+def remote_point(fmu_bytes, key, values, duration, step=1e-3, window=5.0):
+    """run_point on a worker that has the FMU only as bytes (scattered once per worker)."""
+    return run_point(unpacked_fmu(fmu_bytes, key), values, duration, step, window)
+
+
 def parse_grid(md, specs) -> dict:
+    """The grid axes of --grid NAME=v1,v2,...; a value given twice on an axis is kept once
+    (an identical parameter set is not run twice)."""
     grid = {}
     for spec in specs:
         if "=" not in spec:
@@ -72,12 +122,18 @@ def parse_grid(md, specs) -> dict:
         name, vals = spec.split("=", 1)
         name = name.strip()
         var = fmu_run.check_parameter_name(md, name)
+        if name in grid:
+            raise fmu_run.ParameterError(f"--grid {name}: given twice")
         try:
-            grid[name] = [fmu_run._convert(var, v) for v in vals.split(",") if v.strip()]
+            conv = [fmu_run._convert(var, v) for v in vals.split(",") if v.strip()]
         except ValueError as e:
             raise fmu_run.ParameterError(f"--grid {name}: {e}") from None
-        if not grid[name]:
+        if not conv:
             raise fmu_run.ParameterError(f"--grid {name}: no values")
+        grid[name] = list(dict.fromkeys(conv))
+        if len(grid[name]) < len(conv):
+            print(f"note: --grid {name}: {len(conv) - len(grid[name])} repeated value(s) "
+                  "dropped", file=sys.stderr)
     return grid
 
 
@@ -86,10 +142,19 @@ def points(grid):
     return [dict(zip(names, combo)) for combo in itertools.product(*grid.values())]
 
 
+def _text(v) -> str:
+    """A value as the CSV has it (floats by repr: read back exactly)."""
+    return repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def point_key(point) -> tuple:
+    return tuple((k, _text(v)) for k, v in point.items())
+
+
 class _ByValue:
     """A function shipped by value (cloudpickle): unpickles as the function itself, so the
-    scheduler and the workers of an existing cluster need not have this package installed
-    (only fmpy and numpy)."""
+    scheduler and the workers need not have this package installed (only the packages of
+    scripts/requirements-worker.txt)."""
 
     def __init__(self, func):
         import cloudpickle
@@ -123,73 +188,180 @@ def _client(scheduler, workers, scratch):
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        client = Client(scheduler)
+        client = Client(scheduler, timeout=60)
         return client, None
-    with dask.config.set({"temporary-directory": scratch}):
+    with dask.config.set({"temporary-directory": scratch,
+                          "distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, local_directory=scratch)
     return Client(cluster), cluster
 
 
+class _Progress:
+    """Points done and failed and the time left: a tqdm bar on a terminal, else a line at
+    most every `every` seconds (and at the end)."""
+
+    def __init__(self, total, enabled=True, every=5.0):
+        self.total, self.done, self.failed = total, 0, 0
+        self.enabled, self.every = enabled and total > 0, every
+        self.t0 = self.last = time.perf_counter()
+        self.bar = None
+        if self.enabled and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, desc="sweep", unit="point", file=sys.stderr)
+
+    def __call__(self, failed):
+        self.done += 1
+        self.failed += bool(failed)
+        if not self.enabled:
+            return
+        if self.bar is not None:
+            self.bar.set_postfix(failed=self.failed, refresh=False)
+            self.bar.update(1)
+            return
+        now = time.perf_counter()
+        if now - self.last >= self.every or self.done == self.total:
+            self.last = now
+            rate = self.done / max(now - self.t0, 1e-9)
+            left = (self.total - self.done) / rate
+            print(f"sweep: {self.done}/{self.total} done, {self.failed} failed, "
+                  f"{now - self.t0:.0f} s elapsed, about {left:.0f} s left", file=sys.stderr,
+                  flush=True)
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+
+
 def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None, workers=2,
-          progress=True):
+          progress=True, done=None, on_row=None, stats=None):
     """Runs every grid point on a Dask cluster; returns a list of rows (grid values + metrics)
-    in grid order."""
+    in grid order. The FMU reaches each worker once, as bytes (scattered with broadcast), and
+    the point function by value: the workers need neither this package nor the FMU's path.
+    `done`: rows already computed, by point_key (--resume): not run again. `on_row(row)` is
+    called with every new row as it arrives. `stats` (a dict) receives the number of points
+    run and the number of workers."""
+    import hashlib
     import shutil
     import tempfile
 
     from dask.distributed import as_completed
 
     pts = points(grid)
-    scratch = tempfile.mkdtemp(prefix="kayak-dask-")
-    try:
-        client, cluster = _client(scheduler, workers, scratch)
-    except BaseException:
-        shutil.rmtree(scratch, ignore_errors=True)
-        raise
-    func = _ByValue(run_point) if scheduler else run_point
-    try:
-        futures = []
-        for p in pts:
+    done = dict(done or {})
+    todo = {}  # key -> merged start values, identical parameter sets once
+    for p in pts:
+        k = point_key(p)
+        if k not in done and k not in todo:
             values = dict(fixed or {})
             values.update(p)
-            futures.append(client.submit(func, str(fmu), values, duration, step, window,
-                                         pure=False))
-        index = {f.key: i for i, f in enumerate(futures)}
-        results = [None] * len(pts)
-        it = as_completed(futures)
-        if progress:
-            from tqdm import tqdm
-
-            it = tqdm(it, total=len(futures), desc="sweep", unit="run", file=sys.stderr)
-        for fut in it:
-            try:
-                results[index[fut.key]] = fut.result()
-            except Exception as e:  # noqa: BLE001 - a lost worker: record, keep the rest
-                results[index[fut.key]] = {"status": "failed",
-                                           "message": " ".join(str(e).split())}
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
-        shutil.rmtree(scratch, ignore_errors=True)
-    return [dict(p, **r) for p, r in zip(pts, results)]
+            todo[k] = values
+    results = dict(done)
+    if stats is not None:
+        stats.update(run=len(todo), workers=0)
+    if todo:
+        blob = pathlib.Path(fmu).read_bytes()
+        guid = fmu_run.model_description(fmu).guid
+        key = f"{guid}-{hashlib.sha256(blob).hexdigest()[:16]}"
+        scratch = tempfile.mkdtemp(prefix="kayak-dask-")
+        try:
+            client, cluster = _client(scheduler, workers, scratch)
+        except BaseException:
+            shutil.rmtree(scratch, ignore_errors=True)
+            raise
+        bar = None
+        try:
+            client.wait_for_workers(1, timeout=120)
+            if stats is not None:
+                stats["workers"] = len(client.scheduler_info()["workers"])
+            fmu_future = client.scatter(blob, broadcast=True, hash=False)
+            func = _ByValue(remote_point)
+            futures, futs = {}, []
+            for k, values in todo.items():
+                f = client.submit(func, fmu_future, key, values, duration, step, window,
+                                  pure=False, retries=RETRIES)
+                futures[f.key] = k
+                futs.append(f)
+            bar = _Progress(len(futures), enabled=progress)
+            for fut in as_completed(list(futs)):
+                try:
+                    r = fut.result()
+                except Exception as e:  # noqa: BLE001 - a point that kept killing workers
+                    r = {"status": "failed",
+                         "message": f"{type(e).__name__}: " + " ".join(str(e).split())}
+                k = futures[fut.key]
+                results[k] = r
+                bar(r.get("status") != "ok")
+                if on_row is not None:
+                    on_row(dict(dict(k), **r))
+        finally:
+            if bar is not None:
+                bar.close()
+            client.close()
+            if cluster is not None:
+                cluster.close()
+            shutil.rmtree(scratch, ignore_errors=True)
+    return [dict(p, **results[point_key(p)]) for p in pts]
 
 
 RESULT_KEYS = list(METRICS) + ["mean_brake_power", "mode_switches_per_cycle",
                                "rope_slack_samples", "warnings", "status", "message"]
 
 
+def _csv_row(keys, r):
+    return {k: repr(float(r[k])) if isinstance(r.get(k), float) else r.get(k, "")
+            for k in keys}
+
+
 def write_csv(path, grid, rows):
     """One row per grid point: the grid values, the metrics (empty for a failed point), the
-    status ("ok" or "failed") and the message (the FMU's error, or its warnings)."""
+    status ("ok" or "failed") and the message (the FMU's error, or its warnings). Written to
+    a temporary file first, then renamed: the file is always whole."""
     keys = list(grid) + RESULT_KEYS
-    with open(path, "w", newline="") as f:
+    path = pathlib.Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         for r in rows:
-            w.writerow({k: repr(float(r[k])) if isinstance(r.get(k), float) else r.get(k, "")
-                        for k in keys})
+            w.writerow(_csv_row(keys, r))
+    os.replace(tmp, path)
+
+
+class RowLog:
+    """sweep.csv while the sweep runs: every row appended (and flushed) as it arrives, so an
+    interrupted sweep keeps what it had."""
+
+    def __init__(self, path, grid, rows=()):
+        self.keys = list(grid) + RESULT_KEYS
+        write_csv(path, grid, rows)
+        self.f = open(path, "a", newline="")
+        self.w = csv.DictWriter(self.f, fieldnames=self.keys)
+
+    def __call__(self, row):
+        self.w.writerow(_csv_row(self.keys, row))
+        self.f.flush()
+
+    def close(self):
+        self.f.close()
+
+
+def read_done(path, grid):
+    """The rows of a previous sweep.csv with status "ok", by point_key, their values as the
+    file has them (--resume); failed points are run again. A file with other columns is
+    refused."""
+    keys = list(grid) + RESULT_KEYS
+    with open(path, newline="") as f:
+        rd = csv.DictReader(f)
+        if rd.fieldnames != keys:
+            raise fmu_run.ParameterError(
+                f"--resume: {path} has the columns {rd.fieldnames}, this grid needs {keys}")
+        out = {}
+        for row in rd:
+            if row["status"] == "ok":  # as the file has them: rewritten unchanged
+                out[tuple((k, row[k]) for k in grid)] = {k: row[k] for k in RESULT_KEYS}
+    return out
 
 
 def _label(md, name):
@@ -248,6 +420,15 @@ def heatmaps(grid, rows, path, title="", md=None):
     return True
 
 
+def _settings(fmu, grid, duration, step, window, fixed):
+    """What a resumed sweep must share with the one it continues (sweep.json)."""
+    import hashlib
+
+    return {"fmu_sha256": hashlib.sha256(pathlib.Path(fmu).read_bytes()).hexdigest(),
+            "grid": list(grid), "duration": duration, "step": step, "window": window,
+            "set": {k: _text(v) for k, v in sorted((fixed or {}).items())}}
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="scripts/sweep", description=__doc__.split("\n\n")[0])
     p.add_argument("--grid", nargs="+", default=[], metavar="NAME=v1,v2,...",
@@ -259,31 +440,69 @@ def main(argv=None) -> int:
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="fixed parameter for every run (repeatable)")
     p.add_argument("--output", default="out/sweep", help="output folder (out/sweep)")
-    p.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler")
+    p.add_argument("--scheduler", default=None,
+                   help="address of an existing Dask scheduler (tcp://HOST:8786); its workers "
+                        "need only scripts/requirements-worker.txt")
     p.add_argument("--workers", type=int, default=2, help="local cluster workers (2)")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the points already in OUTPUT/sweep.csv (status ok), run the rest")
     p.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU), help=argparse.SUPPRESS)
     p.add_argument("--no-progress", action="store_true")
     a = p.parse_args(argv)
     fmu = pathlib.Path(a.fmu).resolve()
+    if not fmu.is_file():
+        print(f"scripts/sweep: no FMU at {fmu}", file=sys.stderr)
+        return 2
+    if a.workers < 1:
+        print("scripts/sweep: --workers must be >= 1", file=sys.stderr)
+        return 2
     md = fmu_run.model_description(fmu)
+    out = pathlib.Path(a.output)
+    csv_path, settings_path = out / "sweep.csv", out / "sweep.json"
     try:
         grid = parse_grid(md, a.grid) if a.grid else dict(DEFAULT_GRID)
         fixed = fmu_run.parse_sets(md, a.set)
+        settings = _settings(fmu, grid, a.duration, a.step, a.window, fixed)
+        done = {}
+        if a.resume:
+            if not csv_path.is_file() or not settings_path.is_file():
+                raise fmu_run.ParameterError(f"--resume: no sweep.csv and sweep.json in {out}")
+            old = json.loads(settings_path.read_text())
+            diff = [k for k in settings if old.get(k) != settings[k]]
+            if diff:
+                raise fmu_run.ParameterError(
+                    f"--resume: {out} holds a sweep with other {', '.join(diff)} "
+                    f"({settings_path})")
+            done = read_done(csv_path, grid)
     except fmu_run.ParameterError as e:
         print(f"scripts/sweep: {e}", file=sys.stderr)
         return 2
-    out = pathlib.Path(a.output)
     out.mkdir(parents=True, exist_ok=True)
-    n = int(np.prod([len(v) for v in grid.values()]))
+    pts = points(grid)
+    done = {k: v for k, v in done.items() if k in {point_key(q) for q in pts}}
     where = a.scheduler or f"a local Dask cluster ({a.workers} workers)"
-    print(f"sweep: {n} runs of {a.duration:g} s on {where}: "
+    print(f"sweep: {len(pts)} runs of {a.duration:g} s on {where}: "
           + " x ".join(f"{k} {v}" for k, v in grid.items()), file=sys.stderr)
+    if a.resume:
+        print(f"sweep: resume: {len(done)} of {len(pts)} points in {csv_path}, running "
+              f"{len(pts) - len(done)}", file=sys.stderr)
+    settings_path.write_text(json.dumps(settings, indent=1) + "\n")
     t0 = time.perf_counter()
-    rows = sweep(fmu, grid, a.duration, a.step, a.window, fixed, a.scheduler, a.workers,
-                 progress=not a.no_progress)
+    log = RowLog(csv_path, grid, [dict(dict(k), **r) for k, r in done.items()])
+    stats = {}
+    try:
+        rows = sweep(fmu, grid, a.duration, a.step, a.window, fixed, a.scheduler, a.workers,
+                     progress=not a.no_progress, done=done, on_row=log, stats=stats)
+    except KeyboardInterrupt:
+        print(f"scripts/sweep: interrupted; {csv_path} keeps the points done "
+              "(--resume runs the rest)", file=sys.stderr)
+        return 130
+    finally:
+        log.close()
     wall = time.perf_counter() - t0
-    write_csv(out / "sweep.csv", grid, rows)
-    heatmaps(grid, rows, out / "sweep.png",
+    write_csv(csv_path, grid, rows)
+    heatmaps(grid, [dict(r, **{k: float(r[k]) for k in METRICS if r.get("status") == "ok"})
+                    for r in rows], out / "sweep.png",
              f"Parameter study: {a.duration:g} s runs, metrics over the last whole cycles",
              md=md)
     keys = list(grid) + list(METRICS)
@@ -294,8 +513,14 @@ def main(argv=None) -> int:
             failed += 1
             print("  ".join(f"{r[k]:>26.6g}" for k in grid) + f"  failed: {r['message']}")
         else:
-            print("  ".join(f"{r[k]:>26.6g}" for k in keys) + f"  {r['warnings']:8d}")
-    print(f"wrote {out / 'sweep.csv'}, {out / 'sweep.png'} ({wall:.1f} s wall time)")
+            print("  ".join(f"{float(r[k]):>26.6g}" for k in keys)
+                  + f"  {int(r['warnings']):8d}")
+    n_run = stats.get("run", 0)
+    print(f"wrote {csv_path}, {out / 'sweep.png'}")
+    print(f"sweep: {len(rows)} points ({len(rows) - failed} ok, {failed} failed; {n_run} run, "
+          f"{len(rows) - n_run} resumed) in {wall:.1f} s wall time, "
+          f"{n_run / wall if wall > 0 else 0.0:.2f} points/s on {stats.get('workers', 0)} "
+          "worker(s)")
     if failed:
         print(f"scripts/sweep: {failed} of {len(rows)} point(s) failed (see the status and "
               "message columns)", file=sys.stderr)
