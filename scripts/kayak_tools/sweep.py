@@ -264,11 +264,13 @@ def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None
         blob = pathlib.Path(fmu).read_bytes()
         guid = fmu_run.model_description(fmu).guid
         key = f"{guid}-{hashlib.sha256(blob).hexdigest()[:16]}"
-        scratch = tempfile.mkdtemp(prefix="kayak-dask-")
+        # the local cluster's scratch space (an existing cluster has its own)
+        scratch = None if scheduler else tempfile.mkdtemp(prefix="kayak-dask-")
         try:
             client, cluster = _client(scheduler, workers, scratch)
         except BaseException:
-            shutil.rmtree(scratch, ignore_errors=True)
+            if scratch:
+                shutil.rmtree(scratch, ignore_errors=True)
             raise
         bar = None
         try:
@@ -301,7 +303,8 @@ def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None
             client.close()
             if cluster is not None:
                 cluster.close()
-            shutil.rmtree(scratch, ignore_errors=True)
+            if scratch:
+                shutil.rmtree(scratch, ignore_errors=True)
     return [dict(p, **results[point_key(p)]) for p in pts]
 
 
@@ -359,6 +362,8 @@ def read_done(path, grid):
                 f"--resume: {path} has the columns {rd.fieldnames}, this grid needs {keys}")
         out = {}
         for row in rd:
+            if None in row.values() or None in row:
+                continue  # a line cut short by a killed client: run that point again
             if row["status"] == "ok":  # as the file has them: rewritten unchanged
                 out[tuple((k, row[k]) for k in grid)] = {k: row[k] for k in RESULT_KEYS}
     return out
