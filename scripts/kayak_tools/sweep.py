@@ -1,9 +1,11 @@
 """Parameter study in the spirit of the paper's design question: how the bungee stiffness and
 the flywheel inertia shape the trolley's surge and the rope forces. Each grid point is one FMU
 run (fmpy, inside a Dask worker); the metrics are taken over the last whole cycles (report.py).
+The workers need only the packages of scripts/requirements-worker.txt: the FMU reaches each
+one once as bytes, the point function by value.
 
     python -m kayak_tools.sweep [--grid NAME=v1,v2,... NAME2=...] [--duration S] [--step S]
-        [--set NAME=VALUE ...] [--output DIR] [--scheduler ADDRESS] [--workers N]
+        [--set NAME=VALUE ...] [--output DIR] [--scheduler ADDRESS] [--workers N] [--resume]
 """
 from __future__ import annotations
 

@@ -40,7 +40,7 @@ def worker_venv(tmp_path_factory):
     (d / "constraints.txt").write_text("\n".join(pins) + "\n")
     env = _clean_env(d / "tmp")
     t0 = time.perf_counter()
-    subprocess.run([sys._base_executable, "-m", "venv", "venv"], cwd=d, env=env, check=True,
+    subprocess.run([getattr(sys, "_base_executable", sys.executable), "-m", "venv", "venv"], cwd=d, env=env, check=True,
                    timeout=300)
     r = subprocess.run(["venv/bin/python", "-m", "pip", "install", "--quiet",
                         "-r", "requirements-worker.txt", "-c", "constraints.txt"],
@@ -263,7 +263,7 @@ def test_a_killed_worker_loses_no_point(fmu_path, cluster, tmp_path):
     assert at_kill < 16 - 2, f"the sweep was nearly done ({at_kill} rows) when killed"
     rows = _read(out / "sweep.csv")
     assert len(rows) == 16 and all(r["status"] == "ok" for r in rows), rows
-    assert "sweep: 16/16 done, 0 failed" in err  # the progress lines
+    assert "sweep: 16/16 done, 0 failed" in err and " s left" in err  # progress lines
     assert "16 points (16 ok, 0 failed; 16 run, 0 resumed)" in so_text
     # the scheduler saw the worker go (its points were rerun on the other one)
     assert "w1" in c.log(0) and "Remove worker" in c.log(0), c.log(0)
