@@ -47,6 +47,11 @@ def point_metrics(summary) -> dict:
     }
 
 
+class ClusterError(RuntimeError):
+    """The scheduler cannot be reached, or has no workers."""
+
+
+WAIT_FOR_WORKERS = 120.0  # [s] for a scheduler whose workers are still starting (jobqueue)
 RETRIES = 2  # reruns of a point whose function raised (not an FMU error: that is a row)
 ALLOWED_FAILURES = 3  # reruns of a point whose worker died (the local cluster's setting)
 
@@ -190,7 +195,11 @@ def _client(scheduler, workers, scratch):
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        client = Client(scheduler, timeout=60)
+        try:
+            client = Client(scheduler, timeout=30)
+        except (OSError, TimeoutError) as e:
+            raise ClusterError(f"cannot reach the Dask scheduler {scheduler}: "
+                               + " ".join(str(e).split())) from None
         return client, None
     with dask.config.set({"temporary-directory": scratch,
                           "distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
@@ -276,7 +285,11 @@ def sweep(fmu, grid, duration, step=1e-3, window=5.0, fixed=None, scheduler=None
             raise
         bar = None
         try:
-            client.wait_for_workers(1, timeout=120)
+            try:
+                client.wait_for_workers(1, timeout=WAIT_FOR_WORKERS)
+            except TimeoutError:
+                raise ClusterError(f"no worker joined the scheduler {scheduler} within "
+                                   f"{WAIT_FOR_WORKERS:g} s") from None
             if stats is not None:
                 stats["workers"] = len(client.scheduler_info()["workers"])
             fmu_future = client.scatter(blob, broadcast=True, hash=False)
@@ -500,6 +513,9 @@ def main(argv=None) -> int:
     try:
         rows = sweep(fmu, grid, a.duration, a.step, a.window, fixed, a.scheduler, a.workers,
                      progress=not a.no_progress, done=done, on_row=log, stats=stats)
+    except ClusterError as e:
+        print(f"scripts/sweep: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print(f"scripts/sweep: interrupted; {csv_path} keeps the points done "
               "(--resume runs the rest)", file=sys.stderr)
