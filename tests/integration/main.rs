@@ -34,6 +34,7 @@ mod junction;
 mod kinematics;
 mod motion_cache;
 mod no_alloc;
+mod promises;
 mod ropes;
 mod simulation;
 mod task_table;
