@@ -421,3 +421,56 @@ fn a_task_path_through_a_fold_counts_a_jump_and_logs_it_once() {
     assert_eq!(fmu.get_integer(&[vr("diagnostics.ikJumps")]).unwrap()[0], 0);
     assert_eq!(warnings, 0);
 }
+
+#[test]
+fn a_negative_seat_force_sets_seat_lift_and_logs_each_excursion() {
+    use crate::fmi2_common::vr;
+    use kayak_ergometer::fmi2::*;
+    // the pseudo-inverse keeps no seat unilateral: ropes pulling upwards (guides 1.5 m up),
+    // 15× the brake drag (about 2.7 kN of rope tension) and a 40 kg paddler lift the seat
+    let mut p = Params::default();
+    p.contact.model = ContactModel::PseudoInverse;
+    p.geometry.rope_guide_z = 1.5;
+    p.ergometer.brake_p2 = -3e-2;
+    p.athlete.mass = 40.0;
+    let (_dir, uri) = crate::fmi2_common::custom_resources("seat-lift", &p);
+    let fmu = crate::fmi2_common::Fmu::with(
+        Some(&uri),
+        kayak_ergometer::variables::guid(),
+        fmi2CoSimulation,
+        true,
+    )
+    .expect("instantiate");
+    fmu.init();
+    fmu.log.take();
+    let (mut lifted, mut excursions, mut warnings, mut min_z) = (false, 0, 0, f64::INFINITY);
+    for k in 0..2000 {
+        assert_eq!(
+            fmu.step(k as f64 * 1e-3, 1e-3),
+            fmi2OK,
+            "{}",
+            fmu.log.text()
+        );
+        warnings += fmu
+            .log
+            .take()
+            .iter()
+            .filter(|l| l.status == fmi2Warning && l.message.contains("seat's vertical force"))
+            .count();
+        let z = fmu.get_real(&[vr("force.seat.z")]).unwrap()[0];
+        let flag = fmu.get_boolean(&[vr("diagnostics.seatLift")]).unwrap()[0] != 0;
+        assert_eq!(
+            flag,
+            z < 0.0,
+            "seatLift is the sign of the seat force ({z} N)"
+        );
+        excursions += usize::from(flag && !lifted);
+        lifted = flag;
+        min_z = min_z.min(z);
+    }
+    println!(
+        "seat lift: min seat force {min_z:.1} N, {excursions} excursions, {warnings} warnings"
+    );
+    assert!(excursions > 0, "the seat lifts (min {min_z} N)");
+    assert_eq!(warnings, excursions, "one warning per excursion");
+}
