@@ -1,5 +1,6 @@
 """Fixtures of the fmpy tests: the packaged FMU (built once per session with
 scripts/build-fmu), its extracted directory and model description."""
+import os
 import pathlib
 import subprocess
 
@@ -26,3 +27,28 @@ def unzipdir(fmu_path, tmp_path_factory):
 @pytest.fixture(scope="session")
 def md(fmu_path):
     return read_model_description(str(fmu_path))
+
+
+# Skips are listed with their reasons (scripts/test runs pytest with -rs). With
+# KAYAK_ALLOWED_SKIPS set to a file of allowed reasons (one substring a line, '#' comments;
+# .ci/run sets it), any other skip fails the session: CI never goes green by skipping.
+_skips = []
+
+
+def pytest_runtest_logreport(report):
+    if report.skipped:
+        reason = report.longrepr[2] if isinstance(report.longrepr, tuple) else str(report.longrepr)
+        _skips.append((report.nodeid, reason))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    allowed_file = os.environ.get("KAYAK_ALLOWED_SKIPS")
+    if not allowed_file:
+        return
+    allowed = [line.strip() for line in pathlib.Path(allowed_file).read_text().splitlines()
+               if line.strip() and not line.lstrip().startswith("#")]
+    bad = [(n, r) for n, r in _skips if not any(a in r for a in allowed)]
+    if bad:
+        for n, r in bad:
+            print(f"\nskip not allowed in CI: {n}: {r}")
+        session.exitstatus = 1

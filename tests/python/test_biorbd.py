@@ -12,7 +12,10 @@ import pytest
 
 from conftest import ROOT
 
-biorbd = pytest.importorskip("biorbd")
+if os.environ.get("KAYAK_CI") == "1":
+    import biorbd  # in CI a missing or broken biorbd is a failure, never a skip
+else:
+    biorbd = pytest.importorskip("biorbd")
 sys.path.insert(0, str(ROOT / "scripts"))
 from kayak_tools import biomod, fmu_run  # noqa: E402
 
@@ -108,8 +111,7 @@ def test_the_paddler_com_equals_the_fmu(model, run, kayak):
 def test_landmarks_equal_the_fmu_points(model, run, tmp_path, kayak, md):
     """When the FMU outputs the point.* landmarks, the joint centres of the bioMod frames are at
     the same places."""
-    if "point.hipRight.x" not in run:
-        pytest.skip("this FMU has no point.* outputs")
+    assert "point.hipRight.x" in run, "the FMU outputs the point.* landmarks"
     path = tmp_path / "k.bioMod"
     subprocess.run([str(kayak), "biomod", "--output", str(path)], check=True)
     idx = [0, 300, 700]
