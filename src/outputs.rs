@@ -109,6 +109,10 @@ pub struct Outputs {
     pub rope_slack: bool,
     /// True while the seat's vertical force is negative (the unilateral seat would lift off).
     pub seat_lift: bool,
+    /// True while the pseudo-inverse's contact system is singular (the contact forces are the
+    /// least-squares, minimum-norm distribution; see `ContactForces::singular`).
+    #[serde(default)]
+    pub contact_singular: bool,
     /// Number of inverse-kinematics branch jumps (folds) detected since the start.
     pub ik_jumps: i32,
     /// Smallest eigenvalue of the criterion's reduced Hessian on the task manifold (→ 0 at a
@@ -193,6 +197,7 @@ impl Default for Outputs {
             task_residual: 0.0,
             rope_slack: false,
             seat_lift: false,
+            contact_singular: false,
             ik_jumps: 0,
             ik_conditioning: 0.0,
             contact_violation: 0.0,

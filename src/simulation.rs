@@ -62,9 +62,11 @@ pub const WARN_ROPE_SLACK: u32 = 4;
 pub const WARN_SEAT_LIFT: u32 = 8;
 /// Warning bit: the trolley left the rail travel in this step.
 pub const WARN_RAIL: u32 = 16;
+/// Warning bit: the pseudo-inverse's contact system became singular in this step.
+pub const WARN_CONTACT_SINGULAR: u32 = 32;
 
 /// Human-readable text of each warning bit.
-pub const WARNING_TEXT: [(u32, &str); 5] = [
+pub const WARNING_TEXT: [(u32, &str); 6] = [
     (
         WARN_TASK_UNREACHABLE,
         "the kinematic task is unreachable: closest pose used, see diagnostics.taskResidual",
@@ -82,6 +84,10 @@ pub const WARNING_TEXT: [(u32, &str); 5] = [
         "the seat's vertical force is negative: the paddler would lift off the seat",
     ),
     (WARN_RAIL, "the trolley left its rail travel"),
+    (
+        WARN_CONTACT_SINGULAR,
+        "the contact system is singular: least-squares contact forces, see the root residual",
+    ),
 ];
 
 /// One air-brake mode switch located inside a step.
@@ -899,8 +905,12 @@ impl Simulation {
         let (_, com, _, com_acc) = center_of_mass(&self.model, &self.data, 1);
         // relative to T: T translates along x with q̈26
         let com_acc_t = com_acc - nalgebra::Vector3::new(qdd[0], 0.0, 0.0);
+        let was_singular = self.outputs.contact_singular;
         self.fill_outputs(&k, &motion, &e, &c, &q, &qd, &qdd, com);
         self.outputs.athlete_com_acceleration = com_acc_t.into();
+        if c.singular && !was_singular {
+            info.warnings |= WARN_CONTACT_SINGULAR;
+        }
         let o = &self.outputs;
         let all_finite = [
             o.trolley_position,
@@ -958,6 +968,7 @@ impl Simulation {
         self.generation = next_generation();
         let s = &self.state;
         let o = &mut self.outputs;
+        o.contact_singular = c.singular;
         fill_ergometer_outputs(o, s, e);
         o.trolley_acceleration = qdd[0];
         for side in 0..2 {

@@ -37,7 +37,8 @@ use crate::error::SimError;
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
-    TaskInputs, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
+    TaskInputs, WARN_CONTACT_SINGULAR, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
+    WARN_TASK_UNREACHABLE,
 };
 use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
@@ -1382,12 +1383,13 @@ impl Instance {
     }
 
     fn log_warnings(&self, bits: u32) {
-        const TEXT: [(u32, &str); 5] = [
+        const TEXT: [(u32, &str); 6] = [
             (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
             (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
             (WARN_ROPE_SLACK, "a rope went slack: a rigid rope's tension went negative (the taut-rope assumption fails) or a compliant rope carries no force (see diagnostics.ropeSlack)"),
             (WARN_SEAT_LIFT, "the seat's vertical force went negative (see diagnostics.seatLift)"),
             (WARN_RAIL, "the trolley left the rail travel"),
+            (WARN_CONTACT_SINGULAR, "the contact system is singular (seat point and ankles collinear): the contact forces are the least-squares distribution"),
         ];
         for (bit, text) in TEXT {
             if bits & bit != 0 {

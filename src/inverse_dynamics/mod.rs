@@ -76,6 +76,11 @@ pub struct ContactForces {
     /// Rigid paddle: moment of the left half-paddle on the right one about the paddle middle,
     /// W [N·m].
     pub junction_moment: Vector3<f64>,
+    /// Pseudo-inverse model: the contact system C W⁻¹ Cᵀ was singular (S and the ankles
+    /// collinear), so the six root equations have no unique exact distribution; the forces are
+    /// then the least-squares, minimum-norm one (SVD), and `root_residual` shows what is left
+    /// unbalanced. Never zeros posing as a result.
+    pub singular: bool,
 }
 
 /// Contact forces and joint torques for the full state q, q̇, q̈ (q26 included) and the rope
@@ -109,9 +114,11 @@ pub fn inverse_dynamics(
         point_position(data, lm.shank_joint[0], &lm.ankle[0]),
         point_position(data, lm.shank_joint[1], &lm.ankle[1]),
     ];
+    let mut singular = false;
     let (seat, seat_moment, foot, violation) = match params.model {
         ContactModel::PseudoInverse => {
-            let (seat, foot) = pseudo_inverse(&rhs, &seat_point, &ankle_point, params);
+            let (seat, foot, s) = pseudo_inverse(&rhs, &seat_point, &ankle_point, params);
+            singular = s;
             let v =
                 solver.violation_of(&seat, 0.0, &foot, &seat_point, &ankle_point, params, qd[1]);
             (seat, Vector3::zeros(), foot, v)
@@ -169,6 +176,7 @@ pub fn inverse_dynamics(
         violation,
         junction_force,
         junction_moment,
+        singular,
     }
 }
 
@@ -263,13 +271,14 @@ impl JunctionMap {
 }
 
 /// The paper's weighted pseudo-inverse (eq. 19): the seat force and the two foot forces of
-/// least λ_bᵀ W λ_b that meet the six root equations C λ_b = F₁ exactly.
-fn pseudo_inverse(
+/// least λ_bᵀ W λ_b that meet the six root equations C λ_b = F₁ exactly, and `false`; when
+/// C W⁻¹ Cᵀ is singular, the least-squares minimum-norm distribution (SVD) and `true`.
+pub(crate) fn pseudo_inverse(
     rhs: &SVector<f64, 6>,
     seat_point: &Vector3<f64>,
     ankle_point: &[Vector3<f64>; 2],
     weights: &ContactParams,
-) -> (Vector3<f64>, [Vector3<f64>; 2]) {
+) -> (Vector3<f64>, [Vector3<f64>; 2], bool) {
     let points = [*seat_point, ankle_point[0], ankle_point[1]];
     let mut c = SMatrix::<f64, 6, 9>::zeros();
     let mut winv = SVector::<f64, 9>::zeros();
@@ -292,12 +301,73 @@ fn pseudo_inverse(
     }
     let cw = c * SMatrix::<f64, 9, 9>::from_diagonal(&winv);
     let a = cw * c.transpose();
-    let y = a.lu().solve(rhs).unwrap_or_else(SVector::zeros);
+    let (y, singular) = match a.lu().solve(rhs) {
+        // a nearly singular matrix can give a finite y that does not solve the system
+        Some(y) if (a * y - rhs).amax() <= 1e-9 * rhs.amax().max(1.0) => (y, false),
+        _ => {
+            // rank-deficient: the least-squares answer of smallest norm, reported
+            let eps = 1e-12 * a.amax().max(f64::MIN_POSITIVE);
+            let y = a
+                .svd(true, true)
+                .solve(rhs, eps)
+                .unwrap_or_else(|_| SVector::repeat(f64::NAN));
+            (y, true)
+        }
+    };
     let lam = cw.transpose() * y;
     let seat = Vector3::new(lam[0], lam[1], lam[2]);
     let foot = [
         Vector3::new(lam[3], lam[4], lam[5]),
         Vector3::new(lam[6], lam[7], lam[8]),
     ];
-    (seat, foot)
+    (seat, foot, singular)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// C λ for the seat and foot forces at their points: (moment about O, force).
+    fn wrench(points: &[Vector3<f64>; 3], f: &[Vector3<f64>; 3]) -> SVector<f64, 6> {
+        let (mut n, mut s) = (Vector3::zeros(), Vector3::zeros());
+        for (p, f) in points.iter().zip(f) {
+            n += p.cross(f);
+            s += f;
+        }
+        SVector::<f64, 6>::new(n.x, n.y, n.z, s.x, s.y, s.z)
+    }
+
+    #[test]
+    fn a_singular_contact_system_is_reported_never_zeros() {
+        let w = ContactParams::default();
+        let rhs = SVector::<f64, 6>::new(12.0, -30.0, 4.0, 50.0, -8.0, 700.0);
+        // regular: the six equations hold exactly
+        let seat = Vector3::new(0.0, 0.0, 0.0);
+        let ankles = [Vector3::new(0.8, -0.15, 0.1), Vector3::new(0.8, 0.15, 0.1)];
+        let (s, f, singular) = pseudo_inverse(&rhs, &seat, &ankles, &w);
+        assert!(!singular);
+        let r = wrench(&[seat, ankles[0], ankles[1]], &[s, f[0], f[1]]) - rhs;
+        assert!(r.amax() < 1e-9 * rhs.amax(), "{r}");
+        // the seat and the ankles on one line: no moment about it can be carried
+        let ankles = [Vector3::new(0.8, 0.0, 0.1), Vector3::new(1.6, 0.0, 0.2)];
+        let (s, f, singular) = pseudo_inverse(&rhs, &seat, &ankles, &w);
+        assert!(singular, "reported");
+        let lam = [s, f[0], f[1]];
+        assert!(lam.iter().all(|v| v.iter().all(|x| x.is_finite())));
+        assert!(s.norm() + f[0].norm() + f[1].norm() > 1.0, "not zeros");
+        // the least-squares answer: the residual is orthogonal to every achievable wrench
+        let pts = [seat, ankles[0], ankles[1]];
+        let r = wrench(&pts, &lam) - rhs;
+        for b in 0..3 {
+            for k in 0..3 {
+                let mut e = [Vector3::zeros(); 3];
+                e[b][k] = 1.0;
+                let col = wrench(&pts, &e);
+                assert!(col.dot(&r).abs() < 1e-8 * rhs.norm(), "column {b}{k}");
+            }
+        }
+        // and the force balance, which the line does not hinder, holds exactly
+        let total = s + f[0] + f[1];
+        assert!((total - Vector3::new(rhs[3], rhs[4], rhs[5])).amax() < 1e-9 * rhs.amax());
+    }
 }
