@@ -73,30 +73,25 @@ fn an_unreachable_task_is_a_logged_warning_not_a_failure() {
     // the prescribed motion).
     assert_eq!(fmu.set_real(&[vr("task.paddle.x.c1")], &[1.0]), fmi2OK);
     fmu.log.take();
-    let mut statuses = Vec::new();
+    // the documented outcome (MODEL.md §5, "Unreachable tasks"): every step succeeds, one
+    // warning is logged for the excursion, and the residual is an output
     for k in 10..15 {
-        statuses.push(fmu.step(k as f64 * h, h));
-        if statuses.last() != Some(&fmi2OK) {
-            break;
-        }
+        assert_eq!(fmu.step(k as f64 * h, h), fmi2OK, "{}", fmu.log.text());
     }
     let lines = fmu.log.take();
-    if statuses.iter().all(|s| *s == fmi2OK) {
-        assert!(
-            lines
-                .iter()
-                .any(|l| l.status == fmi2Warning && l.category == "logStatusWarning"),
-            "{lines:?}"
-        );
-        let r = fmu.get_real(&[vr("diagnostics.taskResidual")]).unwrap()[0];
-        assert!(r.is_finite() && r > 0.0, "{r}");
-    } else {
-        // If the physics refuses such a jump of the task, the step fails with a logged error
-        // and the instance is in the Error state (documented), never a crash.
-        assert_eq!(*statuses.last().unwrap(), fmi2Error);
-        assert!(lines.iter().any(|l| l.status == fmi2Error), "{lines:?}");
-        assert_eq!(fmu.step(15.0 * h, h), fmi2Error);
-        assert!(fmu.log.contains("not allowed in state Error"));
-        assert_eq!(unsafe { fmi2Reset(fmu.c) }, fmi2OK);
-    }
+    let warnings = lines
+        .iter()
+        .filter(|l| {
+            l.status == fmi2Warning
+                && l.category == "logStatusWarning"
+                && l.message.contains("unreachable")
+        })
+        .count();
+    assert_eq!(warnings, 1, "one warning per excursion: {lines:?}");
+    assert!(lines.iter().all(|l| l.status != fmi2Error), "{lines:?}");
+    let r = fmu.get_real(&[vr("diagnostics.taskResidual")]).unwrap()[0];
+    assert!(
+        r.is_finite() && r > 0.1,
+        "the paddle is 1 m out of reach: residual {r} m"
+    );
 }

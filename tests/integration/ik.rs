@@ -176,8 +176,24 @@ fn unreachable_task_gives_closest_finite_pose_and_a_residual() {
         .chain(k.qdd.iter())
         .all(|v| v.is_finite()));
     // back to a reachable task: recovers
-    let k = solve_at(&p, &m, &mut ik, 0.02);
-    assert!(k.residual < 1e-10 || !k.converged);
+    // back to a reachable task: it recovers. The first solve starts from the far pose and
+    // runs out of iterations (measured: residual 0.43 m, not converged); the next one
+    // converges, and every later one, at the document's bound (residual ≤ 1e-12 m; measured
+    // 3e-16 m)
+    let first = solve_at(&p, &m, &mut ik, 0.02);
+    println!(
+        "recovery: first solve converged {} residual {:e} m",
+        first.converged, first.residual
+    );
+    for i in 3..12 {
+        let k = solve_at(&p, &m, &mut ik, 0.01 * i as f64);
+        assert!(k.converged, "not recovered at solve {i}");
+        assert!(
+            k.residual <= 1e-12,
+            "residual {} m at solve {i}",
+            k.residual
+        );
+    }
     // non-finite tasks are an error, not NaN
     let mut bad = fourier(&p.task, 0.03);
     bad.x[2].d = f64::NAN;
