@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{50b0fcd4-4f8c-4b05-c748-80193d3e5d20}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{bbd26d99-01f3-cd98-6e7f-078a329b2ef5}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1879,110 +1879,114 @@
       <Integer/>
     </ScalarVariable>
     <!-- Index 452 -->
+    <ScalarVariable name="diagnostics.contactSingular" valueReference="5704" description="True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- Index 453 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 453 -->
+    <!-- Index 454 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 454 -->
+    <!-- Index 455 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 455 -->
+    <!-- Index 456 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 456 -->
+    <!-- Index 457 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 457 -->
+    <!-- Index 458 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 458 -->
+    <!-- Index 459 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 459 -->
+    <!-- Index 460 -->
     <ScalarVariable name="tip.right.relative.x" valueReference="5900" description="Right paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 460 -->
+    <!-- Index 461 -->
     <ScalarVariable name="tip.right.relative.velocity.x" valueReference="5901" description="Right paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 461 -->
+    <!-- Index 462 -->
     <ScalarVariable name="tip.right.relative.acceleration.x" valueReference="5902" description="Right paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 462 -->
+    <!-- Index 463 -->
     <ScalarVariable name="tip.right.relative.y" valueReference="5903" description="Right paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 463 -->
+    <!-- Index 464 -->
     <ScalarVariable name="tip.right.relative.velocity.y" valueReference="5904" description="Right paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 464 -->
+    <!-- Index 465 -->
     <ScalarVariable name="tip.right.relative.acceleration.y" valueReference="5905" description="Right paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 465 -->
+    <!-- Index 466 -->
     <ScalarVariable name="tip.right.relative.z" valueReference="5906" description="Right paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 466 -->
+    <!-- Index 467 -->
     <ScalarVariable name="tip.right.relative.velocity.z" valueReference="5907" description="Right paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 467 -->
+    <!-- Index 468 -->
     <ScalarVariable name="tip.right.relative.acceleration.z" valueReference="5908" description="Right paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 468 -->
+    <!-- Index 469 -->
     <ScalarVariable name="tip.left.relative.x" valueReference="5909" description="Left paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 469 -->
+    <!-- Index 470 -->
     <ScalarVariable name="tip.left.relative.velocity.x" valueReference="5910" description="Left paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 470 -->
+    <!-- Index 471 -->
     <ScalarVariable name="tip.left.relative.acceleration.x" valueReference="5911" description="Left paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 471 -->
+    <!-- Index 472 -->
     <ScalarVariable name="tip.left.relative.y" valueReference="5912" description="Left paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 472 -->
+    <!-- Index 473 -->
     <ScalarVariable name="tip.left.relative.velocity.y" valueReference="5913" description="Left paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 473 -->
+    <!-- Index 474 -->
     <ScalarVariable name="tip.left.relative.acceleration.y" valueReference="5914" description="Left paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 474 -->
+    <!-- Index 475 -->
     <ScalarVariable name="tip.left.relative.z" valueReference="5915" description="Left paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 475 -->
+    <!-- Index 476 -->
     <ScalarVariable name="tip.left.relative.velocity.z" valueReference="5916" description="Left paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 476 -->
+    <!-- Index 477 -->
     <ScalarVariable name="tip.left.relative.acceleration.z" valueReference="5917" description="Left paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 477 -->
+    <!-- Index 478 -->
     <ScalarVariable name="athlete.momentumRate.x" valueReference="5918" description="Sum of m_b a_b,x of the paddler and paddle relative to T: the root row of the tree&apos;s inverse dynamics, the paddler&apos;s term of the trolley equation (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 478 -->
+    <!-- Index 479 -->
     <ScalarVariable name="athlete.totalMass" valueReference="5919" description="Mass of the paddler and paddle (from the anthropometry and paddle.mass; the ergometer side&apos;s parameter athlete.totalMass must equal it)" causality="output" variability="discrete" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
@@ -2164,14 +2168,14 @@
       <Unknown index="449" dependencies=""/>
       <Unknown index="450" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="451" dependencies=""/>
-      <Unknown index="452" dependencies=""/>
+      <Unknown index="452" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="453" dependencies=""/>
       <Unknown index="454" dependencies=""/>
-      <Unknown index="455" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="455" dependencies=""/>
       <Unknown index="456" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="457" dependencies=""/>
-      <Unknown index="458" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="459" dependencies=""/>
+      <Unknown index="457" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="460" dependencies=""/>
       <Unknown index="461" dependencies=""/>
       <Unknown index="462" dependencies=""/>
@@ -2191,6 +2195,7 @@
       <Unknown index="476" dependencies=""/>
       <Unknown index="477" dependencies=""/>
       <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="277"/>
@@ -2395,6 +2400,7 @@
       <Unknown index="476"/>
       <Unknown index="477"/>
       <Unknown index="478"/>
+      <Unknown index="479"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

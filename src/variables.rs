@@ -1878,6 +1878,14 @@ fn build_table() -> Vec<Variable> {
         Access::OutInteger(|o, _| o.ik_jumps),
         0,
     );
+    b.output(
+        "diagnostics.contactSingular",
+        VarType::Boolean,
+        None,
+        "True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution",
+        Access::OutBoolean(|o, _| o.contact_singular),
+        0,
+    );
     b.group(5800);
     for (k, axis) in AXES.iter().enumerate() {
         b.out_real(
@@ -1974,7 +1982,10 @@ fn depends_on_response(name: &str) -> bool {
         || name.ends_with(".torque")
         || matches!(
             name,
-            "power.joints" | "diagnostics.contactViolation" | "diagnostics.seatLift"
+            "power.joints"
+                | "diagnostics.contactViolation"
+                | "diagnostics.seatLift"
+                | "diagnostics.contactSingular"
         )
 }
 
