@@ -92,4 +92,8 @@ fn halving_the_tolerance_stays_within_the_derived_bound() {
     println!("max |q26(tol) − q26(tol/2)| = {diff:.3e} m, bound {bound:.3e} m");
     assert!(diff > 0.0, "the tolerance must change the step sequence");
     assert!(diff < bound, "{diff:e} ≥ {bound:e}");
+    // the derived bound is a worst case (errors of every step adding up, each catch at its
+    // largest gain) and sits 940× above the measured 1.28e-7 m; the difference of two runs
+    // whose local errors are tol and tol/2 is also checked at 100× the measured value
+    assert!(diff < 1.3e-5, "{diff:e} m");
 }

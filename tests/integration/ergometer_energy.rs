@@ -79,7 +79,9 @@ fn rope_work_equals_stored_energy_plus_brake_dissipation() {
         residual / rope
     );
     assert!(rope > 100.0, "a real stroke: {rope} J");
-    assert!((residual / rope).abs() < 1e-6, "{residual:e} J");
+    // exact in continuous time, the quadrature states integrate the same stages: measured
+    // 1.9e-14 relative (rounding), the bound 100× that
+    assert!((residual / rope).abs() < 2e-12, "{residual:e} J");
     // Independent trapezoid sums over the samples (power jumps at the switches cost
     // O(dt × jump) each).
     let (mut rope_tr, mut brake_tr) = (0.0, 0.0);
@@ -96,8 +98,10 @@ fn rope_work_equals_stored_energy_plus_brake_dissipation() {
         brake - brake_tr,
         residual_tr / rope_tr
     );
+    // the rope power jumps at the four switches (O(dt × jump) each): measured 2.2e-5
+    // relative, and 2.2e-5 for the balance; the brake power is smooth (dt² error): 4.3e-10
     assert!(((rope - rope_tr) / rope).abs() < 1e-4);
-    assert!(((brake - brake_tr) / brake).abs() < 1e-4);
+    assert!(((brake - brake_tr) / brake).abs() < 5e-8);
     assert!((residual_tr / rope_tr).abs() < 1e-4);
     // Mean powers of the synthetic stroke, for the record.
     let period = b.s.t - a.s.t;

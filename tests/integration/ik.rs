@@ -115,8 +115,10 @@ fn rates_are_exact_and_match_richardson_differences() {
         let t = period * s as f64 / 40.0;
         let k = solve_at(&p, &m, &mut ik, t);
         let (ev, ea) = task_identities(&m, &ik, &k);
-        assert!(ev < 1e-9, "|J q̇ − ẋ| = {ev} at {t}");
-        assert!(ea < 1e-7, "|J q̈ + J̇ q̇ − ẍ| = {ea} at {t}");
+        // the document's claim (MODEL.md §5: the task-level identities hold to 1e-13);
+        // measured 5.1e-15 and 2.7e-14 (rounding of exact formulas)
+        assert!(ev < 1e-13, "|J q̇ − ẋ| = {ev} at {t}");
+        assert!(ea < 1e-13, "|J q̈ + J̇ q̇ − ẍ| = {ea} at {t}");
         worst.0 = worst.0.max(ev);
         worst.1 = worst.1.max(ea);
         // Richardson-extrapolated central differences of q(t) and q̇(t)
