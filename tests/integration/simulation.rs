@@ -57,16 +57,21 @@ fn newton_equations_hold_from_the_outputs_alone() {
         assert!(r < 1e-4, "paddler Newton residual {r} at t = {}", o.time);
         worst_p = worst_p.max(r);
     }
-    // six root equations after the contacts, and no yaw moment left for the seat
-    let e = sim.evaluation().unwrap();
-    worst_root = worst_root.max(e.contacts.root_residual);
-    assert!(
-        e.contacts.root_residual < 1e-9,
-        "root residual {}",
-        e.contacts.root_residual
+    // six root equations after the contacts, and no yaw moment left for the seat: at every
+    // step of a further cycle, not at one instant
+    let mut worst_q1: f64 = 0.0;
+    for _ in 0..1304 {
+        sim.step(h).unwrap();
+        let e = sim.evaluation().unwrap();
+        worst_root = worst_root.max(e.contacts.root_residual);
+        worst_q1 = worst_q1.max(e.contacts.pelvis_torque.abs());
+    }
+    println!(
+        "trolley {worst_t:e}, paddler {worst_p:e}, root {worst_root:e}, q1 torque {worst_q1:e}"
     );
-    assert!(e.contacts.pelvis_torque.abs() < 1e-9);
-    println!("trolley {worst_t:e}, paddler {worst_p:e}, root {worst_root:e}");
+    // rounding of forces of order 1e3 N: measured 4.1e-11 (root) and 3.8e-11 N·m (q1)
+    assert!(worst_root < 1e-9, "root residual {worst_root}");
+    assert!(worst_q1 < 1e-9, "pelvis torque {worst_q1}");
 }
 
 #[test]
