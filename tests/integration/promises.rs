@@ -474,3 +474,43 @@ fn a_negative_seat_force_sets_seat_lift_and_logs_each_excursion() {
     assert!(excursions > 0, "the seat lifts (min {min_z} N)");
     assert_eq!(warnings, excursions, "one warning per excursion");
 }
+
+#[test]
+fn rail_friction_enters_the_rigid_rope_trolley_equation() {
+    // the rigid-rope path of the trolley equation (the coast-down above takes the compliant
+    // one): M q̈26 + Σ m a_x = λ1 + F_f + Σ (tip force)_x with friction on, at every sample
+    let mut p = Params::default();
+    p.ergometer.friction_coulomb = 20.0;
+    p.ergometer.friction_viscous = 5.0;
+    let model = ErgometerModel::new(&p).unwrap();
+    let mut motion = common::SineMotion::paddling();
+    let mut s = model.initial_state(&motion.motion(0.0).unwrap());
+    let mut integ = HybridIntegrator::new();
+    let m_tot = model.trolley_mass() + PADDLER_MASS;
+    let (mut worst, mut largest_friction) = (0.0f64, 0.0f64);
+    for k in 1..=1500 {
+        let t = k as f64 * 1e-3;
+        integ.advance(&model, &mut s, &mut motion, t).unwrap();
+        let m = motion.motion(t).unwrap();
+        let e = model.evaluate(&s, &m);
+        let v = s.v26;
+        let f = -20.0 * (v / p.ergometer.friction_speed).tanh() - 5.0 * v;
+        assert!((e.friction_force - f).abs() <= 1e-12 * (1.0 + f.abs()));
+        largest_friction = largest_friction.max(f.abs());
+        let lhs = m_tot * e.trolley_acc + m.mass_acc_x;
+        let rhs = e.bungee_force + e.friction_force + e.tip_force[0].x + e.tip_force[1].x;
+        let scale = (m_tot * e.trolley_acc).abs()
+            + m.mass_acc_x.abs()
+            + e.bungee_force.abs()
+            + e.tip_force[0].x.abs()
+            + e.tip_force[1].x.abs();
+        worst = worst.max((lhs - rhs).abs() / scale);
+    }
+    println!("rigid trolley equation with friction: {worst:.2e} relative, friction up to {largest_friction:.1} N");
+    assert!(
+        largest_friction > 10.0,
+        "the friction acts: {largest_friction} N"
+    );
+    // rounding of the force sums: measured 1.8e-16, the bound about 100×
+    assert!(worst <= 2e-14, "{worst:e}");
+}
