@@ -115,8 +115,10 @@ fn rates_are_exact_and_match_richardson_differences() {
         let t = period * s as f64 / 40.0;
         let k = solve_at(&p, &m, &mut ik, t);
         let (ev, ea) = task_identities(&m, &ik, &k);
-        assert!(ev < 1e-9, "|J q̇ − ẋ| = {ev} at {t}");
-        assert!(ea < 1e-7, "|J q̈ + J̇ q̇ − ẍ| = {ea} at {t}");
+        // the document's claim (MODEL.md §5: the task-level identities hold to 1e-13);
+        // measured 5.1e-15 and 2.7e-14 (rounding of exact formulas)
+        assert!(ev < 1e-13, "|J q̇ − ẋ| = {ev} at {t}");
+        assert!(ea < 1e-13, "|J q̈ + J̇ q̇ − ẍ| = {ea} at {t}");
         worst.0 = worst.0.max(ev);
         worst.1 = worst.1.max(ea);
         // Richardson-extrapolated central differences of q(t) and q̇(t)
@@ -176,8 +178,24 @@ fn unreachable_task_gives_closest_finite_pose_and_a_residual() {
         .chain(k.qdd.iter())
         .all(|v| v.is_finite()));
     // back to a reachable task: recovers
-    let k = solve_at(&p, &m, &mut ik, 0.02);
-    assert!(k.residual < 1e-10 || !k.converged);
+    // back to a reachable task: it recovers. The first solve starts from the far pose and
+    // runs out of iterations (measured: residual 0.43 m, not converged); the next one
+    // converges, and every later one, at the document's bound (residual ≤ 1e-12 m; measured
+    // 3e-16 m)
+    let first = solve_at(&p, &m, &mut ik, 0.02);
+    println!(
+        "recovery: first solve converged {} residual {:e} m",
+        first.converged, first.residual
+    );
+    for i in 3..12 {
+        let k = solve_at(&p, &m, &mut ik, 0.01 * i as f64);
+        assert!(k.converged, "not recovered at solve {i}");
+        assert!(
+            k.residual <= 1e-12,
+            "residual {} m at solve {i}",
+            k.residual
+        );
+    }
     // non-finite tasks are an error, not NaN
     let mut bad = fourier(&p.task, 0.03);
     bad.x[2].d = f64::NAN;
