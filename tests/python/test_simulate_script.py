@@ -179,8 +179,6 @@ def test_the_summary_equals_the_numbers_recomputed_from_the_csv(run):
     assert math.isclose(s["events"]["task_residual_max"], c["diagnostics.taskResidual"].max())
     # the default run is physiological and its energy balance closes
     m = s["metrics"]
-    assert 150 <= m["mean_rope_power"] <= 300
-    assert 200 <= max(m["peak_rope_force_right"], m["peak_rope_force_left"]) <= 350
     assert m["mode_switches_per_cycle"] == 4
     assert math.isclose(m["stroke_rate_measured"], 92.0, rel_tol=1e-9)
     # every target of the JSON has a value
@@ -336,3 +334,29 @@ def test_the_default_run_is_plausible_and_paper_shows_where_the_paper_is_not(run
     assert np.all(c["force.seat.momentX"] == 0) and np.all(c["force.seat.momentZ"] == 0)
     assert np.max(c["diagnostics.contactViolation"]) > 100
     assert "paper's configuration" in r.stderr
+
+
+def test_the_documented_run_meets_its_documented_targets(run, tmp_path):
+    """`scripts/simulate` with no scenario argument (10 s, the README's run), judged against
+    the targets the README and the model document state: peak rope force 240-300 N on each
+    rope (Bonito et al. 2022; Begon's thesis), mean rope power 150-300 W, 4 mode switches and
+    92 catches per minute, and every plausibility row ok."""
+    r = _quick(["--no-animation", "--no-progress"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["default_scenario"] is True
+    assert math.isclose(s["window"]["t_end"], 10.0, abs_tol=1e-9)
+    m, t = s["metrics"], s["targets"]
+    # the bounds written in the documents, not read back from the summary
+    for side in ("right", "left"):
+        assert 240 <= m[f"peak_rope_force_{side}"] <= 300, (side, m[f"peak_rope_force_{side}"])
+    assert 150 <= m["mean_rope_power"] <= 300
+    assert 396 <= m["joint_work_positive"] <= 538  # 467 ± 71 J (Begon's thesis, Tab 8.5)
+    assert m["mode_switches_per_cycle"] == 4 and m["events_per_cycle"] == 4
+    assert math.isclose(m["stroke_rate_measured"], 92.0, rel_tol=1e-9)
+    # and the summary judges them the same way: no bounded target outside
+    outside = {k: (m.get(k), v) for k, v in t.items() if v["status"] == "OUTSIDE"}
+    assert not outside, outside
+    for k in ("peak_rope_force_right", "peak_rope_force_left", "mean_rope_power",
+              "joint_work_positive"):
+        assert t[k]["status"] == "ok", k
