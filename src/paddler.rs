@@ -232,11 +232,56 @@ pub fn hermite5(
     (p, dp / h, ddp / (h * h))
 }
 
+/// Node spacing below which [`InterpolatedSource`] interpolates the velocity instead of the
+/// position [s].
+///
+/// The quintic's acceleration carries the nodes' rounding, about 60 ε |p| / h² (the position
+/// difference p1 − p0 − v0 h − a0 h²/2 is divided by h²): 3e-6 m/s² at 0.1 ms, but 30 m/s²
+/// at 20 ns, enough to flip a freewheel's clutch-torque indicator, when a master takes a
+/// tiny step (e.g. to land just after an event of another FMU). The quartic that interpolates
+/// the velocity (the cubic Hermite of v0, a0, v1, a1, integrated from p0) carries only
+/// 6 ε |v| / h there, and its truncation error h³ |v⁗| / 72 (≈ 4e-9 m/s² at 0.1 ms for the
+/// tips' content near 3 Hz) stays below the quintic's rounding up to about 0.3 ms. Below
+/// 0.1 ms the interval uses the quartic; above, the quintic (so the default 1 ms run is
+/// unchanged).
+pub const SHORT_INTERVAL: f64 = 1e-4;
+
+/// The quintic Hermite of [`hermite5`] on a short interval: p1 is replaced by the end value
+/// of the quartic that interpolates the velocity, p0 + h (v0 + v1)/2 + h² (a0 − a1)/12 (the
+/// quintic through it is that quartic), so that the nodes' positions no longer enter the
+/// acceleration. Same arguments and result as [`hermite5`], without p1.
+pub fn hermite5_short(
+    s: f64,
+    h: f64,
+    p0: f64,
+    v0: f64,
+    a0: f64,
+    v1: f64,
+    a1: f64,
+) -> (f64, f64, f64) {
+    // as in `hermite5`, but the position defect d = p1 − (c0 + c1 + c2) is formed from the
+    // velocities and accelerations alone (forming p1 would round it to ε |p0| again):
+    // d = (v1 − v0)/2 + (a0 − a1)/12 − a0/2 in the scaled derivatives
+    let (v0, v1, a0, a1) = (v0 * h, v1 * h, a0 * h * h, a1 * h * h);
+    let (c1, c2) = (v0, 0.5 * a0);
+    let d = 0.5 * (v1 - v0) + (a0 - a1) / 12.0 - c2;
+    let e = v1 - (c1 + 2.0 * c2);
+    let f = a1 - 2.0 * c2;
+    let c3 = 10.0 * d - 4.0 * e + 0.5 * f;
+    let c4 = -15.0 * d + 7.0 * e - f;
+    let c5 = 6.0 * d - 3.0 * e + 0.5 * f;
+    let p = p0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
+    let dp = c1 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)));
+    let ddp = 2.0 * c2 + s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5));
+    (p, dp / h, ddp / (h * h))
+}
+
 /// The prescribed motion between two exact nodes, by quintic Hermite interpolation of the tip
 /// positions and of the CoM x position (its second derivative gives Σ m a_x). The IK is solved
 /// only at the nodes; between them the interpolation error (≈ (Ω h)⁴/384 relative on the
 /// accelerations for a harmonic of frequency Ω and nodes h apart: 1e-10 for h = 2 ms at the
-/// default stroke rate's second harmonic) stays far below the integrator tolerance.
+/// default stroke rate's second harmonic) stays far below the integrator tolerance. Nodes
+/// closer than [`SHORT_INTERVAL`] use [`hermite5_short`] (the nodes' rounding would dominate).
 #[derive(Debug, Clone, Copy)]
 pub struct InterpolatedSource {
     /// Node at the start of the interval.
@@ -270,11 +315,17 @@ impl MotionSource for InterpolatedSource {
             mass: a.mass,
             mass_acc_x: 0.0,
         };
+        let short = h < SHORT_INTERVAL;
+        let interp = |p0: f64, v0: f64, a0: f64, p1: f64, v1: f64, a1: f64| {
+            if short {
+                hermite5_short(s, h, p0, v0, a0, v1, a1)
+            } else {
+                hermite5(s, h, p0, v0, a0, p1, v1, a1)
+            }
+        };
         for side in 0..2 {
             for i in 0..3 {
-                let (p, v, acc) = hermite5(
-                    s,
-                    h,
+                let (p, v, acc) = interp(
                     a.tip_pos[side][i],
                     a.tip_vel[side][i],
                     a.tip_acc[side][i],
@@ -287,7 +338,7 @@ impl MotionSource for InterpolatedSource {
                 m.tip_acc[side][i] = acc;
             }
         }
-        let (_, _, ca) = hermite5(s, h, a.com_x, a.com_v, a.com_a, b.com_x, b.com_v, b.com_a);
+        let (_, _, ca) = interp(a.com_x, a.com_v, a.com_a, b.com_x, b.com_v, b.com_a);
         m.mass_acc_x = a.mass * ca;
         Ok(m)
     }
@@ -295,7 +346,39 @@ impl MotionSource for InterpolatedSource {
 
 #[cfg(test)]
 mod tests {
-    use super::hermite5;
+    use super::{hermite5, hermite5_short, SHORT_INTERVAL};
+
+    /// Nodes 20 ns apart on a tip-like signal (0.9 m offset, 2 m/s, a 3 Hz harmonic): the
+    /// quintic's mid-interval acceleration carries the nodes' rounding (60 ε |p| / h², of order
+    /// m/s²), the short-interval quartic stays at the exact value to 1e-6 m/s².
+    #[test]
+    fn short_intervals_interpolate_the_velocity_not_the_rounded_position() {
+        let w = 2.0 * std::f64::consts::PI * 3.0;
+        let f = |t: f64| 0.9 + 2.0 * t + 0.1 * (w * t).sin();
+        let df = |t: f64| 2.0 + 0.1 * w * (w * t).cos();
+        let ddf = |t: f64| -0.1 * w * w * (w * t).sin();
+        let (mut worst_quintic, mut worst_short) = (0.0f64, 0.0f64);
+        for k in 0..200 {
+            let t0 = 3.15 + 1.3e-5 * k as f64;
+            let h = 2e-8;
+            assert!(h < SHORT_INTERVAL);
+            let t1 = t0 + h;
+            let h = t1 - t0; // the spacing the source sees
+            for s in [0.25, 0.5, 0.75] {
+                let exact = ddf(t0 + s * h);
+                let (_, _, a) = hermite5(s, h, f(t0), df(t0), ddf(t0), f(t1), df(t1), ddf(t1));
+                let (_, _, b) = hermite5_short(s, h, f(t0), df(t0), ddf(t0), df(t1), ddf(t1));
+                worst_quintic = worst_quintic.max((a - exact).abs());
+                worst_short = worst_short.max((b - exact).abs());
+            }
+        }
+        println!("20 ns nodes: quintic {worst_quintic:e}, short {worst_short:e} m/s²");
+        assert!(
+            worst_quintic > 1e-2,
+            "the rounding this guards against: {worst_quintic}"
+        );
+        assert!(worst_short < 1e-6, "{worst_short}");
+    }
 
     #[test]
     fn quintic_hermite_reproduces_quintics_and_end_conditions() {
