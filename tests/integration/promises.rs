@@ -8,7 +8,9 @@
 //! - the integrator's step cap: reported as an error, quickly;
 //! - the kinematic nodes against the exact evaluation at every Runge–Kutta stage;
 //! - the outputs independent of the contact weights W (pseudo-inverse);
-//! - the phase is continuous when the stroke rate changes mid-run.
+//! - the phase is continuous when the stroke rate changes mid-run;
+//! - the net joint work equals the rope work over whole cycles, with the seat friction, the
+//!   trolley exchange and ΔE_p written out (1e-6 relative).
 
 use std::time::Instant;
 
@@ -513,4 +515,154 @@ fn rail_friction_enters_the_rigid_rope_trolley_equation() {
     );
     // rounding of the force sums: measured 1.8e-16, the bound about 100×
     assert!(worst <= 2e-14, "{worst:e}");
+}
+
+/// The paddler's mechanical energy E_p = ½ q̇ᵀ M q̇ − ½ m_T q̇0² − m_p g·c_p of the bodies
+/// carried by joints 1.. (paddler and paddle; joint 0 is the trolley) from the outputs [J].
+fn paddler_energy(model: &Model, o: &kayak_ergometer::Outputs) -> f64 {
+    use kayak_ergometer::algorithms::crba::crba;
+    use kayak_ergometer::algorithms::kinematics::center_of_mass;
+    use kayak_ergometer::algorithms::{Data, VecQ};
+    let mut q = VecQ::zeros();
+    let mut qd = VecQ::zeros();
+    q[0] = o.trolley_position;
+    qd[0] = o.trolley_velocity;
+    for j in 0..o.joint_angle.len() {
+        q[j + 1] = o.joint_angle[j];
+        qd[j + 1] = o.joint_velocity[j];
+    }
+    let mut d = Data::new();
+    crba(model, &mut d, &q);
+    let kinetic = 0.5 * qd.dot(&(d.mass * qd)) - 0.5 * model.joint_inertia[0].m * qd[0] * qd[0];
+    let (m, c, _, _) = center_of_mass(model, &d, 1);
+    kinetic - m * model.gravity.dot(&c)
+}
+
+/// Power of every force on the paddler but gravity and the joint torques' [W]: the seat's yaw
+/// friction M_z q̇1, the trolley's contact forces on the moving trolley (F_seat + F_feet)·v_T,
+/// and the ropes on the tips F_tip·(v_tip/T + v_T) (the seat point, the ankles and the
+/// pelvis roll do not move relative to T, so no other contact term does work).
+fn external_powers(o: &kayak_ergometer::Outputs) -> (f64, f64, f64) {
+    let yaw = o.seat_moment[1] * o.joint_velocity[0];
+    let vt = o.trolley_velocity;
+    let contact = (o.seat_force[0] + o.foot_force[0][0] + o.foot_force[1][0]) * vt;
+    let mut tips = 0.0;
+    for s in 0..2 {
+        let v = o.coupling.tip_velocity[s];
+        let f = o.tip_force[s];
+        tips += f[0] * (v[0] + vt) + f[1] * v[1] + f[2] * v[2];
+    }
+    (yaw, contact, tips)
+}
+
+/// Net joint work against rope work over whole cycles of the default run, to 1e-6 relative.
+///
+/// The paddler's energy balance, integrated over two cycles [t0, t0 + 2T] of the steady
+/// default run:
+///
+///   W_joints + W_yaw + W_contact + W_tips = ΔE_p,
+///
+/// and with rigid ropes the tips' work on the ropes −W_tips is the ropes' work on the pulleys
+/// W_ropes, integrated exactly by the ergometer's integrator. So the net joint work is
+///
+///   W_joints = W_ropes − W_yaw − W_contact + ΔE_p,
+///
+/// the rope work plus the seat's friction loss plus what the paddler gives the moving
+/// trolley plus the change of his energy (the last two small but not zero: the trolley is
+/// not exactly periodic). The powers jump at the freewheel switches (a rope's tension steps
+/// up at a catch), so the trapezoidal rule runs over a grid that brackets every switch
+/// closely (t* ± 1e-8 s, found by a first run and checked in the second): its error is then
+/// that of smooth integrands at 0.25 ms plus 1e-8 s × the jump per switch.
+#[test]
+fn net_joint_work_equals_rope_work_over_whole_cycles() {
+    let p = Params::default();
+    let period = p.cycle_period();
+    let (t0, t1) = (3.0, 3.0 + 2.0 * period);
+    let h = 0.25e-3;
+    let delta = 1e-8;
+    // first run: the switch times in the window
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    let mut switches = Vec::new();
+    let n = (t1 / h).ceil() as usize;
+    for i in 1..=n {
+        let t = (i as f64 * h).min(t1);
+        let info = sim.step(t - sim.time()).unwrap();
+        switches.extend(info.switches().iter().map(|s| s.time));
+    }
+    switches.retain(|&t| t > t0 + delta && t < t1 - delta);
+    assert!(
+        switches.len() >= 8,
+        "two cycles hold 8 switches: {switches:?}"
+    );
+    // the grid: t0, the uniform points, and t* ± δ
+    let mut grid: Vec<f64> = (0..)
+        .map(|i| t0 + i as f64 * h)
+        .take_while(|&t| t < t1 - 1e-12)
+        .filter(|t| switches.iter().all(|s| (t - s).abs() > 2.0 * delta))
+        .collect();
+    for s in &switches {
+        grid.extend([s - delta, s + delta]);
+    }
+    grid.push(t1);
+    grid.sort_by(f64::total_cmp);
+    // second run, from the start, on the grid
+    let mut sim = Simulation::new(p, 0.0, None).unwrap();
+    while sim.time() < t0 - 1e-12 {
+        let t = (sim.time() + 1e-3).min(t0);
+        sim.step(t - sim.time()).unwrap();
+    }
+    let model = sim.model().clone();
+    let w0 = sim.ergo_state().rope_work;
+    let e0 = paddler_energy(&model, sim.outputs());
+    let sample = |o: &kayak_ergometer::Outputs| {
+        let (yaw, contact, tips) = external_powers(o);
+        [o.joint_power, yaw, contact, tips]
+    };
+    let mut prev = sample(sim.outputs());
+    let mut work = [0.0; 4];
+    let mut seen = Vec::new();
+    for &t in &grid[1..] {
+        let dt = t - sim.time();
+        let info = sim.step(dt).unwrap();
+        seen.extend(info.switches().iter().map(|s| s.time));
+        let now = sample(sim.outputs());
+        for k in 0..4 {
+            work[k] += 0.5 * dt * (prev[k] + now[k]);
+        }
+        prev = now;
+    }
+    // every switch of the second run sits inside its bracket [t* − δ, t* + δ]
+    // (the 2e-8 s steps across each switch are what a master stepping to another FMU's event
+    // does; before the short-interval interpolation of `paddler::SHORT_INTERVAL` the nodes'
+    // rounding made a release chatter there: 3 switches in 20 ns, and 14 here instead of 8)
+    assert_eq!(seen.len(), switches.len(), "{seen:?} vs {switches:?}");
+    for (a, b) in seen.iter().zip(&switches) {
+        assert!(
+            (a - b).abs() < delta,
+            "switch at {a} s, bracket around {b} s"
+        );
+    }
+    let w1 = sim.ergo_state().rope_work;
+    let ropes = (w1[0] - w0[0]) + (w1[1] - w0[1]);
+    let de = paddler_energy(&model, sim.outputs()) - e0;
+    let [joints, yaw, contact, tips] = work;
+    let from_balance = ropes - yaw - contact + de;
+    let gap = (joints - from_balance).abs() / ropes;
+    println!(
+        "two cycles: joints {joints:.6} J; ropes {ropes:.6} J (tips {:.6} J), seat yaw {yaw:.6} J, \
+         trolley contact {contact:.6} J, ΔE_p {de:.6} J; gap {gap:.2e}",
+        -tips
+    );
+    assert!(ropes > 400.0 && yaw < 0.0, "{ropes} {yaw}");
+    // the tips' work on the ropes is the ropes' work on the pulleys (rigid ropes): the same
+    // integral, sampled here and integrated exactly there
+    assert!(
+        (-tips - ropes).abs() <= 1e-6 * ropes,
+        "{} vs {ropes}",
+        -tips
+    );
+    assert!(
+        gap <= 1e-6,
+        "net joint work {joints} J vs {from_balance} J: {gap:e}"
+    );
 }
