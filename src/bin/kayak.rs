@@ -9,9 +9,13 @@
 //! kayak kinematics [--cycles N] [--samples-per-cycle N] [--output FILE]
 //!     q, q̇, q̈ of the default motion (time, then q1..q22 angles, velocities, accelerations)
 //! kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json]
-//!                [--set NAME=VALUE ...] [--paper]
+//!                [--set NAME=VALUE ...] [--paper] [--inputs FILE.csv]
 //!     every FMU output at every communication point (columns named as the FMU variables);
-//!     --paper: the paper's configuration (equal-weight criterion, pseudo-inverse contacts)
+//!     --paper: the paper's configuration (equal-weight criterion, pseudo-inverse contacts);
+//!     --inputs: External tasks (task.source = 1) from a CSV with a `time` column and columns
+//!     named as the task inputs (task.paddle.x ...), interpolated linearly at each
+//!     communication point and held beyond its ends, values only (as an FMI importer applies
+//!     an input file: the FMU's differentiator estimates the derivatives)
 //! kayak plausibility [--duration S] [--step S] [--params FILE.json] [--set ...] [--paper]
 //!     the run's figures over its last whole cycles against the plausibility targets
 //! kayak study [--variations N] [--seed S] [--duration S] [--perturbation F] [--threads N]
@@ -30,9 +34,9 @@ use std::process::ExitCode;
 
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::model::Model;
-use kayak_ergometer::params::{Params, JOINT_NAMES, N_PADDLER};
+use kayak_ergometer::params::{Params, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES};
 use kayak_ergometer::plausibility::Figures;
-use kayak_ergometer::simulation::Simulation;
+use kayak_ergometer::simulation::{Simulation, TaskInputs};
 use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::variables;
 
@@ -41,7 +45,7 @@ fn usage() -> &'static str {
      kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]\n  \
      kayak crba [--q V0,...,V22] [--params FILE.json]\n  \
      kayak simulate [--duration S] [--step S] [--output FILE] [--params FILE.json] \
-     [--set NAME=VALUE ...] [--paper]"
+     [--set NAME=VALUE ...] [--paper] [--inputs FILE.csv]"
 }
 
 /// The text of an output error; a closed pipe (`kayak crba | head`) ends the program quietly
@@ -151,6 +155,93 @@ fn kinematics(mut a: Args) -> Result<(), String> {
     Ok(())
 }
 
+/// Task inputs read from a CSV (`--inputs`): a `time` column and columns named as the task
+/// inputs; the tasks without a column keep their start values.
+struct InputTable {
+    time: Vec<f64>,
+    /// (task index, values) per column.
+    columns: Vec<(usize, Vec<f64>)>,
+}
+
+impl InputTable {
+    fn read(path: &str) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+        let mut lines = text
+            .lines()
+            .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+        let header: Vec<&str> = lines
+            .next()
+            .ok_or_else(|| format!("{path}: empty"))?
+            .split(',')
+            .map(|h| h.trim().trim_matches('"'))
+            .collect();
+        if header.first() != Some(&"time") {
+            return Err(format!("{path}: the first column must be 'time'"));
+        }
+        let mut index = Vec::new();
+        for h in &header[1..] {
+            let k = TASK_NAMES.iter().position(|n| n == h).ok_or_else(|| {
+                format!(
+                    "{path}: '{h}' is not a task input ({})",
+                    TASK_NAMES.join(", ")
+                )
+            })?;
+            index.push(k);
+        }
+        let mut time = Vec::new();
+        let mut values = vec![Vec::new(); index.len()];
+        for (row, line) in lines.enumerate() {
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != header.len() {
+                return Err(format!(
+                    "{path}: row {} has {} cells, the header {}",
+                    row + 2,
+                    cells.len(),
+                    header.len()
+                ));
+            }
+            let num = |c: &str| {
+                c.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| format!("{path}: row {}: '{c}' is not a finite number", row + 2))
+            };
+            let t = num(cells[0])?;
+            if time.last().is_some_and(|&l| t <= l) {
+                return Err(format!("{path}: row {}: time must increase", row + 2));
+            }
+            time.push(t);
+            for (j, c) in cells[1..].iter().enumerate() {
+                values[j].push(num(c)?);
+            }
+        }
+        if time.is_empty() {
+            return Err(format!("{path}: no rows"));
+        }
+        Ok(Self {
+            time,
+            columns: index.into_iter().zip(values).collect(),
+        })
+    }
+
+    /// The values at `t`: linear between rows, the end rows held outside.
+    fn fill(&self, t: f64, inputs: &mut TaskInputs) {
+        let n = self.time.len();
+        let i = self.time.partition_point(|&x| x <= t);
+        for (k, v) in &self.columns {
+            inputs.value[*k] = if i == 0 {
+                v[0]
+            } else if i == n {
+                v[n - 1]
+            } else {
+                let (t0, t1) = (self.time[i - 1], self.time[i]);
+                v[i - 1] + (v[i] - v[i - 1]) * (t - t0) / (t1 - t0)
+            };
+        }
+    }
+}
+
 /// Applies `NAME=VALUE` to a parameter set through the FMU's variable table.
 fn apply_set(p: &mut Params, spec: &str) -> Result<(), String> {
     let (name, value) = spec
@@ -166,6 +257,7 @@ fn simulate(mut a: Args) -> Result<(), String> {
     let params_file = a.take("--params")?;
     let sets = a.take_all("--set")?;
     let paper = a.flag("--paper");
+    let inputs_file = a.take("--inputs")?;
     a.finish()?;
     if !(duration > 0.0 && step > 0.0) {
         return Err("--duration and --step must be > 0".into());
@@ -177,7 +269,22 @@ fn simulate(mut a: Args) -> Result<(), String> {
     for s in &sets {
         apply_set(&mut p, s)?;
     }
-    let mut sim = Simulation::new(p, 0.0, None).map_err(|e| e.to_string())?;
+    let table = match &inputs_file {
+        Some(f) => {
+            p.task.source = TaskSource::External;
+            Some(InputTable::read(f)?)
+        }
+        None => None,
+    };
+    let inputs_at = |t: f64| -> TaskInputs {
+        let mut i = variables::default_inputs();
+        if let Some(tb) = &table {
+            tb.fill(t, &mut i);
+        }
+        i
+    };
+    let first = table.as_ref().map(|_| inputs_at(0.0));
+    let mut sim = Simulation::new(p, 0.0, first.as_ref()).map_err(|e| e.to_string())?;
     let mut w = open(&output)?;
     let names: Vec<&str> = variables::output_names().collect();
     writeln!(w, "time,{}", names.join(",")).map_err(io_error)?;
@@ -197,6 +304,10 @@ fn simulate(mut a: Args) -> Result<(), String> {
     for i in 1..=n {
         // land exactly on i·step (no accumulation of rounding in the time grid)
         let h = i as f64 * step - sim.time();
+        if table.is_some() {
+            sim.set_inputs(&inputs_at(sim.time()))
+                .map_err(|e| e.to_string())?;
+        }
         let info = sim.step(h).map_err(|e| e.to_string())?;
         for text in info.warning_texts() {
             warnings += 1;
