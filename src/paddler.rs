@@ -216,11 +216,19 @@ pub fn hermite5(
     a1: f64,
 ) -> (f64, f64, f64) {
     // p(s) = Σ c_k s^k with the six end conditions (derivatives in s: v·h, a·h²)
+    let d = p1 - (p0 + v0 * h + 0.5 * a0 * h * h);
+    quintic(s, h, p0, v0, a0, d, v1, a1)
+}
+
+/// The quintic p(s) = Σ c_k s^k, s ∈ [0, 1], with p(0) = p0, p′(0) = v0 h, p″(0) = a0 h²,
+/// p′(1) = v1 h, p″(1) = a1 h² and the position defect d = p(1) − (p0 + v0 h + a0 h²/2):
+/// its value and its first two time derivatives at s.
+#[allow(clippy::too_many_arguments)]
+fn quintic(s: f64, h: f64, p0: f64, v0: f64, a0: f64, d: f64, v1: f64, a1: f64) -> (f64, f64, f64) {
     let (v0, v1, a0, a1) = (v0 * h, v1 * h, a0 * h * h, a1 * h * h);
     let c0 = p0;
     let c1 = v0;
     let c2 = 0.5 * a0;
-    let d = p1 - (c0 + c1 + c2);
     let e = v1 - (c1 + 2.0 * c2);
     let f = a1 - 2.0 * c2;
     let c3 = 10.0 * d - 4.0 * e + 0.5 * f;
@@ -236,7 +244,7 @@ pub fn hermite5(
 /// position [s].
 ///
 /// The quintic's acceleration carries the nodes' rounding, about 60 ε |p| / h² (the position
-/// difference p1 − p0 − v0 h − a0 h²/2 is divided by h²): 3e-6 m/s² at 0.1 ms, but 30 m/s²
+/// difference p1 − p0 − v0 h − a0 h²/2 is divided by h²): 3e-6 m/s² at 0.1 ms, but 12 m/s²
 /// at 20 ns, enough to flip a freewheel's clutch-torque indicator, when a master takes a
 /// tiny step (e.g. to land just after an event of another FMU). The quartic that interpolates
 /// the velocity (the cubic Hermite of v0, a0, v1, a1, integrated from p0) carries only
@@ -259,21 +267,11 @@ pub fn hermite5_short(
     v1: f64,
     a1: f64,
 ) -> (f64, f64, f64) {
-    // as in `hermite5`, but the position defect d = p1 − (c0 + c1 + c2) is formed from the
-    // velocities and accelerations alone (forming p1 would round it to ε |p0| again):
-    // d = (v1 − v0)/2 + (a0 − a1)/12 − a0/2 in the scaled derivatives
-    let (v0, v1, a0, a1) = (v0 * h, v1 * h, a0 * h * h, a1 * h * h);
-    let (c1, c2) = (v0, 0.5 * a0);
-    let d = 0.5 * (v1 - v0) + (a0 - a1) / 12.0 - c2;
-    let e = v1 - (c1 + 2.0 * c2);
-    let f = a1 - 2.0 * c2;
-    let c3 = 10.0 * d - 4.0 * e + 0.5 * f;
-    let c4 = -15.0 * d + 7.0 * e - f;
-    let c5 = 6.0 * d - 3.0 * e + 0.5 * f;
-    let p = p0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
-    let dp = c1 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * 5.0 * c5)));
-    let ddp = 2.0 * c2 + s * (6.0 * c3 + s * (12.0 * c4 + s * 20.0 * c5));
-    (p, dp / h, ddp / (h * h))
+    // the position defect d = p1 − (p0 + v0 h + a0 h²/2) formed from the velocities and
+    // accelerations alone (forming p1 would round it to ε |p0| again):
+    // d = h (v1 − v0)/2 + h² (a0 − a1)/12 − a0 h²/2
+    let d = 0.5 * h * (v1 - v0) + h * h * ((a0 - a1) / 12.0 - 0.5 * a0);
+    quintic(s, h, p0, v0, a0, d, v1, a1)
 }
 
 /// The prescribed motion between two exact nodes, by quintic Hermite interpolation of the tip
