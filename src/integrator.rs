@@ -230,6 +230,9 @@ pub struct HybridIntegrator {
     stage_g: [[f64; MAX_INDICATORS]; 7],
     /// Steps whose dense-output event check the screening skipped (statistics).
     pub screened_steps: u64,
+    /// Indicator evaluations of the event location (statistics: the regula falsi's cost;
+    /// about log2(bracket / tolerance) would mean it had degraded to bisection).
+    pub location_evaluations: u64,
     t0: f64,
     t1: f64,
     h: f64,
@@ -376,6 +379,7 @@ impl HybridIntegrator {
             ny: NY,
             stage_g: [[0.0; MAX_INDICATORS]; 7],
             screened_steps: 0,
+            location_evaluations: 0,
             t0: 0.0,
             t1: 0.0,
             h: 0.0,
@@ -526,7 +530,7 @@ impl HybridIntegrator {
     /// regula falsi, bisection when the bracket does not halve in two iterations). Returns
     /// the right end of the final bracket.
     fn locate<S: MotionSource>(
-        &self,
+        &mut self,
         model: &ErgometerModel,
         source: &mut S,
         base: &ErgoState,
@@ -557,6 +561,7 @@ impl HybridIntegrator {
                 break;
             }
             let (g, _, _) = self.indicators_at(model, source, base, t)?;
+            self.location_evaluations += 1;
             let gt = g.value[b.k];
             if gt >= 0.0 {
                 tb = t;
@@ -878,6 +883,48 @@ mod tests {
         let bc: f64 = (0..6).map(|j| A[6][j] * C[j]).sum();
         let bc2: f64 = (0..6).map(|j| A[6][j] * C[j] * C[j]).sum();
         assert!((bc - 0.5).abs() < 1e-15 && (bc2 - 1.0 / 3.0).abs() < 1e-15);
+    }
+
+    /// A non-finite value in any one field of the motion is caught (each field alone, every
+    /// component of the tip vectors), and a finite motion passes.
+    #[test]
+    fn a_non_finite_motion_field_is_caught_wherever_it_is() {
+        use nalgebra::Vector3;
+        let ok = PaddlerMotion {
+            t: 0.5,
+            tip_pos: [Vector3::new(1.0, -0.5, 0.4), Vector3::new(0.9, 0.6, 0.3)],
+            tip_vel: [Vector3::new(0.1, 0.2, 0.3); 2],
+            tip_acc: [Vector3::new(-1.0, 2.0, 0.5); 2],
+            mass: 80.0,
+            mass_acc_x: 12.0,
+        };
+        assert!(motion_is_finite(&ok));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut cases = Vec::new();
+            let mut m = ok;
+            m.t = bad;
+            cases.push(m);
+            let mut m = ok;
+            m.mass = bad;
+            cases.push(m);
+            let mut m = ok;
+            m.mass_acc_x = bad;
+            cases.push(m);
+            for side in 0..2 {
+                for i in 0..3 {
+                    for field in 0..3 {
+                        let mut m = ok;
+                        let mut v = [&mut m.tip_pos, &mut m.tip_vel, &mut m.tip_acc];
+                        v[field][side][i] = bad;
+                        cases.push(m);
+                    }
+                }
+            }
+            assert_eq!(cases.len(), 21);
+            for (k, m) in cases.iter().enumerate() {
+                assert!(!motion_is_finite(m), "case {k} with {bad}");
+            }
+        }
     }
 
     #[test]

@@ -90,6 +90,50 @@ fn screening_skips_steps_far_from_switches_and_changes_nothing() {
     }
 }
 
+/// The event location converges superlinearly (Illinois regula falsi): a switch is located
+/// from its first bracket (a quarter of an internal step, ~1e-4 s) to 1e-12 s in a handful of
+/// indicator evaluations, where bisection would need log2(1e-4 / 1e-12) ≈ 27. Four cycles of
+/// the paddling stroke at the test rate and twice it, rigid and lightly damped compliant
+/// ropes (rope switches too); the count includes the candidates an earlier crossing
+/// pre-empts.
+#[test]
+fn event_location_converges_superlinearly() {
+    use kayak_ergometer::params::RopeModel;
+    for (rate, compliant) in [(1.0, false), (2.0, false), (1.0, true), (2.0, true)] {
+        let mut p = Params::default();
+        if compliant {
+            p.ergometer.rope_model = RopeModel::Compliant;
+            p.ergometer.rope_damping = 30.0;
+        }
+        let model = ErgometerModel::new(&p).unwrap();
+        let mut motion = SineMotion::paddling();
+        motion.period /= rate;
+        let mut s = model.initial_state(&motion.motion(0.0).unwrap());
+        let mut integ = HybridIntegrator::new();
+        let mut events = Vec::new();
+        let t_end = CYCLES * motion.period;
+        run(
+            &model,
+            &mut integ,
+            &mut s,
+            &mut motion,
+            t_end,
+            1e-3,
+            &mut events,
+        );
+        let per_event = integ.location_evaluations as f64 / events.len() as f64;
+        println!(
+            "rate x{rate}, compliant {compliant}: {} events, {} location evaluations ({per_event:.1} per event)",
+            events.len(),
+            integ.location_evaluations
+        );
+        assert!(events.len() >= 8, "{} events", events.len());
+        // measured 4.0 to 5.5 per event; bisection would take about 27, a secant step of
+        // the wrong sign (a regula falsi degraded to its safeguards) 82
+        assert!(per_event <= 8.0, "{per_event} evaluations per event");
+    }
+}
+
 /// Index of the indicator of mode `from` whose crossing leads to `to`.
 fn indicator_of(model: &ErgometerModel, ev: &Event, m: &PaddlerMotion) -> f64 {
     let g = model.indicators(&ev.state, m);
