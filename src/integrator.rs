@@ -914,7 +914,7 @@ mod tests {
                 for i in 0..3 {
                     for field in 0..3 {
                         let mut m = ok;
-                        let mut v = [&mut m.tip_pos, &mut m.tip_vel, &mut m.tip_acc];
+                        let v = [&mut m.tip_pos, &mut m.tip_vel, &mut m.tip_acc];
                         v[field][side][i] = bad;
                         cases.push(m);
                     }
