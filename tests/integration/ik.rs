@@ -201,3 +201,33 @@ fn unreachable_task_gives_closest_finite_pose_and_a_residual() {
     bad.x[2].d = f64::NAN;
     assert!(ik.solve(&m, &bad).is_err());
 }
+
+/// A task just out of reach (the paddle middle 0.3 m beyond the default's) settles on one
+/// closest pose: solved again and again from its own result, the pose stops moving (measured
+/// 2e-5, 1e-10, then below 1e-13 rad) and the residual stays (5.56 cm). (A task 2 m out of
+/// reach does not settle: the Newton steps on the infeasible linearisation keep moving the
+/// arms by up to 2 rad per solve; see the closing note of issue 14.)
+#[test]
+fn a_task_just_out_of_reach_settles_on_one_closest_pose() {
+    let (p, m, mut ik) = setup();
+    let _ = solve_at(&p, &m, &mut ik, 0.0);
+    let mut tasks: Tasks = fourier(&p.task, 0.01);
+    tasks.x[0].v += 0.3;
+    let first = ik.solve(&m, &tasks).unwrap();
+    assert!(
+        !first.converged && first.residual > 0.05,
+        "{}",
+        first.residual
+    );
+    let mut prev = first;
+    for i in 1..10 {
+        let k = ik.solve(&m, &tasks).unwrap();
+        let moved = (k.q - prev.q).amax();
+        if i >= 4 {
+            assert!(moved <= 1e-12, "solve {i} moved {moved:e} rad");
+            assert!((k.residual - prev.residual).abs() <= 1e-12);
+        }
+        assert!(!k.converged && (k.residual - first.residual).abs() < 1e-4);
+        prev = k;
+    }
+}

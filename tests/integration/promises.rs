@@ -267,7 +267,11 @@ fn kinematic_nodes_match_the_exact_evaluation_at_every_stage() {
     assert!(evaluations > 6 * n as u64, "{evaluations} evaluations");
     assert_eq!(src.stats.unconverged, 0);
     assert_eq!(src.stats.jumps, 0);
-    assert!(src.stats.max_residual <= 1e-12, "{}", src.stats.max_residual);
+    assert!(
+        src.stats.max_residual <= 1e-12,
+        "{}",
+        src.stats.max_residual
+    );
     let rel_peak = (peak_nodes - peak_exact).abs() / peak_exact;
     let rel = worst / peak_exact;
     println!(
