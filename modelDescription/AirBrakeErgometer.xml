@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{57436dfa-d87d-1e17-cffd-a2ba9bd97a71}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{a51079c4-145e-e0df-12c4-c8a0c10501f8}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AirBrakeErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -347,78 +347,82 @@
       <Integer/>
     </ScalarVariable>
     <!-- Index 69 -->
+    <ScalarVariable name="brake.shaft.acceleration" valueReference="5011" description="Air-brake shaft acceleration (tau29/I29 free, the driving pulley&apos;s acceleration when one drives, 0 stopped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- Index 70 -->
     <ScalarVariable name="force.bungee" valueReference="5100" description="Bungee force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 70 -->
+    <!-- Index 71 -->
     <ScalarVariable name="force.friction" valueReference="5101" description="Rail friction force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 71 -->
+    <!-- Index 72 -->
     <ScalarVariable name="force.ropeRight.tension" valueReference="5102" description="Right rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 72 -->
+    <!-- Index 73 -->
     <ScalarVariable name="force.ropeLeft.tension" valueReference="5103" description="Left rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 73 -->
+    <!-- Index 74 -->
     <ScalarVariable name="force.tipRight.x" valueReference="5104" description="Rope force on the right paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 74 -->
+    <!-- Index 75 -->
     <ScalarVariable name="force.tipRight.y" valueReference="5105" description="Rope force on the right paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 75 -->
+    <!-- Index 76 -->
     <ScalarVariable name="force.tipRight.z" valueReference="5106" description="Rope force on the right paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 76 -->
+    <!-- Index 77 -->
     <ScalarVariable name="force.tipLeft.x" valueReference="5107" description="Rope force on the left paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 77 -->
+    <!-- Index 78 -->
     <ScalarVariable name="force.tipLeft.y" valueReference="5108" description="Rope force on the left paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 78 -->
+    <!-- Index 79 -->
     <ScalarVariable name="force.tipLeft.z" valueReference="5109" description="Rope force on the left paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 79 -->
+    <!-- Index 80 -->
     <ScalarVariable name="rope.stretchRight" valueReference="5119" description="Stretch of the right compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 80 -->
+    <!-- Index 81 -->
     <ScalarVariable name="rope.stretchLeft" valueReference="5120" description="Stretch of the left compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 81 -->
+    <!-- Index 82 -->
     <ScalarVariable name="power.ropeRight" valueReference="5600" description="Power delivered by the right rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 82 -->
+    <!-- Index 83 -->
     <ScalarVariable name="power.ropeLeft" valueReference="5601" description="Power delivered by the left rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 83 -->
+    <!-- Index 84 -->
     <ScalarVariable name="power.brake" valueReference="5602" description="Power dissipated by the air brake (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 84 -->
+    <!-- Index 85 -->
     <ScalarVariable name="power.tipRight" valueReference="5604" description="Power the right paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeRight with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 85 -->
+    <!-- Index 86 -->
     <ScalarVariable name="power.tipLeft" valueReference="5605" description="Power the left paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeLeft with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 86 -->
+    <!-- Index 87 -->
     <ScalarVariable name="power.ropeDamping" valueReference="5606" description="Power dissipated in the compliant ropes (&gt;= 0; 0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 87 -->
+    <!-- Index 88 -->
     <ScalarVariable name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope is slack: with rigid ropes a negative tension (the taut-rope assumption fails), with compliant ropes a rope that carries no force" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -455,6 +459,7 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="58"/>
@@ -487,6 +492,7 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{f8edc77b-b87a-66e2-531d-c6161f159175}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{06ea5bbf-a3e6-7569-426e-f7d3d6796947}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+  <ModelExchange modelIdentifier="KayakErgometer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1288,11 +1289,11 @@
     </ScalarVariable>
     <!-- Index 304 -->
     <ScalarVariable name="trolley.velocity" valueReference="5001" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="303"/>
     </ScalarVariable>
     <!-- Index 305 -->
     <ScalarVariable name="trolley.acceleration" valueReference="5002" description="Trolley acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="304"/>
     </ScalarVariable>
     <!-- Index 306 -->
     <ScalarVariable name="brake.shaft.angle" valueReference="5003" description="Air-brake shaft angle q29" causality="output" variability="continuous" initial="calculated">
@@ -1300,7 +1301,7 @@
     </ScalarVariable>
     <!-- Index 307 -->
     <ScalarVariable name="brake.shaft.speed" valueReference="5004" description="Air-brake shaft speed omega" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="306"/>
     </ScalarVariable>
     <!-- Index 308 -->
     <ScalarVariable name="brake.pulleyRight.angle" valueReference="5005" description="Right rope pulley angle" causality="output" variability="continuous" initial="calculated">
@@ -1327,1030 +1328,1041 @@
       <Integer/>
     </ScalarVariable>
     <!-- Index 314 -->
+    <ScalarVariable name="brake.shaft.acceleration" valueReference="5011" description="Air-brake shaft acceleration (tau29/I29 free, the driving pulley&apos;s acceleration when one drives, 0 stopped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="307"/>
+    </ScalarVariable>
+    <!-- Index 315 -->
     <ScalarVariable name="force.bungee" valueReference="5100" description="Bungee force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 315 -->
+    <!-- Index 316 -->
     <ScalarVariable name="force.friction" valueReference="5101" description="Rail friction force on the trolley, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 316 -->
+    <!-- Index 317 -->
     <ScalarVariable name="force.ropeRight.tension" valueReference="5102" description="Right rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 317 -->
+    <!-- Index 318 -->
     <ScalarVariable name="force.ropeLeft.tension" valueReference="5103" description="Left rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 318 -->
+    <!-- Index 319 -->
     <ScalarVariable name="force.tipRight.x" valueReference="5104" description="Rope force on the right paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 319 -->
+    <!-- Index 320 -->
     <ScalarVariable name="force.tipRight.y" valueReference="5105" description="Rope force on the right paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 320 -->
+    <!-- Index 321 -->
     <ScalarVariable name="force.tipRight.z" valueReference="5106" description="Rope force on the right paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 321 -->
+    <!-- Index 322 -->
     <ScalarVariable name="force.tipLeft.x" valueReference="5107" description="Rope force on the left paddle tip, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 322 -->
+    <!-- Index 323 -->
     <ScalarVariable name="force.tipLeft.y" valueReference="5108" description="Rope force on the left paddle tip, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 323 -->
+    <!-- Index 324 -->
     <ScalarVariable name="force.tipLeft.z" valueReference="5109" description="Rope force on the left paddle tip, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 324 -->
+    <!-- Index 325 -->
     <ScalarVariable name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 325 -->
+    <!-- Index 326 -->
     <ScalarVariable name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 326 -->
+    <!-- Index 327 -->
     <ScalarVariable name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 327 -->
+    <!-- Index 328 -->
     <ScalarVariable name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 328 -->
+    <!-- Index 329 -->
     <ScalarVariable name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 329 -->
+    <!-- Index 330 -->
     <ScalarVariable name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 330 -->
+    <!-- Index 331 -->
     <ScalarVariable name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 331 -->
+    <!-- Index 332 -->
     <ScalarVariable name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 332 -->
+    <!-- Index 333 -->
     <ScalarVariable name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 333 -->
+    <!-- Index 334 -->
     <ScalarVariable name="rope.stretchRight" valueReference="5119" description="Stretch of the right compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 334 -->
+    <!-- Index 335 -->
     <ScalarVariable name="rope.stretchLeft" valueReference="5120" description="Stretch of the left compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 335 -->
+    <!-- Index 336 -->
     <ScalarVariable name="force.paddleJunction.x" valueReference="5121" description="Force of the left half-paddle on the right one at the paddle middle, x in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 336 -->
+    <!-- Index 337 -->
     <ScalarVariable name="force.paddleJunction.y" valueReference="5122" description="Force of the left half-paddle on the right one at the paddle middle, y in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 337 -->
+    <!-- Index 338 -->
     <ScalarVariable name="force.paddleJunction.z" valueReference="5123" description="Force of the left half-paddle on the right one at the paddle middle, z in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 338 -->
+    <!-- Index 339 -->
     <ScalarVariable name="moment.paddleJunction.x" valueReference="5124" description="Moment of the left half-paddle on the right one about the paddle middle, x in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 339 -->
+    <!-- Index 340 -->
     <ScalarVariable name="moment.paddleJunction.y" valueReference="5125" description="Moment of the left half-paddle on the right one about the paddle middle, y in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 340 -->
+    <!-- Index 341 -->
     <ScalarVariable name="moment.paddleJunction.z" valueReference="5126" description="Moment of the left half-paddle on the right one about the paddle middle, z in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 341 -->
+    <!-- Index 342 -->
     <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 342 -->
+    <!-- Index 343 -->
     <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 343 -->
+    <!-- Index 344 -->
     <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 344 -->
+    <!-- Index 345 -->
     <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 345 -->
+    <!-- Index 346 -->
     <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 346 -->
+    <!-- Index 347 -->
     <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 347 -->
+    <!-- Index 348 -->
     <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 348 -->
+    <!-- Index 349 -->
     <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 349 -->
+    <!-- Index 350 -->
     <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 350 -->
+    <!-- Index 351 -->
     <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 351 -->
+    <!-- Index 352 -->
     <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 352 -->
+    <!-- Index 353 -->
     <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 353 -->
+    <!-- Index 354 -->
     <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 354 -->
+    <!-- Index 355 -->
     <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 355 -->
+    <!-- Index 356 -->
     <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 356 -->
+    <!-- Index 357 -->
     <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 357 -->
+    <!-- Index 358 -->
     <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 358 -->
+    <!-- Index 359 -->
     <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 359 -->
+    <!-- Index 360 -->
     <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 360 -->
+    <!-- Index 361 -->
     <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 361 -->
+    <!-- Index 362 -->
     <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 362 -->
+    <!-- Index 363 -->
     <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 363 -->
+    <!-- Index 364 -->
     <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 364 -->
+    <!-- Index 365 -->
     <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 365 -->
+    <!-- Index 366 -->
     <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 366 -->
+    <!-- Index 367 -->
     <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 367 -->
+    <!-- Index 368 -->
     <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 368 -->
+    <!-- Index 369 -->
     <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 369 -->
+    <!-- Index 370 -->
     <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 370 -->
+    <!-- Index 371 -->
     <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 371 -->
+    <!-- Index 372 -->
     <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 372 -->
+    <!-- Index 373 -->
     <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 373 -->
+    <!-- Index 374 -->
     <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 374 -->
+    <!-- Index 375 -->
     <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 375 -->
+    <!-- Index 376 -->
     <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 376 -->
+    <!-- Index 377 -->
     <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 377 -->
+    <!-- Index 378 -->
     <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 378 -->
+    <!-- Index 379 -->
     <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 379 -->
+    <!-- Index 380 -->
     <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 380 -->
+    <!-- Index 381 -->
     <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 381 -->
+    <!-- Index 382 -->
     <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 382 -->
+    <!-- Index 383 -->
     <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 383 -->
+    <!-- Index 384 -->
     <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 384 -->
+    <!-- Index 385 -->
     <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 385 -->
+    <!-- Index 386 -->
     <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 386 -->
+    <!-- Index 387 -->
     <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 387 -->
+    <!-- Index 388 -->
     <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 388 -->
+    <!-- Index 389 -->
     <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 389 -->
+    <!-- Index 390 -->
     <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 390 -->
+    <!-- Index 391 -->
     <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 391 -->
+    <!-- Index 392 -->
     <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 392 -->
+    <!-- Index 393 -->
     <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 393 -->
+    <!-- Index 394 -->
     <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 394 -->
+    <!-- Index 395 -->
     <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 395 -->
+    <!-- Index 396 -->
     <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 396 -->
+    <!-- Index 397 -->
     <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 397 -->
+    <!-- Index 398 -->
     <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 398 -->
+    <!-- Index 399 -->
     <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 399 -->
+    <!-- Index 400 -->
     <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 400 -->
+    <!-- Index 401 -->
     <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 401 -->
+    <!-- Index 402 -->
     <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 402 -->
+    <!-- Index 403 -->
     <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 403 -->
+    <!-- Index 404 -->
     <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 404 -->
+    <!-- Index 405 -->
     <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 405 -->
+    <!-- Index 406 -->
     <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 406 -->
+    <!-- Index 407 -->
     <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 407 -->
+    <!-- Index 408 -->
     <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 408 -->
+    <!-- Index 409 -->
     <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 409 -->
+    <!-- Index 410 -->
     <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 410 -->
+    <!-- Index 411 -->
     <ScalarVariable name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 411 -->
+    <!-- Index 412 -->
     <ScalarVariable name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 412 -->
+    <!-- Index 413 -->
     <ScalarVariable name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 413 -->
+    <!-- Index 414 -->
     <ScalarVariable name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 414 -->
+    <!-- Index 415 -->
     <ScalarVariable name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 415 -->
+    <!-- Index 416 -->
     <ScalarVariable name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 416 -->
+    <!-- Index 417 -->
     <ScalarVariable name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 417 -->
+    <!-- Index 418 -->
     <ScalarVariable name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 418 -->
+    <!-- Index 419 -->
     <ScalarVariable name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 419 -->
+    <!-- Index 420 -->
     <ScalarVariable name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 420 -->
+    <!-- Index 421 -->
     <ScalarVariable name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 421 -->
+    <!-- Index 422 -->
     <ScalarVariable name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 422 -->
+    <!-- Index 423 -->
     <ScalarVariable name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 423 -->
+    <!-- Index 424 -->
     <ScalarVariable name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 424 -->
+    <!-- Index 425 -->
     <ScalarVariable name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 425 -->
+    <!-- Index 426 -->
     <ScalarVariable name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 426 -->
+    <!-- Index 427 -->
     <ScalarVariable name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 427 -->
+    <!-- Index 428 -->
     <ScalarVariable name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 428 -->
+    <!-- Index 429 -->
     <ScalarVariable name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 429 -->
+    <!-- Index 430 -->
     <ScalarVariable name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 430 -->
+    <!-- Index 431 -->
     <ScalarVariable name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 431 -->
+    <!-- Index 432 -->
     <ScalarVariable name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 432 -->
+    <!-- Index 433 -->
     <ScalarVariable name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 433 -->
+    <!-- Index 434 -->
     <ScalarVariable name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 434 -->
+    <!-- Index 435 -->
     <ScalarVariable name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 435 -->
+    <!-- Index 436 -->
     <ScalarVariable name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 436 -->
+    <!-- Index 437 -->
     <ScalarVariable name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 437 -->
+    <!-- Index 438 -->
     <ScalarVariable name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 438 -->
+    <!-- Index 439 -->
     <ScalarVariable name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 439 -->
+    <!-- Index 440 -->
     <ScalarVariable name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 440 -->
+    <!-- Index 441 -->
     <ScalarVariable name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 441 -->
+    <!-- Index 442 -->
     <ScalarVariable name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 442 -->
+    <!-- Index 443 -->
     <ScalarVariable name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 443 -->
+    <!-- Index 444 -->
     <ScalarVariable name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 444 -->
+    <!-- Index 445 -->
     <ScalarVariable name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 445 -->
+    <!-- Index 446 -->
     <ScalarVariable name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 446 -->
+    <!-- Index 447 -->
     <ScalarVariable name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 447 -->
+    <!-- Index 448 -->
     <ScalarVariable name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 448 -->
+    <!-- Index 449 -->
     <ScalarVariable name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 449 -->
+    <!-- Index 450 -->
     <ScalarVariable name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 450 -->
+    <!-- Index 451 -->
     <ScalarVariable name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 451 -->
+    <!-- Index 452 -->
     <ScalarVariable name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 452 -->
+    <!-- Index 453 -->
     <ScalarVariable name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 453 -->
+    <!-- Index 454 -->
     <ScalarVariable name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 454 -->
+    <!-- Index 455 -->
     <ScalarVariable name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 455 -->
+    <!-- Index 456 -->
     <ScalarVariable name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 456 -->
+    <!-- Index 457 -->
     <ScalarVariable name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 457 -->
+    <!-- Index 458 -->
     <ScalarVariable name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 458 -->
+    <!-- Index 459 -->
     <ScalarVariable name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 459 -->
+    <!-- Index 460 -->
     <ScalarVariable name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 460 -->
+    <!-- Index 461 -->
     <ScalarVariable name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 461 -->
+    <!-- Index 462 -->
     <ScalarVariable name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 462 -->
+    <!-- Index 463 -->
     <ScalarVariable name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 463 -->
+    <!-- Index 464 -->
     <ScalarVariable name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 464 -->
+    <!-- Index 465 -->
     <ScalarVariable name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 465 -->
+    <!-- Index 466 -->
     <ScalarVariable name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 466 -->
+    <!-- Index 467 -->
     <ScalarVariable name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 467 -->
+    <!-- Index 468 -->
     <ScalarVariable name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 468 -->
+    <!-- Index 469 -->
     <ScalarVariable name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 469 -->
+    <!-- Index 470 -->
     <ScalarVariable name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 470 -->
+    <!-- Index 471 -->
     <ScalarVariable name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 471 -->
+    <!-- Index 472 -->
     <ScalarVariable name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 472 -->
+    <!-- Index 473 -->
     <ScalarVariable name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 473 -->
+    <!-- Index 474 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 474 -->
+    <!-- Index 475 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 475 -->
+    <!-- Index 476 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 476 -->
+    <!-- Index 477 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 477 -->
+    <!-- Index 478 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 478 -->
+    <!-- Index 479 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 479 -->
+    <!-- Index 480 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 480 -->
+    <!-- Index 481 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 481 -->
+    <!-- Index 482 -->
     <ScalarVariable name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 482 -->
+    <!-- Index 483 -->
     <ScalarVariable name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 483 -->
+    <!-- Index 484 -->
     <ScalarVariable name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 484 -->
+    <!-- Index 485 -->
     <ScalarVariable name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 485 -->
+    <!-- Index 486 -->
     <ScalarVariable name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 486 -->
+    <!-- Index 487 -->
     <ScalarVariable name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 487 -->
+    <!-- Index 488 -->
     <ScalarVariable name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 488 -->
+    <!-- Index 489 -->
     <ScalarVariable name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 489 -->
+    <!-- Index 490 -->
     <ScalarVariable name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 490 -->
+    <!-- Index 491 -->
     <ScalarVariable name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 491 -->
+    <!-- Index 492 -->
     <ScalarVariable name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 492 -->
+    <!-- Index 493 -->
     <ScalarVariable name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 493 -->
+    <!-- Index 494 -->
     <ScalarVariable name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 494 -->
+    <!-- Index 495 -->
     <ScalarVariable name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 495 -->
+    <!-- Index 496 -->
     <ScalarVariable name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 496 -->
+    <!-- Index 497 -->
     <ScalarVariable name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 497 -->
+    <!-- Index 498 -->
     <ScalarVariable name="power.ropeRight" valueReference="5600" description="Power delivered by the right rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 498 -->
+    <!-- Index 499 -->
     <ScalarVariable name="power.ropeLeft" valueReference="5601" description="Power delivered by the left rope to its pulley" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 499 -->
+    <!-- Index 500 -->
     <ScalarVariable name="power.brake" valueReference="5602" description="Power dissipated by the air brake (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 500 -->
+    <!-- Index 501 -->
     <ScalarVariable name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 501 -->
+    <!-- Index 502 -->
     <ScalarVariable name="power.tipRight" valueReference="5604" description="Power the right paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeRight with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 502 -->
+    <!-- Index 503 -->
     <ScalarVariable name="power.tipLeft" valueReference="5605" description="Power the left paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeLeft with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 503 -->
+    <!-- Index 504 -->
     <ScalarVariable name="power.ropeDamping" valueReference="5606" description="Power dissipated in the compliant ropes (&gt;= 0; 0 with rigid ropes)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 504 -->
+    <!-- Index 505 -->
     <ScalarVariable name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 505 -->
+    <!-- Index 506 -->
     <ScalarVariable name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope is slack: with rigid ropes a negative tension (the taut-rope assumption fails), with compliant ropes a rope that carries no force" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 506 -->
+    <!-- Index 507 -->
     <ScalarVariable name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 507 -->
+    <!-- Index 508 -->
     <ScalarVariable name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 508 -->
+    <!-- Index 509 -->
     <ScalarVariable name="diagnostics.contactSingular" valueReference="5704" description="True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 509 -->
+    <!-- Index 510 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 510 -->
+    <!-- Index 511 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 511 -->
+    <!-- Index 512 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 512 -->
+    <!-- Index 513 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 513 -->
+    <!-- Index 514 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 514 -->
+    <!-- Index 515 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 515 -->
+    <!-- Index 516 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="303" dependencies=""/>
-      <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies=""/>
-      <Unknown index="306" dependencies=""/>
-      <Unknown index="307" dependencies=""/>
-      <Unknown index="308" dependencies=""/>
-      <Unknown index="309" dependencies=""/>
-      <Unknown index="310" dependencies=""/>
-      <Unknown index="311" dependencies=""/>
-      <Unknown index="312" dependencies=""/>
-      <Unknown index="313" dependencies=""/>
-      <Unknown index="314" dependencies=""/>
-      <Unknown index="315" dependencies=""/>
-      <Unknown index="316" dependencies=""/>
-      <Unknown index="317" dependencies=""/>
-      <Unknown index="318" dependencies=""/>
-      <Unknown index="319" dependencies=""/>
-      <Unknown index="320" dependencies=""/>
-      <Unknown index="321" dependencies=""/>
-      <Unknown index="322" dependencies=""/>
-      <Unknown index="323" dependencies=""/>
-      <Unknown index="324" dependencies=""/>
-      <Unknown index="325" dependencies=""/>
-      <Unknown index="326" dependencies=""/>
-      <Unknown index="327" dependencies=""/>
-      <Unknown index="328" dependencies=""/>
-      <Unknown index="329" dependencies=""/>
-      <Unknown index="330" dependencies=""/>
-      <Unknown index="331" dependencies=""/>
-      <Unknown index="332" dependencies=""/>
-      <Unknown index="333" dependencies=""/>
-      <Unknown index="334" dependencies=""/>
-      <Unknown index="335" dependencies=""/>
-      <Unknown index="336" dependencies=""/>
-      <Unknown index="337" dependencies=""/>
-      <Unknown index="338" dependencies=""/>
-      <Unknown index="339" dependencies=""/>
-      <Unknown index="340" dependencies=""/>
-      <Unknown index="341" dependencies=""/>
-      <Unknown index="342" dependencies=""/>
-      <Unknown index="343" dependencies=""/>
-      <Unknown index="344" dependencies=""/>
-      <Unknown index="345" dependencies=""/>
-      <Unknown index="346" dependencies=""/>
-      <Unknown index="347" dependencies=""/>
-      <Unknown index="348" dependencies=""/>
-      <Unknown index="349" dependencies=""/>
-      <Unknown index="350" dependencies=""/>
-      <Unknown index="351" dependencies=""/>
-      <Unknown index="352" dependencies=""/>
-      <Unknown index="353" dependencies=""/>
-      <Unknown index="354" dependencies=""/>
-      <Unknown index="355" dependencies=""/>
-      <Unknown index="356" dependencies=""/>
-      <Unknown index="357" dependencies=""/>
-      <Unknown index="358" dependencies=""/>
-      <Unknown index="359" dependencies=""/>
-      <Unknown index="360" dependencies=""/>
-      <Unknown index="361" dependencies=""/>
-      <Unknown index="362" dependencies=""/>
-      <Unknown index="363" dependencies=""/>
-      <Unknown index="364" dependencies=""/>
-      <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies=""/>
-      <Unknown index="367" dependencies=""/>
-      <Unknown index="368" dependencies=""/>
-      <Unknown index="369" dependencies=""/>
-      <Unknown index="370" dependencies=""/>
-      <Unknown index="371" dependencies=""/>
-      <Unknown index="372" dependencies=""/>
-      <Unknown index="373" dependencies=""/>
-      <Unknown index="374" dependencies=""/>
-      <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies=""/>
-      <Unknown index="377" dependencies=""/>
-      <Unknown index="378" dependencies=""/>
-      <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies=""/>
-      <Unknown index="381" dependencies=""/>
-      <Unknown index="382" dependencies=""/>
-      <Unknown index="383" dependencies=""/>
-      <Unknown index="384" dependencies=""/>
-      <Unknown index="385" dependencies=""/>
-      <Unknown index="386" dependencies=""/>
-      <Unknown index="387" dependencies=""/>
-      <Unknown index="388" dependencies=""/>
-      <Unknown index="389" dependencies=""/>
-      <Unknown index="390" dependencies=""/>
-      <Unknown index="391" dependencies=""/>
-      <Unknown index="392" dependencies=""/>
-      <Unknown index="393" dependencies=""/>
-      <Unknown index="394" dependencies=""/>
-      <Unknown index="395" dependencies=""/>
-      <Unknown index="396" dependencies=""/>
-      <Unknown index="397" dependencies=""/>
-      <Unknown index="398" dependencies=""/>
-      <Unknown index="399" dependencies=""/>
-      <Unknown index="400" dependencies=""/>
-      <Unknown index="401" dependencies=""/>
-      <Unknown index="402" dependencies=""/>
-      <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies=""/>
-      <Unknown index="405" dependencies=""/>
-      <Unknown index="406" dependencies=""/>
-      <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies=""/>
-      <Unknown index="409" dependencies=""/>
-      <Unknown index="410" dependencies=""/>
-      <Unknown index="411" dependencies=""/>
-      <Unknown index="412" dependencies=""/>
-      <Unknown index="413" dependencies=""/>
-      <Unknown index="414" dependencies=""/>
-      <Unknown index="415" dependencies=""/>
-      <Unknown index="416" dependencies=""/>
-      <Unknown index="417" dependencies=""/>
-      <Unknown index="418" dependencies=""/>
-      <Unknown index="419" dependencies=""/>
-      <Unknown index="420" dependencies=""/>
-      <Unknown index="421" dependencies=""/>
-      <Unknown index="422" dependencies=""/>
-      <Unknown index="423" dependencies=""/>
-      <Unknown index="424" dependencies=""/>
-      <Unknown index="425" dependencies=""/>
-      <Unknown index="426" dependencies=""/>
-      <Unknown index="427" dependencies=""/>
-      <Unknown index="428" dependencies=""/>
-      <Unknown index="429" dependencies=""/>
-      <Unknown index="430" dependencies=""/>
-      <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies=""/>
-      <Unknown index="433" dependencies=""/>
-      <Unknown index="434" dependencies=""/>
-      <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies=""/>
-      <Unknown index="437" dependencies=""/>
-      <Unknown index="438" dependencies=""/>
-      <Unknown index="439" dependencies=""/>
-      <Unknown index="440" dependencies=""/>
-      <Unknown index="441" dependencies=""/>
-      <Unknown index="442" dependencies=""/>
-      <Unknown index="443" dependencies=""/>
-      <Unknown index="444" dependencies=""/>
-      <Unknown index="445" dependencies=""/>
-      <Unknown index="446" dependencies=""/>
-      <Unknown index="447" dependencies=""/>
-      <Unknown index="448" dependencies=""/>
-      <Unknown index="449" dependencies=""/>
-      <Unknown index="450" dependencies=""/>
-      <Unknown index="451" dependencies=""/>
-      <Unknown index="452" dependencies=""/>
-      <Unknown index="453" dependencies=""/>
-      <Unknown index="454" dependencies=""/>
-      <Unknown index="455" dependencies=""/>
-      <Unknown index="456" dependencies=""/>
-      <Unknown index="457" dependencies=""/>
-      <Unknown index="458" dependencies=""/>
-      <Unknown index="459" dependencies=""/>
-      <Unknown index="460" dependencies=""/>
-      <Unknown index="461" dependencies=""/>
-      <Unknown index="462" dependencies=""/>
-      <Unknown index="463" dependencies=""/>
-      <Unknown index="464" dependencies=""/>
-      <Unknown index="465" dependencies=""/>
-      <Unknown index="466" dependencies=""/>
-      <Unknown index="467" dependencies=""/>
-      <Unknown index="468" dependencies=""/>
-      <Unknown index="469" dependencies=""/>
-      <Unknown index="470" dependencies=""/>
-      <Unknown index="471" dependencies=""/>
-      <Unknown index="472" dependencies=""/>
-      <Unknown index="473" dependencies=""/>
-      <Unknown index="474" dependencies=""/>
-      <Unknown index="475" dependencies=""/>
-      <Unknown index="476" dependencies=""/>
-      <Unknown index="477" dependencies=""/>
-      <Unknown index="478" dependencies=""/>
-      <Unknown index="479" dependencies=""/>
-      <Unknown index="480" dependencies=""/>
-      <Unknown index="481" dependencies=""/>
-      <Unknown index="482" dependencies=""/>
-      <Unknown index="483" dependencies=""/>
-      <Unknown index="484" dependencies=""/>
-      <Unknown index="485" dependencies=""/>
-      <Unknown index="486" dependencies=""/>
-      <Unknown index="487" dependencies=""/>
-      <Unknown index="488" dependencies=""/>
-      <Unknown index="489" dependencies=""/>
-      <Unknown index="490" dependencies=""/>
-      <Unknown index="491" dependencies=""/>
-      <Unknown index="492" dependencies=""/>
-      <Unknown index="493" dependencies=""/>
-      <Unknown index="494" dependencies=""/>
-      <Unknown index="495" dependencies=""/>
-      <Unknown index="496" dependencies=""/>
-      <Unknown index="497" dependencies=""/>
-      <Unknown index="498" dependencies=""/>
-      <Unknown index="499" dependencies=""/>
-      <Unknown index="500" dependencies=""/>
-      <Unknown index="501" dependencies=""/>
-      <Unknown index="502" dependencies=""/>
-      <Unknown index="503" dependencies=""/>
-      <Unknown index="504" dependencies=""/>
-      <Unknown index="505" dependencies=""/>
-      <Unknown index="506" dependencies=""/>
-      <Unknown index="507" dependencies=""/>
-      <Unknown index="508" dependencies=""/>
-      <Unknown index="509" dependencies=""/>
-      <Unknown index="510" dependencies=""/>
-      <Unknown index="511" dependencies=""/>
-      <Unknown index="512" dependencies=""/>
-      <Unknown index="513" dependencies=""/>
-      <Unknown index="514" dependencies=""/>
-      <Unknown index="515" dependencies=""/>
+      <Unknown index="303" dependencies="303 304 306 307"/>
+      <Unknown index="304" dependencies="303 304 306 307"/>
+      <Unknown index="305" dependencies="303 304 306 307"/>
+      <Unknown index="306" dependencies="303 304 306 307"/>
+      <Unknown index="307" dependencies="303 304 306 307"/>
+      <Unknown index="308" dependencies="303 304 306 307"/>
+      <Unknown index="309" dependencies="303 304 306 307"/>
+      <Unknown index="310" dependencies="303 304 306 307"/>
+      <Unknown index="311" dependencies="303 304 306 307"/>
+      <Unknown index="312" dependencies="303 304 306 307"/>
+      <Unknown index="313" dependencies="303 304 306 307"/>
+      <Unknown index="314" dependencies="303 304 306 307"/>
+      <Unknown index="315" dependencies="303 304 306 307"/>
+      <Unknown index="316" dependencies="303 304 306 307"/>
+      <Unknown index="317" dependencies="303 304 306 307"/>
+      <Unknown index="318" dependencies="303 304 306 307"/>
+      <Unknown index="319" dependencies="303 304 306 307"/>
+      <Unknown index="320" dependencies="303 304 306 307"/>
+      <Unknown index="321" dependencies="303 304 306 307"/>
+      <Unknown index="322" dependencies="303 304 306 307"/>
+      <Unknown index="323" dependencies="303 304 306 307"/>
+      <Unknown index="324" dependencies="303 304 306 307"/>
+      <Unknown index="325" dependencies="303 304 306 307"/>
+      <Unknown index="326" dependencies="303 304 306 307"/>
+      <Unknown index="327" dependencies="303 304 306 307"/>
+      <Unknown index="328" dependencies="303 304 306 307"/>
+      <Unknown index="329" dependencies="303 304 306 307"/>
+      <Unknown index="330" dependencies="303 304 306 307"/>
+      <Unknown index="331" dependencies="303 304 306 307"/>
+      <Unknown index="332" dependencies="303 304 306 307"/>
+      <Unknown index="333" dependencies="303 304 306 307"/>
+      <Unknown index="334" dependencies="303 304 306 307"/>
+      <Unknown index="335" dependencies="303 304 306 307"/>
+      <Unknown index="336" dependencies="303 304 306 307"/>
+      <Unknown index="337" dependencies="303 304 306 307"/>
+      <Unknown index="338" dependencies="303 304 306 307"/>
+      <Unknown index="339" dependencies="303 304 306 307"/>
+      <Unknown index="340" dependencies="303 304 306 307"/>
+      <Unknown index="341" dependencies="303 304 306 307"/>
+      <Unknown index="342" dependencies="303 304 306 307"/>
+      <Unknown index="343" dependencies="303 304 306 307"/>
+      <Unknown index="344" dependencies="303 304 306 307"/>
+      <Unknown index="345" dependencies="303 304 306 307"/>
+      <Unknown index="346" dependencies="303 304 306 307"/>
+      <Unknown index="347" dependencies="303 304 306 307"/>
+      <Unknown index="348" dependencies="303 304 306 307"/>
+      <Unknown index="349" dependencies="303 304 306 307"/>
+      <Unknown index="350" dependencies="303 304 306 307"/>
+      <Unknown index="351" dependencies="303 304 306 307"/>
+      <Unknown index="352" dependencies="303 304 306 307"/>
+      <Unknown index="353" dependencies="303 304 306 307"/>
+      <Unknown index="354" dependencies="303 304 306 307"/>
+      <Unknown index="355" dependencies="303 304 306 307"/>
+      <Unknown index="356" dependencies="303 304 306 307"/>
+      <Unknown index="357" dependencies="303 304 306 307"/>
+      <Unknown index="358" dependencies="303 304 306 307"/>
+      <Unknown index="359" dependencies="303 304 306 307"/>
+      <Unknown index="360" dependencies="303 304 306 307"/>
+      <Unknown index="361" dependencies="303 304 306 307"/>
+      <Unknown index="362" dependencies="303 304 306 307"/>
+      <Unknown index="363" dependencies="303 304 306 307"/>
+      <Unknown index="364" dependencies="303 304 306 307"/>
+      <Unknown index="365" dependencies="303 304 306 307"/>
+      <Unknown index="366" dependencies="303 304 306 307"/>
+      <Unknown index="367" dependencies="303 304 306 307"/>
+      <Unknown index="368" dependencies="303 304 306 307"/>
+      <Unknown index="369" dependencies="303 304 306 307"/>
+      <Unknown index="370" dependencies="303 304 306 307"/>
+      <Unknown index="371" dependencies="303 304 306 307"/>
+      <Unknown index="372" dependencies="303 304 306 307"/>
+      <Unknown index="373" dependencies="303 304 306 307"/>
+      <Unknown index="374" dependencies="303 304 306 307"/>
+      <Unknown index="375" dependencies="303 304 306 307"/>
+      <Unknown index="376" dependencies="303 304 306 307"/>
+      <Unknown index="377" dependencies="303 304 306 307"/>
+      <Unknown index="378" dependencies="303 304 306 307"/>
+      <Unknown index="379" dependencies="303 304 306 307"/>
+      <Unknown index="380" dependencies="303 304 306 307"/>
+      <Unknown index="381" dependencies="303 304 306 307"/>
+      <Unknown index="382" dependencies="303 304 306 307"/>
+      <Unknown index="383" dependencies="303 304 306 307"/>
+      <Unknown index="384" dependencies="303 304 306 307"/>
+      <Unknown index="385" dependencies="303 304 306 307"/>
+      <Unknown index="386" dependencies="303 304 306 307"/>
+      <Unknown index="387" dependencies="303 304 306 307"/>
+      <Unknown index="388" dependencies="303 304 306 307"/>
+      <Unknown index="389" dependencies="303 304 306 307"/>
+      <Unknown index="390" dependencies="303 304 306 307"/>
+      <Unknown index="391" dependencies="303 304 306 307"/>
+      <Unknown index="392" dependencies="303 304 306 307"/>
+      <Unknown index="393" dependencies="303 304 306 307"/>
+      <Unknown index="394" dependencies="303 304 306 307"/>
+      <Unknown index="395" dependencies="303 304 306 307"/>
+      <Unknown index="396" dependencies="303 304 306 307"/>
+      <Unknown index="397" dependencies="303 304 306 307"/>
+      <Unknown index="398" dependencies="303 304 306 307"/>
+      <Unknown index="399" dependencies="303 304 306 307"/>
+      <Unknown index="400" dependencies="303 304 306 307"/>
+      <Unknown index="401" dependencies="303 304 306 307"/>
+      <Unknown index="402" dependencies="303 304 306 307"/>
+      <Unknown index="403" dependencies="303 304 306 307"/>
+      <Unknown index="404" dependencies="303 304 306 307"/>
+      <Unknown index="405" dependencies="303 304 306 307"/>
+      <Unknown index="406" dependencies="303 304 306 307"/>
+      <Unknown index="407" dependencies="303 304 306 307"/>
+      <Unknown index="408" dependencies="303 304 306 307"/>
+      <Unknown index="409" dependencies="303 304 306 307"/>
+      <Unknown index="410" dependencies="303 304 306 307"/>
+      <Unknown index="411" dependencies="303 304 306 307"/>
+      <Unknown index="412" dependencies="303 304 306 307"/>
+      <Unknown index="413" dependencies="303 304 306 307"/>
+      <Unknown index="414" dependencies="303 304 306 307"/>
+      <Unknown index="415" dependencies="303 304 306 307"/>
+      <Unknown index="416" dependencies="303 304 306 307"/>
+      <Unknown index="417" dependencies="303 304 306 307"/>
+      <Unknown index="418" dependencies="303 304 306 307"/>
+      <Unknown index="419" dependencies="303 304 306 307"/>
+      <Unknown index="420" dependencies="303 304 306 307"/>
+      <Unknown index="421" dependencies="303 304 306 307"/>
+      <Unknown index="422" dependencies="303 304 306 307"/>
+      <Unknown index="423" dependencies="303 304 306 307"/>
+      <Unknown index="424" dependencies="303 304 306 307"/>
+      <Unknown index="425" dependencies="303 304 306 307"/>
+      <Unknown index="426" dependencies="303 304 306 307"/>
+      <Unknown index="427" dependencies="303 304 306 307"/>
+      <Unknown index="428" dependencies="303 304 306 307"/>
+      <Unknown index="429" dependencies="303 304 306 307"/>
+      <Unknown index="430" dependencies="303 304 306 307"/>
+      <Unknown index="431" dependencies="303 304 306 307"/>
+      <Unknown index="432" dependencies="303 304 306 307"/>
+      <Unknown index="433" dependencies="303 304 306 307"/>
+      <Unknown index="434" dependencies="303 304 306 307"/>
+      <Unknown index="435" dependencies="303 304 306 307"/>
+      <Unknown index="436" dependencies="303 304 306 307"/>
+      <Unknown index="437" dependencies="303 304 306 307"/>
+      <Unknown index="438" dependencies="303 304 306 307"/>
+      <Unknown index="439" dependencies="303 304 306 307"/>
+      <Unknown index="440" dependencies="303 304 306 307"/>
+      <Unknown index="441" dependencies="303 304 306 307"/>
+      <Unknown index="442" dependencies="303 304 306 307"/>
+      <Unknown index="443" dependencies="303 304 306 307"/>
+      <Unknown index="444" dependencies="303 304 306 307"/>
+      <Unknown index="445" dependencies="303 304 306 307"/>
+      <Unknown index="446" dependencies="303 304 306 307"/>
+      <Unknown index="447" dependencies="303 304 306 307"/>
+      <Unknown index="448" dependencies="303 304 306 307"/>
+      <Unknown index="449" dependencies="303 304 306 307"/>
+      <Unknown index="450" dependencies="303 304 306 307"/>
+      <Unknown index="451" dependencies="303 304 306 307"/>
+      <Unknown index="452" dependencies="303 304 306 307"/>
+      <Unknown index="453" dependencies="303 304 306 307"/>
+      <Unknown index="454" dependencies="303 304 306 307"/>
+      <Unknown index="455" dependencies="303 304 306 307"/>
+      <Unknown index="456" dependencies="303 304 306 307"/>
+      <Unknown index="457" dependencies="303 304 306 307"/>
+      <Unknown index="458" dependencies="303 304 306 307"/>
+      <Unknown index="459" dependencies="303 304 306 307"/>
+      <Unknown index="460" dependencies="303 304 306 307"/>
+      <Unknown index="461" dependencies="303 304 306 307"/>
+      <Unknown index="462" dependencies="303 304 306 307"/>
+      <Unknown index="463" dependencies="303 304 306 307"/>
+      <Unknown index="464" dependencies="303 304 306 307"/>
+      <Unknown index="465" dependencies="303 304 306 307"/>
+      <Unknown index="466" dependencies="303 304 306 307"/>
+      <Unknown index="467" dependencies="303 304 306 307"/>
+      <Unknown index="468" dependencies="303 304 306 307"/>
+      <Unknown index="469" dependencies="303 304 306 307"/>
+      <Unknown index="470" dependencies="303 304 306 307"/>
+      <Unknown index="471" dependencies="303 304 306 307"/>
+      <Unknown index="472" dependencies="303 304 306 307"/>
+      <Unknown index="473" dependencies="303 304 306 307"/>
+      <Unknown index="474" dependencies="303 304 306 307"/>
+      <Unknown index="475" dependencies="303 304 306 307"/>
+      <Unknown index="476" dependencies="303 304 306 307"/>
+      <Unknown index="477" dependencies="303 304 306 307"/>
+      <Unknown index="478" dependencies="303 304 306 307"/>
+      <Unknown index="479" dependencies="303 304 306 307"/>
+      <Unknown index="480" dependencies="303 304 306 307"/>
+      <Unknown index="481" dependencies="303 304 306 307"/>
+      <Unknown index="482" dependencies="303 304 306 307"/>
+      <Unknown index="483" dependencies="303 304 306 307"/>
+      <Unknown index="484" dependencies="303 304 306 307"/>
+      <Unknown index="485" dependencies="303 304 306 307"/>
+      <Unknown index="486" dependencies="303 304 306 307"/>
+      <Unknown index="487" dependencies="303 304 306 307"/>
+      <Unknown index="488" dependencies="303 304 306 307"/>
+      <Unknown index="489" dependencies="303 304 306 307"/>
+      <Unknown index="490" dependencies="303 304 306 307"/>
+      <Unknown index="491" dependencies="303 304 306 307"/>
+      <Unknown index="492" dependencies="303 304 306 307"/>
+      <Unknown index="493" dependencies="303 304 306 307"/>
+      <Unknown index="494" dependencies="303 304 306 307"/>
+      <Unknown index="495" dependencies="303 304 306 307"/>
+      <Unknown index="496" dependencies="303 304 306 307"/>
+      <Unknown index="497" dependencies="303 304 306 307"/>
+      <Unknown index="498" dependencies="303 304 306 307"/>
+      <Unknown index="499" dependencies="303 304 306 307"/>
+      <Unknown index="500" dependencies="303 304 306 307"/>
+      <Unknown index="501" dependencies="303 304 306 307"/>
+      <Unknown index="502" dependencies="303 304 306 307"/>
+      <Unknown index="503" dependencies="303 304 306 307"/>
+      <Unknown index="504" dependencies="303 304 306 307"/>
+      <Unknown index="505" dependencies="303 304 306 307"/>
+      <Unknown index="506" dependencies="303 304 306 307"/>
+      <Unknown index="507" dependencies="303 304 306 307"/>
+      <Unknown index="508" dependencies="303 304 306 307"/>
+      <Unknown index="509" dependencies="303 304 306 307"/>
+      <Unknown index="510" dependencies="303 304 306 307"/>
+      <Unknown index="511" dependencies="303 304 306 307"/>
+      <Unknown index="512" dependencies="303 304 306 307"/>
+      <Unknown index="513" dependencies="303 304 306 307"/>
+      <Unknown index="514" dependencies="303 304 306 307"/>
+      <Unknown index="515" dependencies="303 304 306 307"/>
+      <Unknown index="516" dependencies="303 304 306 307"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="304" dependencies="304"/>
+      <Unknown index="305" dependencies="303 304"/>
+      <Unknown index="307" dependencies="303 304 307"/>
+      <Unknown index="314" dependencies="303 304 307"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="303"/>
       <Unknown index="304"/>
@@ -2565,6 +2577,7 @@
       <Unknown index="513"/>
       <Unknown index="514"/>
       <Unknown index="515"/>
+      <Unknown index="516"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

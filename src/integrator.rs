@@ -89,9 +89,9 @@ pub const MAX_INTERIOR_SAMPLES: usize = 7;
 /// Default number of interior dense-output points checked per step.
 pub const DEFAULT_INTERIOR_SAMPLES: usize = 3;
 /// Largest number of immediate (cascaded) switches at one instant.
-const MAX_CASCADE: usize = 4;
+pub(crate) const MAX_CASCADE: usize = 4;
 /// An indicator of the new mode above this fraction of its scale fires at once.
-const CASCADE_THRESHOLD: f64 = 1e-12;
+pub(crate) const CASCADE_THRESHOLD: f64 = 1e-12;
 
 // Dormand–Prince 5(4) tableau.
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
@@ -337,7 +337,7 @@ fn rhs(e: &ErgoEval, s: &ErgoState) -> [f64; NY] {
 
 /// The state after a switch: the new freewheel mode with ω continuous, or the rope's new
 /// taut/slack state.
-fn switched(s_root: &ErgoState, e_root: &ErgoEval, switch: Switch) -> ErgoState {
+pub(crate) fn switched(s_root: &ErgoState, e_root: &ErgoEval, switch: Switch) -> ErgoState {
     let to = match switch {
         Switch::Brake(to) => to,
         Switch::Taut(i) | Switch::Slack(i) => {

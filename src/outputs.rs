@@ -55,6 +55,9 @@ pub struct Outputs {
     pub shaft_angle: f64,
     /// Shaft speed ω [rad/s].
     pub shaft_speed: f64,
+    /// Shaft acceleration ω̇ [rad/s²] (τ29/I29 free, φ̈_i driving, 0 stopped).
+    #[serde(default)]
+    pub shaft_acceleration: f64,
     /// Pulley angles q30, q31 [rad], `[right, left]`.
     pub pulley_angle: [f64; 2],
     /// Pulley speeds [rad/s].
@@ -172,6 +175,7 @@ impl Default for Outputs {
             trolley_acceleration: 0.0,
             shaft_angle: 0.0,
             shaft_speed: 0.0,
+            shaft_acceleration: 0.0,
             pulley_angle: [0.0; 2],
             pulley_speed: [0.0; 2],
             brake_mode: 0,

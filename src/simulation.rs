@@ -48,6 +48,9 @@ use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
 use crate::task_table::TaskTable;
 use crate::tasks::cycle_frequency;
 
+mod me;
+pub use me::{MeEvent, MeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NOMINALS, ME_NX, ME_NZ};
+
 /// Maximum number of mode switches reported by one `step` (more are counted in
 /// `StepInfo::switches_dropped`).
 pub const MAX_SWITCHES_PER_STEP: usize = 32;
@@ -99,6 +102,9 @@ pub struct ModeSwitch {
     pub from: i32,
     /// Mode after.
     pub to: i32,
+    /// Trolley position [m], velocity [m/s], shaft angle [rad] and the shaft speed of the mode
+    /// before [rad/s] at the switch (the Model Exchange states, see [`ME_NX`]).
+    pub state: [f64; ME_NX],
 }
 
 /// What happened during one `step`.
@@ -123,10 +129,12 @@ impl StepInfo {
                 continue;
             }
             if self.n_switches < MAX_SWITCHES_PER_STEP {
+                let s = &e.state;
                 self.switches[self.n_switches] = ModeSwitch {
                     time: e.time,
                     from: e.from.code(),
                     to: e.to.code(),
+                    state: [s.q26, s.v26, s.q29, s.omega],
                 };
                 self.n_switches += 1;
             } else {
@@ -262,6 +270,9 @@ pub struct Snapshot {
     /// Trolley motion and tip forces given at the start (paddler role).
     #[serde(default)]
     pub initial_response: TrolleyResponse,
+    /// Model Exchange: which event indicators of the mode are armed (see `me`).
+    #[serde(default)]
+    pub me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
 }
 
 /// Source of the outputs' generation numbers: every evaluation of the outputs, in any
@@ -310,6 +321,10 @@ pub struct Simulation {
     response: TrolleyResponse,
     /// Trolley motion and tip forces given at the start (paddler role; for `reset`).
     initial_response: TrolleyResponse,
+    /// Model Exchange: the prescribed motion at the last time asked for.
+    me_motion: Option<me::MeMotion>,
+    /// Model Exchange: which event indicators of the mode are armed.
+    me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
 }
 
 /// Everything computed at one output instant.
@@ -386,6 +401,7 @@ pub(crate) fn fill_ergometer_outputs(o: &mut Outputs, s: &ErgoState, e: &ErgoEva
     o.trolley_acceleration = e.trolley_acc;
     o.shaft_angle = s.q29;
     o.shaft_speed = e.shaft_speed;
+    o.shaft_acceleration = e.shaft_acc;
     o.pulley_angle = e.pulley_angle;
     o.pulley_speed = e.pulley_speed;
     o.brake_mode = s.mode.code();
@@ -557,6 +573,8 @@ impl Simulation {
             role,
             response: *response,
             initial_response: *response,
+            me_motion: None,
+            me_armed: [false; crate::ergometer::modes::MAX_INDICATORS],
         };
         sim.state.t = t0;
         sim.prepare_provider(t0);
@@ -1044,6 +1062,7 @@ impl Simulation {
             role: self.role,
             response: self.response,
             initial_response: self.initial_response,
+            me_armed: self.me_armed,
         }
     }
 
@@ -1086,6 +1105,8 @@ impl Simulation {
             self.refresh_cache();
             self.ik.set_warm_start(s.warm);
         }
+        self.me_armed = s.me_armed;
+        self.me_motion = None;
         self.generation = next_generation();
         self.last = None;
         Ok(())

@@ -234,6 +234,10 @@ pub struct Variable {
     /// Names of the inputs this output depends on directly (at the same instant); empty for
     /// every output of the monolith and the ergometer side.
     pub depends_on: &'static [&'static str],
+    /// Model Exchange (the monolith only): the index of this variable in the continuous
+    /// state vector x (see [`crate::simulation::ME_NX`]); its derivative is the output
+    /// `derivative_vr`.
+    pub state: Option<usize>,
 }
 
 impl Variable {
@@ -522,6 +526,7 @@ impl Builder {
             index,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
 
@@ -556,6 +561,7 @@ impl Builder {
             index,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
         vr
     }
@@ -582,6 +588,15 @@ impl Builder {
     fn derivative(&mut self, of: u32, d: u32) {
         if let Some(v) = self.vars.iter_mut().find(|v| v.vr == of) {
             v.derivative_vr = Some(d);
+        }
+    }
+
+    /// Declares output `of` the Model Exchange continuous state `index` (the order of
+    /// [`crate::Simulation::me_states`]) with its derivative in output `d`.
+    fn state(&mut self, of: u32, d: u32, index: usize) {
+        self.derivative(of, d);
+        if let Some(v) = self.vars.iter_mut().find(|v| v.vr == of) {
+            v.state = Some(index);
         }
     }
 }
@@ -618,6 +633,7 @@ fn task_source_extensions(b: &mut Builder) {
         index: 0,
         derivative_vr: None,
         depends_on: &[],
+            state: None,
     });
     let vr = b.take_vr();
     b.push(Variable {
@@ -637,6 +653,7 @@ fn task_source_extensions(b: &mut Builder) {
         index: STRING_TASK_FILE,
         derivative_vr: None,
         depends_on: &[],
+            state: None,
     });
 }
 
@@ -750,6 +767,7 @@ fn build_table() -> Vec<Variable> {
             index: i,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
 
@@ -792,6 +810,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     for (i, (n, d)) in LENGTH_NAMES.iter().enumerate() {
@@ -1005,6 +1024,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     b.param_real(
@@ -1084,6 +1104,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     b.param_real(
@@ -1316,6 +1337,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     pf!(
@@ -1415,6 +1437,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     b.group(1700);
@@ -1468,6 +1491,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
     pf!(
@@ -1560,6 +1584,7 @@ fn build_table() -> Vec<Variable> {
             index: 0,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
 
@@ -1588,8 +1613,8 @@ fn build_table() -> Vec<Variable> {
         |o, _| o.trolley_acceleration,
         0,
     );
-    b.derivative(x, v);
-    b.derivative(v, a);
+    b.state(x, v, 0);
+    b.state(v, a, 1);
     let sa = b.out_real(
         "brake.shaft.angle",
         "rad",
@@ -1604,7 +1629,7 @@ fn build_table() -> Vec<Variable> {
         |o, _| o.shaft_speed,
         0,
     );
-    b.derivative(sa, ss);
+    b.state(sa, ss, 2);
     for (s, side) in SIDES.iter().enumerate() {
         let pa = b.out_real(
             &format!("brake.pulley{side}.angle"),
@@ -1638,6 +1663,14 @@ fn build_table() -> Vec<Variable> {
         Access::OutInteger(|o, _| o.event_count),
         0,
     );
+    let sacc = b.out_real(
+        "brake.shaft.acceleration",
+        "rad/s2",
+        "Air-brake shaft acceleration (tau29/I29 free, the driving pulley's acceleration when one drives, 0 stopped)",
+        |o, _| o.shaft_acceleration,
+        0,
+    );
+    b.state(ss, sacc, 3);
     b.group(5100);
     b.out_real(
         "force.bungee",
@@ -2032,7 +2065,11 @@ impl Builder {
             "copied entries must come in table order"
         );
         self.next_vr = v.vr + 1;
-        self.push(v.clone());
+        // the split models are Co-Simulation only: no continuous states
+        self.push(Variable {
+            state: None,
+            ..v.clone()
+        });
     }
 
     /// Declares a coupling input (Real, continuous) of slot `index` with start value `start`.
@@ -2062,6 +2099,7 @@ impl Builder {
             index,
             derivative_vr: None,
             depends_on: &[],
+            state: None,
         });
     }
 }
@@ -2361,6 +2399,22 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let description = model_text(kind);
     let table = table_of(kind);
+    // Model Exchange (the monolith): the continuous states in state order (table positions)
+    // and, for each, the position of its derivative
+    let mut states: Vec<(usize, usize)> = Vec::new();
+    for k in 0..crate::simulation::ME_NX {
+        let s = table.iter().position(|v| v.state == Some(k));
+        let d = s
+            .and_then(|i| table[i].derivative_vr)
+            .and_then(|vr| table.iter().position(|u| u.vr == vr));
+        if let (Some(s), Some(d)) = (s, d) {
+            states.push((s, d));
+        }
+    }
+    let me = states.len() == crate::simulation::ME_NX;
+    let n_indicators = if me { crate::simulation::ME_NZ } else { 0 }.to_string();
+    // outputs depend on the states (Model Exchange), 1-based positions
+    let state_deps: Vec<String> = states.iter().map(|(s, _)| (s + 1).to_string()).collect();
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
@@ -2373,9 +2427,23 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
             ),
             ("version", env!("CARGO_PKG_VERSION")),
             ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
+            ("numberOfEventIndicators", n_indicators.as_str()),
         ])
         .write_inner_content(|w| {
+            if me {
+                w.create_element("ModelExchange")
+                    .with_attributes([
+                        ("modelIdentifier", kind.identifier()),
+                        ("needsExecutionTool", "false"),
+                        ("completedIntegratorStepNotNeeded", "false"),
+                        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                        ("canNotUseMemoryManagementFunctions", "true"),
+                        ("canGetAndSetFMUstate", "true"),
+                        ("canSerializeFMUstate", "true"),
+                        ("providesDirectionalDerivative", "false"),
+                    ])
+                    .write_empty()?;
+            }
             w.create_element("CoSimulation")
                 .with_attributes([
                     ("modelIdentifier", kind.identifier()),
@@ -2452,7 +2520,9 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
                             " Index {} ",
                             i + 1
                         ))))?;
-                        write_variable(w, v)?;
+                        // a state derivative names its state (1-based position)
+                        let of = states.iter().find(|(_, d)| *d == i).map(|(s, _)| s + 1);
+                        write_variable(w, v, of)?;
                     }
                     Ok(())
                 })?;
@@ -2465,6 +2535,9 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
                     // another model fed by these outputs creates no algebraic loop.
                     // The split KayakPaddler is the exception: its inverse-dynamics outputs
                     // use the trolley motion and tip forces set at the same instant.
+                    // In Model Exchange (the monolith) every output is a function of the
+                    // time and the continuous states: they are listed (a superset: not every
+                    // output uses the shaft angle).
                     let outs: Vec<(usize, String)> = table
                         .iter()
                         .enumerate()
@@ -2475,6 +2548,7 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
                                 .iter()
                                 .filter_map(|n| table.iter().position(|u| u.name == *n))
                                 .map(|j| (j + 1).to_string())
+                                .chain(state_deps.iter().cloned())
                                 .collect();
                             (i + 1, deps.join(" "))
                         })
@@ -2491,6 +2565,28 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
                         }
                         Ok(())
                     })?;
+                    if me {
+                        // each state derivative and the states it depends on
+                        // (`ME_DERIVATIVE_DEPENDENCIES`)
+                        w.create_element("Derivatives").write_inner_content(|w| {
+                            for (k, (_, d)) in states.iter().enumerate() {
+                                let idx = (d + 1).to_string();
+                                let deps: Vec<String> =
+                                    crate::simulation::ME_DERIVATIVE_DEPENDENCIES[k]
+                                        .iter()
+                                        .map(|j| (states[*j].0 + 1).to_string())
+                                        .collect();
+                                let deps = deps.join(" ");
+                                w.create_element("Unknown")
+                                    .with_attributes([
+                                        ("index", idx.as_str()),
+                                        ("dependencies", deps.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    }
                     // Initial values depend on the inputs and on (nearly) every parameter:
                     // no dependencies attribute = depends on all knowns.
                     w.create_element("InitialUnknowns")
@@ -2516,7 +2612,13 @@ fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
     Ok(s)
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+/// Writes one ScalarVariable; `derivative_of` is the 1-based position of the state whose
+/// derivative it is (Model Exchange).
+fn write_variable(
+    w: &mut Writer<Vec<u8>>,
+    v: &Variable,
+    derivative_of: Option<usize>,
+) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut attrs: Vec<(&str, &str)> = vec![
         ("name", v.name.as_str()),
@@ -2557,6 +2659,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         Start::String(x) => Some(x.to_string()),
     };
     let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
+    let derivative = derivative_of.map(|i| i.to_string());
     w.create_element("ScalarVariable")
         .with_attributes(attrs)
         .write_inner_content(|w| {
@@ -2572,6 +2675,9 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
             }
             if let Some(d) = v.display_unit {
                 e = e.with_attribute(("displayUnit", d));
+            }
+            if let Some(d) = &derivative {
+                e = e.with_attribute(("derivative", d.as_str()));
             }
             if let Some(m) = &min {
                 e = e.with_attribute(("min", m.as_str()));

@@ -100,6 +100,14 @@ impl Engine {
         }
     }
 
+    /// The monolith's simulation (Model Exchange runs on it), `None` for the split models.
+    pub fn simulation_mut(&mut self) -> Option<&mut Simulation> {
+        match self {
+            Engine::Kayak(s) if s.role() == Role::Monolith => Some(s),
+            _ => None,
+        }
+    }
+
     /// Whether outputs at the current time depend on the coupling inputs set there.
     pub fn has_feedthrough(&self) -> bool {
         self.kind() == ModelKind::Paddler

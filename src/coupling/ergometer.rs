@@ -339,12 +339,15 @@ impl ErgometerSimulation {
         // now faster than the shaft, a clutch torque now negative), which the integrator's
         // event location, looking for crossings inside the step, would miss.
         let before = self.state.mode;
+        let x = &self.state;
+        let x = [x.q26, x.v26, x.q29, x.omega];
         let m0 = source.at(self.state.t);
         if self.model.make_consistent(&mut self.state, &m0) {
             info.switches[0] = ModeSwitch {
                 time: self.state.t,
                 from: before.code(),
                 to: self.state.mode.code(),
+                state: x,
             };
             info.n_switches = 1;
         }

@@ -37,8 +37,8 @@ use crate::error::SimError;
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
-    TaskInputs, WARN_CONTACT_SINGULAR, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
-    WARN_TASK_UNREACHABLE,
+    Simulation, TaskInputs, ME_NOMINALS, ME_NX, ME_NZ, WARN_CONTACT_SINGULAR, WARN_IK_JUMP,
+    WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
 };
 use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
@@ -67,6 +67,10 @@ pub enum State {
     Error,
     /// After an internal error (a caught panic): the instance is unusable.
     Fatal,
+    /// Model Exchange: Event Mode (after fmi2ExitInitializationMode or fmi2EnterEventMode).
+    EventMode,
+    /// Model Exchange: Continuous-Time Mode (after fmi2EnterContinuousTimeMode).
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -86,6 +90,8 @@ impl State {
             State::Terminated => "Terminated",
             State::Error => "Error",
             State::Fatal => "Fatal",
+            State::EventMode => "EventMode",
+            State::ContinuousTimeMode => "ContinuousTimeMode",
         }
     }
 }
@@ -106,7 +112,9 @@ fn type_name(t: VarType) -> &'static str {
     }
 }
 
-/// Allowed-state sets of the FMI functions (the standard's table for Co-Simulation).
+/// Allowed-state sets of the FMI functions (the standard's tables for Co-Simulation and for
+/// Model Exchange; an instance is in the states of its interface only, and the functions of
+/// the other interface are refused by [`Instance::check_interface`]).
 pub mod allowed {
     use super::State::*;
 
@@ -130,6 +138,8 @@ pub mod allowed {
         StepCanceled,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
     /// fmi2SetupExperiment.
     pub const SETUP_EXPERIMENT: u16 = set(&[Instantiated]);
@@ -138,7 +148,13 @@ pub mod allowed {
     /// fmi2ExitInitializationMode.
     pub const EXIT_INITIALIZATION_MODE: u16 = set(&[InitializationMode]);
     /// fmi2Terminate.
-    pub const TERMINATE: u16 = set(&[StepComplete, StepFailed, StepCanceled]);
+    pub const TERMINATE: u16 = set(&[
+        StepComplete,
+        StepFailed,
+        StepCanceled,
+        EventMode,
+        ContinuousTimeMode,
+    ]);
     /// fmi2Reset.
     pub const RESET: u16 = set(&[
         Instantiated,
@@ -148,6 +164,8 @@ pub mod allowed {
         StepCanceled,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
     /// fmi2GetReal/Integer/Boolean/String.
     pub const GET: u16 = set(&[
@@ -157,9 +175,18 @@ pub mod allowed {
         StepCanceled,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
-    /// fmi2SetReal/Integer/Boolean/String (in StepComplete only inputs and tunable parameters).
-    pub const SET: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
+    /// fmi2SetReal/Integer/Boolean/String (in StepComplete, EventMode and ContinuousTimeMode
+    /// only inputs, and tunable parameters in StepComplete).
+    pub const SET: u16 = set(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        EventMode,
+        ContinuousTimeMode,
+    ]);
     /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, serialisation.
     pub const FMU_STATE: u16 = set(&[
         Instantiated,
@@ -169,6 +196,8 @@ pub mod allowed {
         StepCanceled,
         Terminated,
         Error,
+        EventMode,
+        ContinuousTimeMode,
     ]);
     /// fmi2GetDirectionalDerivative.
     pub const DIRECTIONAL_DERIVATIVE: u16 = set(&[
@@ -176,6 +205,38 @@ pub mod allowed {
         StepComplete,
         StepFailed,
         StepCanceled,
+        Terminated,
+        Error,
+        EventMode,
+        ContinuousTimeMode,
+    ]);
+    /// fmi2EnterEventMode (Model Exchange).
+    pub const ENTER_EVENT_MODE: u16 = set(&[EventMode, ContinuousTimeMode]);
+    /// fmi2NewDiscreteStates.
+    pub const NEW_DISCRETE_STATES: u16 = set(&[EventMode]);
+    /// fmi2EnterContinuousTimeMode.
+    pub const ENTER_CONTINUOUS_TIME_MODE: u16 = set(&[EventMode]);
+    /// fmi2CompletedIntegratorStep.
+    pub const COMPLETED_INTEGRATOR_STEP: u16 = set(&[ContinuousTimeMode]);
+    /// fmi2SetTime.
+    pub const SET_TIME: u16 = set(&[EventMode, ContinuousTimeMode]);
+    /// fmi2SetContinuousStates.
+    pub const SET_CONTINUOUS_STATES: u16 = set(&[ContinuousTimeMode]);
+    /// fmi2GetEventIndicators, fmi2GetContinuousStates.
+    pub const GET_EVENT_INDICATORS: u16 = set(&[
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        Terminated,
+        Error,
+    ]);
+    /// fmi2GetDerivatives.
+    pub const GET_DERIVATIVES: u16 = set(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+    /// fmi2GetNominalsOfContinuousStates.
+    pub const GET_NOMINALS: u16 = set(&[
+        Instantiated,
+        EventMode,
+        ContinuousTimeMode,
         Terminated,
         Error,
     ]);
@@ -359,6 +420,10 @@ pub struct SavedState {
     /// `task.file` (the table itself is in the simulation's snapshot).
     #[serde(default)]
     pub task_file: String,
+    /// Whether the instance was instantiated for Model Exchange (a state of the other
+    /// interface is refused).
+    #[serde(default)]
+    pub model_exchange: bool,
 }
 
 /// One FMU instance. `#[repr(C)]` with the tag first, so that checking a pointer from the
@@ -397,6 +462,11 @@ pub struct Instance {
     provisional: Option<Box<Engine>>,
     /// Every Real output of the simulation in force, copied once per change of its outputs.
     flat: FlatOutputs,
+    /// Instantiated for Model Exchange (fmi2ModelExchange) rather than Co-Simulation.
+    model_exchange: bool,
+    /// Model Exchange: the outputs do not belong to the current (t, x, mode) (a time, state
+    /// or mode changed since they were evaluated).
+    me_stale: bool,
 }
 
 /// The Real outputs as one array, filled once for each generation of the outputs (a step, a
@@ -562,7 +632,37 @@ impl Instance {
             sim: None,
             provisional: None,
             flat: FlatOutputs::new(kind),
+            model_exchange: false,
+            me_stale: false,
         }
+    }
+
+    /// The instance for Model Exchange (`true`) or Co-Simulation (`false`, the default).
+    pub fn with_model_exchange(mut self, model_exchange: bool) -> Self {
+        self.model_exchange = model_exchange;
+        self
+    }
+
+    /// Whether the instance runs Model Exchange.
+    pub fn is_model_exchange(&self) -> bool {
+        self.model_exchange
+    }
+
+    /// Refuses a function of the other interface: `me` is whether `func` belongs to Model
+    /// Exchange (otherwise to Co-Simulation).
+    pub fn check_interface(&self, func: &str, me: bool) -> Res<()> {
+        if me == self.model_exchange {
+            return Ok(());
+        }
+        let (this, other) = if self.model_exchange {
+            ("Model Exchange", "Co-Simulation")
+        } else {
+            ("Co-Simulation", "Model Exchange")
+        };
+        self.fail(
+            func,
+            format_args!("a {other} function, but the instance was instantiated for {this}"),
+        )
     }
 
     /// Which model the instance runs.
@@ -725,13 +825,30 @@ impl Instance {
                     return self.fail(F, format_args!("{e}"));
                 }
             }
+            if self.model_exchange {
+                let r = match sim.simulation_mut() {
+                    Some(s) => with_stack(stack::STEP, || s.me_start()),
+                    None => Err(SimError::State(
+                        "Model Exchange is provided by the monolith only".into(),
+                    )),
+                };
+                if let Err(e) = r {
+                    self.provisional = Some(sim);
+                    return self.fail(F, format_args!("{e}"));
+                }
+                self.me_stale = false;
+            }
             self.sim = Some(sim);
             self.signals_pending = false;
             self.time = self.start_time;
             self.last_successful_time = self.start_time;
             self.last_step_status = fmi2OK;
             self.clear_input_derivatives();
-            self.state = State::StepComplete;
+            self.state = if self.model_exchange {
+                State::EventMode
+            } else {
+                State::StepComplete
+            };
             Ok(())
         })();
         match r {
@@ -769,6 +886,7 @@ impl Instance {
             self.last_step_status = fmi2OK;
             self.sim = None;
             self.provisional = None;
+            self.me_stale = false;
             self.logger.reset();
         }
         status_of(r)
@@ -799,6 +917,20 @@ impl Instance {
                 )
             }) {
                 Ok(s) => self.provisional = Some(s),
+                Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
+            }
+        }
+        if self.me_stale && self.state != State::InitializationMode {
+            let Some(sim) = self.sim.as_mut().and_then(|s| s.simulation_mut()) else {
+                return self.fail(func, format_args!("no simulation"));
+            };
+            match with_stack(stack::STEP, || sim.me_evaluate_outputs()) {
+                Ok(info) => {
+                    self.me_stale = false;
+                    if info.warnings != 0 {
+                        self.log_warnings(info.warnings);
+                    }
+                }
                 Err(e) => return self.fail(func, format_args!("cannot compute the outputs: {e}")),
             }
         }
@@ -879,7 +1011,7 @@ impl Instance {
             // value references resolve in O(1); the Real outputs are copied into one array
             // once per change of the outputs (a step, a restore) and read from it
             let kind = self.kind;
-            if (self.state == State::InitializationMode || self.signals_pending)
+            if (self.state == State::InitializationMode || self.signals_pending || self.me_stale)
                 && vrs.iter().any(|vr| {
                     variables::lookup_of(kind, *vr)
                         .is_some_and(|v| matches!(v.access, Access::OutReal(_)))
@@ -1037,6 +1169,17 @@ impl Instance {
                 format_args!("{} is an output and cannot be set", v.name),
             ),
             Causality::Parameter
+                if matches!(self.state, State::EventMode | State::ContinuousTimeMode) =>
+            {
+                self.fail(
+                    func,
+                    format_args!(
+                        "{} is a parameter and cannot be set after initialisation in Model Exchange (state {})",
+                        v.name, self.state
+                    ),
+                )
+            }
+            Causality::Parameter
                 if self.state == State::StepComplete && v.variability != Variability::Tunable =>
             {
                 self.fail(
@@ -1180,6 +1323,7 @@ impl Instance {
     ) -> fmi2Status {
         const F: &str = "fmi2SetRealInputDerivatives";
         let r = (|| {
+            self.check_interface(F, false)?;
             self.check(F, allowed::SET_INPUT_DERIVATIVES)?;
             let (mut inputs, mut signals) = (self.inputs, self.signals);
             for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
@@ -1247,6 +1391,7 @@ impl Instance {
     ) -> fmi2Status {
         const F: &str = "fmi2GetRealOutputDerivatives";
         let r = (|| {
+            self.check_interface(F, false)?;
             self.check(F, allowed::GET_OUTPUT_DERIVATIVES)?;
             for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
                 let v = self.var(F, *vr, VarType::Real)?;
@@ -1294,6 +1439,7 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
         let r = (|| {
+            self.check_interface(F, false)?;
             self.check(F, allowed::DO_STEP)?;
             if !(h.is_finite() && h > 0.0) {
                 return self.fail(
@@ -1401,12 +1547,16 @@ impl Instance {
 
     /// fmi2CancelStep: there is never a step in progress.
     pub fn cancel_step(&self) -> fmi2Status {
-        status_of(self.check("fmi2CancelStep", allowed::CANCEL_STEP))
+        status_of(
+            self.check_interface("fmi2CancelStep", false)
+                .and_then(|_| self.check("fmi2CancelStep", allowed::CANCEL_STEP)),
+        )
     }
 
     /// fmi2GetStatus.
     pub fn get_status(&self, kind: fmi2StatusKind) -> Res<fmi2Status> {
         const F: &str = "fmi2GetStatus";
+        self.check_interface(F, false)?;
         self.check(F, allowed::GET_STATUS)?;
         match kind {
             fmi2DoStepStatus => Ok(self.last_step_status),
@@ -1417,6 +1567,7 @@ impl Instance {
     /// fmi2GetRealStatus.
     pub fn get_real_status(&self, kind: fmi2StatusKind) -> Res<f64> {
         const F: &str = "fmi2GetRealStatus";
+        self.check_interface(F, false)?;
         self.check(F, allowed::GET_STATUS)?;
         match kind {
             fmi2LastSuccessfulTime => Ok(self.last_successful_time),
@@ -1427,6 +1578,7 @@ impl Instance {
     /// fmi2GetIntegerStatus (no integer status kinds exist).
     pub fn get_integer_status(&self, kind: fmi2StatusKind) -> Res<i32> {
         const F: &str = "fmi2GetIntegerStatus";
+        self.check_interface(F, false)?;
         self.check(F, allowed::GET_STATUS)?;
         self.discard(F, kind)
     }
@@ -1434,6 +1586,7 @@ impl Instance {
     /// fmi2GetBooleanStatus: fmi2Terminated is always false (the FMU never asks to stop).
     pub fn get_boolean_status(&self, kind: fmi2StatusKind) -> Res<bool> {
         const F: &str = "fmi2GetBooleanStatus";
+        self.check_interface(F, false)?;
         self.check(F, allowed::GET_STATUS)?;
         match kind {
             fmi2Terminated => Ok(false),
@@ -1444,6 +1597,7 @@ impl Instance {
     /// fmi2GetStringStatus (fmi2PendingStatus: never pending).
     pub fn get_string_status(&self, kind: fmi2StatusKind) -> Res<()> {
         const F: &str = "fmi2GetStringStatus";
+        self.check_interface(F, false)?;
         self.check(F, allowed::GET_STATUS)?;
         self.discard(F, kind)
     }
@@ -1455,6 +1609,226 @@ impl Instance {
             format_args!("{func}: status kind {kind} is not provided"),
         );
         Err(fmi2Discard)
+    }
+
+    // ------------------------------------------------------------------ Model Exchange
+
+    /// The monolith's simulation for a Model Exchange call `func` in a state of `allowed`:
+    /// the running one, or in InitializationMode the provisional one (built on demand).
+    fn me_sim(&mut self, func: &str, allowed: u16) -> Res<&mut Simulation> {
+        self.check_interface(func, true)?;
+        self.check(func, allowed)?;
+        let init = self.state == State::InitializationMode;
+        if init {
+            self.prepare_outputs(func)?;
+        }
+        let present = if init {
+            self.provisional.as_mut().and_then(|s| s.simulation_mut())
+        } else {
+            self.sim.as_mut().and_then(|s| s.simulation_mut())
+        }
+        .is_some();
+        if !present {
+            return self.fail(func, format_args!("no simulation in state {}", self.state));
+        }
+        let engine = if init {
+            self.provisional.as_mut()
+        } else {
+            self.sim.as_mut()
+        };
+        engine.and_then(|s| s.simulation_mut()).ok_or(fmi2Error)
+    }
+
+    /// Refuses an array length other than `want` (`what` names it: nx or ni).
+    fn check_len(&self, func: &str, what: &str, n: usize, want: usize) -> Res<()> {
+        if n == want {
+            Ok(())
+        } else {
+            self.fail(func, format_args!("{what} = {n}, but the model has {want}"))
+        }
+    }
+
+    /// A physics failure in Model Exchange: fmi2Error and the Error state.
+    fn me_failed<T>(&mut self, func: &str, e: SimError) -> Res<T> {
+        self.state = State::Error;
+        self.fail(func, format_args!("{e}"))
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> fmi2Status {
+        const F: &str = "fmi2EnterEventMode";
+        let r = self
+            .check_interface(F, true)
+            .and_then(|_| self.check(F, allowed::ENTER_EVENT_MODE));
+        if r.is_ok() {
+            self.state = State::EventMode;
+        }
+        status_of(r)
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> fmi2Status {
+        const F: &str = "fmi2EnterContinuousTimeMode";
+        let r = self
+            .check_interface(F, true)
+            .and_then(|_| self.check(F, allowed::ENTER_CONTINUOUS_TIME_MODE));
+        if r.is_ok() {
+            self.state = State::ContinuousTimeMode;
+        }
+        status_of(r)
+    }
+
+    /// fmi2NewDiscreteStates: switches the freewheel mode where an armed indicator reached
+    /// zero (see [`crate::simulation`]'s Model Exchange part); the states change then (ω is
+    /// reset).
+    pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> fmi2Status {
+        const F: &str = "fmi2NewDiscreteStates";
+        let r = (|| {
+            let sim = self.me_sim(F, allowed::NEW_DISCRETE_STATES)?;
+            let ev = match with_stack(stack::STEP, || sim.me_event()) {
+                Ok(ev) => ev,
+                Err(e) => return self.me_failed(F, e),
+            };
+            for s in ev.switches() {
+                self.logger.log(
+                    fmi2OK,
+                    Category::Events,
+                    format_args!(
+                        "t = {} s: air-brake mode {} ({}) -> {} ({})",
+                        s.time,
+                        s.from.code(),
+                        mode_name(s.from.code()),
+                        s.to.code(),
+                        mode_name(s.to.code())
+                    ),
+                );
+            }
+            let changed = ev.n > 0;
+            if changed {
+                self.me_stale = true;
+            }
+            *info = fmi2EventInfo {
+                valuesOfContinuousStatesChanged: if changed { fmi2True } else { fmi2False },
+                ..fmi2EventInfo::default()
+            };
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2CompletedIntegratorStep: arms the indicators that are negative at the accepted
+    /// point; never asks for an event or termination.
+    pub fn completed_integrator_step(&mut self) -> Res<(bool, bool)> {
+        const F: &str = "fmi2CompletedIntegratorStep";
+        let sim = self.me_sim(F, allowed::COMPLETED_INTEGRATOR_STEP)?;
+        match with_stack(stack::STEP, || sim.me_indicators()) {
+            Ok(_) => Ok((false, false)),
+            Err(e) => self.me_failed(F, e),
+        }
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> fmi2Status {
+        const F: &str = "fmi2SetTime";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::SET_TIME)?;
+            if !t.is_finite() {
+                return self.fail(F, format_args!("time {t} is not finite"));
+            }
+            let sim = self.me_sim(F, allowed::SET_TIME)?;
+            sim.me_set_time(t);
+            self.time = t;
+            self.me_stale = true;
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2SetContinuousStates: x = [trolley.position, trolley.velocity, brake.shaft.angle,
+    /// brake.shaft.speed] (m, m/s, rad, rad/s); non-finite values are refused.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
+        const F: &str = "fmi2SetContinuousStates";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::SET_CONTINUOUS_STATES)?;
+            self.check_len(F, "nx", x.len(), ME_NX)?;
+            if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+                return self.fail(F, format_args!("x[{i}] = {} refused: not finite", x[i]));
+            }
+            let mut v = [0.0; ME_NX];
+            v.copy_from_slice(x);
+            let sim = self.me_sim(F, allowed::SET_CONTINUOUS_STATES)?;
+            sim.me_set_states(&v);
+            self.me_stale = true;
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetContinuousStates";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::GET_EVENT_INDICATORS)?;
+            self.check_len(F, "nx", x.len(), ME_NX)?;
+            let sim = self.me_sim(F, allowed::GET_EVENT_INDICATORS)?;
+            x.copy_from_slice(&sim.me_states());
+            Ok(())
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetDerivatives at the current (t, x, mode).
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetDerivatives";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::GET_DERIVATIVES)?;
+            self.check_len(F, "nx", dx.len(), ME_NX)?;
+            let sim = self.me_sim(F, allowed::GET_DERIVATIVES)?;
+            match with_stack(stack::STEP, || sim.me_derivatives()) {
+                Ok(d) => {
+                    dx.copy_from_slice(&d);
+                    Ok(())
+                }
+                Err(e) => self.me_failed(F, e),
+            }
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetEventIndicators at the current (t, x, mode).
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetEventIndicators";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::GET_EVENT_INDICATORS)?;
+            self.check_len(F, "ni", z.len(), ME_NZ)?;
+            let sim = self.me_sim(F, allowed::GET_EVENT_INDICATORS)?;
+            match with_stack(stack::STEP, || sim.me_indicators()) {
+                Ok(v) => {
+                    z.copy_from_slice(&v);
+                    Ok(())
+                }
+                Err(e) => self.me_failed(F, e),
+            }
+        })();
+        status_of(r)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates: [0.1 m, 1 m/s, 100 rad, 10 rad/s].
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> fmi2Status {
+        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        let r = (|| {
+            self.check_interface(F, true)?;
+            self.check(F, allowed::GET_NOMINALS)?;
+            self.check_len(F, "nx", x.len(), ME_NX)?;
+            x.copy_from_slice(&ME_NOMINALS);
+            Ok(())
+        })();
+        status_of(r)
     }
 
     // ------------------------------------------------------------------ FMU state
@@ -1475,6 +1849,7 @@ impl Instance {
             simulation: self.sim.as_ref().map(|s| s.snapshot()),
             signals: self.signals,
             task_file: self.task_file().to_string(),
+            model_exchange: self.model_exchange,
         }
     }
 
@@ -1485,6 +1860,19 @@ impl Instance {
             return self.fail(
                 func,
                 format_args!("the FMU state belongs to another model (GUID {})", s.guid),
+            );
+        }
+        if s.model_exchange != self.model_exchange {
+            return self.fail(
+                func,
+                format_args!(
+                    "the FMU state was saved by an instance of the other interface ({})",
+                    if s.model_exchange {
+                        "Model Exchange"
+                    } else {
+                        "Co-Simulation"
+                    }
+                ),
             );
         }
         if matches!(s.state, State::Fatal | State::StepInProgress) {
@@ -1546,6 +1934,7 @@ impl Instance {
         self.sim = sim;
         self.task_file = task_file;
         self.provisional = None;
+        self.me_stale = self.model_exchange && self.sim.is_some();
         Ok(())
     }
 

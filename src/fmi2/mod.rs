@@ -1,6 +1,6 @@
-//! The FMI 2.0 Co-Simulation C ABI: the only module with `unsafe` code.
+//! The FMI 2.0 Co-Simulation and Model Exchange C ABI: the only module with `unsafe` code.
 //!
-//! Every function of the FMI 2.0 common and Co-Simulation API is exported unmangled with its
+//! Every function of the FMI 2.0 common, Co-Simulation and Model Exchange API is exported unmangled with its
 //! exact C signature (`fmi2Functions.h`), so the cdylib `libkayak_ergometer.so`, renamed
 //! `KayakErgometer.so`, is the FMU's binary. The physics ([`crate::simulation`]) knows
 //! nothing of FMI; this module maps its API to the FMI state machine, statuses and logs:
@@ -235,7 +235,7 @@ fn load_defaults(logger: &Logger, location: Option<&str>, kind: ModelKind) -> Pa
     params
 }
 
-/// fmi2Instantiate: Co-Simulation only; checks the GUID; copies the name and callbacks;
+/// fmi2Instantiate: Co-Simulation, or Model Exchange for KayakErgometer; checks the GUID; copies the name and callbacks;
 /// reads the default parameters from the resources. NULL on failure (logged when possible).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Instantiate(
@@ -268,9 +268,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
             logger.error(format_args!("{F}: instanceName is NULL"));
             return ptr::null_mut();
         }
-        if fmuType != fmi2CoSimulation {
+        if fmuType != fmi2CoSimulation && fmuType != fmi2ModelExchange {
             logger.error(format_args!(
-                "{F}: fmuType {fmuType} is not supported: this FMU provides Co-Simulation (fmi2CoSimulation = 1) only, not Model Exchange"
+                "{F}: fmuType {fmuType} is not supported: fmi2ModelExchange = 0 (KayakErgometer only) or fmi2CoSimulation = 1"
             ));
             return ptr::null_mut();
         }
@@ -294,10 +294,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 return ptr::null_mut();
             }
         };
+        let me = fmuType == fmi2ModelExchange;
+        if me && kind != ModelKind::Monolith {
+            logger.error(format_args!(
+                "{F}: {} provides Co-Simulation only; Model Exchange is provided by KayakErgometer",
+                kind.identifier()
+            ));
+            return ptr::null_mut();
+        }
         let location = unsafe { c_str(fmuResourceLocation) };
         let defaults = load_defaults(&logger, location, kind);
         let dir = location.and_then(uri::resource_dir);
-        Box::into_raw(Box::new(Instance::of_kind(logger, defaults, kind, dir))) as fmi2Component
+        let inst = Instance::of_kind(logger, defaults, kind, dir).with_model_exchange(me);
+        Box::into_raw(Box::new(inst)) as fmi2Component
     });
     r.unwrap_or(ptr::null_mut())
 }
@@ -807,4 +816,131 @@ status_getter!(
 status_getter!(
     /// fmi2GetStringStatus: no kind is provided (fmi2Discard: never a pending step).
     fmi2GetStringStatus, fmi2String, get_string_status, |_: ()| c"".as_ptr()
+);
+
+// ---------------------------------------------------------------------------- Model Exchange
+
+/// fmi2EnterEventMode (Model Exchange).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterEventMode", |inst| inst.enter_event_mode())
+}
+
+/// fmi2NewDiscreteStates: applies the air-brake mode switch whose indicator reached zero
+/// (and any cascade at the same instant) and fills `fmi2eventInfo`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    fmi2eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    call(c, F, |inst| {
+        if fmi2eventInfo.is_null() || !fmi2eventInfo.is_aligned() {
+            return null_arg(inst, F, "fmi2eventInfo");
+        }
+        let mut info = fmi2EventInfo::default();
+        let st = inst.new_discrete_states(&mut info);
+        if st == fmi2OK {
+            // SAFETY: checked non-NULL and aligned; the master's struct.
+            unsafe { *fmi2eventInfo = info };
+        }
+        st
+    })
+}
+
+/// fmi2EnterContinuousTimeMode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2EnterContinuousTimeMode", |inst| {
+        inst.enter_continuous_time_mode()
+    })
+}
+
+/// fmi2CompletedIntegratorStep: arms the indicators at the accepted point; never asks for an
+/// event or for termination.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    call(c, F, |inst| {
+        for (p, what) in [
+            (enterEventMode, "enterEventMode"),
+            (terminateSimulation, "terminateSimulation"),
+        ] {
+            if p.is_null() || !p.is_aligned() {
+                return null_arg(inst, F, what);
+            }
+        }
+        match inst.completed_integrator_step() {
+            Ok((event, terminate)) => {
+                // SAFETY: both checked non-NULL and aligned above.
+                unsafe {
+                    *enterEventMode = if event { fmi2True } else { fmi2False };
+                    *terminateSimulation = if terminate { fmi2True } else { fmi2False };
+                }
+                fmi2OK
+            }
+            Err(st) => st,
+        }
+    })
+}
+
+/// fmi2SetTime [s].
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call(c, "fmi2SetTime", |inst| inst.set_time(time))
+}
+
+/// fmi2SetContinuousStates: `nx` must be 4 (trolley position and velocity, shaft angle and
+/// speed).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    call(c, F, |inst| {
+        let Some(x) = slice(x, nx) else {
+            return null_arg(inst, F, "x");
+        };
+        inst.set_continuous_states(x)
+    })
+}
+
+macro_rules! me_array {
+    ($(#[$doc:meta])* $name:ident, $arg:literal, $method:ident) => {
+        $(#[$doc])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, v: *mut fmi2Real, n: usize) -> fmi2Status {
+            const F: &str = stringify!($name);
+            call(c, F, |inst| {
+                let Some(v) = slice_mut(v, n) else {
+                    return null_arg(inst, F, $arg);
+                };
+                inst.$method(v)
+            })
+        }
+    };
+}
+
+me_array!(
+    /// fmi2GetDerivatives: the state derivatives at the current (t, x, mode) (`nx` = 4).
+    fmi2GetDerivatives, "derivatives", get_derivatives
+);
+me_array!(
+    /// fmi2GetEventIndicators: the three switch indicators of the mode (`ni` = 3).
+    fmi2GetEventIndicators, "eventIndicators", get_event_indicators
+);
+me_array!(
+    /// fmi2GetContinuousStates (`nx` = 4).
+    fmi2GetContinuousStates, "x", get_continuous_states
+);
+me_array!(
+    /// fmi2GetNominalsOfContinuousStates (`nx` = 4).
+    fmi2GetNominalsOfContinuousStates, "x_nominal", get_nominals
 );

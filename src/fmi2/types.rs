@@ -97,3 +97,21 @@ pub struct fmi2CallbackFunctions {
     /// Passed back as the logger's first argument.
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
+
+/// `fmi2EventInfo`, filled by fmi2NewDiscreteStates (Model Exchange).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct fmi2EventInfo {
+    /// Another fmi2NewDiscreteStates call is needed (never: a cascade is resolved in one).
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    /// The FMU asks to stop (never).
+    pub terminateSimulation: fmi2Boolean,
+    /// The nominal values of the states changed (never).
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    /// The continuous states changed (a mode switch resets ω).
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    /// A time event is scheduled (never).
+    pub nextEventTimeDefined: fmi2Boolean,
+    /// Time of the next time event [s] (unused).
+    pub nextEventTime: fmi2Real,
+}

@@ -145,13 +145,20 @@ fn paddler_model_structure_declares_the_feedthrough() {
         vec!["trolley.position"]
     );
     // the ergometer's outputs and the monolith's depend on no input at the same instant
-    for (kind, n) in [
-        (ERGO, "force.tipRight.x"),
-        (ERGO, "trolley.acceleration"),
-        (ModelKind::Monolith, "joint.thoraxRotation.torque"),
-    ] {
+    for (kind, n) in [(ERGO, "force.tipRight.x"), (ERGO, "trolley.acceleration")] {
         assert!(dependencies(kind, n).is_empty(), "{kind:?} {n}");
     }
+    // the monolith's (it also provides Model Exchange) on its continuous states only
+    let states = [
+        "trolley.position",
+        "trolley.velocity",
+        "brake.shaft.angle",
+        "brake.shaft.speed",
+    ];
+    assert_eq!(
+        dependencies(ModelKind::Monolith, "joint.thoraxRotation.torque"),
+        states
+    );
 }
 
 /// The monolith's trolley motion and tip forces as the paddler's inputs.

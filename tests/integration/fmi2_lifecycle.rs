@@ -10,6 +10,7 @@ use std::ptr;
 use fmi2_common::*;
 use kayak_ergometer::fmi2::instance::{Instance, Logger, State};
 use kayak_ergometer::fmi2::*;
+use kayak_ergometer::variables::ModelKind;
 use kayak_ergometer::{variables, Params};
 
 #[test]
@@ -54,12 +55,25 @@ fn a_wrong_guid_gives_null_and_a_log_line() {
 }
 
 #[test]
-fn model_exchange_is_refused() {
+fn model_exchange_is_refused_by_the_split_models_and_other_types() {
     let (_dir, uri) = resources();
-    let log = Fmu::with(Some(&uri), variables::guid(), fmi2ModelExchange, true)
+    for kind in [ModelKind::Paddler, ModelKind::Ergometer] {
+        let log = Fmu::with(
+            Some(&uri),
+            variables::guid_of(kind),
+            fmi2ModelExchange,
+            true,
+        )
         .err()
         .expect("NULL");
-    assert!(log.contains("Co-Simulation"), "{}", log.text());
+        assert!(log.contains("Co-Simulation only"), "{}", log.text());
+    }
+    let log = Fmu::with(Some(&uri), variables::guid(), 7, true)
+        .err()
+        .expect("NULL");
+    assert!(log.contains("fmuType 7 is not supported"), "{}", log.text());
+    // the monolith provides it
+    assert!(Fmu::with(Some(&uri), variables::guid(), fmi2ModelExchange, true).is_ok());
 }
 
 #[test]
