@@ -5,6 +5,7 @@ from ctypes import byref
 import pathlib
 
 from fmpy.fmi2 import (
+    FMU2Model,
     FMU2Slave,
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
@@ -25,10 +26,10 @@ TASKS = [
 
 
 class Slave:
-    """An FMU2Slave instance whose log lines are kept in `self.log` as
-    (status, category, message) tuples."""
+    """An FMU2Slave (or, with model_exchange=True, FMU2Model) instance whose log lines are
+    kept in `self.log` as (status, category, message) tuples."""
 
-    def __init__(self, md, unzipdir, name="test", guid=None, logging=True):
+    def __init__(self, md, unzipdir, name="test", guid=None, logging=True, model_exchange=False):
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.var = {v.name: v for v in md.modelVariables}
@@ -44,10 +45,12 @@ class Slave:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(0)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(0)
         addLoggerProxy(byref(self.callbacks))
-        self.fmu = FMU2Slave(
+        cls, ident = ((FMU2Model, md.modelExchange.modelIdentifier) if model_exchange
+                      else (FMU2Slave, md.coSimulation.modelIdentifier))
+        self.fmu = cls(
             guid=guid or md.guid,
             unzipDirectory=unzipdir,
-            modelIdentifier=md.coSimulation.modelIdentifier,
+            modelIdentifier=ident,
             instanceName=name,
         )
         self.fmu.instantiate(callbacks=self.callbacks, loggingOn=logging)

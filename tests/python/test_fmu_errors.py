@@ -128,3 +128,84 @@ def test_debug_logging_off_still_reports_errors(md, unzipdir):
     assert status_of(lambda: s.fmu.getReal([4242424])) == fmi2Error
     assert [c for _, c, _ in s.log] == ["logStatusError"]
     s.free()
+
+
+def test_model_exchange_misuse(md, unzipdir):
+    """Model Exchange: calls in the wrong state, functions of the other interface, wrong
+    sizes nx / nz, NULL arrays (ctypes on the raw library), unknown value references and
+    non-finite values give fmi2Error with a log line; the instance keeps working."""
+    from ctypes import c_double
+    s = Slave(md, unzipdir, model_exchange=True)
+    f = s.fmu
+    x = (c_double * 4)()
+    z = (c_double * 3)()
+    assert status_of(lambda: f.getDerivatives(x, 4)) == fmi2Error
+    assert "fmi2GetDerivatives: not allowed in state Instantiated" in s.messages()
+    assert status_of(lambda: f.setTime(0.1)) == fmi2Error
+    assert status_of(lambda: f.newDiscreteStates()) == fmi2Error
+    f.getNominalsOfContinuousStates(x, 4)
+    assert list(x) == [0.1, 1.0, 100.0, 10.0]
+    f.setupExperiment(startTime=0.0)
+    f.enterInitializationMode()
+    f.exitInitializationMode()
+    # Event Mode after initialisation
+    assert status_of(lambda: f.setContinuousStates(x, 4)) == fmi2Error
+    assert "fmi2SetContinuousStates: not allowed in state EventMode" in s.messages()
+    assert status_of(lambda: f.completedIntegratorStep()) == fmi2Error
+    f.newDiscreteStates()
+    f.enterContinuousTimeMode()
+    assert status_of(lambda: f.newDiscreteStates()) == fmi2Error
+    assert "not allowed in state ContinuousTimeMode" in s.messages()
+    lib = f.dll
+    lib.fmi2DoStep.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+    assert lib.fmi2DoStep(f.component, 0.0, H, 1) == fmi2Error
+    assert "a Co-Simulation function, but the instance was instantiated for Model Exchange" \
+        in s.messages()
+    # wrong sizes
+    assert status_of(lambda: f.getDerivatives(x, 3)) == fmi2Error
+    assert "nx = 3, but the model has 4" in s.messages()
+    assert status_of(lambda: f.getEventIndicators(z, 2)) == fmi2Error
+    assert "ni = 2, but the model has 3" in s.messages()
+    assert status_of(lambda: f.setContinuousStates(x, 5)) == fmi2Error
+    # NULL arrays and pointers
+    vp, sz = ctypes.c_void_p, ctypes.c_size_t
+    for name in ["fmi2GetDerivatives", "fmi2GetEventIndicators", "fmi2GetContinuousStates",
+                 "fmi2SetContinuousStates", "fmi2GetNominalsOfContinuousStates"]:
+        fn = getattr(lib, name)
+        fn.argtypes = [vp, vp, sz]
+        assert fn(f.component, None, 4 if name != "fmi2GetEventIndicators" else 3) == fmi2Error
+        assert "is NULL" in s.log[-1][2], (name, s.log[-1])
+    lib.fmi2CompletedIntegratorStep.argtypes = [vp, ctypes.c_int, vp, vp]
+    assert lib.fmi2CompletedIntegratorStep(f.component, 1, None, None) == fmi2Error
+    assert "enterEventMode is NULL" in s.messages()
+    # unknown value reference, non-finite states and time
+    assert status_of(lambda: f.getReal([4242424])) == fmi2Error
+    assert "unknown value reference 4242424" in s.messages()
+    f.getContinuousStates(x, 4)
+    good = list(x)
+    x[2] = math.inf
+    assert status_of(lambda: f.setContinuousStates(x, 4)) == fmi2Error
+    assert "x[2] = inf refused: not finite" in s.messages()
+    assert status_of(lambda: f.setTime(math.nan)) == fmi2Error
+    # still working, nothing changed
+    f.getContinuousStates(x, 4)
+    assert list(x) == good
+    f.getDerivatives(x, 4)
+    f.getEventIndicators(z, 3)
+    f.completedIntegratorStep()
+    f.terminate()
+    s.free()
+
+
+def test_co_simulation_refuses_model_exchange_calls(md, unzipdir):
+    from ctypes import c_double
+    s = Slave(md, unzipdir)
+    s.init()
+    lib = s.fmu.dll
+    lib.fmi2GetDerivatives.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t]
+    x = (c_double * 4)()
+    assert lib.fmi2GetDerivatives(s.fmu.component, x, 4) == fmi2Error
+    assert "a Model Exchange function, but the instance was instantiated for Co-Simulation" \
+        in s.messages()
+    s.fmu.doStep(0.0, H)
+    s.free()
