@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{a51079c4-145e-e0df-12c4-c8a0c10501f8}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{02b2ade0-4fd2-e270-e11c-31842d406464}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AirBrakeErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -67,7 +67,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep (time, modes)"/>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep or applied by fmi2NewDiscreteStates (time, modes)"/>
     <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
     <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
     <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{bbd26d99-01f3-cd98-6e7f-078a329b2ef5}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{00c60ba0-258f-f32f-82e3-e1f41e717fd1}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -67,7 +67,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep (time, modes)"/>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep or applied by fmi2NewDiscreteStates (time, modes)"/>
     <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
     <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
     <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{06ea5bbf-a3e6-7569-426e-f7d3d6796947}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{5d18451e-67e8-738b-169e-cef52354848b}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="KayakErgometer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -68,7 +68,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep (time, modes)"/>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi2DoStep or applied by fmi2NewDiscreteStates (time, modes)"/>
     <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
     <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
     <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"/>

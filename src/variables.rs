@@ -57,7 +57,7 @@ pub const MODEL_NAME: &str = "KayakErgometer";
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     (
         "logEvents",
-        "Air-brake mode switches located inside fmi2DoStep (time, modes)",
+        "Air-brake mode switches located inside fmi2DoStep or applied by fmi2NewDiscreteStates (time, modes)",
     ),
     (
         "logStatusWarning",
@@ -2920,6 +2920,18 @@ u = frac(&beta;/2&pi;), &beta; the cycle phase of <code>task.strokeRate</code> (
 The file is read and checked at <code>fmi2ExitInitializationMode</code>: a missing file, wrong
 columns, a cycle that does not close and non-finite values give fmi2Error with a message
 naming the file and the line. The table is part of a saved FMU state.</li>
+<li>Model Exchange (instantiate with fmi2ModelExchange): 4 continuous states
+(<code>trolley.position</code>, <code>trolley.velocity</code>, <code>brake.shaft.angle</code>,
+<code>brake.shaft.speed</code>) whose derivatives are <code>trolley.velocity</code>,
+<code>trolley.acceleration</code>, <code>brake.shaft.speed</code> and
+<code>brake.shaft.acceleration</code>; 3 event indicators, the freewheel switch indicators of
+the current mode (a switch happens where one rises through zero after it has been below
+&minus;10<sup>&minus;6</sup> of its scale in the mode: the arming rule);
+<code>fmi2NewDiscreteStates</code> switches the mode and resets the shaft speed. Rigid ropes
+and the Fourier or Table task sources only (<code>rope.model</code> = 1 and
+<code>task.source</code> = 1 are refused at <code>fmi2ExitInitializationMode</code>);
+parameters are fixed after initialisation. Outputs are evaluated when read, at the time and
+states last set.</li>
 </ul>
 <h2>Variables</h2>
 <table>

@@ -1,4 +1,4 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine, the logger, parameters and
+//! One FMU instance: the FMI 2.0 Co-Simulation or Model Exchange state machine, the logger, parameters and
 //! inputs, and the [`Engine`] it drives (the monolith's or the paddler side's
 //! [`crate::Simulation`], or the ergometer side). Everything here is safe Rust on plain
 //! slices; the pointer handling lives in [`super`].
@@ -19,7 +19,13 @@
 //!   are logged with status fmi2Warning under `logStatusWarning`, but fmi2DoStep returns
 //!   fmi2OK: the step was computed, and the outputs (`diagnostics.*`) carry the condition.
 //! - fmi2ExitInitializationMode with an invalid parameter set returns fmi2Error naming the
-//!   parameter and stays in InitializationMode, so that the master can correct it.
+//!   parameter and stays in InitializationMode, so that the master can correct it. In Model
+//!   Exchange so do compliant ropes and the External task source (not supported there).
+//! - Model Exchange: a physics failure of fmi2GetDerivatives, fmi2GetEventIndicators,
+//!   fmi2CompletedIntegratorStep or fmi2NewDiscreteStates moves the instance to the Error
+//!   state, as a failed step does; outputs are evaluated when read after the time, the states
+//!   or the mode changed, and their warnings are logged then. Parameters cannot be set after
+//!   initialisation (inputs can, and are unused: the Fourier and Table sources ignore them).
 
 #![allow(non_upper_case_globals)]
 

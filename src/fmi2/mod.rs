@@ -36,6 +36,12 @@
 //!   `resources/parameters.json` (serde JSON of [`crate::Params`]); a NULL or unparsable
 //!   resource location, or a missing or invalid file, falls back to `Params::default()` with
 //!   a warning.
+//! - Model Exchange (KayakErgometer only; fmi2Instantiate with fmi2ModelExchange): the
+//!   standard's state machine (Instantiated → InitializationMode → EventMode ⇄
+//!   ContinuousTimeMode → Terminated, see [`instance::allowed`]); the physics is
+//!   [`crate::Simulation`]'s Model Exchange part (4 states, 3 event indicators, the event
+//!   update and its arming rule). A function of the other interface is refused with a log
+//!   line; so are nx ≠ 4, ni ≠ 3, NULL arrays and non-finite times or states.
 //! - fmi2GetDirectionalDerivative returns fmi2Error (providesDirectionalDerivative=false);
 //!   fmi2CancelStep returns fmi2Error (steps are synchronous, there is never a step in
 //!   progress). The memory callbacks are not used (canNotUseMemoryManagementFunctions).
