@@ -19,8 +19,9 @@ FMU declares it; FMI 3.0 Co-Simulation when fmu/KayakErgometer3.fmu exists):
                             rule: at most 10 % of the samples of any signal outside a band of
                             ±10 % of its range and ±10 samples of 1000 around the reference)
 
-Two models per kind: `KayakErgometer`, the default scenario (Fourier tasks inside the FMU), and
-`KayakErgometerExternal`, the same FMU whose tasks come from its seven inputs
+Two models per Co-Simulation kind, one for Model Exchange: `KayakErgometer`, the default
+scenario (Fourier tasks inside the FMU), and (Co-Simulation only: Model Exchange refuses the
+External source) `KayakErgometerExternal`, the same FMU whose tasks come from its seven inputs
 (`task.source` = 1, External, as the start value of its description and of its packaged
 parameter set), driven by <model>_in.csv: the default Fourier tasks sampled every 1 ms. Its
 reference is the native run driven by the same file (`kayak simulate --inputs`: linear
@@ -228,7 +229,12 @@ def generate(out: pathlib.Path, fmu2: pathlib.Path, fmu3: pathlib.Path | None, l
     ref = native_reference(scratch)
     written = []
     for version, kind, platform, fmu in fmu_kinds(fmu2, fmu3):
-        for model, external in (("KayakErgometer", False), ("KayakErgometerExternal", True)):
+        # Model Exchange refuses the External task source (the differentiator needs the
+        # monotone history of communication points that an ME solver does not give)
+        models = [("KayakErgometer", False)]
+        if kind != "me":
+            models.append(("KayakErgometerExternal", True))
+        for model, external in models:
             d = out / "fmus" / version / kind / platform / TOOL / VERSION / model
             d.mkdir(parents=True)
             if external:
@@ -258,13 +264,18 @@ def generate(out: pathlib.Path, fmu2: pathlib.Path, fmu3: pathlib.Path | None, l
             write_csv(r / f"{model}_out.csv", subsample(cols, OUTPUT_INTERVAL)
                       if kind == "cs" else cols)
             solver = "CVode (SUNDIALS), fmpy's default" if kind == "me" else "the FMU's own"
+            # the FMU's folder seen from the result's (9 levels below the root)
+            rel = "../" * 9 + f"fmus/{version}/{kind}/{platform}/{TOOL}/{VERSION}/{model}"
             (r / f"{model}_cc.sh").write_text(
                 "#!/bin/sh\n# fmpy " + fmpy.__version__ + f", FMI {version} {kind.upper()}\n"
-                f"python -m fmpy.command_line simulate ../../../../../../../../fmus/{version}/{kind}/"
-                f"{platform}/{TOOL}/{VERSION}/{model}/{model}.fmu --start-time {START} "
+                f"python -m fmpy simulate {rel}/{model}.fmu --start-time {START} "
                 f"--stop-time {stop} --relative-tolerance {REL_TOL} "
-                + (f"--step-size {STEP} " if kind == "cs" else "--solver CVode ")
-                + (f"--input-file {model}_in.csv " if external else "")
+                f"--output-variables {' '.join(SIGNALS)} "
+                + (f"--interface-type CoSimulation --step-size {STEP} --output-interval {STEP} "
+                   if kind == "cs" else
+                   f"--interface-type ModelExchange --solver CVode "
+                   f"--output-interval {OUTPUT_INTERVAL} ")
+                + (f"--input-file {rel}/{model}_in.csv " if external else "")
                 + f"--output-file {model}_out.csv\n")
             problem = validate_result_dir(r, d)
             (r / f"{model}_cc.log").write_text(

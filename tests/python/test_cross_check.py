@@ -33,8 +33,8 @@ def test_every_kind_is_there_and_validates_with_no_problem(artefacts, md):
     if (ROOT / "fmu" / "KayakErgometer3.fmu").is_file():
         expected.add(("3.0", "cs"))
     assert kinds == expected
-    # two models per kind, each with every file of the rules
-    assert len(written) == 2 * len(expected)
+    # two models per Co-Simulation kind, one for Model Exchange (no External source there)
+    assert len(written) == sum(1 if k == "me" else 2 for _, k in expected)
     for d in written:
         m = d.name
         for f in (f"{m}.fmu", f"{m}_ref.csv", f"{m}_ref.opt", "ReadMe.md"):
