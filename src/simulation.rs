@@ -1031,6 +1031,12 @@ impl Simulation {
         c.total_mass = m.mass;
     }
 
+    /// Inverse-kinematics statistics since the start (evaluations of the prescribed motion,
+    /// solved or from the motion cache; the largest residual [m]; unconverged solves; jumps).
+    pub fn ik_stats(&self) -> &crate::paddler::IkStats {
+        &self.stats
+    }
+
     /// Outputs at the current time.
     pub fn outputs(&self) -> &Outputs {
         &self.outputs

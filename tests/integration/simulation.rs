@@ -338,3 +338,31 @@ fn an_unreachable_task_keeps_the_simulation_running_with_a_residual() {
     run(&mut sim, 200, 1e-3);
     assert!(sim.outputs().trolley_position.is_finite());
 }
+
+/// One evaluation of the prescribed motion per kinematic node: a 1 ms step is one node (the
+/// kinematics step is 2 ms), from the motion cache or from an IK solve, each converged and
+/// without a jump, the largest residual at the IK's bound.
+#[test]
+fn one_motion_evaluation_per_kinematic_node() {
+    for cache in [true, false] {
+        let mut p = Params::default();
+        p.solver.motion_cache = cache;
+        let mut sim = Simulation::new(p, 0.0, None).unwrap();
+        let before = *sim.ik_stats();
+        for _ in 0..500 {
+            sim.step(1e-3).unwrap();
+        }
+        for _ in 0..50 {
+            sim.step(5e-3).unwrap(); // three nodes each (2 ms apart at most)
+        }
+        let s = *sim.ik_stats();
+        println!("cache {cache}: {before:?} -> {s:?}");
+        assert_eq!(
+            s.evaluations - before.evaluations,
+            500 + 50 * 3,
+            "cache {cache}"
+        );
+        assert_eq!((s.unconverged, s.jumps), (0, 0));
+        assert!(s.max_residual <= 1e-12, "{}", s.max_residual);
+    }
+}
