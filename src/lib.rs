@@ -10,7 +10,9 @@
 //! 3. inverse dynamics: contact forces and joint torques ([`inverse_dynamics`]).
 //!
 //! The same code also builds the paddler and the ergometer as two separate models for
-//! co-simulation ([`coupling`]). The physics knows nothing of FMI; the only `unsafe` code lives in [`fmi2`].
+//! co-simulation ([`coupling`]). The physics knows nothing of FMI; the only `unsafe` code lives
+//! in the FMI layers [`fmi2`] (FMI 2.0 Co-Simulation) and [`fmi3`] (FMI 3.0 Co-Simulation, a thin
+//! adapter over the FMI 2.0 layer's instance; its description is written by [`description3`]).
 #![deny(unsafe_code)]
 // Units are written in brackets ([m], [N·m]) in doc comments, not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
@@ -20,10 +22,13 @@
 pub mod algorithms;
 pub mod biomod;
 pub mod coupling;
+pub mod description3;
 pub mod ergometer;
 pub mod error;
 #[allow(unsafe_code)]
 pub mod fmi2;
+#[allow(unsafe_code)]
+pub mod fmi3;
 pub mod ik;
 pub mod integrator;
 pub mod inverse_dynamics;

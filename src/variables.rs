@@ -2336,7 +2336,7 @@ pub fn kind_of_guid(guid: &str) -> Option<ModelKind> {
 }
 
 /// The description attribute of model `kind`.
-fn model_text(kind: ModelKind) -> &'static str {
+pub(crate) fn model_text(kind: ModelKind) -> &'static str {
     match kind {
         ModelKind::Monolith => "Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon & Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics",
         ModelKind::Paddler => "The paddler of the kayak ergometer (Begon & Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler's momentum rate",

@@ -16,15 +16,23 @@
 //! - `documentation/licenses/LICENSE.txt` (the repository's `LICENSE`, MIT),
 //! - `model.png` (the schematic `fmu/model.png`, made by `fmu/make_model_png.py`).
 //!
+//! It also writes `fmu/KayakErgometer3.fmu`, the FMI 3.0 Co-Simulation FMU of the monolith
+//! (`kayak_ergometer::description3`): its `modelDescription.xml`, the same library under the
+//! FMI 3.0 platform tuple `binaries/x86_64-linux/KayakErgometer.so` (it exports the fmi3*
+//! functions beside the fmi2* ones), the same resources, its own `documentation/index.html`,
+//! `documentation/licenses/license.txt` (the FMI 3.0 entry point of the licenses) and
+//! `model.png`.
+//!
 //! Build the library first (`scripts/build-fmu` does both).
 //!
 //! Usage: `fmu_package [--lib PATH] [--out PATH] [--png PATH]` (`--out`: the monolith's
-//! path; the other three files go to the same folder).
+//! path; the other four files go to the same folder).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use kayak_ergometer::description3;
 use kayak_ergometer::ssp;
 use kayak_ergometer::variables::{self, ModelKind};
 use zip::write::SimpleFileOptions;
@@ -127,6 +135,56 @@ fn fmu_bytes(
     zip_bytes(&files)
 }
 
+/// The FMI 3.0 FMU archive of the monolith.
+fn fmu3_bytes(
+    so: &[u8],
+    png: &[u8],
+    license: &[u8],
+    sample_tasks: &[u8],
+) -> Result<Vec<u8>, String> {
+    let kind = ModelKind::Monolith;
+    let params = serde_json::to_string_pretty(&variables::default_params(kind))
+        .map_err(|e| e.to_string())?;
+    let files: Vec<(String, Vec<u8>, u32)> = vec![
+        (
+            "modelDescription.xml".into(),
+            description3::model_description_xml().into_bytes(),
+            0o644,
+        ),
+        (
+            format!(
+                "binaries/{}/{}.so",
+                description3::PLATFORM_TUPLE,
+                kind.identifier()
+            ),
+            so.to_vec(),
+            0o755,
+        ),
+        (
+            "resources/parameters.json".into(),
+            (params + "\n").into_bytes(),
+            0o644,
+        ),
+        (
+            "resources/sample-tasks.csv".into(),
+            sample_tasks.to_vec(),
+            0o644,
+        ),
+        (
+            "documentation/index.html".into(),
+            description3::documentation_html().into_bytes(),
+            0o644,
+        ),
+        (
+            "documentation/licenses/license.txt".into(),
+            license.to_vec(),
+            0o644,
+        ),
+        ("model.png".into(), png.to_vec(), 0o644),
+    ];
+    zip_bytes(&files)
+}
+
 fn run() -> Result<PathBuf, String> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let target = std::env::var_os("CARGO_TARGET_DIR")
@@ -182,6 +240,13 @@ fn run() -> Result<PathBuf, String> {
         );
         ssp_files.push((ssp::fmu_source(kind), bytes, 0o644));
     }
+    let fmu3 = dir.join(description3::FMU_FILE);
+    write_atomically(&fmu3, &fmu3_bytes(&so, &png, &license, &sample_tasks)?)?;
+    println!(
+        "wrote {} (FMI 3.0, instantiation token {})",
+        fmu3.display(),
+        description3::instantiation_token()
+    );
     let ssp_path = dir.join("KayakSplit.ssp");
     write_atomically(&ssp_path, &zip_bytes(&ssp_files)?)?;
     println!("wrote {}", ssp_path.display());

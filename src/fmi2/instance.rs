@@ -34,6 +34,7 @@ use super::stack::{self, with_stack};
 use super::types::*;
 use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
+use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
@@ -219,6 +220,18 @@ const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [
     c"logAll",
 ];
 
+/// Where an instance's messages go: the FMI 2.0 callbacks, or the FMI 3.0 log-message
+/// callback (with the renaming of the FMI 2.0 names in the messages).
+#[derive(Clone, Copy)]
+enum Sink {
+    Fmi2(fmi2CallbackFunctions),
+    Fmi3 {
+        environment: *mut std::ffi::c_void,
+        log: fmi3LogMessageCallback,
+        rename: fn(&str) -> String,
+    },
+}
+
 /// The logger of an instance: the master's callback and the debug-logging settings.
 ///
 /// A message is passed to the callback when its status is fmi2Error or fmi2Fatal (errors are
@@ -227,7 +240,7 @@ const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [
 /// switches every category). The text is formatted only then: nothing is allocated for a message
 /// that is not emitted.
 pub struct Logger {
-    callbacks: fmi2CallbackFunctions,
+    sink: Sink,
     name: CString,
     /// `loggingOn` of fmi2Instantiate (restored by fmi2Reset).
     initial_on: bool,
@@ -239,7 +252,30 @@ impl Logger {
     /// A logger for `name` with the master's callbacks.
     pub fn new(callbacks: fmi2CallbackFunctions, name: CString, logging_on: bool) -> Self {
         Self {
-            callbacks,
+            sink: Sink::Fmi2(callbacks),
+            name,
+            initial_on: logging_on,
+            on: logging_on,
+            enabled: [true; 4],
+        }
+    }
+
+    /// A logger for an FMI 3.0 instance (the FMI 3 layer, [`crate::fmi3`]): the master's
+    /// `fmi3LogMessageCallback` and environment; `rename` turns the FMI 2.0 function names
+    /// of the messages into their FMI 3.0 counterparts.
+    pub fn fmi3(
+        environment: *mut std::ffi::c_void,
+        log: fmi3LogMessageCallback,
+        rename: fn(&str) -> String,
+        name: CString,
+        logging_on: bool,
+    ) -> Self {
+        Self {
+            sink: Sink::Fmi3 {
+                environment,
+                log,
+                rename,
+            },
             name,
             initial_on: logging_on,
             on: logging_on,
@@ -249,8 +285,11 @@ impl Logger {
 
     /// Whether a message of this status and category would be emitted.
     pub fn enabled(&self, status: fmi2Status, cat: Category) -> bool {
-        self.callbacks.logger.is_some()
-            && (status >= fmi2Error || (self.on && self.enabled[cat as usize]))
+        let has = match &self.sink {
+            Sink::Fmi2(c) => c.logger.is_some(),
+            Sink::Fmi3 { log, .. } => log.is_some(),
+        };
+        has && (status >= fmi2Error || (self.on && self.enabled[cat as usize]))
     }
 
     /// Emits a message (if enabled) through the callback, with the format `"%s"`.
@@ -258,10 +297,35 @@ impl Logger {
         if !self.enabled(status, cat) {
             return;
         }
-        let Some(logger) = self.callbacks.logger else {
+        let mut text = fmt::format(args).replace('\0', " ");
+        let callbacks = match self.sink {
+            Sink::Fmi2(c) => c,
+            Sink::Fmi3 {
+                environment,
+                log: Some(log),
+                rename,
+            } => {
+                text = rename(&text);
+                let Ok(msg) = CString::new(text) else {
+                    return;
+                };
+                // SAFETY: the callback is the master's fmi3LogMessageCallback (not variadic);
+                // both strings are valid NUL-terminated strings that outlive the call.
+                unsafe {
+                    log(
+                        environment,
+                        status,
+                        CATEGORY_CSTR[cat as usize].as_ptr(),
+                        msg.as_ptr(),
+                    );
+                }
+                return;
+            }
+            Sink::Fmi3 { log: None, .. } => return,
+        };
+        let Some(logger) = callbacks.logger else {
             return;
         };
-        let text = fmt::format(args).replace('\0', " ");
         let Ok(msg) = CString::new(text) else {
             return;
         };
@@ -270,7 +334,7 @@ impl Logger {
         // exactly one `char*` for the single `%s` of the format.
         unsafe {
             logger(
-                self.callbacks.componentEnvironment,
+                callbacks.componentEnvironment,
                 self.name.as_ptr(),
                 status,
                 CATEGORY_CSTR[cat as usize].as_ptr(),
@@ -573,6 +637,12 @@ impl Instance {
     /// Current state.
     pub fn state(&self) -> State {
         self.state
+    }
+
+    /// The FMU's time [s]: the current communication point (the start time before the first
+    /// step).
+    pub fn time(&self) -> f64 {
+        self.time
     }
 
     /// Moves to Fatal after a caught panic and reports it.

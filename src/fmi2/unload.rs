@@ -85,6 +85,7 @@ extern "C" fn release_at_unload() {
                 crate::variables::TABLES[k].release();
                 crate::variables::GUIDS[k].release();
             }
+            crate::description3::TOKEN.release();
         }
     });
 }

@@ -1,0 +1,1024 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="KayakErgometer" instantiationToken="{5079680a-76b3-ce3b-d9bf-6155afd14a35}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" license="MIT (documentation/licenses/license.txt)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/min">
+      <BaseUnit s="-1" factor="0.016666666666666666"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m2">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="N/m3">
+      <BaseUnit kg="1" m="-2" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="rev">
+      <BaseUnit rad="1" factor="6.283185307179586"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi3DoStep (time, modes)"/>
+    <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
+    <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
+    <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi3SetDebugLogging switches every category"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="10.0" tolerance="1e-6" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="task.paddle.x" valueReference="1" description="Paddle middle position x in the trolley frame T (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="m" start="0.41"/>
+    <Float64 name="task.paddle.y" valueReference="2" description="Paddle middle position y in the trolley frame T (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z" valueReference="3" description="Paddle middle position z in the trolley frame T (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="m" start="0.45999999999999996"/>
+    <Float64 name="task.paddle.azimuth" valueReference="4" description="Paddle azimuth psi (positive: right tip forward) (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.6"/>
+    <Float64 name="task.paddle.elevation" valueReference="5" description="Paddle elevation theta (positive: right tip up) (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="-0.2"/>
+    <Float64 name="task.pelvis.rotation" valueReference="6" description="Pelvis axial rotation q1 (positive about +z) (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.17"/>
+    <Float64 name="task.thorax.rotation" valueReference="7" description="Thorax axial rotation q10 (positive about +z) (used when task.source = 1, External; FMI 3.0 has no input derivatives: the FMU estimates them from the input history)" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.35"/>
+    <Float64 name="athlete.mass" valueReference="1000" description="Body mass (de Leva 1996 segment masses scale with it)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="75.0"/>
+    <Float64 name="athlete.stature" valueReference="1001" description="Stature (de Leva segment lengths scale with stature / reference stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8"/>
+    <Boolean name="athlete.female" valueReference="1002" description="Sex selecting the de Leva column (false: male)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="athlete.length.head" valueReference="1003" description="Head length VERT-MIDG (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.upperTrunk" valueReference="1004" description="Upper trunk length SUPR-XYPH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.middleTrunk" valueReference="1005" description="Middle trunk length XYPH-OMPH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.lowerTrunk" valueReference="1006" description="Lower trunk (pelvis) length OMPH-MIDH (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.upperArm" valueReference="1007" description="Upper arm length SJC-EJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.forearm" valueReference="1008" description="Forearm length EJC-WJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.hand" valueReference="1009" description="Hand length WJC-MET3 (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.thigh" valueReference="1010" description="Thigh length HJC-KJC (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.shank" valueReference="1011" description="Shank length KJC-LMAL (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="athlete.length.foot" valueReference="1012" description="Foot length HEEL-TTIP (0: de Leva mean length scaled by stature)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="geometry.hipHalfWidth" valueReference="1100" description="Half distance between the hip joint centres (pelvis frame y)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.085"/>
+    <Float64 name="geometry.lumbarHeight" valueReference="1101" description="Height of the lumbar joint above the mid-hip point (pelvis frame z)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.15"/>
+    <Float64 name="geometry.shoulderHalfWidth" valueReference="1102" description="Half distance between the shoulder joint centres (thorax frame y)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.19"/>
+    <Float64 name="geometry.shoulderHeight" valueReference="1103" description="Height of the shoulder joint centres above the lumbar joint (thorax frame z)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.4"/>
+    <Float64 name="geometry.neckHeight" valueReference="1104" description="Height of the neck base (head MIDG point) above the shoulder line" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.05"/>
+    <Float64 name="geometry.seatZ" valueReference="1105" description="Seat contact point S below the mid-hip point (pelvis frame z, negative down)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.08"/>
+    <Float64 name="geometry.footrest.x" valueReference="1106" description="Footrest: ankle joint centre x in T" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.72"/>
+    <Float64 name="geometry.footrest.halfWidth" valueReference="1107" description="Footrest: ankle joint centre |y| in T" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.12"/>
+    <Float64 name="geometry.footrest.z" valueReference="1108" description="Footrest: ankle joint centre z in T" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.12"/>
+    <Float64 name="geometry.heelX" valueReference="1109" description="Heel position relative to the ankle joint centre along the foot (negative: behind)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.05"/>
+    <Float64 name="geometry.heelZ" valueReference="1110" description="Heel position below the ankle joint centre (negative: below)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.06"/>
+    <Float64 name="paddle.length" valueReference="1111" description="Paddle tip-to-tip length (Begon&apos;s thesis Tab 2.1)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.645"/>
+    <Float64 name="paddle.gripHalfSpacing" valueReference="1112" description="Distance of each grip from the paddle middle" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.32"/>
+    <Float64 name="paddle.gripPalmOffset" valueReference="1113" description="Offset of the paddle shaft from the hand&apos;s long axis towards the palm" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
+    <Float64 name="paddle.mass" valueReference="1114" description="Paddle mass, split evenly between the half-paddles (uniform rods)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0.8"/>
+    <Float64 name="rope.guide.x" valueReference="1115" description="Rope guide (pulley exit) point x in W" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.2"/>
+    <Float64 name="rope.guide.halfWidth" valueReference="1116" description="Rope guide |y| in W (right guide at -y)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.3"/>
+    <Float64 name="rope.guide.z" valueReference="1117" description="Rope guide z in W" causality="parameter" variability="fixed" initial="exact" unit="m" start="-0.05"/>
+    <Float64 name="trolley.mass" valueReference="1118" description="Trolley (seat + footrest) mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="20.0"/>
+    <Float64 name="trolley.railMin" valueReference="1119" description="Rail travel: lowest trolley position (a warning is logged outside)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="trolley.railMax" valueReference="1120" description="Rail travel: highest trolley position" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.2"/>
+    <Int32 name="task.source" valueReference="1200" description="Task source: 0 Fourier series of eq. 2 (task.*.c1..c5, up to c21 with task.harmonics), 1 External (the seven task inputs), 2 Table (a periodic C2 cubic spline of the cycle phase read from task.file)" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="task.strokeRate" valueReference="1201" description="Stroke rate in strokes per minute; one cycle (right + left stroke) lasts 120 / rate seconds" causality="parameter" variability="tunable" initial="exact" unit="1/min" start="92.0"/>
+    <Float64 name="task.paddle.x.c1" valueReference="1202" description="Fourier coefficient c1 (constant) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.35"/>
+    <Float64 name="task.paddle.x.c2" valueReference="1203" description="Fourier coefficient c2 (cos(beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c3" valueReference="1204" description="Fourier coefficient c3 (sin(beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c4" valueReference="1205" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.06"/>
+    <Float64 name="task.paddle.x.c5" valueReference="1206" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.x (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c1" valueReference="1207" description="Fourier coefficient c1 (constant) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c2" valueReference="1208" description="Fourier coefficient c2 (cos(beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c3" valueReference="1209" description="Fourier coefficient c3 (sin(beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.08"/>
+    <Float64 name="task.paddle.y.c4" valueReference="1210" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c5" valueReference="1211" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.y (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c1" valueReference="1212" description="Fourier coefficient c1 (constant) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.42"/>
+    <Float64 name="task.paddle.z.c2" valueReference="1213" description="Fourier coefficient c2 (cos(beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c3" valueReference="1214" description="Fourier coefficient c3 (sin(beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c4" valueReference="1215" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.04"/>
+    <Float64 name="task.paddle.z.c5" valueReference="1216" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.z (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c1" valueReference="1217" description="Fourier coefficient c1 (constant) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c2" valueReference="1218" description="Fourier coefficient c2 (cos(beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.6"/>
+    <Float64 name="task.paddle.azimuth.c3" valueReference="1219" description="Fourier coefficient c3 (sin(beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c4" valueReference="1220" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c5" valueReference="1221" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.azimuth (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c1" valueReference="1222" description="Fourier coefficient c1 (constant) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c2" valueReference="1223" description="Fourier coefficient c2 (cos(beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="-0.2"/>
+    <Float64 name="task.paddle.elevation.c3" valueReference="1224" description="Fourier coefficient c3 (sin(beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="-0.55"/>
+    <Float64 name="task.paddle.elevation.c4" valueReference="1225" description="Fourier coefficient c4 (cos(2 beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c5" valueReference="1226" description="Fourier coefficient c5 (sin(2 beta)) of task.paddle.elevation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c1" valueReference="1227" description="Fourier coefficient c1 (constant) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c2" valueReference="1228" description="Fourier coefficient c2 (cos(beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.17"/>
+    <Float64 name="task.pelvis.rotation.c3" valueReference="1229" description="Fourier coefficient c3 (sin(beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c4" valueReference="1230" description="Fourier coefficient c4 (cos(2 beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c5" valueReference="1231" description="Fourier coefficient c5 (sin(2 beta)) of task.pelvis.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c1" valueReference="1232" description="Fourier coefficient c1 (constant) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c2" valueReference="1233" description="Fourier coefficient c2 (cos(beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.35"/>
+    <Float64 name="task.thorax.rotation.c3" valueReference="1234" description="Fourier coefficient c3 (sin(beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c4" valueReference="1235" description="Fourier coefficient c4 (cos(2 beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c5" valueReference="1236" description="Fourier coefficient c5 (sin(2 beta)) of task.thorax.rotation (eq. 2)" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Int32 name="task.harmonics" valueReference="1237" description="Number N of harmonics of the Fourier task series (task.source = 0): x = c1 + sum over k = 1..N of c(2k) cos(k beta) + c(2k+1) sin(k beta); 2 is eq. 2 (c1..c5), up to 10 (c1..c21); coefficients above c(2N+1) are ignored" causality="parameter" variability="tunable" initial="exact" min="0" max="10" start="2"/>
+    <String name="task.file" valueReference="1238" description="Task table of task.source = 2 (Table): a path, resolved against the FMU&apos;s resources directory when relative (the FMU ships sample-tasks.csv there). Text file: &apos;#&apos; comment lines, a header &apos;phase&apos; + the seven task input names, rows of the phase u in [0, 1] (fraction of a cycle, strictly increasing from 0 to 1, the last row repeating the first) and the seven values (m, rad); the FMU uses the periodic cubic spline through the rows (C2), at u = frac(beta / 2 pi) with the cycle phase of task.strokeRate. Read and checked at initialisation; errors name the file and the line" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="ik.damping" valueReference="1300" description="Damping lambda of the upper-limb damped pseudo-inverse" causality="parameter" variability="fixed" initial="exact" start="0.001"/>
+    <Float64 name="ik.tolerance" valueReference="1301" description="Inverse-kinematics convergence tolerance on the task residual and projected gradient" causality="parameter" variability="fixed" initial="exact" unit="m" start="1e-12"/>
+    <Int32 name="ik.maxIterations" valueReference="1302" description="Maximum iterations per inverse-kinematics solve" causality="parameter" variability="fixed" initial="exact" min="1" start="60"/>
+    <Float64 name="ik.jumpThreshold" valueReference="1303" description="A converged joint step beyond this, relative to the warm-start prediction, counts as a branch jump" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.15"/>
+    <Float64 name="joint.pelvisRotation.min" valueReference="1304" description="Lower limit of the pelvisRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
+    <Float64 name="joint.pelvisRotation.max" valueReference="1305" description="Upper limit of the pelvisRotation joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.6108652381980153"/>
+    <Float64 name="joint.hipFlexionRight.min" valueReference="1306" description="Lower limit of the hipFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.6981317007977318"/>
+    <Float64 name="joint.hipFlexionRight.max" valueReference="1307" description="Upper limit of the hipFlexionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.443460952792061"/>
+    <Float64 name="joint.hipAbductionRight.min" valueReference="1308" description="Lower limit of the hipAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
+    <Float64 name="joint.hipAbductionRight.max" valueReference="1309" description="Upper limit of the hipAbductionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    <Float64 name="joint.kneeFlexionRight.min" valueReference="1310" description="Lower limit of the kneeFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="joint.kneeFlexionRight.max" valueReference="1311" description="Upper limit of the kneeFlexionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.hipFlexionLeft.min" valueReference="1312" description="Lower limit of the hipFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.6981317007977318"/>
+    <Float64 name="joint.hipFlexionLeft.max" valueReference="1313" description="Upper limit of the hipFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.443460952792061"/>
+    <Float64 name="joint.hipAbductionLeft.min" valueReference="1314" description="Lower limit of the hipAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.3490658503988659"/>
+    <Float64 name="joint.hipAbductionLeft.max" valueReference="1315" description="Upper limit of the hipAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.7853981633974483"/>
+    <Float64 name="joint.kneeFlexionLeft.min" valueReference="1316" description="Lower limit of the kneeFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="joint.kneeFlexionLeft.max" valueReference="1317" description="Upper limit of the kneeFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.thoraxFlexion.min" valueReference="1318" description="Lower limit of the thoraxFlexion joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <Float64 name="joint.thoraxFlexion.max" valueReference="1319" description="Upper limit of the thoraxFlexion joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+    <Float64 name="joint.thoraxLateralBending.min" valueReference="1320" description="Lower limit of the thoraxLateralBending joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.6108652381980153"/>
+    <Float64 name="joint.thoraxLateralBending.max" valueReference="1321" description="Upper limit of the thoraxLateralBending joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.6108652381980153"/>
+    <Float64 name="joint.thoraxRotation.min" valueReference="1322" description="Lower limit of the thoraxRotation joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    <Float64 name="joint.thoraxRotation.max" valueReference="1323" description="Upper limit of the thoraxRotation joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.8726646259971648"/>
+    <Float64 name="joint.shoulderFlexionRight.min" valueReference="1324" description="Lower limit of the shoulderFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    <Float64 name="joint.shoulderFlexionRight.max" valueReference="1325" description="Upper limit of the shoulderFlexionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    <Float64 name="joint.shoulderAbductionRight.min" valueReference="1326" description="Lower limit of the shoulderAbductionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <Float64 name="joint.shoulderAbductionRight.max" valueReference="1327" description="Upper limit of the shoulderAbductionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.shoulderRotationRight.min" valueReference="1328" description="Lower limit of the shoulderRotationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    <Float64 name="joint.shoulderRotationRight.max" valueReference="1329" description="Upper limit of the shoulderRotationRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <Float64 name="joint.elbowFlexionRight.min" valueReference="1330" description="Lower limit of the elbowFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="joint.elbowFlexionRight.max" valueReference="1331" description="Upper limit of the elbowFlexionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.forearmPronationRight.min" valueReference="1332" description="Lower limit of the forearmPronationRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    <Float64 name="joint.forearmPronationRight.max" valueReference="1333" description="Upper limit of the forearmPronationRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <Float64 name="joint.wristFlexionRight.min" valueReference="1334" description="Lower limit of the wristFlexionRight joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
+    <Float64 name="joint.wristFlexionRight.max" valueReference="1335" description="Upper limit of the wristFlexionRight joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.3962634015954636"/>
+    <Float64 name="joint.shoulderFlexionLeft.min" valueReference="1336" description="Lower limit of the shoulderFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.8726646259971648"/>
+    <Float64 name="joint.shoulderFlexionLeft.max" valueReference="1337" description="Upper limit of the shoulderFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    <Float64 name="joint.shoulderAbductionLeft.min" valueReference="1338" description="Lower limit of the shoulderAbductionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <Float64 name="joint.shoulderAbductionLeft.max" valueReference="1339" description="Upper limit of the shoulderAbductionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.shoulderRotationLeft.min" valueReference="1340" description="Lower limit of the shoulderRotationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    <Float64 name="joint.shoulderRotationLeft.max" valueReference="1341" description="Upper limit of the shoulderRotationLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <Float64 name="joint.elbowFlexionLeft.min" valueReference="1342" description="Lower limit of the elbowFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="joint.elbowFlexionLeft.max" valueReference="1343" description="Upper limit of the elbowFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    <Float64 name="joint.forearmPronationLeft.min" valueReference="1344" description="Lower limit of the forearmPronationLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    <Float64 name="joint.forearmPronationLeft.max" valueReference="1345" description="Upper limit of the forearmPronationLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    <Float64 name="joint.wristFlexionLeft.min" valueReference="1346" description="Lower limit of the wristFlexionLeft joint range (null-space criterion H)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="-1.2217304763960306"/>
+    <Float64 name="joint.wristFlexionLeft.max" valueReference="1347" description="Upper limit of the wristFlexionLeft joint range" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="1.3962634015954636"/>
+    <Float64 name="ik.weight.thoraxFlexion" valueReference="1348" description="Weight w of the thoraxFlexion term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.thoraxLateralBending" valueReference="1349" description="Weight w of the thoraxLateralBending term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="6.0"/>
+    <Float64 name="ik.weight.shoulderFlexionRight" valueReference="1350" description="Weight w of the shoulderFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.shoulderAbductionRight" valueReference="1351" description="Weight w of the shoulderAbductionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.shoulderRotationRight" valueReference="1352" description="Weight w of the shoulderRotationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="3.0"/>
+    <Float64 name="ik.weight.elbowFlexionRight" valueReference="1353" description="Weight w of the elbowFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.forearmPronationRight" valueReference="1354" description="Weight w of the forearmPronationRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.wristFlexionRight" valueReference="1355" description="Weight w of the wristFlexionRight term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.shoulderFlexionLeft" valueReference="1356" description="Weight w of the shoulderFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.shoulderAbductionLeft" valueReference="1357" description="Weight w of the shoulderAbductionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.shoulderRotationLeft" valueReference="1358" description="Weight w of the shoulderRotationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="3.0"/>
+    <Float64 name="ik.weight.elbowFlexionLeft" valueReference="1359" description="Weight w of the elbowFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.forearmPronationLeft" valueReference="1360" description="Weight w of the forearmPronationLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.weight.wristFlexionLeft" valueReference="1361" description="Weight w of the wristFlexionLeft term w ((q - mid-range) / range)^2 of the inverse-kinematics criterion H (1: the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="ik.term.rangeBarrier" valueReference="1362" description="Weight kappa of the range barrier term kappa sum ((q - mid-range) / half-range)^8 of the criterion H, over the 14 free upper-body joints (0: off, the paper&apos;s criterion)" causality="parameter" variability="fixed" initial="exact" start="0.2"/>
+    <Float64 name="bungee.a1" valueReference="1400" description="Bungee force eq. 4, linear coefficient a1 (force on the trolley for q26 &gt; 0)" causality="parameter" variability="tunable" initial="exact" unit="N/m" start="-300.0"/>
+    <Float64 name="bungee.a2" valueReference="1401" description="Bungee force eq. 4, quadratic coefficient a2" causality="parameter" variability="tunable" initial="exact" unit="N/m2" start="0.0"/>
+    <Float64 name="bungee.a3" valueReference="1402" description="Bungee force eq. 4, cubic coefficient a3" causality="parameter" variability="tunable" initial="exact" unit="N/m3" start="-50.0"/>
+    <Float64 name="friction.coulomb" valueReference="1403" description="Coulomb rail friction F_c (0: the paper&apos;s frictionless model)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0.0"/>
+    <Float64 name="friction.viscous" valueReference="1404" description="Viscous rail friction c" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0.0"/>
+    <Float64 name="friction.speed" valueReference="1405" description="Coulomb friction regularisation speed v_s" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.01"/>
+    <Float64 name="cord.k1" valueReference="1406" description="Return-cord torque eq. 8, first Gaussian amplitude k1" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="0.6"/>
+    <Float64 name="cord.n1" valueReference="1407" description="Return-cord torque, first Gaussian centre n1 [turns]" causality="parameter" variability="fixed" initial="exact" unit="rev" start="6.0"/>
+    <Float64 name="cord.w1" valueReference="1408" description="Return-cord torque, first Gaussian width w1 [turns]" causality="parameter" variability="fixed" initial="exact" unit="rev" start="4.0"/>
+    <Float64 name="cord.k2" valueReference="1409" description="Return-cord torque, second Gaussian amplitude k2" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="0.4"/>
+    <Float64 name="cord.n2" valueReference="1410" description="Return-cord torque, second Gaussian centre n2 [turns]" causality="parameter" variability="fixed" initial="exact" unit="rev" start="12.0"/>
+    <Float64 name="cord.w2" valueReference="1411" description="Return-cord torque, second Gaussian width w2 [turns]" causality="parameter" variability="fixed" initial="exact" unit="rev" start="6.0"/>
+    <Float64 name="cord.initialTurns" valueReference="1412" description="Cord turns on each pulley at the start [turns]" causality="parameter" variability="fixed" initial="exact" unit="rev" start="2.0"/>
+    <Float64 name="brake.p0" valueReference="1413" description="Air-brake torque eq. 9, constant term p0 (negative: resisting)" causality="parameter" variability="tunable" initial="exact" unit="N.m" start="-0.05"/>
+    <Float64 name="brake.p1" valueReference="1414" description="Air-brake torque eq. 9, linear term p1" causality="parameter" variability="tunable" initial="exact" unit="N.m.s" start="-0.001"/>
+    <Float64 name="brake.p2" valueReference="1415" description="Air-brake torque eq. 9, quadratic term p2" causality="parameter" variability="tunable" initial="exact" unit="N.m.s2" start="-0.002"/>
+    <Float64 name="brake.shaft.inertia" valueReference="1416" description="Flywheel + fan inertia about the shaft I29" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.015"/>
+    <Float64 name="brake.pulley.inertia" valueReference="1417" description="Inertia of each rope pulley I30 = I31" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.0002"/>
+    <Float64 name="brake.pulleyRadius" valueReference="1418" description="Radius of each rope pulley R30 = R31" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.035"/>
+    <Int32 name="rope.model" valueReference="1419" description="Rope model: 0 rigid (inextensible, the paper&apos;s), 1 compliant (each rope a damped linear spring between its tip and its pulley, tension max(0, k s + c ds/dt), the pulleys as states, taut/slack switches located as events)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="rope.stiffness" valueReference="1420" description="Stiffness k of each compliant rope (rope.model = 1); default estimated for a 3 m cord of 4 mm braid, EA about 6e4 N" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="20000.0"/>
+    <Float64 name="rope.damping" valueReference="1421" description="Damping c of each compliant rope (rope.model = 1); default estimated: the catch (shaft and pulley inertia seen through the rope, 12.4 kg, on the default stiffness) critically damped" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1000.0"/>
+    <Float64 name="initial.trolley.position" valueReference="1500" description="Trolley position q26 at the start time" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.35"/>
+    <Float64 name="initial.trolley.velocity" valueReference="1501" description="Trolley velocity at the start time" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="0.0"/>
+    <Float64 name="initial.shaft.angle" valueReference="1502" description="Shaft angle q29 at the start time" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="initial.shaft.speed" valueReference="1503" description="Requested shaft speed at the start (raised to the fastest paying-out pulley)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="solver.tolerance" valueReference="1600" description="Local error tolerance of the embedded Runge-Kutta method (set by fmi3EnterInitializationMode when toleranceDefined)" causality="parameter" variability="fixed" initial="exact" start="1e-6"/>
+    <Float64 name="solver.eventTolerance" valueReference="1601" description="Time tolerance of the mode-switch event location" causality="parameter" variability="fixed" initial="exact" unit="s" start="1e-12"/>
+    <Float64 name="solver.maxStep" valueReference="1602" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.01"/>
+    <Float64 name="solver.kinematicsStep" valueReference="1603" description="Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.002"/>
+    <Boolean name="solver.motionCache" valueReference="1604" description="Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="contact.seat.weight.x" valueReference="1700" description="Weight of the seat force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="100.0"/>
+    <Float64 name="contact.seat.weight.y" valueReference="1701" description="Weight of the seat force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="100.0"/>
+    <Float64 name="contact.seat.weight.z" valueReference="1702" description="Weight of the seat force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="contact.foot.weight.x" valueReference="1703" description="Weight of each foot force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="contact.foot.weight.y" valueReference="1704" description="Weight of each foot force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="contact.foot.weight.z" valueReference="1705" description="Weight of each foot force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Int32 name="contact.model" valueReference="1706" description="Contact-force distribution: 0 the paper&apos;s weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="1"/>
+    <Float64 name="contact.seat.weight.momentX" valueReference="1707" description="Weight of the seat&apos;s roll (x) moment in the constrained distribution (contact.model = 1)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="contact.seat.friction" valueReference="1708" description="Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| &lt;= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))" causality="parameter" variability="fixed" initial="exact" start="0.5"/>
+    <Float64 name="contact.seat.yawRadius" valueReference="1709" description="Effective radius r_seat of the seat&apos;s yaw friction torque (constrained model; 0: no yaw moment)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.1"/>
+    <Float64 name="contact.seat.yawSpeed" valueReference="1710" description="Regularisation speed of the seat&apos;s yaw friction torque (constrained model)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.05"/>
+    <Float64 name="contact.seat.rollArm" valueReference="1711" description="Lateral reach d of the seat&apos;s centre of pressure: |M_x| &lt;= d F_z (constrained model)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.1"/>
+    <Float64 name="contact.foot.friction" valueReference="1712" description="Footrest friction coefficient mu_foot (constrained model)" causality="parameter" variability="fixed" initial="exact" start="0.8"/>
+    <Float64 name="contact.foot.strapForce" valueReference="1713" description="Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)" causality="parameter" variability="fixed" initial="exact" unit="N" start="300.0"/>
+    <Float64 name="contact.footrest.angle" valueReference="1714" description="Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.6"/>
+    <Int32 name="paddle.junction" valueReference="1715" description="Half-paddle junction: 0 the loop cut at the paddle middle, no force between the halves (the paper&apos;s); 1 a rigid paddle, the halves exchanging the wrench at the middle that minimises the sum of the squared arm joint torques (force.paddleJunction, moment.paddleJunction)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="task.paddle.x.c6" valueReference="4000" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c7" valueReference="4001" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c8" valueReference="4002" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c9" valueReference="4003" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c10" valueReference="4004" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c11" valueReference="4005" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c12" valueReference="4006" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c13" valueReference="4007" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c14" valueReference="4008" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c15" valueReference="4009" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c16" valueReference="4010" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c17" valueReference="4011" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c18" valueReference="4012" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c19" valueReference="4013" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c20" valueReference="4014" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.x.c21" valueReference="4015" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c6" valueReference="4016" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c7" valueReference="4017" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c8" valueReference="4018" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c9" valueReference="4019" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c10" valueReference="4020" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c11" valueReference="4021" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c12" valueReference="4022" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c13" valueReference="4023" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c14" valueReference="4024" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c15" valueReference="4025" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c16" valueReference="4026" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c17" valueReference="4027" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c18" valueReference="4028" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c19" valueReference="4029" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c20" valueReference="4030" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.y.c21" valueReference="4031" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c6" valueReference="4032" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c7" valueReference="4033" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c8" valueReference="4034" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c9" valueReference="4035" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c10" valueReference="4036" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c11" valueReference="4037" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c12" valueReference="4038" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c13" valueReference="4039" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c14" valueReference="4040" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c15" valueReference="4041" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c16" valueReference="4042" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c17" valueReference="4043" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c18" valueReference="4044" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c19" valueReference="4045" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c20" valueReference="4046" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.z.c21" valueReference="4047" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="m" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c6" valueReference="4048" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c7" valueReference="4049" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c8" valueReference="4050" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c9" valueReference="4051" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c10" valueReference="4052" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c11" valueReference="4053" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c12" valueReference="4054" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c13" valueReference="4055" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c14" valueReference="4056" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c15" valueReference="4057" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c16" valueReference="4058" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c17" valueReference="4059" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c18" valueReference="4060" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c19" valueReference="4061" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c20" valueReference="4062" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.azimuth.c21" valueReference="4063" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c6" valueReference="4064" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c7" valueReference="4065" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c8" valueReference="4066" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c9" valueReference="4067" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c10" valueReference="4068" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c11" valueReference="4069" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c12" valueReference="4070" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c13" valueReference="4071" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c14" valueReference="4072" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c15" valueReference="4073" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c16" valueReference="4074" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c17" valueReference="4075" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c18" valueReference="4076" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c19" valueReference="4077" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c20" valueReference="4078" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.paddle.elevation.c21" valueReference="4079" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c6" valueReference="4080" description="Fourier coefficient c6 (cos(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c7" valueReference="4081" description="Fourier coefficient c7 (sin(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c8" valueReference="4082" description="Fourier coefficient c8 (cos(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c9" valueReference="4083" description="Fourier coefficient c9 (sin(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c10" valueReference="4084" description="Fourier coefficient c10 (cos(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c11" valueReference="4085" description="Fourier coefficient c11 (sin(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c12" valueReference="4086" description="Fourier coefficient c12 (cos(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c13" valueReference="4087" description="Fourier coefficient c13 (sin(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c14" valueReference="4088" description="Fourier coefficient c14 (cos(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c15" valueReference="4089" description="Fourier coefficient c15 (sin(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c16" valueReference="4090" description="Fourier coefficient c16 (cos(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c17" valueReference="4091" description="Fourier coefficient c17 (sin(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c18" valueReference="4092" description="Fourier coefficient c18 (cos(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c19" valueReference="4093" description="Fourier coefficient c19 (sin(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c20" valueReference="4094" description="Fourier coefficient c20 (cos(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.pelvis.rotation.c21" valueReference="4095" description="Fourier coefficient c21 (sin(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c6" valueReference="4096" description="Fourier coefficient c6 (cos(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c7" valueReference="4097" description="Fourier coefficient c7 (sin(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c8" valueReference="4098" description="Fourier coefficient c8 (cos(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c9" valueReference="4099" description="Fourier coefficient c9 (sin(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c10" valueReference="4100" description="Fourier coefficient c10 (cos(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c11" valueReference="4101" description="Fourier coefficient c11 (sin(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c12" valueReference="4102" description="Fourier coefficient c12 (cos(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c13" valueReference="4103" description="Fourier coefficient c13 (sin(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c14" valueReference="4104" description="Fourier coefficient c14 (cos(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c15" valueReference="4105" description="Fourier coefficient c15 (sin(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c16" valueReference="4106" description="Fourier coefficient c16 (cos(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c17" valueReference="4107" description="Fourier coefficient c17 (sin(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c18" valueReference="4108" description="Fourier coefficient c18 (cos(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c19" valueReference="4109" description="Fourier coefficient c19 (sin(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c20" valueReference="4110" description="Fourier coefficient c20 (cos(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="task.thorax.rotation.c21" valueReference="4111" description="Fourier coefficient c21 (sin(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="trolley.position" valueReference="5000" description="Trolley position q26 (0: bungee unstretched)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="trolley.velocity" valueReference="5001" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="trolley.acceleration" valueReference="5002" description="Trolley acceleration" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="brake.shaft.angle" valueReference="5003" description="Air-brake shaft angle q29" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="brake.shaft.speed" valueReference="5004" description="Air-brake shaft speed omega" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="brake.pulleyRight.angle" valueReference="5005" description="Right rope pulley angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="brake.pulleyRight.speed" valueReference="5006" description="Right rope pulley speed" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="brake.pulleyLeft.angle" valueReference="5007" description="Left rope pulley angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="brake.pulleyLeft.speed" valueReference="5008" description="Left rope pulley speed" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Int32 name="brake.mode" valueReference="5009" description="Freewheel mode: 0 free, 1 right pulley drives, 2 left pulley drives, 3 shaft stopped" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="brake.eventCount" valueReference="5010" description="Number of air-brake mode switches since the start" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="force.bungee" valueReference="5100" description="Bungee force on the trolley, x" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.friction" valueReference="5101" description="Rail friction force on the trolley, x" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.ropeRight.tension" valueReference="5102" description="Right rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.ropeLeft.tension" valueReference="5103" description="Left rope tension (negative: the taut-rope assumption fails)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipRight.x" valueReference="5104" description="Rope force on the right paddle tip, x in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipRight.y" valueReference="5105" description="Rope force on the right paddle tip, y in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipRight.z" valueReference="5106" description="Rope force on the right paddle tip, z in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipLeft.x" valueReference="5107" description="Rope force on the left paddle tip, x in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipLeft.y" valueReference="5108" description="Rope force on the left paddle tip, y in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.tipLeft.z" valueReference="5109" description="Rope force on the left paddle tip, z in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="rope.stretchRight" valueReference="5119" description="Stretch of the right compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="rope.stretchLeft" valueReference="5120" description="Stretch of the left compliant rope, s = l - l0 - R (phi - phi0) (0 with rigid ropes)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="force.paddleJunction.x" valueReference="5121" description="Force of the left half-paddle on the right one at the paddle middle, x in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.paddleJunction.y" valueReference="5122" description="Force of the left half-paddle on the right one at the paddle middle, y in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="force.paddleJunction.z" valueReference="5123" description="Force of the left half-paddle on the right one at the paddle middle, z in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="moment.paddleJunction.x" valueReference="5124" description="Moment of the left half-paddle on the right one about the paddle middle, x in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="moment.paddleJunction.y" valueReference="5125" description="Moment of the left half-paddle on the right one about the paddle middle, y in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="moment.paddleJunction.z" valueReference="5126" description="Moment of the left half-paddle on the right one about the paddle middle, z in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64 name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="power.ropeRight" valueReference="5600" description="Power delivered by the right rope to its pulley" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.ropeLeft" valueReference="5601" description="Power delivered by the left rope to its pulley" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.brake" valueReference="5602" description="Power dissipated by the air brake (&gt;= 0)" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.tipRight" valueReference="5604" description="Power the right paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeRight with rigid ropes)" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.tipLeft" valueReference="5605" description="Power the left paddle tip delivers to its rope, tension times the rate of the rope length (equals power.ropeLeft with rigid ropes)" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="power.ropeDamping" valueReference="5606" description="Power dissipated in the compliant ropes (&gt;= 0; 0 with rigid ropes)" causality="output" variability="continuous" initial="calculated" unit="W"/>
+    <Float64 name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Boolean name="diagnostics.ropeSlack" valueReference="5701" description="True while a rope is slack: with rigid ropes a negative tension (the taut-rope assumption fails), with compliant ropes a rope that carries no force" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="diagnostics.contactSingular" valueReference="5704" description="True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated" unit="N"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="5000" dependencies=""/>
+    <Output valueReference="5001" dependencies=""/>
+    <Output valueReference="5002" dependencies=""/>
+    <Output valueReference="5003" dependencies=""/>
+    <Output valueReference="5004" dependencies=""/>
+    <Output valueReference="5005" dependencies=""/>
+    <Output valueReference="5006" dependencies=""/>
+    <Output valueReference="5007" dependencies=""/>
+    <Output valueReference="5008" dependencies=""/>
+    <Output valueReference="5009" dependencies=""/>
+    <Output valueReference="5010" dependencies=""/>
+    <Output valueReference="5100" dependencies=""/>
+    <Output valueReference="5101" dependencies=""/>
+    <Output valueReference="5102" dependencies=""/>
+    <Output valueReference="5103" dependencies=""/>
+    <Output valueReference="5104" dependencies=""/>
+    <Output valueReference="5105" dependencies=""/>
+    <Output valueReference="5106" dependencies=""/>
+    <Output valueReference="5107" dependencies=""/>
+    <Output valueReference="5108" dependencies=""/>
+    <Output valueReference="5109" dependencies=""/>
+    <Output valueReference="5110" dependencies=""/>
+    <Output valueReference="5111" dependencies=""/>
+    <Output valueReference="5112" dependencies=""/>
+    <Output valueReference="5113" dependencies=""/>
+    <Output valueReference="5114" dependencies=""/>
+    <Output valueReference="5115" dependencies=""/>
+    <Output valueReference="5116" dependencies=""/>
+    <Output valueReference="5117" dependencies=""/>
+    <Output valueReference="5118" dependencies=""/>
+    <Output valueReference="5119" dependencies=""/>
+    <Output valueReference="5120" dependencies=""/>
+    <Output valueReference="5121" dependencies=""/>
+    <Output valueReference="5122" dependencies=""/>
+    <Output valueReference="5123" dependencies=""/>
+    <Output valueReference="5124" dependencies=""/>
+    <Output valueReference="5125" dependencies=""/>
+    <Output valueReference="5126" dependencies=""/>
+    <Output valueReference="5200" dependencies=""/>
+    <Output valueReference="5201" dependencies=""/>
+    <Output valueReference="5202" dependencies=""/>
+    <Output valueReference="5203" dependencies=""/>
+    <Output valueReference="5204" dependencies=""/>
+    <Output valueReference="5205" dependencies=""/>
+    <Output valueReference="5206" dependencies=""/>
+    <Output valueReference="5207" dependencies=""/>
+    <Output valueReference="5208" dependencies=""/>
+    <Output valueReference="5300" dependencies=""/>
+    <Output valueReference="5301" dependencies=""/>
+    <Output valueReference="5302" dependencies=""/>
+    <Output valueReference="5303" dependencies=""/>
+    <Output valueReference="5304" dependencies=""/>
+    <Output valueReference="5305" dependencies=""/>
+    <Output valueReference="5306" dependencies=""/>
+    <Output valueReference="5307" dependencies=""/>
+    <Output valueReference="5308" dependencies=""/>
+    <Output valueReference="5309" dependencies=""/>
+    <Output valueReference="5310" dependencies=""/>
+    <Output valueReference="5311" dependencies=""/>
+    <Output valueReference="5312" dependencies=""/>
+    <Output valueReference="5313" dependencies=""/>
+    <Output valueReference="5314" dependencies=""/>
+    <Output valueReference="5315" dependencies=""/>
+    <Output valueReference="5316" dependencies=""/>
+    <Output valueReference="5317" dependencies=""/>
+    <Output valueReference="5318" dependencies=""/>
+    <Output valueReference="5319" dependencies=""/>
+    <Output valueReference="5320" dependencies=""/>
+    <Output valueReference="5321" dependencies=""/>
+    <Output valueReference="5322" dependencies=""/>
+    <Output valueReference="5323" dependencies=""/>
+    <Output valueReference="5324" dependencies=""/>
+    <Output valueReference="5325" dependencies=""/>
+    <Output valueReference="5326" dependencies=""/>
+    <Output valueReference="5327" dependencies=""/>
+    <Output valueReference="5328" dependencies=""/>
+    <Output valueReference="5329" dependencies=""/>
+    <Output valueReference="5330" dependencies=""/>
+    <Output valueReference="5331" dependencies=""/>
+    <Output valueReference="5332" dependencies=""/>
+    <Output valueReference="5333" dependencies=""/>
+    <Output valueReference="5334" dependencies=""/>
+    <Output valueReference="5335" dependencies=""/>
+    <Output valueReference="5336" dependencies=""/>
+    <Output valueReference="5337" dependencies=""/>
+    <Output valueReference="5338" dependencies=""/>
+    <Output valueReference="5339" dependencies=""/>
+    <Output valueReference="5340" dependencies=""/>
+    <Output valueReference="5341" dependencies=""/>
+    <Output valueReference="5342" dependencies=""/>
+    <Output valueReference="5343" dependencies=""/>
+    <Output valueReference="5344" dependencies=""/>
+    <Output valueReference="5345" dependencies=""/>
+    <Output valueReference="5346" dependencies=""/>
+    <Output valueReference="5347" dependencies=""/>
+    <Output valueReference="5348" dependencies=""/>
+    <Output valueReference="5349" dependencies=""/>
+    <Output valueReference="5350" dependencies=""/>
+    <Output valueReference="5351" dependencies=""/>
+    <Output valueReference="5352" dependencies=""/>
+    <Output valueReference="5353" dependencies=""/>
+    <Output valueReference="5354" dependencies=""/>
+    <Output valueReference="5355" dependencies=""/>
+    <Output valueReference="5356" dependencies=""/>
+    <Output valueReference="5357" dependencies=""/>
+    <Output valueReference="5358" dependencies=""/>
+    <Output valueReference="5359" dependencies=""/>
+    <Output valueReference="5400" dependencies=""/>
+    <Output valueReference="5401" dependencies=""/>
+    <Output valueReference="5402" dependencies=""/>
+    <Output valueReference="5403" dependencies=""/>
+    <Output valueReference="5404" dependencies=""/>
+    <Output valueReference="5405" dependencies=""/>
+    <Output valueReference="5406" dependencies=""/>
+    <Output valueReference="5407" dependencies=""/>
+    <Output valueReference="5408" dependencies=""/>
+    <Output valueReference="5409" dependencies=""/>
+    <Output valueReference="5410" dependencies=""/>
+    <Output valueReference="5411" dependencies=""/>
+    <Output valueReference="5412" dependencies=""/>
+    <Output valueReference="5413" dependencies=""/>
+    <Output valueReference="5414" dependencies=""/>
+    <Output valueReference="5415" dependencies=""/>
+    <Output valueReference="5416" dependencies=""/>
+    <Output valueReference="5417" dependencies=""/>
+    <Output valueReference="5418" dependencies=""/>
+    <Output valueReference="5419" dependencies=""/>
+    <Output valueReference="5420" dependencies=""/>
+    <Output valueReference="5421" dependencies=""/>
+    <Output valueReference="5422" dependencies=""/>
+    <Output valueReference="5423" dependencies=""/>
+    <Output valueReference="5424" dependencies=""/>
+    <Output valueReference="5425" dependencies=""/>
+    <Output valueReference="5426" dependencies=""/>
+    <Output valueReference="5427" dependencies=""/>
+    <Output valueReference="5428" dependencies=""/>
+    <Output valueReference="5429" dependencies=""/>
+    <Output valueReference="5430" dependencies=""/>
+    <Output valueReference="5431" dependencies=""/>
+    <Output valueReference="5432" dependencies=""/>
+    <Output valueReference="5433" dependencies=""/>
+    <Output valueReference="5434" dependencies=""/>
+    <Output valueReference="5435" dependencies=""/>
+    <Output valueReference="5436" dependencies=""/>
+    <Output valueReference="5437" dependencies=""/>
+    <Output valueReference="5438" dependencies=""/>
+    <Output valueReference="5439" dependencies=""/>
+    <Output valueReference="5440" dependencies=""/>
+    <Output valueReference="5441" dependencies=""/>
+    <Output valueReference="5442" dependencies=""/>
+    <Output valueReference="5443" dependencies=""/>
+    <Output valueReference="5444" dependencies=""/>
+    <Output valueReference="5445" dependencies=""/>
+    <Output valueReference="5446" dependencies=""/>
+    <Output valueReference="5447" dependencies=""/>
+    <Output valueReference="5448" dependencies=""/>
+    <Output valueReference="5449" dependencies=""/>
+    <Output valueReference="5450" dependencies=""/>
+    <Output valueReference="5451" dependencies=""/>
+    <Output valueReference="5452" dependencies=""/>
+    <Output valueReference="5453" dependencies=""/>
+    <Output valueReference="5454" dependencies=""/>
+    <Output valueReference="5455" dependencies=""/>
+    <Output valueReference="5456" dependencies=""/>
+    <Output valueReference="5457" dependencies=""/>
+    <Output valueReference="5458" dependencies=""/>
+    <Output valueReference="5459" dependencies=""/>
+    <Output valueReference="5460" dependencies=""/>
+    <Output valueReference="5461" dependencies=""/>
+    <Output valueReference="5462" dependencies=""/>
+    <Output valueReference="5463" dependencies=""/>
+    <Output valueReference="5464" dependencies=""/>
+    <Output valueReference="5465" dependencies=""/>
+    <Output valueReference="5466" dependencies=""/>
+    <Output valueReference="5467" dependencies=""/>
+    <Output valueReference="5468" dependencies=""/>
+    <Output valueReference="5469" dependencies=""/>
+    <Output valueReference="5470" dependencies=""/>
+    <Output valueReference="5471" dependencies=""/>
+    <Output valueReference="5472" dependencies=""/>
+    <Output valueReference="5473" dependencies=""/>
+    <Output valueReference="5474" dependencies=""/>
+    <Output valueReference="5475" dependencies=""/>
+    <Output valueReference="5476" dependencies=""/>
+    <Output valueReference="5477" dependencies=""/>
+    <Output valueReference="5478" dependencies=""/>
+    <Output valueReference="5479" dependencies=""/>
+    <Output valueReference="5480" dependencies=""/>
+    <Output valueReference="5481" dependencies=""/>
+    <Output valueReference="5482" dependencies=""/>
+    <Output valueReference="5483" dependencies=""/>
+    <Output valueReference="5484" dependencies=""/>
+    <Output valueReference="5485" dependencies=""/>
+    <Output valueReference="5486" dependencies=""/>
+    <Output valueReference="5600" dependencies=""/>
+    <Output valueReference="5601" dependencies=""/>
+    <Output valueReference="5602" dependencies=""/>
+    <Output valueReference="5603" dependencies=""/>
+    <Output valueReference="5604" dependencies=""/>
+    <Output valueReference="5605" dependencies=""/>
+    <Output valueReference="5606" dependencies=""/>
+    <Output valueReference="5700" dependencies=""/>
+    <Output valueReference="5701" dependencies=""/>
+    <Output valueReference="5702" dependencies=""/>
+    <Output valueReference="5703" dependencies=""/>
+    <Output valueReference="5704" dependencies=""/>
+    <Output valueReference="5800" dependencies=""/>
+    <Output valueReference="5801" dependencies=""/>
+    <Output valueReference="5802" dependencies=""/>
+    <Output valueReference="5803" dependencies=""/>
+    <Output valueReference="5804" dependencies=""/>
+    <Output valueReference="5805" dependencies=""/>
+    <Output valueReference="5806" dependencies=""/>
+    <InitialUnknown valueReference="5000"/>
+    <InitialUnknown valueReference="5001"/>
+    <InitialUnknown valueReference="5002"/>
+    <InitialUnknown valueReference="5003"/>
+    <InitialUnknown valueReference="5004"/>
+    <InitialUnknown valueReference="5005"/>
+    <InitialUnknown valueReference="5006"/>
+    <InitialUnknown valueReference="5007"/>
+    <InitialUnknown valueReference="5008"/>
+    <InitialUnknown valueReference="5009"/>
+    <InitialUnknown valueReference="5010"/>
+    <InitialUnknown valueReference="5100"/>
+    <InitialUnknown valueReference="5101"/>
+    <InitialUnknown valueReference="5102"/>
+    <InitialUnknown valueReference="5103"/>
+    <InitialUnknown valueReference="5104"/>
+    <InitialUnknown valueReference="5105"/>
+    <InitialUnknown valueReference="5106"/>
+    <InitialUnknown valueReference="5107"/>
+    <InitialUnknown valueReference="5108"/>
+    <InitialUnknown valueReference="5109"/>
+    <InitialUnknown valueReference="5110"/>
+    <InitialUnknown valueReference="5111"/>
+    <InitialUnknown valueReference="5112"/>
+    <InitialUnknown valueReference="5113"/>
+    <InitialUnknown valueReference="5114"/>
+    <InitialUnknown valueReference="5115"/>
+    <InitialUnknown valueReference="5116"/>
+    <InitialUnknown valueReference="5117"/>
+    <InitialUnknown valueReference="5118"/>
+    <InitialUnknown valueReference="5119"/>
+    <InitialUnknown valueReference="5120"/>
+    <InitialUnknown valueReference="5121"/>
+    <InitialUnknown valueReference="5122"/>
+    <InitialUnknown valueReference="5123"/>
+    <InitialUnknown valueReference="5124"/>
+    <InitialUnknown valueReference="5125"/>
+    <InitialUnknown valueReference="5126"/>
+    <InitialUnknown valueReference="5200"/>
+    <InitialUnknown valueReference="5201"/>
+    <InitialUnknown valueReference="5202"/>
+    <InitialUnknown valueReference="5203"/>
+    <InitialUnknown valueReference="5204"/>
+    <InitialUnknown valueReference="5205"/>
+    <InitialUnknown valueReference="5206"/>
+    <InitialUnknown valueReference="5207"/>
+    <InitialUnknown valueReference="5208"/>
+    <InitialUnknown valueReference="5300"/>
+    <InitialUnknown valueReference="5301"/>
+    <InitialUnknown valueReference="5302"/>
+    <InitialUnknown valueReference="5303"/>
+    <InitialUnknown valueReference="5304"/>
+    <InitialUnknown valueReference="5305"/>
+    <InitialUnknown valueReference="5306"/>
+    <InitialUnknown valueReference="5307"/>
+    <InitialUnknown valueReference="5308"/>
+    <InitialUnknown valueReference="5309"/>
+    <InitialUnknown valueReference="5310"/>
+    <InitialUnknown valueReference="5311"/>
+    <InitialUnknown valueReference="5312"/>
+    <InitialUnknown valueReference="5313"/>
+    <InitialUnknown valueReference="5314"/>
+    <InitialUnknown valueReference="5315"/>
+    <InitialUnknown valueReference="5316"/>
+    <InitialUnknown valueReference="5317"/>
+    <InitialUnknown valueReference="5318"/>
+    <InitialUnknown valueReference="5319"/>
+    <InitialUnknown valueReference="5320"/>
+    <InitialUnknown valueReference="5321"/>
+    <InitialUnknown valueReference="5322"/>
+    <InitialUnknown valueReference="5323"/>
+    <InitialUnknown valueReference="5324"/>
+    <InitialUnknown valueReference="5325"/>
+    <InitialUnknown valueReference="5326"/>
+    <InitialUnknown valueReference="5327"/>
+    <InitialUnknown valueReference="5328"/>
+    <InitialUnknown valueReference="5329"/>
+    <InitialUnknown valueReference="5330"/>
+    <InitialUnknown valueReference="5331"/>
+    <InitialUnknown valueReference="5332"/>
+    <InitialUnknown valueReference="5333"/>
+    <InitialUnknown valueReference="5334"/>
+    <InitialUnknown valueReference="5335"/>
+    <InitialUnknown valueReference="5336"/>
+    <InitialUnknown valueReference="5337"/>
+    <InitialUnknown valueReference="5338"/>
+    <InitialUnknown valueReference="5339"/>
+    <InitialUnknown valueReference="5340"/>
+    <InitialUnknown valueReference="5341"/>
+    <InitialUnknown valueReference="5342"/>
+    <InitialUnknown valueReference="5343"/>
+    <InitialUnknown valueReference="5344"/>
+    <InitialUnknown valueReference="5345"/>
+    <InitialUnknown valueReference="5346"/>
+    <InitialUnknown valueReference="5347"/>
+    <InitialUnknown valueReference="5348"/>
+    <InitialUnknown valueReference="5349"/>
+    <InitialUnknown valueReference="5350"/>
+    <InitialUnknown valueReference="5351"/>
+    <InitialUnknown valueReference="5352"/>
+    <InitialUnknown valueReference="5353"/>
+    <InitialUnknown valueReference="5354"/>
+    <InitialUnknown valueReference="5355"/>
+    <InitialUnknown valueReference="5356"/>
+    <InitialUnknown valueReference="5357"/>
+    <InitialUnknown valueReference="5358"/>
+    <InitialUnknown valueReference="5359"/>
+    <InitialUnknown valueReference="5400"/>
+    <InitialUnknown valueReference="5401"/>
+    <InitialUnknown valueReference="5402"/>
+    <InitialUnknown valueReference="5403"/>
+    <InitialUnknown valueReference="5404"/>
+    <InitialUnknown valueReference="5405"/>
+    <InitialUnknown valueReference="5406"/>
+    <InitialUnknown valueReference="5407"/>
+    <InitialUnknown valueReference="5408"/>
+    <InitialUnknown valueReference="5409"/>
+    <InitialUnknown valueReference="5410"/>
+    <InitialUnknown valueReference="5411"/>
+    <InitialUnknown valueReference="5412"/>
+    <InitialUnknown valueReference="5413"/>
+    <InitialUnknown valueReference="5414"/>
+    <InitialUnknown valueReference="5415"/>
+    <InitialUnknown valueReference="5416"/>
+    <InitialUnknown valueReference="5417"/>
+    <InitialUnknown valueReference="5418"/>
+    <InitialUnknown valueReference="5419"/>
+    <InitialUnknown valueReference="5420"/>
+    <InitialUnknown valueReference="5421"/>
+    <InitialUnknown valueReference="5422"/>
+    <InitialUnknown valueReference="5423"/>
+    <InitialUnknown valueReference="5424"/>
+    <InitialUnknown valueReference="5425"/>
+    <InitialUnknown valueReference="5426"/>
+    <InitialUnknown valueReference="5427"/>
+    <InitialUnknown valueReference="5428"/>
+    <InitialUnknown valueReference="5429"/>
+    <InitialUnknown valueReference="5430"/>
+    <InitialUnknown valueReference="5431"/>
+    <InitialUnknown valueReference="5432"/>
+    <InitialUnknown valueReference="5433"/>
+    <InitialUnknown valueReference="5434"/>
+    <InitialUnknown valueReference="5435"/>
+    <InitialUnknown valueReference="5436"/>
+    <InitialUnknown valueReference="5437"/>
+    <InitialUnknown valueReference="5438"/>
+    <InitialUnknown valueReference="5439"/>
+    <InitialUnknown valueReference="5440"/>
+    <InitialUnknown valueReference="5441"/>
+    <InitialUnknown valueReference="5442"/>
+    <InitialUnknown valueReference="5443"/>
+    <InitialUnknown valueReference="5444"/>
+    <InitialUnknown valueReference="5445"/>
+    <InitialUnknown valueReference="5446"/>
+    <InitialUnknown valueReference="5447"/>
+    <InitialUnknown valueReference="5448"/>
+    <InitialUnknown valueReference="5449"/>
+    <InitialUnknown valueReference="5450"/>
+    <InitialUnknown valueReference="5451"/>
+    <InitialUnknown valueReference="5452"/>
+    <InitialUnknown valueReference="5453"/>
+    <InitialUnknown valueReference="5454"/>
+    <InitialUnknown valueReference="5455"/>
+    <InitialUnknown valueReference="5456"/>
+    <InitialUnknown valueReference="5457"/>
+    <InitialUnknown valueReference="5458"/>
+    <InitialUnknown valueReference="5459"/>
+    <InitialUnknown valueReference="5460"/>
+    <InitialUnknown valueReference="5461"/>
+    <InitialUnknown valueReference="5462"/>
+    <InitialUnknown valueReference="5463"/>
+    <InitialUnknown valueReference="5464"/>
+    <InitialUnknown valueReference="5465"/>
+    <InitialUnknown valueReference="5466"/>
+    <InitialUnknown valueReference="5467"/>
+    <InitialUnknown valueReference="5468"/>
+    <InitialUnknown valueReference="5469"/>
+    <InitialUnknown valueReference="5470"/>
+    <InitialUnknown valueReference="5471"/>
+    <InitialUnknown valueReference="5472"/>
+    <InitialUnknown valueReference="5473"/>
+    <InitialUnknown valueReference="5474"/>
+    <InitialUnknown valueReference="5475"/>
+    <InitialUnknown valueReference="5476"/>
+    <InitialUnknown valueReference="5477"/>
+    <InitialUnknown valueReference="5478"/>
+    <InitialUnknown valueReference="5479"/>
+    <InitialUnknown valueReference="5480"/>
+    <InitialUnknown valueReference="5481"/>
+    <InitialUnknown valueReference="5482"/>
+    <InitialUnknown valueReference="5483"/>
+    <InitialUnknown valueReference="5484"/>
+    <InitialUnknown valueReference="5485"/>
+    <InitialUnknown valueReference="5486"/>
+    <InitialUnknown valueReference="5600"/>
+    <InitialUnknown valueReference="5601"/>
+    <InitialUnknown valueReference="5602"/>
+    <InitialUnknown valueReference="5603"/>
+    <InitialUnknown valueReference="5604"/>
+    <InitialUnknown valueReference="5605"/>
+    <InitialUnknown valueReference="5606"/>
+    <InitialUnknown valueReference="5700"/>
+    <InitialUnknown valueReference="5701"/>
+    <InitialUnknown valueReference="5702"/>
+    <InitialUnknown valueReference="5703"/>
+    <InitialUnknown valueReference="5704"/>
+    <InitialUnknown valueReference="5800"/>
+    <InitialUnknown valueReference="5801"/>
+    <InitialUnknown valueReference="5802"/>
+    <InitialUnknown valueReference="5803"/>
+    <InitialUnknown valueReference="5804"/>
+    <InitialUnknown valueReference="5805"/>
+    <InitialUnknown valueReference="5806"/>
+  </ModelStructure>
+</fmiModelDescription>

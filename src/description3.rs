@@ -1,0 +1,466 @@
+//! The FMI 3.0 side of the variable table: `modelDescription.xml` of the FMI 3.0
+//! Co-Simulation FMU `KayakErgometer3.fmu`, its instantiation token and its documentation
+//! page, all written from the monolith's one table ([`variables::table`]); nothing about a
+//! variable is declared here.
+//!
+//! The FMI 3.0 description differs from the FMI 2.0 one only where the standards differ:
+//! - the element of each variable is its type (`<Float64>`, `<Int32>`, `<Boolean>`,
+//!   `<String>` with a `<Start value=".."/>` child) instead of `<ScalarVariable>`;
+//! - FMI 3.0 requires exactly one variable of causality `independent`: `time` [s] at value
+//!   reference [`VR_TIME`] (0, unused by the table), served by the FMI 3 layer;
+//! - `<ModelStructure>` lists `<Output>` and `<InitialUnknown>` by value reference;
+//! - the capabilities are those of the FMI 3.0 `<CoSimulation>` element; `hasEventMode` is
+//!   false (the air-brake mode switches stay internal events located inside fmi3DoStep, as
+//!   DESIGN §7 decides: they are not visible to the importer as events because none of its
+//!   outputs jumps at a switch in a way a master could act on, and the FMU locates them to
+//!   1e-10 s itself), `providesIntermediateUpdate` false (no intermediate-update callback is
+//!   ever called), `canGetAndSetFMUState` and `canSerializeFMUState` true (the FMI 2 layer's
+//!   complete FMU state, see [`crate::fmi2::state`]).
+//!
+//! The instantiation token is the 128-bit FNV-1a hash ([`variables::fnv1a_128`]) of this
+//! description written with an empty token, formatted like a GUID; it differs from the FMI
+//! 2.0 GUID because the descriptions differ.
+
+use std::io;
+
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+
+use crate::fmi2::unload::Releasable;
+use crate::variables::{
+    self, Causality, Initial, ModelKind, Start, VarType, Variability, Variable, LOG_CATEGORIES,
+    UNITS,
+};
+
+/// Value reference of the independent variable `time` [s] of the FMI 3.0 description (not in
+/// the table: FMI 2.0 has no such variable).
+pub const VR_TIME: u32 = 0;
+/// Name of the independent variable.
+pub const TIME_NAME: &str = "time";
+/// File name of the FMI 3.0 FMU.
+pub const FMU_FILE: &str = "KayakErgometer3.fmu";
+/// The FMI 3.0 platform tuple of the shipped binary.
+pub const PLATFORM_TUPLE: &str = "x86_64-linux";
+
+/// Storage of the instantiation token (built on first use, released at unload).
+pub(crate) static TOKEN: Releasable<String> = Releasable::new();
+
+/// The instantiation token of the FMI 3.0 FMU: the hash of its description written with an
+/// empty token, `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn instantiation_token() -> &'static str {
+    TOKEN.get_or_init(|| {
+        // the value-reference index is built with the token, as the FMI 2 GUID does, so
+        // that no later call allocates it
+        variables::position_of(ModelKind::Monolith, 0);
+        let h = variables::fnv1a_128(model_description_with_token("").as_bytes());
+        let s = format!("{h:032x}");
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &s[0..8],
+            &s[8..12],
+            &s[12..16],
+            &s[16..20],
+            &s[20..32]
+        )
+    })
+}
+
+/// The complete FMI 3.0 modelDescription.xml (with its instantiation token).
+pub fn model_description_xml() -> String {
+    model_description_with_token(instantiation_token())
+}
+
+/// The FMI 3.0 modelDescription.xml with the given instantiation token.
+pub fn model_description_with_token(token: &str) -> String {
+    write(token).expect("writing XML into a Vec cannot fail")
+}
+
+/// The FMI 3.0 element name of a table type.
+pub fn type_name(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Float64",
+        VarType::Integer => "Int32",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+fn fmt_f64(v: f64) -> String {
+    // Debug gives the shortest representation that round-trips, as the FMI 2 writer
+    format!("{v:?}")
+}
+
+fn write(token: &str) -> io::Result<String> {
+    let table = variables::table();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "3.0"),
+            ("modelName", variables::MODEL_NAME),
+            ("instantiationToken", token),
+            ("description", variables::model_text(ModelKind::Monolith)),
+            (
+                "generationTool",
+                concat!("kayak_ergometer ", env!("CARGO_PKG_VERSION")),
+            ),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("license", "MIT (documentation/licenses/license.txt)"),
+            ("variableNamingConvention", "structured"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", variables::MODEL_IDENTIFIER),
+                    ("needsExecutionTool", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canGetAndSetFMUState", "true"),
+                    ("canSerializeFMUState", "true"),
+                    ("providesDirectionalDerivatives", "false"),
+                    ("providesAdjointDerivatives", "false"),
+                    ("providesPerElementDependencies", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("maxOutputDerivativeOrder", "1"),
+                    ("providesIntermediateUpdate", "false"),
+                    ("mightReturnEarlyFromDoStep", "false"),
+                    ("canReturnEarlyAfterIntermediateUpdate", "false"),
+                    ("hasEventMode", "false"),
+                    ("providesEvaluateDiscreteStates", "false"),
+                ])
+                .write_empty()?;
+            w.create_element("UnitDefinitions")
+                .write_inner_content(|w| {
+                    for u in UNITS.iter() {
+                        w.create_element("Unit")
+                            .with_attribute(("name", u.name))
+                            .write_inner_content(|w| {
+                                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+                                let strs: Vec<(&str, String)> = exps
+                                    .iter()
+                                    .filter(|(_, x)| *x != 0)
+                                    .map(|(n, x)| (*n, x.to_string()))
+                                    .collect();
+                                let mut e = w.create_element("BaseUnit");
+                                for (n, x) in &strs {
+                                    e = e.with_attribute((*n, x.as_str()));
+                                }
+                                let f = fmt_f64(u.factor);
+                                if u.factor != 1.0 {
+                                    e = e.with_attribute(("factor", f.as_str()));
+                                }
+                                e.write_empty()?;
+                                if let Some((dn, df)) = u.display {
+                                    let f = fmt_f64(df);
+                                    w.create_element("DisplayUnit")
+                                        .with_attributes([("name", dn), ("factor", f.as_str())])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (n, d) in LOG_CATEGORIES {
+                    let d = rename(d);
+                    w.create_element("Category")
+                        .with_attributes([("name", n), ("description", d.as_str())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            let (t0, t1, h, tol) = (
+                fmt_f64(variables::DEFAULT_START_TIME),
+                fmt_f64(variables::DEFAULT_STOP_TIME),
+                fmt_f64(variables::DEFAULT_STEP_SIZE),
+                fmt_f64(variables::DEFAULT_TOLERANCE),
+            );
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", t0.as_str()),
+                    ("stopTime", t1.as_str()),
+                    ("tolerance", tol.as_str()),
+                    ("stepSize", h.as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    w.create_element("Float64")
+                        .with_attributes([
+                            ("name", TIME_NAME),
+                            ("valueReference", "0"),
+                            ("description", "Simulation time"),
+                            ("causality", "independent"),
+                            ("variability", "continuous"),
+                            ("unit", "s"),
+                        ])
+                        .write_empty()?;
+                    for v in table {
+                        write_variable(w, v)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    // No direct feedthrough (as in the FMI 2.0 description): the outputs at a
+                    // communication point are those of the last step, so each output depends
+                    // on no input at the same instant (dependencies="").
+                    for v in table.iter().filter(|v| v.causality == Causality::Output) {
+                        let vr = v.vr.to_string();
+                        let deps: Vec<String> = v
+                            .depends_on
+                            .iter()
+                            .filter_map(|n| variables::by_name(n))
+                            .map(|u| u.vr.to_string())
+                            .collect();
+                        let deps = deps.join(" ");
+                        w.create_element("Output")
+                            .with_attributes([
+                                ("valueReference", vr.as_str()),
+                                ("dependencies", deps.as_str()),
+                            ])
+                            .write_empty()?;
+                    }
+                    // initial values depend on the inputs and on (nearly) every parameter:
+                    // no dependencies attribute = depends on all knowns
+                    for v in table.iter().filter(|v| {
+                        v.causality == Causality::Output && v.initial == Some(Initial::Calculated)
+                    }) {
+                        let vr = v.vr.to_string();
+                        w.create_element("InitialUnknown")
+                            .with_attribute(("valueReference", vr.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    s.push('\n');
+    Ok(s)
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let description = rename(&v.description);
+    let mut attrs: Vec<(&str, &str)> = vec![
+        ("name", v.name.as_str()),
+        ("valueReference", vr.as_str()),
+        ("description", description.as_str()),
+        (
+            "causality",
+            match v.causality {
+                Causality::Parameter => "parameter",
+                Causality::Input => "input",
+                Causality::Output => "output",
+            },
+        ),
+        (
+            "variability",
+            match v.variability {
+                Variability::Fixed => "fixed",
+                Variability::Tunable => "tunable",
+                Variability::Discrete => "discrete",
+                Variability::Continuous => "continuous",
+            },
+        ),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push((
+            "initial",
+            match i {
+                Initial::Exact => "exact",
+                Initial::Calculated => "calculated",
+            },
+        ));
+    }
+    if let Some(u) = v.unit {
+        attrs.push(("unit", u));
+    }
+    if let Some(d) = v.display_unit {
+        attrs.push(("displayUnit", d));
+    }
+    let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
+    if let Some(m) = &min {
+        attrs.push(("min", m.as_str()));
+    }
+    if let Some(m) = &max {
+        attrs.push(("max", m.as_str()));
+    }
+    let start = match v.start {
+        Start::None | Start::String(_) => None,
+        Start::Real(x) => Some(fmt_f64(x)),
+        Start::Integer(x) => Some(x.to_string()),
+        Start::Boolean(x) => Some(if x { "true" } else { "false" }.to_string()),
+    };
+    if let Some(s) = &start {
+        attrs.push(("start", s.as_str()));
+    }
+    let e = w
+        .create_element(type_name(v.var_type))
+        .with_attributes(attrs);
+    match v.start {
+        // an FMI 3.0 String's start value is a child element
+        Start::String(s) => {
+            e.write_inner_content(|w| {
+                w.create_element("Start")
+                    .with_attribute(("value", s))
+                    .write_empty()?;
+                Ok(())
+            })?;
+        }
+        _ => {
+            e.write_empty()?;
+        }
+    }
+    Ok(())
+}
+
+/// The FMI 3.0 names of the FMI 2.0 functions and types that the shared texts (variable
+/// descriptions, log categories, the instance's log lines, the documentation page) name:
+/// fmi2 name, fmi3 name. Longer names first where one is a prefix of another.
+pub const RENAMES: &[(&str, &str)] = &[
+    (
+        "; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives",
+        "; FMI 3.0 has no input derivatives: the FMU estimates them from the input history",
+    ),
+    (
+        "input derivatives of order 1 and 2 through <code>fmi2SetRealInputDerivatives</code>",
+        "no input derivatives in FMI 3.0 Co-Simulation",
+    ),
+    (
+        "fmi2SetRealInputDerivatives",
+        "input derivatives (FMI 2.0 only)",
+    ),
+    ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
+    ("fmi2GetRealStatus", "fmi3DoStep (lastSuccessfulTime)"),
+    ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2SetReal", "fmi3SetFloat64"),
+    ("fmi2GetInteger", "fmi3GetInt32"),
+    ("fmi2SetInteger", "fmi3SetInt32"),
+    ("fmi2GetBoolean", "fmi3GetBoolean"),
+    ("fmi2SetBoolean", "fmi3SetBoolean"),
+    ("fmi2GetString", "fmi3GetString"),
+    ("fmi2SetString", "fmi3SetString"),
+    ("fmi2Instantiate", "fmi3InstantiateCoSimulation"),
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    ("fmi2DoStep", "fmi3DoStep"),
+    ("fmi2Terminate", "fmi3Terminate"),
+    ("fmi2Reset", "fmi3Reset"),
+    ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+    ("fmi2GetFMUstate", "fmi3GetFMUState"),
+    ("fmi2SetFMUstate", "fmi3SetFMUState"),
+    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
+    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+    (
+        "fmi2GetDirectionalDerivative",
+        "fmi3GetDirectionalDerivative",
+    ),
+    ("fmi2CancelStep", "fmi3DoStep"),
+    ("fmi2OK", "fmi3OK"),
+    ("fmi2Warning", "fmi3Warning"),
+    ("fmi2Error", "fmi3Error"),
+];
+
+/// The FMI 3.0 type names for the FMI 2.0 ones in the instance's log lines ("of type Real").
+const TYPE_RENAMES: [(&str, &str); 6] = [
+    ("type Real", "type Float64"),
+    ("type Integer", "type Int32"),
+    ("not Real", "not Float64"),
+    ("not Integer", "not Int32"),
+    (
+        "(providesDirectionalDerivative=",
+        "(providesDirectionalDerivatives=",
+    ),
+    (
+        "maxOutputDerivativeOrder = 1",
+        "maxOutputDerivativeOrder = 1",
+    ),
+];
+
+/// `text` with the FMI 2.0 function and type names replaced by their FMI 3.0 counterparts
+/// ([`RENAMES`]); the text unchanged (no allocation beyond the copy) when it names none.
+pub fn rename(text: &str) -> String {
+    let mut s = text.to_string();
+    if s.contains("fmi2") {
+        for (from, to) in RENAMES.iter().copied() {
+            if s.contains(from) {
+                s = s.replace(from, to);
+            }
+        }
+    }
+    for (from, to) in TYPE_RENAMES {
+        if s.contains(from) {
+            s = s.replace(from, to);
+        }
+    }
+    s
+}
+
+/// The documentation page (documentation/index.html) of the FMI 3.0 FMU: the FMI 2.0 page
+/// of the same model ([`variables::documentation_html`], the same table), with the FMI 3.0
+/// names and a section on what differs.
+pub fn documentation_html() -> String {
+    let guid = variables::guid();
+    let page = variables::documentation_html()
+        .replace(
+            &format!("GUID <code>{guid}</code>"),
+            "instantiation token <code>TOKEN</code>",
+        )
+        .replace("FMI 2.0 Co-Simulation", "FMI 3.0 Co-Simulation")
+        .replace(
+            "<title>KayakErgometer FMU</title>",
+            "<title>KayakErgometer FMI 3.0 FMU</title>",
+        );
+    let page = rename(&page).replace("TOKEN", instantiation_token());
+    let section = format!(
+        r#"<h2>FMI 3.0</h2>
+<p>This is the FMI 3.0 Co-Simulation FMU <code>{fmu}</code> (instantiation token
+<code>{token}</code>). It runs the same physics with the same variables, names, value references,
+units and start values as the FMI 2.0 FMU <code>KayakErgometer.fmu</code> (GUID
+<code>{guid}</code>), from the same library; on the default run (2 s at 1 ms) both give every
+output equal to 1e-9. What differs:</p>
+<ul>
+<li>Types: Real variables are <code>Float64</code>, Integer ones <code>Int32</code>; Booleans are
+C <code>bool</code>. The independent variable <code>time</code> [s] has value reference 0
+(fmi3GetFloat64 returns the FMU's time; it cannot be set).</li>
+<li><code>fmi3EnterInitializationMode</code> takes the tolerance, start and stop time (FMI 2.0's
+fmi2SetupExperiment). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>,
+<code>terminateSimulation</code> and <code>earlyReturn</code> false and
+<code>lastSuccessfulTime</code> the FMU's time after the step.</li>
+<li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at
+instantiation): the air-brake mode switches are located inside <code>fmi3DoStep</code> as
+internal events, as in the FMI 2.0 FMU (DESIGN §7), and reported under <code>logEvents</code>.
+<code>fmi3EnterEventMode</code>, <code>fmi3EnterStepMode</code> and
+<code>fmi3UpdateDiscreteStates</code> return fmi3Error.</li>
+<li>No intermediate update (<code>providesIntermediateUpdate</code> false), no early return, no
+clocks, no configuration mode, no directional or adjoint derivatives: those functions exist and
+return fmi3Error with a log line.</li>
+<li>Input derivatives: FMI 3.0 Co-Simulation has no fmi3SetInputDerivatives; with External tasks
+(<code>task.source</code> = 1) the FMU estimates the input derivatives from the input history.
+<code>fmi3GetOutputDerivatives</code> gives order 1 of the outputs marked below.</li>
+<li>FMU state: <code>fmi3GetFMUState</code>, <code>fmi3SetFMUState</code>,
+<code>fmi3FreeFMUState</code>, <code>fmi3SerializedFMUStateSize</code>,
+<code>fmi3SerializeFMUState</code>, <code>fmi3DeserializeFMUState</code>; the byte format is the
+FMI 2.0 FMU's, and a restored state continues bit-identically.</li>
+<li><code>resourcePath</code> is a directory path (FMI 2.0: a URI); the default parameter set is
+read from <code>parameters.json</code> there.</li>
+</ul>
+"#,
+        fmu = FMU_FILE,
+        token = instantiation_token(),
+    );
+    match page.find("<h2>") {
+        Some(i) => format!("{}{section}{}", &page[..i], &page[i..]),
+        None => page + &section,
+    }
+}
+
+/// Whether `vr` is a value reference of the FMI 3.0 FMU (the table's, or `time`).
+pub fn is_known(vr: u32) -> bool {
+    vr == VR_TIME || variables::lookup(vr).is_some()
+}

@@ -1,0 +1,1585 @@
+//! The FMI 3.0 Co-Simulation C ABI of the monolith KayakErgometer (`KayakErgometer3.fmu`):
+//! with [`crate::fmi2`] the only modules with `unsafe` code.
+//!
+//! Every function of the FMI 3.0 API (`fmi3FunctionTypes.h`: the common functions, those of
+//! Co-Simulation, and those of Model Exchange and Scheduled Execution, which the standard
+//! requires to be present) is exported unmangled with its exact C signature from the same
+//! cdylib as the fmi2* functions; the FMI 3.0 FMU ships that library under
+//! `binaries/x86_64-linux/KayakErgometer.so`.
+//!
+//! A thin adapter: an FMI 3.0 instance *is* the FMI 2.0 layer's safe
+//! [`crate::fmi2::instance::Instance`] (state machine, get/set, stepping, FMU state), with a
+//! logger that calls the FMI 3.0 log-message callback and names the FMI 3.0 functions
+//! ([`crate::description3::rename`]). This module maps the FMI 3.0 calls onto it:
+//!
+//! - States: Instantiated, InitializationMode, StepMode (the instance's StepComplete),
+//!   Terminated, Error (a failed step), Fatal (a caught panic). There is no Event Mode
+//!   (`hasEventMode="false"`; `eventModeUsed` = true is refused at instantiation), no
+//!   Configuration Mode, no Intermediate Update Mode.
+//! - fmi3InstantiateCoSimulation checks the instantiation token
+//!   ([`crate::description3::instantiation_token`]; the FMI 2.0 GUIDs are refused with a
+//!   message saying so) and reads the default parameters from `parameters.json` in
+//!   `resourcePath` (a directory path in FMI 3.0, not a URI); a missing or invalid file falls
+//!   back to `Params::default()` with a warning. fmi3InstantiateModelExchange and
+//!   fmi3InstantiateScheduledExecution return NULL with a log line.
+//! - fmi3EnterInitializationMode takes the experiment (fmi2SetupExperiment +
+//!   fmi2EnterInitializationMode); fmi3DoStep sets its out-arguments: `eventHandlingNeeded`,
+//!   `terminateSimulation`, `earlyReturn` false, `lastSuccessfulTime` the FMU's time.
+//! - Values: Float64 (the table's Reals and `time`, value reference 0, read-only), Int32,
+//!   Boolean (C `bool`, converted to and from the instance's fmi2Boolean on the stack in
+//!   chunks: no allocation for a get), String. `nValues` must equal `nValueReferences` (every
+//!   variable is a scalar). The other types (Float32, Int8 … UInt64, Binary, Clock) have no
+//!   variables: a call naming a value reference fails with a log line that names its type.
+//! - The panic boundary, pointer checks and state checks are those of the FMI 2.0 layer:
+//!   each body runs in [`crate::fmi2::boundary::guard`]; a NULL or foreign instance gives
+//!   fmi3Error; NULL arrays with a non-zero length, NULL out-pointers, wrong `nValues`,
+//!   unknown value references and wrong types give fmi3Error with a log line and change
+//!   nothing; `fmi3FreeInstance(NULL)` is a no-op.
+//! - FMU state: the FMI 2.0 layer's [`crate::fmi2::state::FmuState`] and byte format;
+//!   fmi3DeserializeFMUState refuses a state of another model.
+//! - Functions of capabilities the FMU does not declare (event mode, clocks, configuration
+//!   mode, directional and adjoint derivatives, variable dependencies, Model Exchange and
+//!   Scheduled Execution) return fmi3Error with a log line naming the function and why.
+//!
+//! # Safety
+//!
+//! All exported functions are `unsafe extern "C"`: their callers must pass pointers as the
+//! FMI 3.0 standard requires (an `fmi3Instance` returned by fmi3InstantiateCoSimulation and
+//! not yet freed, arrays of at least the given length, NUL-terminated strings, FMU states of
+//! this FMU not yet freed). NULL pointers are detected and refused.
+#![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+
+pub mod types;
+
+use std::ffi::{CStr, CString};
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::ptr;
+
+pub use types::*;
+
+use crate::coupling::ModelKind;
+use crate::description3::{self, VR_TIME};
+use crate::fmi2::boundary;
+use crate::fmi2::instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
+use crate::fmi2::stack;
+use crate::fmi2::state::{self, FmuState, STATE_MAGIC};
+use crate::fmi2::types::{fmi2Boolean, fmi2Error, fmi2False, fmi2OK, fmi2True};
+use crate::params::Params;
+use crate::variables;
+
+// ---------------------------------------------------------------------------- helpers
+
+/// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance.
+unsafe fn live(c: fmi3Instance) -> Option<*mut Instance> {
+    let p = c as *mut Instance;
+    if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
+        return None;
+    }
+    Some(p)
+}
+
+/// The live FMU state behind `s`.
+unsafe fn live_state<'a>(s: fmi3FMUState) -> Option<&'a mut FmuState> {
+    let p = s as *mut FmuState;
+    if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
+        return None;
+    }
+    Some(&mut *p)
+}
+
+/// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
+/// a misaligned pointer.
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null()
+        || !p.is_aligned()
+        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+/// A mutable slice of `n` elements at `p`.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null()
+        || !p.is_aligned()
+        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
+    {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(p, n))
+    }
+}
+
+unsafe fn c_str<'a>(s: fmi3String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        CStr::from_ptr(s).to_str().ok()
+    }
+}
+
+/// Runs `f` on the instance behind `c` inside the panic boundary.
+unsafe fn call(
+    c: fmi3Instance,
+    func: &str,
+    f: impl FnOnce(&mut Instance) -> fmi3Status,
+) -> fmi3Status {
+    let Some(p) = live(c) else {
+        return fmi3Error;
+    };
+    // SAFETY: `p` is a live instance (checked above); the importer calls one instance from
+    // one thread at a time, so this is the only reference.
+    match boundary::guard(|| f(unsafe { &mut *p })) {
+        Ok(s) => s,
+        Err(msg) => {
+            let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
+            fmi3Fatal
+        }
+    }
+}
+
+/// Logs a usage error of `func` and returns fmi3Error.
+fn fail(inst: &Instance, func: &str, args: fmt::Arguments<'_>) -> fmi3Status {
+    inst.logger.error(format_args!("{func}: {args}"));
+    fmi3Error
+}
+
+/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi3Error.
+fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi3Status {
+    fail(
+        inst,
+        func,
+        format_args!("the argument {what} is NULL (or misaligned)"),
+    )
+}
+
+/// Checks that `nValues` equals `nValueReferences` (every variable is a scalar).
+fn check_n(inst: &Instance, func: &str, n_vr: usize, n_values: usize) -> Result<(), fmi3Status> {
+    if n_vr == n_values {
+        Ok(())
+    } else {
+        Err(fail(
+            inst,
+            func,
+            format_args!(
+                "nValues = {n_values} does not match nValueReferences = {n_vr}: every variable of this FMU is a scalar"
+            ),
+        ))
+    }
+}
+
+/// Refuses value reference 0 (`time`, a Float64) in a call for another type `t`.
+fn no_time(inst: &Instance, func: &str, vrs: &[u32], t: &str) -> Result<(), fmi3Status> {
+    if vrs.contains(&VR_TIME) {
+        Err(fail(
+            inst,
+            func,
+            format_args!("value reference {VR_TIME} (time) is of type Float64, not {t}"),
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// Logs through a bare callback (no instance yet) and returns nothing.
+unsafe fn log_bare(
+    log: fmi3LogMessageCallback,
+    env: fmi3InstanceEnvironment,
+    status: fmi3Status,
+    args: fmt::Arguments<'_>,
+) {
+    let Some(log) = log else { return };
+    let Ok(msg) = CString::new(fmt::format(args).replace('\0', " ")) else {
+        return;
+    };
+    let category = if status >= fmi3Error {
+        c"logStatusError"
+    } else {
+        c"logStatusWarning"
+    };
+    log(env, status, category.as_ptr(), msg.as_ptr());
+}
+
+// ---------------------------------------------------------------------------- common API
+
+/// `const char* fmi3GetVersion(void)`: `"3.0"`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetVersion() -> *const fmi3Char {
+    c"3.0".as_ptr()
+}
+
+/// fmi3SetDebugLogging: with `nCategories == 0` `loggingOn` applies to every category;
+/// otherwise to the named ones (unknown names: fmi3Error, nothing changed).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetDebugLogging(
+    instance: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    const F: &str = "fmi3SetDebugLogging";
+    call(instance, F, |inst| {
+        let Some(cats) = slice(categories, nCategories) else {
+            return null_arg(inst, F, "categories");
+        };
+        inst.set_debug_logging(loggingOn != 0, cats.iter().map(|p| unsafe { c_str(*p) }))
+    })
+}
+
+/// The default parameters of `parameters.json` in the resource directory `dir`.
+fn load_defaults(logger: &Logger, dir: Option<&Path>) -> Params {
+    const F: &str = "fmi3InstantiateCoSimulation";
+    let warn = |args: fmt::Arguments<'_>| {
+        logger.warning(format_args!(
+            "{F}: {args}; using the built-in default parameters"
+        ));
+        variables::default_params(ModelKind::Monolith)
+    };
+    let Some(dir) = dir else {
+        return warn(format_args!("resourcePath is NULL or not UTF-8"));
+    };
+    let file = dir.join("parameters.json");
+    let text = match std::fs::read_to_string(&file) {
+        Ok(t) => t,
+        Err(e) => return warn(format_args!("cannot read {}: {e}", file.display())),
+    };
+    let params: Params = match serde_json::from_str(&text) {
+        Ok(p) => p,
+        Err(e) => return warn(format_args!("cannot parse {}: {e}", file.display())),
+    };
+    if let Err(e) = params.validate() {
+        return warn(format_args!("{} is invalid: {e}", file.display()));
+    }
+    logger.log(
+        fmi2OK,
+        Category::All,
+        format_args!("{F}: default parameters read from {}", file.display()),
+    );
+    params
+}
+
+/// The resource directory of `resourcePath`: a directory path (FMI 3.0). A `file:` URI, as
+/// some FMI 2-era importers still pass, is accepted too.
+fn resource_dir(path: &str) -> PathBuf {
+    if path.starts_with("file:") {
+        if let Some(p) = crate::fmi2::uri::resource_dir(path) {
+            return p;
+        }
+    }
+    PathBuf::from(path)
+}
+
+/// fmi3InstantiateCoSimulation: checks the instantiation token, copies the name and the
+/// callback, reads the default parameters from `resourcePath`. NULL on failure (logged when
+/// there is a callback).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    _nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    const F: &str = "fmi3InstantiateCoSimulation";
+    let r = boundary::guard(|| {
+        let name = if instanceName.is_null() {
+            None
+        } else {
+            Some(CString::from(unsafe { CStr::from_ptr(instanceName) }))
+        };
+        let logger = Logger::fmi3(
+            instanceEnvironment,
+            logMessage,
+            description3::rename,
+            name.clone().unwrap_or_default(),
+            loggingOn != 0,
+        );
+        if name.is_none() {
+            logger.error(format_args!("{F}: instanceName is NULL"));
+            return ptr::null_mut();
+        }
+        let token = description3::instantiation_token();
+        match unsafe { c_str(instantiationToken) } {
+            Some(t) if t == token => {}
+            Some(t) => {
+                let fmi2 = variables::kind_of_guid(t)
+                    .map(|k| {
+                        format!(
+                            " (it is the FMI 2.0 GUID of {}: use the FMI 2.0 FMU with the fmi2 functions)",
+                            k.identifier()
+                        )
+                    })
+                    .unwrap_or_default();
+                logger.error(format_args!(
+                    "{F}: instantiationToken {t} does not match this binary's FMI 3.0 KayakErgometer token {token}{fmi2}: the modelDescription.xml does not belong to this binary"
+                ));
+                return ptr::null_mut();
+            }
+            None => {
+                logger.error(format_args!("{F}: instantiationToken is NULL or not UTF-8"));
+                return ptr::null_mut();
+            }
+        }
+        if eventModeUsed != 0 {
+            logger.error(format_args!(
+                "{F}: eventModeUsed = true refused: this FMU has no Event Mode (hasEventMode=\"false\"; the air-brake mode switches are internal events located inside fmi3DoStep)"
+            ));
+            return ptr::null_mut();
+        }
+        let dir = unsafe { c_str(resourcePath) }.map(resource_dir);
+        let defaults = load_defaults(&logger, dir.as_deref());
+        Box::into_raw(Box::new(Instance::of_kind(
+            logger,
+            defaults,
+            ModelKind::Monolith,
+            dir,
+        ))) as fmi3Instance
+    });
+    r.unwrap_or(ptr::null_mut())
+}
+
+/// fmi3InstantiateModelExchange: not provided (Co-Simulation only): NULL with a log line.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+    _instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    _loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let _ = boundary::guard(|| unsafe {
+        log_bare(
+            logMessage,
+            instanceEnvironment,
+            fmi3Error,
+            format_args!("fmi3InstantiateModelExchange: this FMU provides Co-Simulation only (fmi3InstantiateCoSimulation)"),
+        )
+    });
+    ptr::null_mut()
+}
+
+/// fmi3InstantiateScheduledExecution: not provided: NULL with a log line.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
+    _instanceName: fmi3String,
+    _instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    _loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _clockUpdate: fmi3ClockUpdateCallback,
+    _lockPreemption: fmi3LockPreemptionCallback,
+    _unlockPreemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    let _ = boundary::guard(|| unsafe {
+        log_bare(
+            logMessage,
+            instanceEnvironment,
+            fmi3Error,
+            format_args!("fmi3InstantiateScheduledExecution: this FMU provides Co-Simulation only (fmi3InstantiateCoSimulation)"),
+        )
+    });
+    ptr::null_mut()
+}
+
+/// fmi3FreeInstance: frees the instance (any state, also Fatal); NULL is a no-op.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
+    let Some(p) = live(instance) else {
+        return;
+    };
+    let _ = boundary::guard(|| unsafe {
+        (*p).magic = 0;
+        drop(Box::from_raw(p));
+    });
+}
+
+/// fmi3EnterInitializationMode: the experiment (tolerance → `solver.tolerance` when defined,
+/// start and stop time [s]), then InitializationMode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterInitializationMode(
+    instance: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    const F: &str = "fmi3EnterInitializationMode";
+    call(instance, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::ENTER_INITIALIZATION_MODE) {
+            return s;
+        }
+        let s = inst.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        );
+        if s != fmi3OK {
+            return s;
+        }
+        inst.enter_initialization_mode()
+    })
+}
+
+/// fmi3ExitInitializationMode: builds the simulation and enters Step Mode; an invalid
+/// parameter set gives fmi3Error naming the parameter (the instance stays in
+/// InitializationMode).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
+    call(instance, "fmi3ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
+}
+
+/// fmi3Terminate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
+    call(instance, "fmi3Terminate", |inst| inst.terminate())
+}
+
+/// fmi3Reset: back to the state right after fmi3InstantiateCoSimulation.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
+    call(instance, "fmi3Reset", |inst| inst.reset())
+}
+
+// ---------------------------------------------------------------------------- values
+
+/// fmi3GetFloat64: the table's Reals (parameters, inputs, outputs from InitializationMode
+/// on) and `time` (value reference 0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetFloat64";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(out) = slice_mut(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if !vr.contains(&VR_TIME) {
+            return inst.get_real(vr, out);
+        }
+        if let Err(s) = inst.check(F, allowed::GET) {
+            return s;
+        }
+        // `time` is not in the table: the others one by one (no allocation)
+        for (k, r) in vr.iter().enumerate() {
+            if *r == VR_TIME {
+                out[k] = inst.time();
+            } else {
+                let s = inst.get_real(&vr[k..k + 1], &mut out[k..k + 1]);
+                if s != fmi3OK {
+                    return s;
+                }
+            }
+        }
+        fmi3OK
+    })
+}
+
+/// fmi3SetFloat64: parameters and inputs, all or nothing (`time` cannot be set).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFloat64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetFloat64";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(v) = slice(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if vr.contains(&VR_TIME) {
+            if let Err(s) = inst.check(F, allowed::SET) {
+                return s;
+            }
+            return fail(
+                inst,
+                F,
+                format_args!(
+                    "time (value reference 0) is the independent variable and cannot be set"
+                ),
+            );
+        }
+        inst.set_real(vr, v)
+    })
+}
+
+/// fmi3GetInt32.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetInt32";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(out) = slice_mut(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "Int32") {
+            return s;
+        }
+        inst.get_integer(vr, out)
+    })
+}
+
+/// fmi3SetInt32: Integer parameters, all or nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetInt32(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetInt32";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(v) = slice(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "Int32") {
+            return s;
+        }
+        inst.set_integer(vr, v)
+    })
+}
+
+/// Booleans converted per chunk on the stack.
+const CHUNK: usize = 64;
+
+/// fmi3GetBoolean: C `bool` values (0 or 1).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetBoolean";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(out) = slice_mut(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "Boolean") {
+            return s;
+        }
+        if vr.is_empty() {
+            // the state check of the instance
+            return inst.get_boolean(&[], &mut []);
+        }
+        let mut buf = [fmi2False; CHUNK];
+        for (vrs, outs) in vr.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
+            let b = &mut buf[..vrs.len()];
+            let s = inst.get_boolean(vrs, b);
+            if s != fmi3OK {
+                return s;
+            }
+            for (o, x) in outs.iter_mut().zip(b.iter()) {
+                *o = if *x != fmi2False { fmi3True } else { fmi3False };
+            }
+        }
+        fmi3OK
+    })
+}
+
+/// fmi3SetBoolean: Boolean parameters, all or nothing.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBoolean(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetBoolean";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(v) = slice(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "Boolean") {
+            return s;
+        }
+        let conv = |b: &u8| -> fmi2Boolean {
+            if *b != 0 {
+                fmi2True
+            } else {
+                fmi2False
+            }
+        };
+        if v.len() <= CHUNK {
+            let mut buf = [fmi2False; CHUNK];
+            for (o, b) in buf.iter_mut().zip(v) {
+                *o = conv(b);
+            }
+            inst.set_boolean(vr, &buf[..v.len()])
+        } else {
+            let buf: Vec<fmi2Boolean> = v.iter().map(conv).collect();
+            inst.set_boolean(vr, &buf)
+        }
+    })
+}
+
+/// fmi3GetString: `task.file` (pointers valid until it is set again or the instance freed).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetString";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(out) = slice_mut(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "String") {
+            return s;
+        }
+        inst.get_string(vr, out)
+    })
+}
+
+/// fmi3SetString: `task.file` (before initialisation); a NULL or non-UTF-8 value is refused.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetString(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetString";
+    call(instance, F, |inst| {
+        let Some(vr) = slice(valueReferences, nValueReferences) else {
+            return null_arg(inst, F, "valueReferences");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(v) = slice(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if let Err(s) = no_time(inst, F, vr, "String") {
+            return s;
+        }
+        // SAFETY: each entry is NULL or a NUL-terminated string of the importer, valid for
+        // the call; the text is copied by the instance.
+        let texts: Vec<Option<&str>> = v.iter().map(|p| unsafe { c_str(*p) }).collect();
+        inst.set_string(vr, &texts)
+    })
+}
+
+/// The common part of the getters and setters of the types without variables: the state
+/// check, the pointer and count checks, then fmi3Error naming the first value reference's
+/// real type (or that it is unknown); OK for an empty request.
+fn no_variables_of_type(
+    inst: &Instance,
+    func: &str,
+    t: &str,
+    set: bool,
+    vr: Option<&[u32]>,
+    values_ok: bool,
+    counts: Option<(usize, usize)>,
+) -> fmi3Status {
+    if let Err(s) = inst.check(func, if set { allowed::SET } else { allowed::GET }) {
+        return s;
+    }
+    let Some(vr) = vr else {
+        return null_arg(inst, func, "valueReferences");
+    };
+    if let Some((a, b)) = counts {
+        if let Err(s) = check_n(inst, func, a, b) {
+            return s;
+        }
+    }
+    if !values_ok {
+        return null_arg(inst, func, "values");
+    }
+    let Some(first) = vr.first() else {
+        return fmi3OK;
+    };
+    if *first == VR_TIME {
+        return fail(
+            inst,
+            func,
+            format_args!("value reference {VR_TIME} (time) is of type Float64, not {t}"),
+        );
+    }
+    match variables::lookup(*first) {
+        Some(v) => fail(
+            inst,
+            func,
+            format_args!(
+                "value reference {first} ({}) is of type {}, not {t}",
+                v.name,
+                description3::type_name(v.var_type)
+            ),
+        ),
+        None => fail(
+            inst,
+            func,
+            format_args!(
+                "unknown value reference {first} for type {t}: this FMU has no {t} variables"
+            ),
+        ),
+    }
+}
+
+macro_rules! no_type_getter {
+    ($name:ident, $t:ty, $tn:literal) => {
+        #[doc = concat!("`", stringify!($name), "`: this FMU has no ", $tn, " variables (fmi3Error with a log line naming the type of the value reference; OK for none).")]
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const F: &str = stringify!($name);
+            call(instance, F, |inst| {
+                let vr = slice(valueReferences, nValueReferences);
+                let ok = slice_mut(values, nValues).is_some();
+                no_variables_of_type(inst, F, $tn, false, vr, ok, Some((nValueReferences, nValues)))
+            })
+        }
+    };
+}
+
+macro_rules! no_type_setter {
+    ($name:ident, $t:ty, $tn:literal) => {
+        #[doc = concat!("`", stringify!($name), "`: this FMU has no ", $tn, " variables (fmi3Error with a log line naming the type of the value reference; OK for none).")]
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            const F: &str = stringify!($name);
+            call(instance, F, |inst| {
+                let vr = slice(valueReferences, nValueReferences);
+                let ok = slice(values, nValues).is_some();
+                no_variables_of_type(inst, F, $tn, true, vr, ok, Some((nValueReferences, nValues)))
+            })
+        }
+    };
+}
+
+no_type_getter!(fmi3GetFloat32, fmi3Float32, "Float32");
+no_type_getter!(fmi3GetInt8, fmi3Int8, "Int8");
+no_type_getter!(fmi3GetUInt8, fmi3UInt8, "UInt8");
+no_type_getter!(fmi3GetInt16, fmi3Int16, "Int16");
+no_type_getter!(fmi3GetUInt16, fmi3UInt16, "UInt16");
+no_type_getter!(fmi3GetUInt32, fmi3UInt32, "UInt32");
+no_type_getter!(fmi3GetInt64, fmi3Int64, "Int64");
+no_type_getter!(fmi3GetUInt64, fmi3UInt64, "UInt64");
+no_type_setter!(fmi3SetFloat32, fmi3Float32, "Float32");
+no_type_setter!(fmi3SetInt8, fmi3Int8, "Int8");
+no_type_setter!(fmi3SetUInt8, fmi3UInt8, "UInt8");
+no_type_setter!(fmi3SetInt16, fmi3Int16, "Int16");
+no_type_setter!(fmi3SetUInt16, fmi3UInt16, "UInt16");
+no_type_setter!(fmi3SetUInt32, fmi3UInt32, "UInt32");
+no_type_setter!(fmi3SetInt64, fmi3Int64, "Int64");
+no_type_setter!(fmi3SetUInt64, fmi3UInt64, "UInt64");
+
+/// fmi3GetBinary: no Binary variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *mut usize,
+    values: *mut fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetBinary";
+    call(instance, F, |inst| {
+        let vr = slice(valueReferences, nValueReferences);
+        let ok = slice_mut(values, nValues).is_some() && slice_mut(valueSizes, nValues).is_some();
+        no_variables_of_type(
+            inst,
+            F,
+            "Binary",
+            false,
+            vr,
+            ok,
+            Some((nValueReferences, nValues)),
+        )
+    })
+}
+
+/// fmi3SetBinary: no Binary variables.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetBinary(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    valueSizes: *const usize,
+    values: *const fmi3Binary,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetBinary";
+    call(instance, F, |inst| {
+        let vr = slice(valueReferences, nValueReferences);
+        let ok = slice(values, nValues).is_some() && slice(valueSizes, nValues).is_some();
+        no_variables_of_type(
+            inst,
+            F,
+            "Binary",
+            true,
+            vr,
+            ok,
+            Some((nValueReferences, nValues)),
+        )
+    })
+}
+
+/// fmi3GetClock: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Clock,
+) -> fmi3Status {
+    const F: &str = "fmi3GetClock";
+    call(instance, F, |inst| {
+        let vr = slice(valueReferences, nValueReferences);
+        let ok = slice_mut(values, nValueReferences).is_some();
+        no_variables_of_type(inst, F, "Clock", false, vr, ok, None)
+    })
+}
+
+/// fmi3SetClock: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetClock(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Clock,
+) -> fmi3Status {
+    const F: &str = "fmi3SetClock";
+    call(instance, F, |inst| {
+        let vr = slice(valueReferences, nValueReferences);
+        let ok = slice(values, nValueReferences).is_some();
+        no_variables_of_type(inst, F, "Clock", true, vr, ok, None)
+    })
+}
+
+// ---------------------------------------------------------------------------- FMU state
+
+/// fmi3GetFMUState: saves the complete instance state (a new state if `*FMUState` is NULL,
+/// otherwise overwrites the given one).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3GetFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let saved = inst.save();
+        let current = unsafe { *FMUState };
+        if current.is_null() {
+            unsafe { *FMUState = Box::into_raw(Box::new(FmuState::new(saved))) as fmi3FMUState };
+        } else {
+            let Some(s) = (unsafe { live_state(current) }) else {
+                return fail(
+                    inst,
+                    F,
+                    format_args!("*FMUState is not an FMU state of this FMU"),
+                );
+            };
+            s.saved = saved;
+            s.bytes = None;
+        }
+        fmi3OK
+    })
+}
+
+/// fmi3SetFMUState: restores a state saved by this FMU (any instance or, after
+/// deserialisation, any process).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3SetFMUState";
+    call(instance, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            return fail(
+                inst,
+                F,
+                format_args!("FMUState is NULL or not an FMU state of this FMU"),
+            );
+        };
+        match inst.restore(F, &s.saved) {
+            Ok(()) => fmi3OK,
+            Err(st) => st,
+        }
+    })
+}
+
+/// fmi3FreeFMUState: frees `*FMUState` and sets it to NULL (a NULL `*FMUState` is a no-op).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3FreeFMUState(
+    instance: fmi3Instance,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3FreeFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let current = unsafe { *FMUState };
+        if current.is_null() {
+            return fmi3OK;
+        }
+        let Some(s) = (unsafe { live_state(current) }) else {
+            return fail(
+                inst,
+                F,
+                format_args!("*FMUState is not an FMU state of this FMU"),
+            );
+        };
+        s.magic = 0;
+        drop(unsafe { Box::from_raw(s as *mut FmuState) });
+        unsafe { *FMUState = ptr::null_mut() };
+        fmi3OK
+    })
+}
+
+/// fmi3SerializedFMUStateSize: the size of the serialised form (see [`state`]).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SerializedFMUStateSize";
+    call(instance, F, |inst| {
+        if size.is_null() || !size.is_aligned() {
+            return null_arg(inst, F, "size");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            return fail(
+                inst,
+                F,
+                format_args!("FMUState is NULL or not an FMU state of this FMU"),
+            );
+        };
+        match s.bytes() {
+            Ok(b) => {
+                unsafe { *size = b.len() };
+                fmi3OK
+            }
+            Err(e) => fail(inst, F, format_args!("{e}")),
+        }
+    })
+}
+
+/// fmi3SerializeFMUState: writes the serialised form into `serializedState` (`size` bytes,
+/// at least fmi3SerializedFMUStateSize).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SerializeFMUState(
+    instance: fmi3Instance,
+    FMUState: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SerializeFMUState";
+    call(instance, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            return fail(
+                inst,
+                F,
+                format_args!("FMUState is NULL or not an FMU state of this FMU"),
+            );
+        };
+        let Some(out) = (unsafe { slice_mut(serializedState, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        match s.bytes() {
+            Ok(b) if b.len() <= out.len() => {
+                out[..b.len()].copy_from_slice(b);
+                fmi3OK
+            }
+            Ok(b) => fail(
+                inst,
+                F,
+                format_args!(
+                    "size {size} is smaller than the serialised state ({} bytes)",
+                    b.len()
+                ),
+            ),
+            Err(e) => fail(inst, F, format_args!("{e}")),
+        }
+    })
+}
+
+/// fmi3DeserializeFMUState: parses a serialised state into a new FMU state.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DeserializeFMUState(
+    instance: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    FMUState: *mut fmi3FMUState,
+) -> fmi3Status {
+    const F: &str = "fmi3DeserializeFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(bytes) = (unsafe { slice(serializedState, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        // parsed on the helper thread when this one has little stack left (as fmi2)
+        let parsed = stack::with_stack(stack::BUILD, || {
+            state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
+        });
+        match parsed {
+            Ok(saved) if saved.saved.guid == variables::guid_of(inst.kind()) => {
+                unsafe { *FMUState = Box::into_raw(saved) as fmi3FMUState };
+                fmi3OK
+            }
+            Ok(saved) => fail(
+                inst,
+                F,
+                format_args!(
+                    "the serialised state belongs to another model (GUID {})",
+                    saved.saved.guid
+                ),
+            ),
+            Err(e) => fail(inst, F, format_args!("{e}")),
+        }
+    })
+}
+
+// ---------------------------------------------------------------------------- Co-Simulation
+
+/// fmi3GetOutputDerivatives: order 1 of the outputs whose derivative is an output
+/// (maxOutputDerivativeOrder = 1).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetOutputDerivatives";
+    call(instance, F, |inst| {
+        let (Some(vr), Some(order)) = (
+            slice(valueReferences, nValueReferences),
+            slice(orders, nValueReferences),
+        ) else {
+            return null_arg(inst, F, "valueReferences or orders");
+        };
+        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
+            return s;
+        }
+        let Some(out) = slice_mut(values, nValues) else {
+            return null_arg(inst, F, "values");
+        };
+        if vr.contains(&VR_TIME) {
+            return fail(
+                inst,
+                F,
+                format_args!("time (value reference 0) is not an output"),
+            );
+        }
+        inst.get_real_output_derivatives(vr, order, out)
+    })
+}
+
+/// fmi3DoStep: advances from `currentCommunicationPoint` (which must be the FMU's time) by
+/// `communicationStepSize` > 0 [s] (variable sizes allowed), locating the air-brake mode
+/// switches inside the step; `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn`
+/// are false, `lastSuccessfulTime` [s] the FMU's time after the call.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3DoStep(
+    instance: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    const F: &str = "fmi3DoStep";
+    call(instance, F, |inst| {
+        for (p, what) in [
+            (eventHandlingNeeded, "eventHandlingNeeded"),
+            (terminateSimulation, "terminateSimulation"),
+            (earlyReturn, "earlyReturn"),
+        ] {
+            if p.is_null() {
+                return null_arg(inst, F, what);
+            }
+        }
+        if lastSuccessfulTime.is_null() || !lastSuccessfulTime.is_aligned() {
+            return null_arg(inst, F, "lastSuccessfulTime");
+        }
+        let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+        // SAFETY: the four out-pointers were checked non-NULL (and aligned) above.
+        unsafe {
+            *eventHandlingNeeded = fmi3False;
+            *terminateSimulation = fmi3False;
+            *earlyReturn = fmi3False;
+            *lastSuccessfulTime = inst.time();
+        }
+        s
+    })
+}
+
+/// fmi3EnterStepMode: only from Event Mode, which this FMU does not have.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3EnterStepMode";
+    call(instance, F, |inst| {
+        let state = inst.state();
+        fail(
+            inst,
+            F,
+            format_args!(
+                "not allowed in state {state}: there is no Event Mode to leave (hasEventMode=\"false\"); fmi3ExitInitializationMode enters Step Mode"
+            ),
+        )
+    })
+}
+
+// ---------------------------------------------------------------------------- not provided
+
+/// The body of a function of a capability this FMU does not declare.
+unsafe fn unsupported(instance: fmi3Instance, func: &str, why: &str) -> fmi3Status {
+    call(instance, func, |inst| {
+        fail(
+            inst,
+            func,
+            format_args!("not supported by this FMU ({why})"),
+        )
+    })
+}
+
+const NO_EVENTS: &str = "hasEventMode=\"false\": the air-brake mode switches are internal events located inside fmi3DoStep";
+const NO_CLOCKS: &str = "the FMU has no clocks";
+const CS_ONLY: &str = "Co-Simulation only, no Model Exchange";
+
+/// fmi3EnterEventMode: no Event Mode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(instance, "fmi3EnterEventMode", NO_EVENTS)
+}
+
+/// fmi3UpdateDiscreteStates: no Event Mode.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    _discreteStatesNeedUpdate: *mut fmi3Boolean,
+    _terminateSimulation: *mut fmi3Boolean,
+    _nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    _valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    _nextEventTimeDefined: *mut fmi3Boolean,
+    _nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3UpdateDiscreteStates", NO_EVENTS)
+}
+
+/// fmi3EvaluateDiscreteStates: not provided (providesEvaluateDiscreteStates="false").
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3EvaluateDiscreteStates",
+        "providesEvaluateDiscreteStates=\"false\"",
+    )
+}
+
+/// fmi3EnterConfigurationMode: no structural parameters.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3EnterConfigurationMode",
+        "the FMU has no structural parameters",
+    )
+}
+
+/// fmi3ExitConfigurationMode: no structural parameters.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3ExitConfigurationMode",
+        "the FMU has no structural parameters",
+    )
+}
+
+/// fmi3GetNumberOfVariableDependencies: not provided (the ModelStructure states them).
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
+    instance: fmi3Instance,
+    _valueReference: fmi3ValueReference,
+    _nDependencies: *mut usize,
+) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3GetNumberOfVariableDependencies",
+        "providesPerElementDependencies=\"false\"; see the ModelStructure",
+    )
+}
+
+/// fmi3GetVariableDependencies: not provided.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetVariableDependencies(
+    instance: fmi3Instance,
+    _dependent: fmi3ValueReference,
+    _elementIndicesOfDependent: *mut usize,
+    _independents: *mut fmi3ValueReference,
+    _elementIndicesOfIndependents: *mut usize,
+    _dependencyKinds: *mut fmi3DependencyKind,
+    _nDependencies: usize,
+) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3GetVariableDependencies",
+        "providesPerElementDependencies=\"false\"; see the ModelStructure",
+    )
+}
+
+/// fmi3GetDirectionalDerivative: not provided (providesDirectionalDerivatives="false").
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _nUnknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _nKnowns: usize,
+    _seed: *const fmi3Float64,
+    _nSeed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _nSensitivity: usize,
+) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3GetDirectionalDerivative",
+        "providesDirectionalDerivatives=\"false\"",
+    )
+}
+
+/// fmi3GetAdjointDerivative: not provided (providesAdjointDerivatives="false").
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetAdjointDerivative(
+    instance: fmi3Instance,
+    _unknowns: *const fmi3ValueReference,
+    _nUnknowns: usize,
+    _knowns: *const fmi3ValueReference,
+    _nKnowns: usize,
+    _seed: *const fmi3Float64,
+    _nSeed: usize,
+    _sensitivity: *mut fmi3Float64,
+    _nSensitivity: usize,
+) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3GetAdjointDerivative",
+        "providesAdjointDerivatives=\"false\"",
+    )
+}
+
+/// fmi3GetIntervalDecimal: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _intervals: *mut fmi3Float64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetIntervalDecimal", NO_CLOCKS)
+}
+
+/// fmi3GetIntervalFraction: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+    _qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetIntervalFraction", NO_CLOCKS)
+}
+
+/// fmi3GetShiftDecimal: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _shifts: *mut fmi3Float64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetShiftDecimal", NO_CLOCKS)
+}
+
+/// fmi3GetShiftFraction: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *mut fmi3UInt64,
+    _resolutions: *mut fmi3UInt64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetShiftFraction", NO_CLOCKS)
+}
+
+/// fmi3SetIntervalDecimal: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _intervals: *const fmi3Float64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3SetIntervalDecimal", NO_CLOCKS)
+}
+
+/// fmi3SetIntervalFraction: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetIntervalFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3SetIntervalFraction", NO_CLOCKS)
+}
+
+/// fmi3SetShiftDecimal: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftDecimal(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _shifts: *const fmi3Float64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3SetShiftDecimal", NO_CLOCKS)
+}
+
+/// fmi3SetShiftFraction: no clocks.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetShiftFraction(
+    instance: fmi3Instance,
+    _valueReferences: *const fmi3ValueReference,
+    _nValueReferences: usize,
+    _counters: *const fmi3UInt64,
+    _resolutions: *const fmi3UInt64,
+) -> fmi3Status {
+    unsupported(instance, "fmi3SetShiftFraction", NO_CLOCKS)
+}
+
+/// fmi3ActivateModelPartition: no Scheduled Execution.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3ActivateModelPartition(
+    instance: fmi3Instance,
+    _clockReference: fmi3ValueReference,
+    _activationTime: fmi3Float64,
+) -> fmi3Status {
+    unsupported(
+        instance,
+        "fmi3ActivateModelPartition",
+        "Co-Simulation only, no Scheduled Execution",
+    )
+}
+
+/// fmi3EnterContinuousTimeMode: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    unsupported(instance, "fmi3EnterContinuousTimeMode", CS_ONLY)
+}
+
+/// fmi3CompletedIntegratorStep: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    _enterEventMode: *mut fmi3Boolean,
+    _terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    unsupported(instance, "fmi3CompletedIntegratorStep", CS_ONLY)
+}
+
+/// fmi3SetTime: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, _time: fmi3Float64) -> fmi3Status {
+    unsupported(instance, "fmi3SetTime", CS_ONLY)
+}
+
+/// fmi3SetContinuousStates: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3SetContinuousStates(
+    instance: fmi3Instance,
+    _continuousStates: *const fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3SetContinuousStates", CS_ONLY)
+}
+
+/// fmi3GetContinuousStateDerivatives: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+    instance: fmi3Instance,
+    _derivatives: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetContinuousStateDerivatives", CS_ONLY)
+}
+
+/// fmi3GetEventIndicators: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetEventIndicators(
+    instance: fmi3Instance,
+    _eventIndicators: *mut fmi3Float64,
+    _nEventIndicators: usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetEventIndicators", CS_ONLY)
+}
+
+/// fmi3GetContinuousStates: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetContinuousStates(
+    instance: fmi3Instance,
+    _continuousStates: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetContinuousStates", CS_ONLY)
+}
+
+/// fmi3GetNominalsOfContinuousStates: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+    instance: fmi3Instance,
+    _nominals: *mut fmi3Float64,
+    _nContinuousStates: usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetNominalsOfContinuousStates", CS_ONLY)
+}
+
+/// fmi3GetNumberOfEventIndicators: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+    instance: fmi3Instance,
+    _nEventIndicators: *mut usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetNumberOfEventIndicators", CS_ONLY)
+}
+
+/// fmi3GetNumberOfContinuousStates: Model Exchange only.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+    instance: fmi3Instance,
+    _nContinuousStates: *mut usize,
+) -> fmi3Status {
+    unsupported(instance, "fmi3GetNumberOfContinuousStates", CS_ONLY)
+}
+
+// the FMI 2 status values are the FMI 3 ones (checked at compile time)
+const _: () = assert!(fmi2OK == fmi3OK && fmi2Error == fmi3Error);
