@@ -366,20 +366,19 @@ pub const RENAMES: &[(&str, &str)] = &[
     ("fmi2Error", "fmi3Error"),
 ];
 
-/// The FMI 3.0 type names for the FMI 2.0 ones in the instance's log lines ("of type Real").
-const TYPE_RENAMES: [(&str, &str); 6] = [
+/// The FMI 3.0 type and state names for the FMI 2.0 ones in the instance's log lines ("of
+/// type Real", "in state StepComplete").
+const PHRASES: [(&str, &str); 7] = [
     ("type Real", "type Float64"),
     ("type Integer", "type Int32"),
     ("not Real", "not Float64"),
     ("not Integer", "not Int32"),
+    ("state StepComplete", "state StepMode"),
     (
         "(providesDirectionalDerivative=",
         "(providesDirectionalDerivatives=",
     ),
-    (
-        "maxOutputDerivativeOrder = 1",
-        "maxOutputDerivativeOrder = 1",
-    ),
+    ("canGetAndSetFMUstate", "canGetAndSetFMUState"),
 ];
 
 /// `text` with the FMI 2.0 function and type names replaced by their FMI 3.0 counterparts
@@ -393,7 +392,7 @@ pub fn rename(text: &str) -> String {
             }
         }
     }
-    for (from, to) in TYPE_RENAMES {
+    for (from, to) in PHRASES {
         if s.contains(from) {
             s = s.replace(from, to);
         }
@@ -428,8 +427,8 @@ output equal to 1e-9. What differs:</p>
 <li>Types: Real variables are <code>Float64</code>, Integer ones <code>Int32</code>; Booleans are
 C <code>bool</code>. The independent variable <code>time</code> [s] has value reference 0
 (fmi3GetFloat64 returns the FMU's time; it cannot be set).</li>
-<li><code>fmi3EnterInitializationMode</code> takes the tolerance, start and stop time (FMI 2.0's
-fmi2SetupExperiment). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>,
+<li><code>fmi3EnterInitializationMode</code> takes the tolerance, start and stop time (in FMI 2.0 a
+separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>,
 <code>terminateSimulation</code> and <code>earlyReturn</code> false and
 <code>lastSuccessfulTime</code> the FMU's time after the step.</li>
 <li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at

@@ -3,13 +3,14 @@
 //! the module path (`cargo test --release --test integration ik::`).
 //!
 //! Shared helpers: [`common`] (random poses), [`ergometer_common`] (prescribed motions),
-//! [`fmi2_common`] (the in-process FMI wrapper), [`alloc_counter`] (the binary's counting
+//! [`fmi2_common`] (the in-process FMI wrapper), [`fmi3_common`] (its FMI 3.0 counterpart), [`alloc_counter`] (the binary's counting
 //! global allocator, per thread).
 
 mod alloc_counter;
 mod common;
 mod ergometer_common;
 mod fmi2_common;
+mod fmi3_common;
 
 mod athletes;
 mod cli;
@@ -29,6 +30,8 @@ mod fmi2_lifecycle;
 mod fmi2_model_description;
 mod fmi2_state;
 mod fmi2_values;
+mod fmi3_api;
+mod fmi3_model_description;
 mod ik;
 mod junction;
 mod kinematics;
