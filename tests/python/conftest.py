@@ -1,5 +1,6 @@
 """Fixtures of the fmpy tests: the packaged FMU (built once per session with
-scripts/build-fmu), its extracted directory and model description."""
+scripts/build-fmu), its extracted directory and model description; the same for the FMI 3.0
+FMU (fmu3_path, unzipdir3, md3), built by the same run."""
 import os
 import pathlib
 import subprocess
@@ -9,6 +10,7 @@ from fmpy import extract, read_model_description
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "fmu" / "KayakErgometer.fmu"
+FMU3 = ROOT / "fmu" / "KayakErgometer3.fmu"
 
 
 @pytest.fixture(scope="session")
@@ -27,6 +29,23 @@ def unzipdir(fmu_path, tmp_path_factory):
 @pytest.fixture(scope="session")
 def md(fmu_path):
     return read_model_description(str(fmu_path))
+
+
+@pytest.fixture(scope="session")
+def fmu3_path(fmu_path):
+    assert FMU3.is_file()
+    return FMU3
+
+
+@pytest.fixture(scope="session")
+def unzipdir3(fmu3_path, tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmu3")
+    return extract(str(fmu3_path), unzipdir=str(d))
+
+
+@pytest.fixture(scope="session")
+def md3(fmu3_path):
+    return read_model_description(str(fmu3_path), validate=True)
 
 
 # Skips are listed with their reasons (scripts/test runs pytest with -rs). With
