@@ -10,10 +10,10 @@
 //!   reference [`VR_TIME`] (0, unused by the table), served by the FMI 3 layer;
 //! - `<ModelStructure>` lists `<Output>` and `<InitialUnknown>` by value reference;
 //! - the capabilities are those of the FMI 3.0 `<CoSimulation>` element; `hasEventMode` is
-//!   false (the air-brake mode switches stay internal events located inside fmi3DoStep, as
-//!   DESIGN §7 decides: they are not visible to the importer as events because none of its
-//!   outputs jumps at a switch in a way a master could act on, and the FMU locates them to
-//!   1e-10 s itself), `providesIntermediateUpdate` false (no intermediate-update callback is
+//!   false (the air-brake mode switches stay internal events located inside fmi3DoStep to
+//!   `solver.eventTolerance`, as DESIGN §7 decides: no input of the FMU changes at a switch, so
+//!   a master has nothing to do there, and handing the switches to it would only stop every
+//!   step at each catch and release), `providesIntermediateUpdate` false (no intermediate-update callback is
 //!   ever called), `canGetAndSetFMUState` and `canSerializeFMUState` true (the FMI 2 layer's
 //!   complete FMU state, see [`crate::fmi2::state`]).
 //!
@@ -433,7 +433,10 @@ separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>
 <code>lastSuccessfulTime</code> the FMU's time after the step.</li>
 <li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at
 instantiation): the air-brake mode switches are located inside <code>fmi3DoStep</code> as
-internal events, as in the FMI 2.0 FMU (DESIGN §7), and reported under <code>logEvents</code>.
+internal events, as in the FMI 2.0 FMU (DESIGN §7), located to <code>solver.eventTolerance</code>
+and reported under <code>logEvents</code>: no input changes at a switch, so an importer has
+nothing to do there (<code>brake.mode</code> shows it at the next communication point), and
+handing the switches to the importer would only stop every step at each catch and release.
 <code>fmi3EnterEventMode</code>, <code>fmi3EnterStepMode</code> and
 <code>fmi3UpdateDiscreteStates</code> return fmi3Error.</li>
 <li>No intermediate update (<code>providesIntermediateUpdate</code> false), no early return, no

@@ -43,8 +43,12 @@ fn the_token_is_the_hash_of_the_description_without_it_and_no_fmi2_guid() {
     assert_ne!(variables::fnv1a_128(other.as_bytes()), h);
 }
 
-/// (element, attributes) of every element under ModelVariables and ModelStructure.
-fn elements(xml: &str) -> (Vec<(String, BTreeMap<String, String>)>, Vec<(String, u32)>) {
+/// An element's name and attributes.
+type Element = (String, BTreeMap<String, String>);
+
+/// (element, attributes) of every variable (a String's `<Start value>` folded in as
+/// `Start`), and (element, value reference) of every ModelStructure entry.
+fn elements(xml: &str) -> (Vec<Element>, Vec<(String, u32)>) {
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut vars, mut structure) = (Vec::new(), Vec::new());
     let (mut in_vars, mut in_structure, mut depth) = (false, false, 0);
