@@ -421,8 +421,8 @@ pub fn documentation_html() -> String {
 <p>This is the FMI 3.0 Co-Simulation FMU <code>{fmu}</code> (instantiation token
 <code>{token}</code>). It runs the same physics with the same variables, names, value references,
 units and start values as the FMI 2.0 FMU <code>KayakErgometer.fmu</code> (GUID
-<code>{guid}</code>), from the same library; on the default run (2 s at 1 ms) both give every
-output equal to 1e-9. What differs:</p>
+<code>{guid}</code>), from the same library; on a 2 s run at the default 1 ms step both give every
+output equal within 1e-9 (measured: identical). What differs:</p>
 <ul>
 <li>Types: Real variables are <code>Float64</code>, Integer ones <code>Int32</code>; Booleans are
 C <code>bool</code>. The independent variable <code>time</code> [s] has value reference 0
