@@ -1,4 +1,5 @@
-//! The FMI 2.0 Co-Simulation and Model Exchange C ABI: the only module with `unsafe` code.
+//! The FMI 2.0 Co-Simulation and Model Exchange C ABI: with [`crate::fmi3`], the only modules
+//! with `unsafe` code.
 //!
 //! Every function of the FMI 2.0 common, Co-Simulation and Model Exchange API is exported unmangled with its
 //! exact C signature (`fmi2Functions.h`), so the cdylib `libkayak_ergometer.so`, renamed
