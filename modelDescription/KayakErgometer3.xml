@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="KayakErgometer" instantiationToken="{2002bba8-0157-7800-3aab-0c333dbb4247}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" license="MIT (documentation/licenses/license.txt)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="KayakErgometer" instantiationToken="{84fa2da0-d878-6ab6-faef-8832355b640b}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.1.0" version="0.1.0" license="MIT (documentation/licenses/license.txt)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -67,7 +67,7 @@
     </Unit>
   </UnitDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Air-brake mode switches located inside fmi3DoStep or applied by fmi2NewDiscreteStates (time, modes)"/>
+    <Category name="logEvents" description="Air-brake mode switches located inside fmi3DoStep (time, modes)"/>
     <Category name="logStatusWarning" description="Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks"/>
     <Category name="logStatusError" description="Errors: illegal calls, invalid values, failed steps (always reported)"/>
     <Category name="logAll" description="A trace of the main FMI calls; naming it in fmi3SetDebugLogging switches every category"/>

@@ -11,7 +11,7 @@
 //! - `<ModelStructure>` lists `<Output>` and `<InitialUnknown>` by value reference;
 //! - the capabilities are those of the FMI 3.0 `<CoSimulation>` element; `hasEventMode` is
 //!   false (the air-brake mode switches stay internal events located inside fmi3DoStep to
-//!   `solver.eventTolerance`, as DESIGN §7 decides: no input of the FMU changes at a switch, so
+//!   `solver.eventTolerance`, as the design card decides: no input of the FMU changes at a switch, so
 //!   a master has nothing to do there, and handing the switches to it would only stop every
 //!   step at each catch and release), `providesIntermediateUpdate` false (no intermediate-update callback is
 //!   ever called), `canGetAndSetFMUState` and `canSerializeFMUState` true (the FMI 2 layer's
@@ -320,6 +320,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
 /// descriptions, log categories, the instance's log lines, the documentation page) name:
 /// fmi2 name, fmi3 name. Longer names first where one is a prefix of another.
 pub const RENAMES: &[(&str, &str)] = &[
+    // Model Exchange is FMI 2.0 only (this FMU is Co-Simulation)
+    (" or applied by fmi2NewDiscreteStates", ""),
     (
         "; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives",
         "; FMI 3.0 has no input derivatives: the FMU estimates them from the input history",
@@ -415,6 +417,20 @@ pub fn documentation_html() -> String {
             "<title>KayakErgometer FMU</title>",
             "<title>KayakErgometer FMI 3.0 FMU</title>",
         );
+    // the FMI 2.0 page's Model Exchange item: not this FMU's
+    let page = match (
+        page.find("<li>Model Exchange (instantiate with fmi2ModelExchange)"),
+        page.find("<li>Model Exchange (instantiate with fmi2ModelExchange)")
+            .and_then(|i| page[i..].find("</li>").map(|j| i + j + 5)),
+    ) {
+        (Some(a), Some(b)) => format!(
+            "{}<li>Model Exchange: in the FMI 2.0 FMU <code>KayakErgometer.fmu</code> only (this \
+             FMU is Co-Simulation).</li>{}",
+            &page[..a],
+            &page[b..]
+        ),
+        _ => page,
+    };
     let page = rename(&page).replace("TOKEN", instantiation_token());
     let section = format!(
         r#"<h2>FMI 3.0</h2>
@@ -433,7 +449,7 @@ separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>
 <code>lastSuccessfulTime</code> the FMU's time after the step.</li>
 <li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at
 instantiation): the air-brake mode switches are located inside <code>fmi3DoStep</code> as
-internal events, as in the FMI 2.0 FMU (DESIGN §7), located to <code>solver.eventTolerance</code>
+internal events, as in the FMI 2.0 Co-Simulation FMU, located to <code>solver.eventTolerance</code>
 and reported under <code>logEvents</code>: no input changes at a switch, so an importer has
 nothing to do there (<code>brake.mode</code> shows it at the next communication point), and
 handing the switches to the importer would only stop every step at each catch and release.
