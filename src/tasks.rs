@@ -221,6 +221,50 @@ mod tests {
         }
     }
 
+    /// Each higher coefficient alone adds its documented term: c(2m) cos mβ + c(2m+1) sin mβ,
+    /// c(2m) stored at `higher[k][2(m − 3)]`, c(2m+1) at `higher[k][2(m − 3) + 1]`, to the value
+    /// and (times mΩ, m²Ω²) to its derivatives.
+    #[test]
+    fn each_higher_coefficient_adds_its_own_harmonic() {
+        let base = TaskParams {
+            harmonics: MAX_HARMONICS,
+            ..Default::default()
+        };
+        let omega = cycle_frequency(&base);
+        for j in 0..crate::params::N_HIGHER {
+            let (m, is_sin) = (3 + j / 2, j % 2 == 1);
+            for k in [0, 6] {
+                let mut p = base;
+                p.higher[k][j] = 0.02;
+                for &t in &[0.1, 0.55, 1.1] {
+                    let (a, b) = (fourier(&base, t), fourier(&p, t));
+                    let mb = m as f64 * omega * t;
+                    let (v, d, dd) = if is_sin {
+                        (mb.sin(), mb.cos(), -mb.sin())
+                    } else {
+                        (mb.cos(), -mb.sin(), -mb.cos())
+                    };
+                    let w = m as f64 * omega;
+                    let got = [
+                        b.x[k].v - a.x[k].v,
+                        b.x[k].d - a.x[k].d,
+                        b.x[k].dd - a.x[k].dd,
+                    ];
+                    let want = [0.02 * v, 0.02 * w * d, 0.02 * w * w * dd];
+                    for (g, e) in got.iter().zip(want) {
+                        assert!(
+                            (g - e).abs() <= 1e-12 * (1.0 + e.abs()),
+                            "c{}: {g} vs {e}",
+                            2 * m + usize::from(is_sin)
+                        );
+                    }
+                    // the other tasks do not move
+                    assert_eq!(b.x[3].v, a.x[3].v);
+                }
+            }
+        }
+    }
+
     #[test]
     fn higher_harmonics_derivatives_match_finite_differences_and_n_switches_terms() {
         let mut p = TaskParams {
