@@ -356,8 +356,12 @@ impl ErgometerModel {
     /// at `s.t` (a tunable task parameter set at a communication point): a freewheel cannot
     /// overrun its shaft, so when a pulley now turns faster than the shaft it drives it
     /// (ω = its speed), and a driving pulley whose clutch torque became negative lets go. The
-    /// same rules as the consistent start, applied to the current shaft speed. Returns whether
-    /// the mode changed (counted in `event_count`).
+    /// same rules as the consistent start, applied to the current shaft speed. **[choice]** In
+    /// a driving mode the shaft stays with its driving pulley when that one still turns
+    /// forward (ω := its new speed, also when slower: the split system's ergometer side relies
+    /// on it, its inputs at a communication point differ from the previous step's by the
+    /// coupling error), and stops with it when no pulley turns forward any more. Returns
+    /// whether the mode changed (counted in `event_count`).
     pub fn make_consistent(&self, s: &mut ErgoState, motion: &PaddlerMotion) -> bool {
         let before = s.mode;
         let speed = self.evaluate_core(s, motion).pulley_speed;
@@ -378,13 +382,10 @@ impl ErgometerModel {
                 s.mode = BrakeMode::Free;
             }
         } else if s.mode.driving_pulley().is_some() {
-            // the driving pulley stopped or reversed: the shaft coasts (or stays at rest)
-            s.omega = shaft.max(0.0);
-            s.mode = if s.omega > 0.0 {
-                BrakeMode::Free
-            } else {
-                BrakeMode::Stopped
-            };
+            // no pulley turns forward: the driving one stopped or reversed, and the shaft
+            // stops with it
+            s.omega = 0.0;
+            s.mode = BrakeMode::Stopped;
         }
         let changed = s.mode != before;
         if changed {

@@ -448,3 +448,59 @@ fn driving_pulley_takes_the_shaft_to_a_stop() {
     assert_eq!(s.mode, BrakeMode::RightDrives);
     assert!((e.shaft_speed - (2.0 * PI * 0.9).cos()).abs() < 1e-12);
 }
+
+/// After a discontinuous change of the prescribed motion (a tunable task parameter set at a
+/// communication point) the freewheel constraints are restored: in a driving mode the shaft
+/// follows its pulley while that one turns forward and stops with it when no pulley turns
+/// forward (the tips stopped); from Free, a pulley now faster than the shaft
+/// drives it. Each mode change counts as an event.
+#[test]
+fn a_discontinuous_motion_restores_the_freewheel_constraints() {
+    let model = ErgometerModel::new(&Params::default()).unwrap();
+    let mut motion = SineMotion::paddling();
+    let mut s = model.initial_state(&motion.motion(0.0).unwrap());
+    let mut integ = HybridIntegrator::new();
+    // run until a pulley drives
+    let mut t = 0.0;
+    while s.mode.driving_pulley().is_none() {
+        t += 1e-3;
+        integ.advance(&model, &mut s, &mut motion, t).unwrap();
+    }
+    let i = s.mode.driving_pulley().unwrap();
+    let m = motion.motion(t).unwrap();
+    let speed = |m: &PaddlerMotion, s: &ErgoState| model.evaluate(s, m).pulley_speed;
+    assert!(speed(&m, &s)[i] > 1.0 && (s.omega - speed(&m, &s)[i]).abs() < 1e-9);
+    // slower but forward: still driving, at the new speed; no event
+    let mut slow = m;
+    slow.tip_vel = m.tip_vel.map(|v| v * 0.5);
+    let mut a = s.clone();
+    let n0 = a.event_count;
+    assert!(!model.make_consistent(&mut a, &slow));
+    assert_eq!(a.mode, s.mode);
+    assert!((a.omega - speed(&slow, &a)[i]).abs() < 1e-12 && a.event_count == n0);
+    // the tips stopped: no pulley turns forward, the shaft stops with its pulley; one event
+    let mut back = m;
+    back.tip_vel = [Vector3::zeros(); 2];
+    let mut b = s.clone();
+    assert!(
+        speed(&back, &b).iter().all(|&w| w <= 0.0),
+        "{:?}",
+        speed(&back, &b)
+    );
+    assert!(model.make_consistent(&mut b, &back));
+    assert_eq!(
+        (b.mode, b.omega, b.event_count),
+        (BrakeMode::Stopped, 0.0, n0 + 1)
+    );
+    // from Free: the faster pulley catches the shaft
+    let mut c = s.clone();
+    c.mode = BrakeMode::Free;
+    c.omega = 0.5 * speed(&m, &c)[i];
+    let mut fast = m;
+    fast.tip_vel = m.tip_vel.map(|v| v * 1.2);
+    assert!(model.make_consistent(&mut c, &fast));
+    let sp = speed(&fast, &c);
+    let best = if sp[1] > sp[0] { 1 } else { 0 };
+    assert_eq!(c.mode.driving_pulley(), Some(best));
+    assert_eq!(c.omega, sp[best]);
+}
