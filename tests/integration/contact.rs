@@ -487,3 +487,51 @@ fn default_run_meets_the_plausibility_targets() {
         "positive joint work {w} J per cycle"
     );
 }
+
+/// The foot forces of the constrained model obey the footrest's friction cone as the model
+/// document writes it, checked here from the outputs alone: with the normal on the foot
+/// n = (−cos α, 0, sin α), t1 = y, t2 = (sin α, 0, cos α), each foot force f satisfies
+/// n·f ≥ −F_strap and |t_k·f| ≤ μ_foot (n·f + F_strap), or misses it by no more than the
+/// reported `diagnostics.contactViolation` (an infeasible problem). With μ_foot lowered the
+/// tangential bounds are reached (checked, so that the test means something).
+#[test]
+fn foot_forces_stay_in_the_footrest_friction_cone() {
+    for mu in [0.8, 0.3, 0.15] {
+        let mut p = Params::default();
+        p.contact.mu_foot = mu;
+        let (fs, (sa, ca)) = (p.contact.strap_force, p.contact.footrest_angle.sin_cos());
+        let mut sim = Simulation::new(p, 0.0, None).unwrap();
+        let (mut worst, mut bind1, mut bind2, mut reported) =
+            (f64::NEG_INFINITY, 0.0f64, 0.0f64, 0.0f64);
+        for _ in 0..1500 {
+            sim.step(1e-3).unwrap();
+            let o = sim.outputs();
+            let mut v: f64 = 0.0;
+            for f in o.foot_force {
+                let nf = -ca * f[0] + sa * f[2];
+                let cap = mu * (nf + fs);
+                let (t1, t2) = (f[1], sa * f[0] + ca * f[2]);
+                v = v.max(-fs - nf).max(t1.abs() - cap).max(t2.abs() - cap);
+                if cap > 1.0 {
+                    bind1 = bind1.max(t1.abs() / cap);
+                    bind2 = bind2.max(t2.abs() / cap);
+                }
+            }
+            worst = worst.max(v - o.contact_violation);
+            reported = reported.max(o.contact_violation);
+        }
+        println!("mu {mu}: violation beyond the reported {worst:e} N (reported up to {reported:.3e}); |t1·f| / cap up to {bind1:.6}, |t2·f| / cap up to {bind2:.6}");
+        // measured up to 7e-11 N (the QP's rounding on forces of hundreds of N)
+        assert!(
+            worst <= 1e-8,
+            "mu {mu}: friction cone violated by {worst} N beyond the reported"
+        );
+        if reported == 0.0 {
+            // feasible (μ 0.8, 0.3): both tangential bounds bind somewhere in 1.5 s
+            assert!(
+                bind1 > 0.999999 && bind2 > 0.999999,
+                "mu {mu}: {bind1} {bind2}"
+            );
+        }
+    }
+}
