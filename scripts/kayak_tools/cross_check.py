@@ -351,12 +351,13 @@ def validate(out: pathlib.Path):
     """(fmus validated, results validated, problems): fmpy's vendor-repository validation for
     FMI 1.0/2.0, the same rules here for FMI 3.0."""
     from fmpy.cross_check.validate_vendor_repo import validate_repo
-    n_fmus, n_results, problems = validate_repo(str(out))
+    # fmpy counts every folder at the rules' depth but checks only FMI 1.0 and 2.0 ones
+    _, _, problems = validate_repo(str(out))
+    n_fmus = len(list((out / "fmus").glob("*/*/*/*/*/*")))
+    n_results = len(list((out / "results").glob("*/*/*/*/*/*/*/*")))
     for d in sorted((out / "fmus" / "3.0").glob("*/*/*/*/*")):
-        n_fmus += 1
         problems += validate_fmu_dir(d)
     for r in sorted((out / "results" / "3.0").glob("*/*/*/*/*/*/*")):
-        n_results += 1
         parts = r.relative_to(out / "results").parts
         version, kind, platform, _, _, tool, tool_version, model = parts
         d = out / "fmus" / version / kind / platform / tool / tool_version / model
