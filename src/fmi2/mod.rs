@@ -88,8 +88,9 @@ use crate::variables;
 
 // ---------------------------------------------------------------------------- helpers
 
-/// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance.
-unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
+/// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance
+/// (also the FMI 3.0 layer's: an `fmi3Instance` is the same pointer type).
+pub(crate) unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
     let p = c as *mut Instance;
     if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
         return None;
@@ -98,7 +99,7 @@ unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
 }
 
 /// The live FMU state behind `s`.
-unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
+pub(crate) unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
     let p = s as *mut FmuState;
     if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
         return None;
@@ -108,7 +109,7 @@ unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
 
 /// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
 /// a misaligned pointer.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null()
@@ -122,7 +123,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 }
 
 /// A mutable slice of `n` elements at `p`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null()

@@ -61,61 +61,15 @@ pub use types::*;
 use crate::coupling::ModelKind;
 use crate::description3::{self, VR_TIME};
 use crate::fmi2::boundary;
-use crate::fmi2::instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
+use crate::fmi2::instance::{allowed, Category, Instance, Logger};
 use crate::fmi2::stack;
-use crate::fmi2::state::{self, FmuState, STATE_MAGIC};
+use crate::fmi2::state::{self, FmuState};
 use crate::fmi2::types::{fmi2Boolean, fmi2Error, fmi2False, fmi2OK, fmi2True};
+use crate::fmi2::{live, live_state, slice, slice_mut};
 use crate::params::Params;
 use crate::variables;
 
 // ---------------------------------------------------------------------------- helpers
-
-/// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance.
-unsafe fn live(c: fmi3Instance) -> Option<*mut Instance> {
-    let p = c as *mut Instance;
-    if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
-        return None;
-    }
-    Some(p)
-}
-
-/// The live FMU state behind `s`.
-unsafe fn live_state<'a>(s: fmi3FMUState) -> Option<&'a mut FmuState> {
-    let p = s as *mut FmuState;
-    if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
-        return None;
-    }
-    Some(&mut *p)
-}
-
-/// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
-/// a misaligned pointer.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts(p, n))
-    }
-}
-
-/// A mutable slice of `n` elements at `p`.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
-    }
-}
 
 unsafe fn c_str<'a>(s: fmi3String) -> Option<&'a str> {
     if s.is_null() {
@@ -161,6 +115,37 @@ fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi3Status {
 }
 
 /// Checks that `nValues` equals `nValueReferences` (every variable is a scalar).
+/// The value references and the values to read of a getter: both arrays checked (NULL with a
+/// non-zero length, nValues ≠ nValueReferences), with a log line naming what is wrong.
+unsafe fn out_args<'a, T>(
+    inst: &Instance,
+    func: &str,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *mut T,
+    n_values: usize,
+) -> Result<(&'a [fmi3ValueReference], &'a mut [T]), fmi3Status> {
+    let vr = slice(vrs, n_vr).ok_or_else(|| null_arg(inst, func, "valueReferences"))?;
+    check_n(inst, func, n_vr, n_values)?;
+    let out = slice_mut(values, n_values).ok_or_else(|| null_arg(inst, func, "values"))?;
+    Ok((vr, out))
+}
+
+/// The value references and the values of a setter, checked as in [`out_args`].
+unsafe fn in_args<'a, T>(
+    inst: &Instance,
+    func: &str,
+    vrs: *const fmi3ValueReference,
+    n_vr: usize,
+    values: *const T,
+    n_values: usize,
+) -> Result<(&'a [fmi3ValueReference], &'a [T]), fmi3Status> {
+    let vr = slice(vrs, n_vr).ok_or_else(|| null_arg(inst, func, "valueReferences"))?;
+    check_n(inst, func, n_vr, n_values)?;
+    let v = slice(values, n_values).ok_or_else(|| null_arg(inst, func, "values"))?;
+    Ok((vr, v))
+}
+
 fn check_n(inst: &Instance, func: &str, n_vr: usize, n_values: usize) -> Result<(), fmi3Status> {
     if n_vr == n_values {
         Ok(())
@@ -475,14 +460,10 @@ pub unsafe extern "C" fn fmi3GetFloat64(
 ) -> fmi3Status {
     const F: &str = "fmi3GetFloat64";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(out) = slice_mut(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, out) = match out_args(inst, F, valueReferences, nValueReferences, values, nValues)
+        {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if !vr.contains(&VR_TIME) {
             return inst.get_real(vr, out);
@@ -516,14 +497,9 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 ) -> fmi3Status {
     const F: &str = "fmi3SetFloat64";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(v) = slice(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, v) = match in_args(inst, F, valueReferences, nValueReferences, values, nValues) {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if vr.contains(&VR_TIME) {
             if let Err(s) = inst.check(F, allowed::SET) {
@@ -552,14 +528,10 @@ pub unsafe extern "C" fn fmi3GetInt32(
 ) -> fmi3Status {
     const F: &str = "fmi3GetInt32";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(out) = slice_mut(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, out) = match out_args(inst, F, valueReferences, nValueReferences, values, nValues)
+        {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "Int32") {
             return s;
@@ -579,14 +551,9 @@ pub unsafe extern "C" fn fmi3SetInt32(
 ) -> fmi3Status {
     const F: &str = "fmi3SetInt32";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(v) = slice(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, v) = match in_args(inst, F, valueReferences, nValueReferences, values, nValues) {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "Int32") {
             return s;
@@ -609,14 +576,10 @@ pub unsafe extern "C" fn fmi3GetBoolean(
 ) -> fmi3Status {
     const F: &str = "fmi3GetBoolean";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(out) = slice_mut(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, out) = match out_args(inst, F, valueReferences, nValueReferences, values, nValues)
+        {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "Boolean") {
             return s;
@@ -651,14 +614,9 @@ pub unsafe extern "C" fn fmi3SetBoolean(
 ) -> fmi3Status {
     const F: &str = "fmi3SetBoolean";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(v) = slice(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, v) = match in_args(inst, F, valueReferences, nValueReferences, values, nValues) {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "Boolean") {
             return s;
@@ -694,14 +652,10 @@ pub unsafe extern "C" fn fmi3GetString(
 ) -> fmi3Status {
     const F: &str = "fmi3GetString";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(out) = slice_mut(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, out) = match out_args(inst, F, valueReferences, nValueReferences, values, nValues)
+        {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "String") {
             return s;
@@ -721,14 +675,9 @@ pub unsafe extern "C" fn fmi3SetString(
 ) -> fmi3Status {
     const F: &str = "fmi3SetString";
     call(instance, F, |inst| {
-        let Some(vr) = slice(valueReferences, nValueReferences) else {
-            return null_arg(inst, F, "valueReferences");
-        };
-        if let Err(s) = check_n(inst, F, nValueReferences, nValues) {
-            return s;
-        }
-        let Some(v) = slice(values, nValues) else {
-            return null_arg(inst, F, "values");
+        let (vr, v) = match in_args(inst, F, valueReferences, nValueReferences, values, nValues) {
+            Ok(a) => a,
+            Err(s) => return s,
         };
         if let Err(s) = no_time(inst, F, vr, "String") {
             return s;

@@ -473,7 +473,7 @@ fn a_discontinuous_motion_restores_the_freewheel_constraints() {
     // slower but forward: still driving, at the new speed; no event
     let mut slow = m;
     slow.tip_vel = m.tip_vel.map(|v| v * 0.5);
-    let mut a = s.clone();
+    let mut a = s;
     let n0 = a.event_count;
     assert!(!model.make_consistent(&mut a, &slow));
     assert_eq!(a.mode, s.mode);
@@ -481,7 +481,7 @@ fn a_discontinuous_motion_restores_the_freewheel_constraints() {
     // the tips stopped: no pulley turns forward, the shaft stops with its pulley; one event
     let mut back = m;
     back.tip_vel = [Vector3::zeros(); 2];
-    let mut b = s.clone();
+    let mut b = s;
     assert!(
         speed(&back, &b).iter().all(|&w| w <= 0.0),
         "{:?}",
@@ -493,7 +493,7 @@ fn a_discontinuous_motion_restores_the_freewheel_constraints() {
         (BrakeMode::Stopped, 0.0, n0 + 1)
     );
     // from Free: the faster pulley catches the shaft
-    let mut c = s.clone();
+    let mut c = s;
     c.mode = BrakeMode::Free;
     c.omega = 0.5 * speed(&m, &c)[i];
     let mut fast = m;
