@@ -366,3 +366,23 @@ fn one_motion_evaluation_per_kinematic_node() {
         assert!(s.max_residual <= 1e-12, "{}", s.max_residual);
     }
 }
+
+/// A run that starts at t0 ≠ 0 (an FMI master's start time) with a shaft turned to a given
+/// angle: the ergometer state starts there, at rest in its bookkeeping (no event, no work),
+/// and the first step advances it by the step only.
+#[test]
+fn a_run_starts_at_its_start_time_and_initial_shaft_angle() {
+    let mut p = Params::default();
+    p.initial.shaft_angle = 1.3;
+    let t0 = 2.5;
+    let mut sim = Simulation::new(p, t0, None).unwrap();
+    let s = *sim.ergo_state();
+    assert_eq!((s.t, s.q29, s.event_count), (t0, 1.3, 0));
+    assert_eq!((s.rope_work, s.brake_work), ([0.0; 2], 0.0));
+    assert!(s.h_next > 0.0 && s.h_next <= p.solver.max_step);
+    sim.step(1e-3).unwrap();
+    let s1 = *sim.ergo_state();
+    assert_eq!(s1.t, t0 + 1e-3);
+    // one millisecond of shaft rotation, not 2.5 s of it
+    assert!((s1.q29 - 1.3).abs() < 0.1, "{}", s1.q29);
+}
