@@ -12,6 +12,10 @@ from fmpy import read_model_description
 
 from conftest import ROOT
 
+# fmpy's cross-check module imports scipy.ndimage.filters, deprecated in SciPy 1.x (its
+# warning, not ours)
+pytestmark = pytest.mark.filterwarnings("ignore:Please import:DeprecationWarning")
+
 sys.path.insert(0, str(ROOT / "scripts"))
 from kayak_tools import cross_check as xc  # noqa: E402
 
