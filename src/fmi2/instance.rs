@@ -44,8 +44,8 @@ use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
-    Simulation, TaskInputs, ME_NOMINALS, ME_NX, ME_NZ, WARN_CONTACT_SINGULAR, WARN_IK_JUMP,
-    WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
+    Simulation, TaskInputs, ME_NOMINALS, ME_NX, WARN_CONTACT_SINGULAR, WARN_IK_JUMP, WARN_RAIL,
+    WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
 };
 use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
@@ -1858,37 +1858,48 @@ impl Instance {
 
     /// fmi2GetDerivatives at the current (t, x, mode).
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetDerivatives";
-        let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::GET_DERIVATIVES)?;
-            self.check_len(F, "nx", dx.len(), ME_NX)?;
-            let sim = self.me_sim(F, allowed::GET_DERIVATIVES)?;
-            match with_stack(stack::STEP, || sim.me_derivatives()) {
-                Ok(d) => {
-                    dx.copy_from_slice(&d);
-                    Ok(())
-                }
-                Err(e) => self.me_failed(F, e),
-            }
-        })();
-        status_of(r)
+        self.me_read(
+            "fmi2GetDerivatives",
+            allowed::GET_DERIVATIVES,
+            "nx",
+            dx,
+            Simulation::me_derivatives,
+        )
     }
 
     /// fmi2GetEventIndicators at the current (t, x, mode).
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetEventIndicators";
+        self.me_read(
+            "fmi2GetEventIndicators",
+            allowed::GET_EVENT_INDICATORS,
+            "ni",
+            z,
+            Simulation::me_indicators,
+        )
+    }
+
+    /// An evaluation of the Model Exchange simulation at the current (t, x, mode), `N`
+    /// values, copied into `out` (of length `what` = N, checked); a physics failure moves the
+    /// instance to the Error state.
+    fn me_read<const N: usize>(
+        &mut self,
+        func: &str,
+        allowed: u16,
+        what: &str,
+        out: &mut [f64],
+        eval: fn(&mut Simulation) -> Result<[f64; N], SimError>,
+    ) -> fmi2Status {
         let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::GET_EVENT_INDICATORS)?;
-            self.check_len(F, "ni", z.len(), ME_NZ)?;
-            let sim = self.me_sim(F, allowed::GET_EVENT_INDICATORS)?;
-            match with_stack(stack::STEP, || sim.me_indicators()) {
+            self.check_interface(func, true)?;
+            self.check(func, allowed)?;
+            self.check_len(func, what, out.len(), N)?;
+            let sim = self.me_sim(func, allowed)?;
+            match with_stack(stack::STEP, || eval(sim)) {
                 Ok(v) => {
-                    z.copy_from_slice(&v);
+                    out.copy_from_slice(&v);
                     Ok(())
                 }
-                Err(e) => self.me_failed(F, e),
+                Err(e) => self.me_failed(func, e),
             }
         })();
         status_of(r)
