@@ -370,7 +370,7 @@ pub const RENAMES: &[(&str, &str)] = &[
 
 /// The FMI 3.0 type and state names for the FMI 2.0 ones in the instance's log lines ("of
 /// type Real", "in state StepComplete").
-const PHRASES: [(&str, &str); 7] = [
+const PHRASES: [(&str, &str); 8] = [
     ("type Real", "type Float64"),
     ("type Integer", "type Int32"),
     ("not Real", "not Float64"),
@@ -381,6 +381,8 @@ const PHRASES: [(&str, &str); 7] = [
         "(providesDirectionalDerivatives=",
     ),
     ("canGetAndSetFMUstate", "canGetAndSetFMUState"),
+    // the FMU-state arguments of the FMI 2.0 layer the FMI 3.0 functions call
+    ("FMUstate", "FMUState"),
 ];
 
 /// `text` with the FMI 2.0 function and type names replaced by their FMI 3.0 counterparts

@@ -137,7 +137,7 @@ pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
 }
 
 /// Runs `f` on the instance behind `c` inside the panic boundary.
-unsafe fn call(
+pub(crate) unsafe fn call(
     c: fmi2Component,
     func: &str,
     f: impl FnOnce(&mut Instance) -> fmi2Status,
@@ -157,7 +157,7 @@ unsafe fn call(
 }
 
 /// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi2Error.
-fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
+pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
     inst.logger.error(format_args!(
         "{func}: the argument {what} is NULL (or misaligned)"
     ));

@@ -62,10 +62,8 @@ use crate::coupling::ModelKind;
 use crate::description3::{self, VR_TIME};
 use crate::fmi2::boundary;
 use crate::fmi2::instance::{allowed, Category, Instance, Logger};
-use crate::fmi2::stack;
-use crate::fmi2::state::{self, FmuState};
 use crate::fmi2::types::{fmi2Boolean, fmi2Error, fmi2False, fmi2OK, fmi2True};
-use crate::fmi2::{live, live_state, slice, slice_mut};
+use crate::fmi2::{call, live, null_arg, slice, slice_mut};
 use crate::params::Params;
 use crate::variables;
 
@@ -79,39 +77,10 @@ unsafe fn c_str<'a>(s: fmi3String) -> Option<&'a str> {
     }
 }
 
-/// Runs `f` on the instance behind `c` inside the panic boundary.
-unsafe fn call(
-    c: fmi3Instance,
-    func: &str,
-    f: impl FnOnce(&mut Instance) -> fmi3Status,
-) -> fmi3Status {
-    let Some(p) = live(c) else {
-        return fmi3Error;
-    };
-    // SAFETY: `p` is a live instance (checked above); the importer calls one instance from
-    // one thread at a time, so this is the only reference.
-    match boundary::guard(|| f(unsafe { &mut *p })) {
-        Ok(s) => s,
-        Err(msg) => {
-            let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
-            fmi3Fatal
-        }
-    }
-}
-
 /// Logs a usage error of `func` and returns fmi3Error.
 fn fail(inst: &Instance, func: &str, args: fmt::Arguments<'_>) -> fmi3Status {
     inst.logger.error(format_args!("{func}: {args}"));
     fmi3Error
-}
-
-/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi3Error.
-fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi3Status {
-    fail(
-        inst,
-        func,
-        format_args!("the argument {what} is NULL (or misaligned)"),
-    )
 }
 
 /// Checks that `nValues` equals `nValueReferences` (every variable is a scalar).
@@ -891,63 +860,24 @@ pub unsafe extern "C" fn fmi3SetClock(
 // ---------------------------------------------------------------------------- FMU state
 
 /// fmi3GetFMUState: saves the complete instance state (a new state if `*FMUState` is NULL,
-/// otherwise overwrites the given one).
+/// otherwise overwrites the given one). The FMU states, their checks and their byte format
+/// are the FMI 2.0 layer's (the log lines name the FMI 3.0 functions and arguments).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    const F: &str = "fmi3GetFMUState";
-    call(instance, F, |inst| {
-        if FMUState.is_null() || !FMUState.is_aligned() {
-            return null_arg(inst, F, "FMUState");
-        }
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let saved = inst.save();
-        let current = unsafe { *FMUState };
-        if current.is_null() {
-            unsafe { *FMUState = Box::into_raw(Box::new(FmuState::new(saved))) as fmi3FMUState };
-        } else {
-            let Some(s) = (unsafe { live_state(current) }) else {
-                return fail(
-                    inst,
-                    F,
-                    format_args!("*FMUState is not an FMU state of this FMU"),
-                );
-            };
-            s.saved = saved;
-            s.bytes = None;
-        }
-        fmi3OK
-    })
+    crate::fmi2::fmi2GetFMUstate(instance, FMUState)
 }
 
-/// fmi3SetFMUState: restores a state saved by this FMU (any instance or, after
-/// deserialisation, any process).
+/// fmi3SetFMUState: restores a state saved by this FMU (any instance, or after
+/// deserialisation in another process).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(
     instance: fmi3Instance,
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
-    const F: &str = "fmi3SetFMUState";
-    call(instance, F, |inst| {
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(s) = (unsafe { live_state(FMUState) }) else {
-            return fail(
-                inst,
-                F,
-                format_args!("FMUState is NULL or not an FMU state of this FMU"),
-            );
-        };
-        match inst.restore(F, &s.saved) {
-            Ok(()) => fmi3OK,
-            Err(st) => st,
-        }
-    })
+    crate::fmi2::fmi2SetFMUstate(instance, FMUState)
 }
 
 /// fmi3FreeFMUState: frees `*FMUState` and sets it to NULL (a NULL `*FMUState` is a no-op).
@@ -956,66 +886,21 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    const F: &str = "fmi3FreeFMUState";
-    call(instance, F, |inst| {
-        if FMUState.is_null() || !FMUState.is_aligned() {
-            return null_arg(inst, F, "FMUState");
-        }
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let current = unsafe { *FMUState };
-        if current.is_null() {
-            return fmi3OK;
-        }
-        let Some(s) = (unsafe { live_state(current) }) else {
-            return fail(
-                inst,
-                F,
-                format_args!("*FMUState is not an FMU state of this FMU"),
-            );
-        };
-        s.magic = 0;
-        drop(unsafe { Box::from_raw(s as *mut FmuState) });
-        unsafe { *FMUState = ptr::null_mut() };
-        fmi3OK
-    })
+    crate::fmi2::fmi2FreeFMUstate(instance, FMUState)
 }
 
-/// fmi3SerializedFMUStateSize: the size of the serialised form (see [`state`]).
+/// fmi3SerializedFMUStateSize: the size of the serialised state [bytes].
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     instance: fmi3Instance,
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3SerializedFMUStateSize";
-    call(instance, F, |inst| {
-        if size.is_null() || !size.is_aligned() {
-            return null_arg(inst, F, "size");
-        }
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(s) = (unsafe { live_state(FMUState) }) else {
-            return fail(
-                inst,
-                F,
-                format_args!("FMUState is NULL or not an FMU state of this FMU"),
-            );
-        };
-        match s.bytes() {
-            Ok(b) => {
-                unsafe { *size = b.len() };
-                fmi3OK
-            }
-            Err(e) => fail(inst, F, format_args!("{e}")),
-        }
-    })
+    crate::fmi2::fmi2SerializedFMUstateSize(instance, FMUState, size)
 }
 
-/// fmi3SerializeFMUState: writes the serialised form into `serializedState` (`size` bytes,
-/// at least fmi3SerializedFMUStateSize).
+/// fmi3SerializeFMUState: writes the state into `serializedState` (`size` bytes, as
+/// fmi3SerializedFMUStateSize says).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(
     instance: fmi3Instance,
@@ -1023,40 +908,11 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3SerializeFMUState";
-    call(instance, F, |inst| {
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(s) = (unsafe { live_state(FMUState) }) else {
-            return fail(
-                inst,
-                F,
-                format_args!("FMUState is NULL or not an FMU state of this FMU"),
-            );
-        };
-        let Some(out) = (unsafe { slice_mut(serializedState, size) }) else {
-            return null_arg(inst, F, "serializedState");
-        };
-        match s.bytes() {
-            Ok(b) if b.len() <= out.len() => {
-                out[..b.len()].copy_from_slice(b);
-                fmi3OK
-            }
-            Ok(b) => fail(
-                inst,
-                F,
-                format_args!(
-                    "size {size} is smaller than the serialised state ({} bytes)",
-                    b.len()
-                ),
-            ),
-            Err(e) => fail(inst, F, format_args!("{e}")),
-        }
-    })
+    crate::fmi2::fmi2SerializeFMUstate(instance, FMUState, serializedState.cast(), size)
 }
 
-/// fmi3DeserializeFMUState: parses a serialised state into a new FMU state.
+/// fmi3DeserializeFMUState: a new state (or `*FMUState` overwritten) from serialised bytes,
+/// also those of another process or of the FMI 2.0 FMU (the same format).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(
     instance: fmi3Instance,
@@ -1064,37 +920,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    const F: &str = "fmi3DeserializeFMUState";
-    call(instance, F, |inst| {
-        if FMUState.is_null() || !FMUState.is_aligned() {
-            return null_arg(inst, F, "FMUState");
-        }
-        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
-            return s;
-        }
-        let Some(bytes) = (unsafe { slice(serializedState, size) }) else {
-            return null_arg(inst, F, "serializedState");
-        };
-        // parsed on the helper thread when this one has little stack left (as fmi2)
-        let parsed = stack::with_stack(stack::BUILD, || {
-            state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
-        });
-        match parsed {
-            Ok(saved) if saved.saved.guid == variables::guid_of(inst.kind()) => {
-                unsafe { *FMUState = Box::into_raw(saved) as fmi3FMUState };
-                fmi3OK
-            }
-            Ok(saved) => fail(
-                inst,
-                F,
-                format_args!(
-                    "the serialised state belongs to another model (GUID {})",
-                    saved.saved.guid
-                ),
-            ),
-            Err(e) => fail(inst, F, format_args!("{e}")),
-        }
-    })
+    crate::fmi2::fmi2DeSerializeFMUstate(instance, serializedState.cast(), size, FMUState)
 }
 
 // ---------------------------------------------------------------------------- Co-Simulation
