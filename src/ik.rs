@@ -29,6 +29,13 @@
 //! central difference (its error, O(h²) ≈ 1e-10 relative, only affects the null-space part of
 //! ü: the task-level identity J ü + J̇ u̇ = ẍ holds to solver precision).
 //!
+//! **Reference (proximity) criterion**: with a reference pose r(t) set
+//! ([`IkSolver::set_reference`], the whole-cycle resolution of [`crate::whole_cycle`]) the
+//! criterion is H_r(q, t) = Σᵢ ((qᵢ − rᵢ(t))/Δqᵢ)² over the same joints instead of H: the
+//! solution is the pose of the task manifold closest to r(t). The criterion then depends on t,
+//! and its ∂ₜ∇H_r = −2 ṙ/Δq² joins the rates: the first right-hand side becomes
+//! −[(∂ₜJ)ᵀλ + ∂ₜ∇H_r; ∂ₜf], and Ψ(s) gains ∂ₜ∇H_r(t + s) = −2 (ṙ + s r̈)/Δq².
+//!
 //! **Folds**: a converged pose farther than `ik.jump_threshold` from the warm-start prediction
 //! is a branch jump; it is counted and flagged, never hidden.
 //!
@@ -69,10 +76,13 @@ const SIDE_COLS: [[usize; 10]; 2] = [
 
 type MatK = SMatrix<f64, NK, NK>;
 type VecK = SVector<f64, NK>;
-type MatTU = SMatrix<f64, NT, NU>;
+/// The task Jacobian's shape (12 × 16, `UPPER` columns).
+pub type MatTU = SMatrix<f64, NT, NU>;
 type MatUU = SMatrix<f64, NU, NU>;
-type VecU = SVector<f64, NU>;
-type VecT = SVector<f64, NT>;
+/// An upper-body vector (`UPPER` order).
+pub type VecU = SVector<f64, NU>;
+/// A task-equation vector (12).
+pub type VecT = SVector<f64, NT>;
 
 /// Central-difference step of Ψ′(0) [s].
 const PSI_STEP: f64 = 1e-5;
@@ -144,6 +154,21 @@ pub struct Kinematics {
     pub jumped: bool,
 }
 
+/// A reference pose for the proximity criterion of the whole-cycle resolution
+/// ([`crate::whole_cycle`]): value, first and second time derivative of each model coordinate
+/// (index 0, the legs, q1 and q10 unused) [rad, rad/s, rad/s²].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// `q[k] = [r_k, ṙ_k, r̈_k]` for coordinate k.
+    pub q: [[f64; 3]; NQ],
+}
+
+impl Default for Reference {
+    fn default() -> Self {
+        Self { q: [[0.0; 3]; NQ] }
+    }
+}
+
 /// Evaluation of the upper-body system at one configuration.
 struct UpperEval {
     f: VecT,
@@ -169,6 +194,11 @@ pub struct IkSolver {
     barrier: [f64; NQ],
     mid: [f64; NQ],
     half_paddle: f64,
+    /// The reference pose of the proximity criterion, when one is in force: the criterion is
+    /// then H_r(q, t) = Σ_i ((q_i − r_i(t))/Δq_i)² over the free joints instead of H.
+    reference: Option<Reference>,
+    /// Coefficient of each coordinate's proximity term, 1/Δq_i² (free joints only).
+    ref_weight: [f64; NQ],
 }
 
 /// The cold-start guess: a seated paddling pose (rad), q1..q22 at indices 1..22.
@@ -184,6 +214,7 @@ impl IkSolver {
         let mut weight = [0.0; NQ];
         let mut barrier = [0.0; NQ];
         let mut mid = [0.0; NQ];
+        let mut ref_weight = [0.0; NQ];
         for k in 1..NQ {
             let r = params.ranges[k - 1];
             mid[k] = 0.5 * (r.min + r.max);
@@ -192,6 +223,7 @@ impl IkSolver {
         for (i, &k) in IK_WEIGHT_JOINTS.iter().enumerate() {
             let r = params.ranges[k - 1];
             weight[k] = params.weights[i] / (r.max - r.min).powi(2);
+            ref_weight[k] = 1.0 / (r.max - r.min).powi(2);
             if params.range_barrier > 0.0 {
                 barrier[k] = params.range_barrier / (0.5 * (r.max - r.min)).powi(8);
             }
@@ -205,7 +237,57 @@ impl IkSolver {
             barrier,
             mid,
             half_paddle: 0.5 * paddle_length,
+            reference: None,
+            ref_weight,
         }
+    }
+
+    /// The settings.
+    pub fn params(&self) -> &IkParams {
+        &self.params
+    }
+
+    /// Sets (or, with `None`, clears) the reference pose of the proximity criterion for the
+    /// following solves: with a reference the solution is the pose of the task manifold
+    /// closest to r(t) in the metric diag(1/Δq_i²) (a projection), with the exact rates of
+    /// that time-dependent criterion.
+    pub fn set_reference(&mut self, r: Option<Reference>) {
+        self.reference = r;
+    }
+
+    /// The reference pose in force.
+    pub fn reference(&self) -> Option<&Reference> {
+        self.reference.as_ref()
+    }
+
+    /// Mid-range q̄_k of each coordinate [rad].
+    pub fn mid_range(&self) -> &[f64; NQ] {
+        &self.mid
+    }
+
+    /// Value, gradient and Hessian diagonal of the range criterion H (the weights and the
+    /// range barrier, never the reference) over the upper-body coordinates (`UPPER` order).
+    pub fn range_criterion(&self, q: &VecQ) -> (f64, VecU, VecU) {
+        let (mut h, mut g, mut d) = (0.0, VecU::zeros(), VecU::zeros());
+        for (c, &k) in UPPER.iter().enumerate() {
+            let (a, b, e) = self.range_term(k, q[k]);
+            h += a;
+            g[c] = b;
+            d[c] = e;
+        }
+        (h, g, d)
+    }
+
+    /// ∂ₜ∇H of the criterion in force at `s` seconds from the solve's instant (`UPPER`
+    /// order): −2 (ṙ + s r̈)/Δq² with a reference, 0 without.
+    fn criterion_time_gradient(&self, s: f64) -> VecU {
+        let mut gt = VecU::zeros();
+        if let Some(r) = &self.reference {
+            for (c, &k) in UPPER.iter().enumerate() {
+                gt[c] = -2.0 * self.ref_weight[k] * (r.q[k][1] + s * r.q[k][2]);
+            }
+        }
+        gt
     }
 
     /// The warm start in force.
@@ -228,10 +310,23 @@ impl IkSolver {
         (1..NQ).map(|k| self.term(k, q[k]).0).sum()
     }
 
-    /// Value, first and second derivative of coordinate k's criterion terms at q_k:
-    /// w_k u²/Δq_k² + κ (u/(Δq_k/2))⁸, u = q_k − q̄_k.
+    /// Value, first and second derivative of coordinate k's term of the criterion in force
+    /// at q_k: ((q_k − r_k)/Δq_k)² with a reference, otherwise that of H
+    /// ([`Self::range_term`]).
     #[inline]
     fn term(&self, k: usize, qk: f64) -> (f64, f64, f64) {
+        if let Some(r) = &self.reference {
+            let w = self.ref_weight[k];
+            let u = qk - r.q[k][0];
+            return (w * u * u, 2.0 * w * u, 2.0 * w);
+        }
+        self.range_term(k, qk)
+    }
+
+    /// Value, first and second derivative of coordinate k's terms of H at q_k:
+    /// w_k u²/Δq_k² + κ (u/(Δq_k/2))⁸, u = q_k − q̄_k.
+    #[inline]
+    fn range_term(&self, k: usize, qk: f64) -> (f64, f64, f64) {
         let u = qk - self.mid[k];
         let w = self.weight[k];
         let (mut h, mut g, mut hh) = (w * (u * u), 2.0 * w * u, 2.0 * w);
@@ -268,7 +363,15 @@ impl IkSolver {
             }
             (q, lam, dt.abs() <= 0.05)
         } else {
-            (VecQ::from_column_slice(&COLD_GUESS), [0.0; NT], false)
+            // a cold start begins at the reference pose when there is one (it lies on or
+            // next to the task manifold), else at the seated guess
+            let mut q = VecQ::from_column_slice(&COLD_GUESS);
+            if let Some(r) = &self.reference {
+                for &k in &IK_WEIGHT_JOINTS {
+                    q[k] = r.q[k][0];
+                }
+            }
+            (q, [0.0; NT], false)
         };
         let mut kin = self.solve_from(model, tasks, q0, lam0, !self.warm.valid)?;
         if predicted {
@@ -444,8 +547,11 @@ impl IkSolver {
         let mut qd = VecQ::zeros();
         qd[1] = tasks.x[5].d;
         qd[10] = tasks.x[6].d;
+        // a time-dependent criterion (a reference) adds ∂ₜ∇H to the differentiated
+        // stationarity condition
+        let gt = self.criterion_time_gradient(0.0);
         let (v, lam_d) = kkt
-            .solve(&(-(ev.jt.transpose() * lam)), &(-ev.ft))
+            .solve(&(-(ev.jt.transpose() * lam + gt)), &(-ev.ft))
             .ok_or_else(|| SimError::Kinematics {
                 time: tasks.t,
                 reason: "singular KKT matrix".into(),
@@ -703,7 +809,10 @@ impl IkSolver {
         let ts = tasks.shifted(s);
         forward_placements_of(model, &mut self.scratch, &qs, &UPPER);
         let ev = self.upper_system(model, &self.scratch, &qs, &ls, &ts, true);
-        ev.w * qd_u + ev.j.transpose() * lam_d + ev.jt.transpose() * ls
+        ev.w * qd_u
+            + ev.j.transpose() * lam_d
+            + ev.jt.transpose() * ls
+            + self.criterion_time_gradient(s)
     }
 
     /// One step of the damped pseudo-inverse iteration with the null-space criterion (eq. 3).
@@ -718,8 +827,12 @@ impl IkSolver {
         // projected with N = I − Jᵀ(JJᵀ + λ²)⁻¹J
         let mut z = VecU::zeros();
         for (c, &k) in UPPER.iter().enumerate() {
+            let target = match &self.reference {
+                Some(r) => r.q[k][0],
+                None => self.mid[k],
+            };
             z[c] = if self.weight[k] > 0.0 {
-                -(q[k] - self.mid[k])
+                -(q[k] - target)
             } else {
                 0.0
             };
@@ -752,6 +865,25 @@ pub struct UpperSystem {
 }
 
 impl IkSolver {
+    /// The upper-body task equations f and their Jacobian J (12 × 16, `UPPER` order) at `q`
+    /// for `tasks`, without the second derivatives (the whole-cycle resolution's projection).
+    pub fn upper_constraints_at(
+        &mut self,
+        model: &Model,
+        q: &VecQ,
+        tasks: &Tasks,
+    ) -> (VecT, MatTU) {
+        forward_placements(model, &mut self.scratch, q);
+        let e = self.upper_system(model, &self.scratch, q, &VecT::zeros(), tasks, false);
+        (e.f, e.j)
+    }
+
+    /// ∞-norm of the upper task equations `f` in metres (direction errors scaled by half the
+    /// paddle length), the measure of `ik.tolerance`.
+    pub fn task_norm_of(&self, f: &VecT) -> f64 {
+        self.task_norm(f)
+    }
+
     /// Evaluates the upper-body system at `q` with multipliers `lam` (verification helper).
     pub fn upper_system_at(
         &mut self,
@@ -774,9 +906,9 @@ impl IkSolver {
 }
 
 /// Basic columns (q1, q10, shoulders, elbows, pronations) of the null-space partition of J.
-const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
+pub(crate) const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
 /// Non-basic columns (q8, q9, the wrists): the null-space coordinates.
-const FREE: [usize; NU - NT] = [1, 2, 9, 15];
+pub(crate) const FREE: [usize; NU - NT] = [1, 2, 9, 15];
 type MatZ = SMatrix<f64, NU, { NU - NT }>;
 type MatR = SMatrix<f64, { NU - NT }, { NU - NT }>;
 
@@ -915,7 +1047,7 @@ fn kkt_matrix(w: &MatUU, j: &MatTU, mu: f64) -> MatK {
 /// space of J with the basic columns q1, q10 and the shoulder, elbow and pronation joints and
 /// the non-basic q8, q9 and the two wrists. NaN when J_B is singular.
 pub fn reduced_hessian_min_eig(j: &MatTU, w: &MatUU) -> f64 {
-    const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
+    pub(crate) const BASIC: [usize; NT] = [0, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13, 14];
     const FREE: [usize; 4] = [1, 2, 9, 15];
     let mut jb = MatTT::zeros();
     let mut jn = SMatrix::<f64, NT, 4>::zeros();
