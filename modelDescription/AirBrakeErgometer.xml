@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{02b2ade0-4fd2-e270-e11c-31842d406464}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AirBrakeErgometer" guid="{710f26e5-1654-c060-1db5-8a94b6098584}" description="The air-brake ergometer of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate given as inputs" generationTool="kayak_ergometer 0.1.0" version="0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AirBrakeErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -148,7 +148,7 @@
     </ScalarVariable>
     <!-- Index 19 -->
     <ScalarVariable name="athlete.momentumRate.x" valueReference="118" description="Sum of m_b a_b,x of the paddler and paddle relative to T (connect to KayakPaddler&apos;s athlete.momentumRate.x; its derivatives, when given, extend it inside the step, else it is held)" causality="input" variability="continuous">
-      <Real unit="N" start="-192.784742601"/>
+      <Real unit="N" start="-138.681501211"/>
     </ScalarVariable>
     <!-- Index 20 -->
     <ScalarVariable name="coupling.paddlerMass" valueReference="119" description="Paddler-and-paddle mass reported by the paddler side (connect to KayakPaddler&apos;s athlete.totalMass): it must equal the parameter athlete.totalMass; 0 = not connected, no check" causality="input" variability="continuous">

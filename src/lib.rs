@@ -45,6 +45,7 @@ pub mod ssp;
 pub mod task_table;
 pub mod tasks;
 pub mod variables;
+pub mod whole_cycle;
 
 pub use error::SimError;
 pub use outputs::Outputs;

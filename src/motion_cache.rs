@@ -23,10 +23,11 @@ use nalgebra::Vector3;
 use crate::ik::{IkSolver, Kinematics, WarmStart, NT};
 use crate::model::{Model, NQ};
 use crate::motion::PaddlerMotion;
-use crate::paddler::{hermite5, MotionNode};
+use crate::paddler::{hermite5, MotionNode, TaskProvider};
 use crate::params::{TaskParams, MAX_HARMONICS, N_HIGHER};
 use crate::task_table::TaskTable;
 use crate::tasks::{cycle_frequency, fourier_with_phase, Tasks};
+use crate::whole_cycle::WholeCycle;
 
 /// What the cached motion is a function of.
 // one per cache and built on the stack by `holds`: boxing the large variant would allocate
@@ -125,22 +126,63 @@ impl MotionCache {
         let mut unit = *task;
         // Ω = 2π rate / 120 = 1 rad/s: time is the phase, rates are phase derivatives
         unit.stroke_rate = 120.0 / (2.0 * std::f64::consts::PI);
-        self.build_with(model, ik, key(task), |t| fourier_with_phase(&unit, t, 0.0))
+        self.build_with(
+            model,
+            ik,
+            key(task),
+            |t| fourier_with_phase(&unit, t, 0.0),
+            None,
+        )
     }
 
     /// As [`MotionCache::build`], for the tasks of a task table (the Table source, whose
     /// phase β is the Fourier source's).
     pub fn build_table(&mut self, model: &Model, ik: &mut IkSolver, table: &TaskTable) -> bool {
-        self.build_with(model, ik, table_key(table), |t| table.tasks(t, 1.0, 0.0))
+        self.build_with(
+            model,
+            ik,
+            table_key(table),
+            |t| table.tasks(t, 1.0, 0.0),
+            None,
+        )
     }
 
-    /// Solves the nodes for the tasks `at(β)` at unit phase rate.
+    /// Solves the nodes for the periodic tasks of `provider` (Fourier or Table; false for
+    /// External), following the whole-cycle solution `cycle` when there is one (each node is
+    /// then the projection of its reference onto the task manifold, and its conditioning the
+    /// whole-cycle problem's).
+    pub fn build_periodic(
+        &mut self,
+        model: &Model,
+        ik: &mut IkSolver,
+        provider: &TaskProvider,
+        cycle: Option<&WholeCycle>,
+    ) -> bool {
+        let key = match provider {
+            TaskProvider::Fourier { params, .. } => key(params),
+            TaskProvider::Table { table, .. } => table_key(table),
+            TaskProvider::External { .. } => return false,
+        };
+        let built = self.build_with(
+            model,
+            ik,
+            key,
+            |b| provider.phase_tasks(b).unwrap_or_default(),
+            cycle,
+        );
+        ik.set_reference(None);
+        built
+    }
+
+    /// Solves the nodes for the tasks `at(β)` at unit phase rate (following `cycle`'s
+    /// reference when there is one).
     fn build_with(
         &mut self,
         model: &Model,
         ik: &mut IkSolver,
         key: Key,
         at: impl Fn(f64) -> Tasks,
+        cycle: Option<&WholeCycle>,
     ) -> bool {
         let h = 2.0 * std::f64::consts::PI / N_NODES as f64;
         self.valid = false;
@@ -149,9 +191,20 @@ impl MotionCache {
         ik.clear_warm_start();
         let mut start = [0.0; NQ];
         for lap in 0..2 {
-            let stride = if lap == 0 { WARM_UP_STRIDE } else { 1 };
-            for k in (0..N_NODES).step_by(stride) {
+            // the warm-up lap at every 16th node, its last 16 nodes one by one, so that the
+            // second lap's first node is warm-started from its neighbour (and converges as
+            // tightly as the others: its interpolant divides its rounding by h²)
+            let warm_up = (0..N_NODES - WARM_UP_STRIDE)
+                .step_by(WARM_UP_STRIDE)
+                .chain(N_NODES - WARM_UP_STRIDE..N_NODES);
+            let nodes: &mut dyn Iterator<Item = usize> = if lap == 0 {
+                &mut warm_up.into_iter()
+            } else {
+                &mut (0..N_NODES)
+            };
+            for k in nodes {
                 let t = (lap * N_NODES + k) as f64 * h;
+                ik.set_reference(cycle.map(|c| c.reference(t, 1.0)));
                 let Ok(kin) = ik.solve(model, &at(t)) else {
                     return false;
                 };
@@ -180,7 +233,10 @@ impl MotionCache {
                 n.tip = [node.tip_pos, node.tip_vel, node.tip_acc];
                 n.com = [node.com_x, node.com_v, node.com_a];
                 n.residual = kin.residual;
-                n.conditioning = kin.reduced_hessian_min;
+                n.conditioning = match cycle {
+                    Some(c) => c.stats().conditioning,
+                    None => kin.reduced_hessian_min,
+                };
             }
         }
         self.valid = true;

@@ -20,6 +20,7 @@ use crate::params::TaskParams;
 use crate::spatial::Force;
 use crate::task_table::TaskTable;
 use crate::tasks::{cycle_frequency, external, fourier_with_phase, Tasks};
+use crate::whole_cycle::WholeCycle;
 
 /// Where the seven task signals come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,6 +52,10 @@ pub enum TaskProvider {
         params: TaskParams,
         /// Phase offset β0 [rad].
         phase0: f64,
+        /// Added to the paddle position Px, Py, Pz [m]: the athlete's mean paddle position
+        /// minus the table's (`task.followAthlete`; 0 with the reference athlete).
+        #[serde(default)]
+        offset: [f64; 3],
     },
 }
 
@@ -80,7 +85,47 @@ impl TaskProvider {
                 table,
                 params,
                 phase0,
-            } => table.tasks(t, cycle_frequency(params), *phase0),
+                offset,
+            } => {
+                let mut x = table.tasks(t, cycle_frequency(params), *phase0);
+                for (j, o) in x.x.iter_mut().zip(offset) {
+                    j.v += o;
+                }
+                x
+            }
+        }
+    }
+
+    /// For periodic tasks (Fourier, Table), the task jets at cycle phase `beta` [rad] with
+    /// unit phase rate (time derivatives are then phase derivatives); `None` for External.
+    pub fn phase_tasks(&self, beta: f64) -> Option<Tasks> {
+        match self {
+            TaskProvider::Fourier { params, .. } => {
+                let mut unit = *params;
+                unit.stroke_rate = 120.0 / (2.0 * std::f64::consts::PI);
+                Some(fourier_with_phase(&unit, beta, 0.0))
+            }
+            TaskProvider::Table { table, offset, .. } => {
+                let mut x = table.tasks(beta, 1.0, 0.0);
+                for (j, o) in x.x.iter_mut().zip(offset) {
+                    j.v += o;
+                }
+                Some(x)
+            }
+            TaskProvider::External { .. } => None,
+        }
+    }
+
+    /// Cycle phase β = Ω t + β0 of periodic tasks at time `t` [s] and the phase rate Ω
+    /// [rad/s]; `None` for External.
+    pub fn phase(&self, t: f64) -> Option<(f64, f64)> {
+        match self {
+            TaskProvider::Fourier { params, phase0 }
+            | TaskProvider::Table { params, phase0, .. } => {
+                let omega = cycle_frequency(params);
+                Some((omega * t + phase0, omega))
+            }
+            TaskProvider::External { .. } => None,
         }
     }
 }
@@ -133,11 +178,18 @@ pub struct PaddlerSource<'a> {
     pub tasks: &'a TaskProvider,
     /// Statistics of the evaluations.
     pub stats: &'a mut IkStats,
+    /// The whole-cycle solution the motion follows (at the tasks' phase), if any.
+    pub cycle: Option<&'a WholeCycle>,
 }
 
 impl MotionSource for PaddlerSource<'_> {
     fn motion(&mut self, t: f64) -> Result<PaddlerMotion, SimError> {
         let tk = self.tasks.tasks(t);
+        let reference = match (self.cycle, self.tasks.phase(t)) {
+            (Some(c), Some((beta, omega))) => Some(c.reference(beta, omega)),
+            _ => None,
+        };
+        self.ik.set_reference(reference);
         let k = self.ik.solve(self.model, &tk)?;
         let s = &mut *self.stats;
         s.evaluations += 1;

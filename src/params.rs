@@ -215,6 +215,16 @@ pub struct TaskParams {
     /// `TASK_NAMES` order; `higher[i][j]` is c(j + 6) of task i.
     #[serde(default)]
     pub higher: [[f64; N_HIGHER]; 7],
+    /// Whether the paddle positions of the Fourier and Table tasks are those of the reference
+    /// athlete (1.80 m, male) and follow this athlete's arm length (`task.followAthlete`):
+    /// the cycle's mean paddle position in T is scaled about T's origin by the ratio of the
+    /// arm lengths (upper arm + forearm + hand); amplitudes and angles are unchanged.
+    #[serde(default = "default_follow_athlete")]
+    pub follow_athlete: bool,
+}
+
+fn default_follow_athlete() -> bool {
+    true
 }
 
 /// Largest number of harmonics of the Fourier task series.
@@ -274,6 +284,95 @@ pub struct IkParams {
     /// Weight κ of the range barrier κ Σ ((q_i − q̄_i)/(Δq_i/2))⁸ over the same joints
     /// (`ik.term.rangeBarrier`; 0: off, the paper's criterion) [-].
     pub range_barrier: f64,
+    /// How the redundancy is resolved (`ik.resolution`): over the whole cycle for periodic
+    /// tasks (the default) or instant by instant (the paper's).
+    #[serde(default)]
+    pub resolution: Resolution,
+    /// Weight μ of the whole-cycle smoothing term μ Σ ‖D Q″(β)‖² (`ik.wholeCycle.smoothing`;
+    /// Q″ the phase acceleration [rad/rad²], D = diag(1/Δq)) [-].
+    #[serde(default = "default_smoothing")]
+    pub smoothing: f64,
+    /// Weight τ of the whole-cycle hard range barrier τ Σ −ln(1 − x²), x the joint's
+    /// position in its range from −1 to 1 (`ik.wholeCycle.boundBarrier`) [-].
+    #[serde(default = "default_bound_barrier")]
+    pub bound_barrier: f64,
+    /// The criterion of the whole-cycle problem (`ik.wholeCycle.criterion`).
+    #[serde(default)]
+    pub cycle_criterion: CycleCriterion,
+}
+
+/// How the redundancy of the upper body is resolved (`ik.resolution`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Resolution {
+    /// 0: instant by instant, the stationary point of H on the task manifold at each t (the
+    /// paper's eq. 3 approach).
+    Pointwise,
+    /// 1: over the whole cycle: Σ H + smoothing, periodic, with hard joint bounds
+    /// ([`crate::whole_cycle`]), for the Fourier or Table tasks themselves; External tasks
+    /// follow the whole-cycle solution of the parameters' Fourier tasks (the reference
+    /// technique) as the pose closest to it on the inputs' task manifold.
+    #[default]
+    WholeCycle,
+}
+
+impl Resolution {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            Resolution::Pointwise => 0,
+            Resolution::WholeCycle => 1,
+        }
+    }
+    /// The resolution of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(Resolution::Pointwise),
+            1 => Some(Resolution::WholeCycle),
+            _ => None,
+        }
+    }
+}
+
+/// The criterion of the whole-cycle problem (`ik.wholeCycle.criterion`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum CycleCriterion {
+    /// 0: the range criterion H (weights and range barrier) plus the smoothing term.
+    #[default]
+    Range,
+    /// 1: minimum phase acceleration: the smoothing term (μ at least 1) with H weighted 0.01
+    /// (it only fixes the modes the acceleration does not see).
+    MinimumAcceleration,
+}
+
+impl CycleCriterion {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            CycleCriterion::Range => 0,
+            CycleCriterion::MinimumAcceleration => 1,
+        }
+    }
+    /// The criterion of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(CycleCriterion::Range),
+            1 => Some(CycleCriterion::MinimumAcceleration),
+            _ => None,
+        }
+    }
+}
+
+/// Default whole-cycle smoothing weight μ.
+pub const DEFAULT_SMOOTHING: f64 = 1.0;
+/// Default whole-cycle hard range barrier weight τ.
+pub const DEFAULT_BOUND_BARRIER: f64 = 0.1;
+
+fn default_smoothing() -> f64 {
+    DEFAULT_SMOOTHING
+}
+
+fn default_bound_barrier() -> f64 {
+    DEFAULT_BOUND_BARRIER
 }
 
 /// Number of criterion weights (the free upper-body joints q8, q9, q11–q22).
@@ -655,6 +754,7 @@ impl Default for TaskParams {
             coefficients: DEFAULT_COEFFICIENTS,
             harmonics: 2,
             higher: [[0.0; N_HIGHER]; 7],
+            follow_athlete: true,
         }
     }
 }
@@ -669,6 +769,10 @@ impl Default for IkParams {
             ranges: DEFAULT_RANGES,
             weights: DEFAULT_IK_WEIGHTS,
             range_barrier: DEFAULT_RANGE_BARRIER,
+            resolution: Resolution::WholeCycle,
+            smoothing: DEFAULT_SMOOTHING,
+            bound_barrier: DEFAULT_BOUND_BARRIER,
+            cycle_criterion: CycleCriterion::Range,
         }
     }
 }
@@ -882,6 +986,8 @@ impl Params {
             }
         }
         non_negative("ik.term.rangeBarrier", ik.range_barrier)?;
+        positive("ik.wholeCycle.smoothing", ik.smoothing)?;
+        non_negative("ik.wholeCycle.boundBarrier", ik.bound_barrier)?;
         let e = &self.ergometer;
         finite("bungee.a1", e.bungee_a1)?;
         finite("bungee.a2", e.bungee_a2)?;
@@ -946,11 +1052,14 @@ impl Params {
     }
 
     /// The paper's configuration: every other parameter as in `self`, the equal-weight
-    /// criterion (every `ik.weight.*` 1, every `ik.term.*` 0) and the weighted pseudo-inverse
-    /// (`contact.model` 0).
+    /// criterion (every `ik.weight.*` 1, every `ik.term.*` 0) resolved instant by instant
+    /// (`ik.resolution` 0), tasks in absolute metres (`task.followAthlete` false) and the
+    /// weighted pseudo-inverse (`contact.model` 0).
     pub fn paper(mut self) -> Self {
         self.ik.weights = [1.0; N_IK_WEIGHTS];
         self.ik.range_barrier = 0.0;
+        self.ik.resolution = Resolution::Pointwise;
+        self.task.follow_athlete = false;
         self.contact.model = ContactModel::PseudoInverse;
         self
     }

@@ -44,9 +44,11 @@ use crate::motion::{PaddlerMotion, TrolleyResponse};
 use crate::motion_cache::MotionCache;
 use crate::outputs::Outputs;
 use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
+use crate::params::Resolution;
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
 use crate::task_table::TaskTable;
-use crate::tasks::cycle_frequency;
+use crate::tasks::{cycle_frequency, follow_athlete};
+use crate::whole_cycle::WholeCycle;
 
 mod me;
 pub use me::{MeEvent, MeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NOMINALS, ME_NX, ME_NZ};
@@ -68,8 +70,16 @@ pub const WARN_RAIL: u32 = 16;
 /// Warning bit: the pseudo-inverse's contact system became singular in this step.
 pub const WARN_CONTACT_SINGULAR: u32 = 32;
 
+/// Warning bit: the whole-cycle resolution failed, and the motion follows the pointwise
+/// criterion (`Simulation::cycle_failure` tells why).
+pub const WARN_CYCLE_FALLBACK: u32 = 64;
+
+/// Warning bit: the whole-cycle homotopy changed branch (a fold of the family between the
+/// default technique and the tasks): the motion solves the tasks on another branch.
+pub const WARN_CYCLE_BRANCH: u32 = 128;
+
 /// Human-readable text of each warning bit.
-pub const WARNING_TEXT: [(u32, &str); 6] = [
+pub const WARNING_TEXT: [(u32, &str); 8] = [
     (
         WARN_TASK_UNREACHABLE,
         "the kinematic task is unreachable: closest pose used, see diagnostics.taskResidual",
@@ -90,6 +100,14 @@ pub const WARNING_TEXT: [(u32, &str); 6] = [
     (
         WARN_CONTACT_SINGULAR,
         "the contact system is singular: least-squares contact forces, see the root residual",
+    ),
+    (
+        WARN_CYCLE_FALLBACK,
+        "the whole-cycle resolution of the redundancy failed (no convergence of its homotopy, or a jump between neighbouring phase nodes): the motion follows the pointwise criterion (ik.resolution = 0), see docs/MODEL.md",
+    ),
+    (
+        WARN_CYCLE_BRANCH,
+        "the whole-cycle homotopy from the default technique crossed a fold: the motion is a whole-cycle solution of the tasks on another branch, not the continuation of the default technique's",
     ),
 ];
 
@@ -273,6 +291,10 @@ pub struct Snapshot {
     /// Model Exchange: which event indicators of the mode are armed (see `me`).
     #[serde(default)]
     pub me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
+    /// External source: the reference technique (the parameters' Fourier tasks) whose
+    /// whole-cycle solution the motion follows, with its phase (absent: none).
+    #[serde(default)]
+    pub reference_tasks: Option<TaskProvider>,
 }
 
 /// Source of the outputs' generation numbers: every evaluation of the outputs, in any
@@ -301,6 +323,24 @@ pub struct Simulation {
     /// The motion of Fourier tasks over one cycle (a function of the parameters: rebuilt when
     /// they change, never serialised).
     cache: MotionCache,
+    /// The whole-cycle resolution of periodic tasks (`ik.resolution` = 1): the solution the
+    /// motion follows, a function of the parameters like the cache (never serialised).
+    cycle: WholeCycle,
+    /// The periodic tasks `cycle` holds (their coefficients or table), when it is valid.
+    cycle_key: Option<CycleKey>,
+    /// External source with `ik.resolution` = 1: the reference technique, the parameters'
+    /// Fourier tasks (`task.*`, `task.strokeRate`), whose whole-cycle solution the motion
+    /// follows as the pose closest to it on the inputs' task manifold.
+    reference_tasks: Option<TaskProvider>,
+    /// Why the last whole-cycle resolution failed (the motion then follows the pointwise
+    /// criterion).
+    cycle_failure: Option<crate::whole_cycle::Failure>,
+    /// The athlete's arm length relative to the reference athlete's, when the tasks follow
+    /// the athlete (`task.followAthlete`); else 1.
+    arm_ratio: f64,
+    /// Warnings raised outside a step (at construction or a parameter change), reported by
+    /// the next step.
+    pending_warnings: u32,
     start_time: f64,
     initial_inputs: TaskInputs,
     state: ErgoState,
@@ -325,6 +365,39 @@ pub struct Simulation {
     me_motion: Option<me::MeMotion>,
     /// Model Exchange: which event indicators of the mode are armed.
     me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
+}
+
+/// What a whole-cycle solution was solved for: the Fourier tasks (stroke rate excluded) or a
+/// table's content.
+// compared by value on the stack at every refresh: boxing the large variant would allocate
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum CycleKey {
+    Fourier([[f64; 5]; 7], u32, [[f64; crate::params::N_HIGHER]; 7]),
+    Table(u64),
+}
+
+impl CycleKey {
+    fn of(provider: &TaskProvider) -> Option<Self> {
+        match provider {
+            TaskProvider::Fourier { params, .. } => {
+                let mut higher = params.higher;
+                let used = 2
+                    * (params.harmonics.min(crate::params::MAX_HARMONICS) as usize)
+                        .saturating_sub(2);
+                for row in higher.iter_mut() {
+                    row[used..].fill(0.0);
+                }
+                Some(CycleKey::Fourier(
+                    params.coefficients,
+                    params.harmonics,
+                    higher,
+                ))
+            }
+            TaskProvider::Table { table, .. } => Some(CycleKey::Table(table.fingerprint())),
+            TaskProvider::External { .. } => None,
+        }
+    }
 }
 
 /// Everything computed at one output instant.
@@ -374,6 +447,8 @@ pub(crate) fn first_fixed_difference(a: &Params, b: &Params) -> Option<&'static 
         Some("geometry / paddle / rope / trolley parameters")
     } else if t.task.source != a.task.source {
         Some("task.source")
+    } else if t.task.follow_athlete != a.task.follow_athlete {
+        Some("task.followAthlete")
     } else if t.ik != a.ik {
         Some("ik.* / joint ranges")
     } else if t.ergometer != a.ergometer {
@@ -524,19 +599,32 @@ impl Simulation {
     ) -> Result<Self, SimError> {
         params.validate()?;
         response.check()?;
+        let arm_ratio = if params.task.follow_athlete {
+            crate::model::anthropometry::arm_ratio(&params.athlete)
+        } else {
+            1.0
+        };
         let provider = match (params.task.source, table) {
-            (TaskSource::Table, Some(table)) => TaskProvider::Table {
-                table,
-                params: params.task,
-                phase0: 0.0,
-            },
+            (TaskSource::Table, Some(table)) => {
+                let offset = if arm_ratio != 1.0 {
+                    [0, 1, 2].map(|k| (arm_ratio - 1.0) * table.mean(k))
+                } else {
+                    [0.0; 3]
+                };
+                TaskProvider::Table {
+                    table,
+                    params: params.task,
+                    phase0: 0.0,
+                    offset,
+                }
+            }
             (TaskSource::Table, None) => {
                 return Err(SimError::InvalidParameter {
                     name: crate::task_table::FILE_PARAMETER.into(),
                     reason: "task.source = 2 (Table) needs a task table file".into(),
                 })
             }
-            _ => TaskProvider::fourier(params.task),
+            _ => TaskProvider::fourier(follow_athlete(&params.task, arm_ratio)),
         };
         if !t0.is_finite() {
             return Err(SimError::InvalidInput {
@@ -558,6 +646,14 @@ impl Simulation {
             data: Data::new(),
             contact: Box::default(),
             cache: MotionCache::new(),
+            cycle: WholeCycle::new(&params.ik),
+            cycle_key: None,
+            reference_tasks: (params.task.source == TaskSource::External
+                && params.ik.resolution == Resolution::WholeCycle)
+                .then(|| TaskProvider::fourier(follow_athlete(&params.task, arm_ratio))),
+            cycle_failure: None,
+            arm_ratio,
+            pending_warnings: 0,
             start_time: t0,
             initial_inputs,
             state: ErgoState::default(),
@@ -699,12 +795,26 @@ impl Simulation {
             } => {
                 let phase = cycle_frequency(old) * t + *phase0;
                 *phase0 = phase - cycle_frequency(&params.task) * t;
-                *old = params.task;
+                *old = follow_athlete(&params.task, self.arm_ratio);
             }
             TaskProvider::External { .. } => {}
         }
+        if let Some(TaskProvider::Fourier {
+            params: old,
+            phase0,
+        }) = &mut self.reference_tasks
+        {
+            let phase = cycle_frequency(old) * t + *phase0;
+            *phase0 = phase - cycle_frequency(&params.task) * t;
+            *old = follow_athlete(&params.task, self.arm_ratio);
+        }
         self.params = params;
         self.ergo_model = ergo_model;
+        if motion_changed && self.reference_tasks.is_some() {
+            // External: the reference technique changed; the motion follows it from the next
+            // node on
+            self.refresh_cache();
+        }
         if motion_changed && self.params.task.source != TaskSource::External {
             // the prescribed motion changes at t: the next step starts from the new motion's
             // exact node, and the freewheels are made consistent with it
@@ -741,7 +851,8 @@ impl Simulation {
         match self.params.task.source {
             TaskSource::Fourier => {
                 if !matches!(self.provider, TaskProvider::Fourier { .. }) {
-                    self.provider = TaskProvider::fourier(self.params.task);
+                    self.provider =
+                        TaskProvider::fourier(follow_athlete(&self.params.task, self.arm_ratio));
                 }
                 return;
             }
@@ -786,7 +897,10 @@ impl Simulation {
         let before = self.stats;
         let t_end = t + h;
         let n_sub = (h / self.params.solver.kinematics_step).ceil().max(1.0) as usize;
-        let mut info = StepInfo::default();
+        let mut info = StepInfo {
+            warnings: std::mem::take(&mut self.pending_warnings),
+            ..Default::default()
+        };
         let mut last = None;
         for i in 1..=n_sub {
             let tb = if i == n_sub {
@@ -826,34 +940,95 @@ impl Simulation {
         Ok(info)
     }
 
-    /// Rebuilds the motion cache when it is on, the tasks are Fourier and their coefficients
-    /// changed, or the tasks are a table it does not hold (the stroke rate does not matter);
-    /// otherwise leaves it, or forgets it when it is off. A cycle that does not close leaves the cache invalid and the IK warm start as it
-    /// was: every node is then solved directly.
+    /// Brings the whole-cycle solution and the motion cache up to the tasks in force.
+    ///
+    /// With `ik.resolution` = 1 and periodic tasks (Fourier or Table) the whole cycle is
+    /// resolved again when the tasks changed (the stroke rate does not matter: the solution
+    /// is a function of the phase), from the default technique for this athlete
+    /// ([`crate::whole_cycle`]); a failure is logged (the next step's warnings) and the
+    /// motion then follows the pointwise criterion. The cache, when it is on, is rebuilt when
+    /// the tasks changed, following the whole-cycle solution where there is one. A cycle that
+    /// does not close leaves the cache invalid and the IK warm start as it was: every node is
+    /// then solved directly.
     fn refresh_cache(&mut self) {
-        let task = self.params.task;
-        if let (true, TaskProvider::Table { table, .. }) =
-            (self.params.solver.motion_cache, &self.provider)
-        {
-            if !self.cache.holds_table(table) {
-                let warm = *self.ik.warm_start();
-                if !self.cache.build_table(&self.model, &mut self.ik, table) {
-                    self.ik.set_warm_start(warm);
+        let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
+        let key = CycleKey::of(periodic);
+        let want_cycle = self.params.ik.resolution == Resolution::WholeCycle && key.is_some();
+        let mut rebuilt_cycle = false;
+        if !want_cycle {
+            self.cycle.invalidate();
+            self.cycle_key = None;
+            self.cycle_failure = None;
+        } else if self.cycle_key != key {
+            let warm = *self.ik.warm_start();
+            let start = TaskProvider::fourier(follow_athlete(
+                &crate::params::TaskParams::default(),
+                self.arm_ratio,
+            ));
+            let provider = self.reference_tasks.as_ref().unwrap_or(&self.provider);
+            let result = self.cycle.resolve(
+                &self.model,
+                &mut self.ik,
+                &|b| start.phase_tasks(b).unwrap_or_default(),
+                &|b| provider.phase_tasks(b).unwrap_or_default(),
+            );
+            self.ik.set_reference(None);
+            self.ik.set_warm_start(warm);
+            self.cycle_key = key;
+            rebuilt_cycle = true;
+            match result {
+                Ok(stats) => {
+                    self.cycle_failure = None;
+                    if stats.branch_changes > 0 {
+                        self.pending_warnings |= WARN_CYCLE_BRANCH;
+                    }
+                }
+                Err(e) => {
+                    self.cycle.invalidate();
+                    self.cycle_failure = Some(e);
+                    self.pending_warnings |= WARN_CYCLE_FALLBACK;
                 }
             }
-            return;
         }
-        if !(self.params.solver.motion_cache && task.source == TaskSource::Fourier) {
+        let periodic = CycleKey::of(&self.provider).is_some();
+        if !(self.params.solver.motion_cache && periodic) {
             self.cache.invalidate();
             return;
         }
-        if self.cache.holds(&task) {
+        let holds = match &self.provider {
+            TaskProvider::Fourier { params, .. } => self.cache.holds(params),
+            TaskProvider::Table { table, .. } => self.cache.holds_table(table),
+            TaskProvider::External { .. } => false,
+        };
+        if holds && !rebuilt_cycle {
             return;
         }
         let warm = *self.ik.warm_start();
-        if !self.cache.build(&self.model, &mut self.ik, &task) {
+        let cycle = self.cycle.is_valid().then_some(&self.cycle);
+        if !self
+            .cache
+            .build_periodic(&self.model, &mut self.ik, &self.provider, cycle)
+        {
             self.ik.set_warm_start(warm);
         }
+    }
+
+    /// Takes the warnings raised outside a step (at construction or at a parameter change:
+    /// the whole-cycle resolution's fallback or branch change); the next step reports those
+    /// not taken.
+    pub fn take_pending_warnings(&mut self) -> u32 {
+        std::mem::take(&mut self.pending_warnings)
+    }
+
+    /// Why the whole-cycle resolution failed, when it did (the motion then follows the
+    /// pointwise criterion).
+    pub fn cycle_failure(&self) -> Option<crate::whole_cycle::Failure> {
+        self.cycle_failure
+    }
+
+    /// The whole-cycle solution the motion follows, when there is one.
+    pub fn whole_cycle(&self) -> Option<&WholeCycle> {
+        self.cycle.is_valid().then_some(&self.cycle)
     }
 
     /// Exact kinematics at a node time: IK solve (statistics gathered), the node and the
@@ -868,6 +1043,7 @@ impl Simulation {
                 table,
                 params,
                 phase0,
+                ..
             } if self.cache.holds_table(table) => Some((*params, *phase0)),
             _ => None,
         };
@@ -879,7 +1055,16 @@ impl Simulation {
             s.max_residual = s.max_residual.max(k.residual);
             return Ok((k, node, m));
         }
-        let k = self.ik.solve(&self.model, &tk)?;
+        let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
+        let reference = match periodic.phase(t) {
+            Some((beta, omega)) if self.cycle.is_valid() => Some(self.cycle.reference(beta, omega)),
+            _ => None,
+        };
+        self.ik.set_reference(reference);
+        let mut k = self.ik.solve(&self.model, &tk)?;
+        if reference.is_some() {
+            k.reduced_hessian_min = self.cycle.stats().conditioning;
+        }
         let s = &mut self.stats;
         s.evaluations += 1;
         s.max_residual = s.max_residual.max(k.residual);
@@ -1069,6 +1254,7 @@ impl Simulation {
             response: self.response,
             initial_response: self.initial_response,
             me_armed: self.me_armed,
+            reference_tasks: self.reference_tasks.clone(),
         }
     }
 
@@ -1112,6 +1298,9 @@ impl Simulation {
             self.ik.set_warm_start(s.warm);
         }
         self.me_armed = s.me_armed;
+        if s.reference_tasks.is_some() {
+            self.reference_tasks = s.reference_tasks.clone();
+        }
         self.me_motion = None;
         self.generation = next_generation();
         self.last = None;

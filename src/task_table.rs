@@ -324,6 +324,17 @@ impl TaskTable {
         })
     }
 
+    /// Mean of task signal `k` over the cycle (the integral of its spline over the phase).
+    pub fn mean(&self, k: usize) -> f64 {
+        let mut m = 0.0;
+        for (i, p) in self.pieces.iter().enumerate() {
+            let h = self.knots[i + 1] - self.knots[i];
+            let [a, b, c, d] = p[k];
+            m += h * (a + h * (b / 2.0 + h * (c / 3.0 + h * d / 4.0)));
+        }
+        m
+    }
+
     /// A hash of the table's content (knots and polynomial pieces).
     pub fn fingerprint(&self) -> u64 {
         self.fingerprint

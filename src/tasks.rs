@@ -192,6 +192,20 @@ pub fn fourier_with_phase(p: &TaskParams, t: f64, phase0: f64) -> Tasks {
     Tasks { t, x }
 }
 
+/// The tasks of `p` followed by an athlete whose arm length is `ratio` times the reference
+/// athlete's (`task.followAthlete`): the mean paddle position (c1 of Px, Py, Pz, the mean over
+/// the cycle) is scaled about T's origin by `ratio`; the amplitudes, the angles and everything
+/// else are unchanged. `ratio` = 1 returns `p` itself (bit for bit).
+pub fn follow_athlete(p: &TaskParams, ratio: f64) -> TaskParams {
+    let mut out = *p;
+    if ratio != 1.0 {
+        for row in out.coefficients.iter_mut().take(3) {
+            row[0] *= ratio;
+        }
+    }
+    out
+}
+
 /// External tasks: the quadratic through the values and derivatives given at `t0`, at `t`.
 pub fn external(t0: f64, value: &[f64; 7], d1: &[f64; 7], d2: &[f64; 7], t: f64) -> Tasks {
     let tau = t - t0;

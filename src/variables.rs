@@ -41,8 +41,8 @@ use quick_xml::Writer;
 use crate::fmi2::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{
-    ContactModel, PaddleJunction, Params, RopeModel, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES,
-    MAX_HARMONICS, N_HIGHER, TASK_NAMES,
+    ContactModel, CycleCriterion, PaddleJunction, Params, Resolution, RopeModel, TaskSource,
+    IK_WEIGHT_JOINTS, JOINT_NAMES, MAX_HARMONICS, N_HIGHER, TASK_NAMES,
 };
 use crate::simulation::TaskInputs;
 
@@ -1158,6 +1158,105 @@ fn build_table() -> Vec<Variable> {
         "Weight kappa of the range barrier term kappa sum ((q - mid-range) / half-range)^8 of the criterion H, over the 14 free upper-body joints (0: off, the paper's criterion)",
         ik.range_barrier
     );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "ik.resolution".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().ik.resolution.code()),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "How the upper body's redundancy is resolved: 0 pointwise (the stationary point of the criterion H on the task manifold at each instant, the paper's eq. 3 approach), 1 over the whole cycle (sum of H over the cycle plus a smoothing term, periodic, joint ranges as hard bounds, solved at initialisation from the default technique by a homotopy; on failure the pointwise criterion, logged). Fourier and Table tasks follow their own whole-cycle solution; External tasks follow that of the parameter tasks (task.*, task.strokeRate: the reference technique), as the pose closest to it on the inputs' task manifold".into(),
+            access: Access::ParamInteger(
+                |p, _| p.ik.resolution.code(),
+                |p, _, v| {
+                    p.ik.resolution = Resolution::from_code(v)
+                        .ok_or("must be 0 (pointwise) or 1 (whole cycle)")?;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+            depends_on: &[],
+            state: None,
+        });
+    }
+    pf!(
+        b,
+        "ik.wholeCycle.smoothing",
+        None,
+        false,
+        "Weight mu of the whole-cycle smoothing term mu sum ||D Q''(phase)||^2 (Q'' the joint accelerations per rad^2 of cycle phase, D = diag(1/range)) against the criterion H (ik.resolution = 1)",
+        ik.smoothing
+    );
+    pf!(
+        b,
+        "ik.wholeCycle.boundBarrier",
+        None,
+        false,
+        "Weight tau of the whole-cycle hard range barrier tau sum -ln(1 - x^2), x the joint's place in its range from -1 to 1: the joint ranges are hard bounds of the whole-cycle problem (0: off)",
+        ik.bound_barrier
+    );
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "ik.wholeCycle.criterion".into(),
+            vr,
+            var_type: VarType::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Integer(Params::default().ik.cycle_criterion.code()),
+            unit: None,
+            display_unit: None,
+            min: Some(0),
+            max: Some(1),
+            description: "Criterion of the whole-cycle problem: 0 the range criterion H plus the smoothing term (the default), 1 minimum phase acceleration (the smoothing term with mu >= 1, H weighted 0.01)".into(),
+            access: Access::ParamInteger(
+                |p, _| p.ik.cycle_criterion.code(),
+                |p, _, v| {
+                    p.ik.cycle_criterion = CycleCriterion::from_code(v)
+                        .ok_or("must be 0 (range criterion) or 1 (minimum acceleration)")?;
+                    Ok(())
+                },
+            ),
+            index: 0,
+            derivative_vr: None,
+            depends_on: &[],
+            state: None,
+        });
+    }
+    {
+        let vr = b.take_vr();
+        b.push(Variable {
+            name: "task.followAthlete".into(),
+            vr,
+            var_type: VarType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            start: Start::Boolean(Params::default().task.follow_athlete),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Fourier and Table tasks are the reference athlete's (1.80 m, male) and follow this athlete: the cycle's mean paddle position in T is scaled by the ratio of the arm lengths (upper arm + forearm + hand); amplitudes and angles unchanged (false: the tasks in absolute metres, the paper's; set it false for tasks measured on the athlete)".into(),
+            access: Access::ParamBoolean(
+                |p, _| p.task.follow_athlete,
+                |p, _, v| p.task.follow_athlete = v,
+            ),
+            index: 0,
+            derivative_vr: None,
+            depends_on: &[],
+            state: None,
+        });
+    }
     b.group(1400);
     pf!(
         b,
@@ -2023,12 +2122,9 @@ fn depends_on_response(name: &str) -> bool {
 }
 
 /// The default paddler's motion at t = 0 (the start values of AirBrakeErgometer's inputs and
-/// of its `athlete.totalMass`), from the inverse kinematics of the default tasks.
+/// of its `athlete.totalMass`): that of a default simulation at its start (the whole-cycle
+/// resolution of the default tasks, as the KayakPaddler FMU computes it).
 pub fn default_paddler_motion() -> crate::motion::PaddlerMotion {
-    use crate::ik::IkSolver;
-    use crate::model::Model;
-    use crate::paddler::{motion_of, TaskProvider};
-    let p = Params::default();
     let fallback = crate::motion::PaddlerMotion {
         t: 0.0,
         tip_pos: [nalgebra::Vector3::zeros(); 2],
@@ -2037,17 +2133,9 @@ pub fn default_paddler_motion() -> crate::motion::PaddlerMotion {
         mass: 0.0,
         mass_acc_x: 0.0,
     };
-    let Ok(model) = Model::new(&p) else {
-        return fallback;
-    };
-    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
-    let tasks = TaskProvider::fourier(p.task).tasks(0.0);
-    match ik.solve(&model, &tasks) {
-        Ok(k) => motion_of(&model, &mut ik, &k),
-        Err(_) => crate::motion::PaddlerMotion {
-            mass: model.paddler_mass,
-            ..fallback
-        },
+    match crate::simulation::Simulation::new(Params::default(), 0.0, None) {
+        Ok(sim) => sim.evaluation().map(|e| e.motion).unwrap_or(fallback),
+        Err(_) => fallback,
     }
 }
 

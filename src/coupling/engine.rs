@@ -108,6 +108,15 @@ impl Engine {
         }
     }
 
+    /// Takes the warnings raised at the simulation's construction (the whole-cycle
+    /// resolution's fallback or branch change), which are otherwise reported by the next step.
+    pub fn take_pending_warnings(&mut self) -> u32 {
+        match self {
+            Engine::Kayak(s) => s.take_pending_warnings(),
+            _ => 0,
+        }
+    }
+
     /// Whether outputs at the current time depend on the coupling inputs set there.
     pub fn has_feedthrough(&self) -> bool {
         self.kind() == ModelKind::Paddler

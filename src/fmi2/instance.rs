@@ -44,8 +44,9 @@ use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
-    Simulation, TaskInputs, ME_NOMINALS, ME_NX, WARN_CONTACT_SINGULAR, WARN_IK_JUMP, WARN_RAIL,
-    WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
+    Simulation, TaskInputs, ME_NOMINALS, ME_NX, WARN_CONTACT_SINGULAR, WARN_CYCLE_BRANCH,
+    WARN_CYCLE_FALLBACK, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
+    WARN_TASK_UNREACHABLE,
 };
 use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
@@ -914,9 +915,23 @@ impl Instance {
                 }
                 self.me_stale = false;
             }
+            let pending = sim.take_pending_warnings();
             self.sim = Some(sim);
             self.signals_pending = false;
             self.time = self.start_time;
+            if pending != 0 {
+                self.log_warnings(pending);
+                if let Some(why) = self
+                    .sim
+                    .as_mut()
+                    .and_then(|s| s.simulation_mut())
+                    .and_then(|s| s.cycle_failure())
+                {
+                    self.logger.warning(format_args!(
+                        "{F}: the whole-cycle resolution failed: {why}"
+                    ));
+                }
+            }
             self.last_successful_time = self.start_time;
             self.last_step_status = fmi2OK;
             self.clear_input_derivatives();
@@ -1605,7 +1620,9 @@ impl Instance {
     }
 
     fn log_warnings(&self, bits: u32) {
-        const TEXT: [(u32, &str); 6] = [
+        const TEXT: [(u32, &str); 8] = [
+            (WARN_CYCLE_FALLBACK, "the whole-cycle resolution of the redundancy failed: the motion follows the pointwise criterion (as with ik.resolution = 0)"),
+            (WARN_CYCLE_BRANCH, "the whole-cycle homotopy from the default technique crossed a fold: the motion is a whole-cycle solution of the tasks on another branch, not the continuation of the default technique's"),
             (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
             (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
             (WARN_ROPE_SLACK, "a rope went slack: a rigid rope's tension went negative (the taut-rope assumption fails) or a compliant rope carries no force (see diagnostics.ropeSlack)"),

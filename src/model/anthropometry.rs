@@ -165,6 +165,21 @@ impl Anthropometry {
     }
 }
 
+impl Anthropometry {
+    /// Arm length, upper arm + forearm + hand (SJC–EJC–WJC–MET3) [m].
+    pub fn arm_length(&self) -> f64 {
+        self.upper_arm.length + self.forearm.length + self.hand.length
+    }
+}
+
+/// Ratio of the arm length of athlete `a` to the reference athlete's (the default athlete,
+/// 1.80 m male), by which the Fourier and Table tasks' mean paddle position follows the
+/// athlete (`task.followAthlete`); exactly 1 for the reference athlete.
+pub fn arm_ratio(a: &AthleteParams) -> f64 {
+    let reference = Anthropometry::new(&AthleteParams::default()).arm_length();
+    Anthropometry::new(a).arm_length() / reference
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

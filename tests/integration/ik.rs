@@ -72,7 +72,7 @@ fn default_motion_residual_stationarity_periodicity_and_cold_start() {
 
 /// Task-level identities at the solution: the paddle middle moves with P, the shaft axes
 /// with ∓d, the ankles stay on the footrest (velocities and accelerations).
-fn task_identities(m: &Model, ik: &IkSolver, k: &Kinematics) -> (f64, f64) {
+pub(crate) fn task_identities(m: &Model, ik: &IkSolver, k: &Kinematics) -> (f64, f64) {
     let d = &ik.data;
     let lm = &m.landmarks;
     let pm = k.tasks.paddle_middle();

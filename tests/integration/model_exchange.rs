@@ -120,10 +120,28 @@ fn the_event_update_respects_the_arming_rule() {
         .find(|s| s.to == BrakeMode::Free.code())
         .copied()
         .expect("a release in 1.5 s");
+    // 1e-9 s after the located release (the state moved along ẋ): the release indicator is
+    // then ġ·1e-9 ≈ 1e-7 N·m past zero, beyond the ~1e-8 N·m by which the motions of Model
+    // Exchange (the cache at t) and Co-Simulation (quintic Hermite between 2 ms nodes) move it
+    // (measured −1.1e-8 N·m at the located time itself with the whole-cycle motion)
+    let delta = 1e-9;
+    let d = {
+        let mut probe = me_at(
+            &cs,
+            release.time,
+            &release.state,
+            BrakeMode::from_code(release.from).unwrap(),
+        );
+        probe.me_derivatives().unwrap()
+    };
+    let mut x = release.state;
+    for (xi, di) in x.iter_mut().zip(d) {
+        *xi += delta * di;
+    }
     let mut s = me_at(
         &cs,
-        release.time,
-        &release.state,
+        release.time + delta,
+        &x,
         BrakeMode::from_code(release.from).unwrap(),
     );
     let ev = s.me_event().unwrap();

@@ -241,11 +241,15 @@ fn kinematic_nodes_match_the_exact_evaluation_at_every_stage() {
     let tasks = TaskProvider::fourier(p.task);
     let mut stats = IkStats::default();
     let ergo = ErgometerModel::new(&p).unwrap();
+    // the same whole-cycle solution as the simulation's (a function of the parameters)
+    let cycle = sim.whole_cycle().cloned();
+    assert!(cycle.is_some(), "the default resolves the whole cycle");
     let mut src = PaddlerSource {
         model: &model,
         ik: &mut ik,
         tasks: &tasks,
         stats: &mut stats,
+        cycle: cycle.as_ref(),
     };
     let mut s = ergo.initial_state(&src.motion(0.0).unwrap());
     let mut integ = HybridIntegrator::new();
