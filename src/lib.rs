@@ -42,6 +42,7 @@ pub mod plausibility;
 pub mod simulation;
 pub mod spatial;
 pub mod ssp;
+pub mod study;
 pub mod task_table;
 pub mod tasks;
 pub mod variables;

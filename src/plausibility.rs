@@ -14,7 +14,7 @@
 //! - every joint torque within 300 N·m.
 
 use crate::outputs::{Outputs, N_TORQUES};
-use crate::params::{Params, N_PADDLER};
+use crate::params::{ContactParams, Params, N_PADDLER};
 
 /// Smallest reduced-Hessian eigenvalue below which the criterion is counted as folding.
 pub const FOLD_CONDITIONING: f64 = 1e-3;
@@ -26,6 +26,55 @@ pub const TARGET_COM_TOTAL: f64 = 6.0;
 pub const TARGET_FOOT_FORCE: f64 = 900.0;
 /// Joint torque target [N·m].
 pub const TARGET_TORQUE: f64 = 300.0;
+
+/// Number of contact constraint families judged by [`contact_excess`].
+pub const N_CONTACT_LIMITS: usize = 5;
+
+/// Names of the contact constraint families of the constrained model (`docs/MODEL.md`,
+/// section 9), in [`contact_excess`] order.
+pub const CONTACT_LIMITS: [&str; N_CONTACT_LIMITS] = [
+    "seat unilateral",
+    "seat friction",
+    "seat roll capacity",
+    "foot strap",
+    "foot friction",
+];
+
+/// Excess of each contact constraint family at one output instant [N]: the seat's vertical
+/// force below 0, its horizontal force beyond μ_seat F_z (either axis), its roll moment beyond
+/// d F_z (as |M_x|/d − F_z), a foot's normal pull beyond the strap (−F_strap − n·f) and a
+/// foot's tangential force beyond μ_foot (n·f + F_strap) (either tangent); n = (−cos α, 0,
+/// sin α), t₁ = (0, 1, 0), t₂ = (sin α, 0, cos α). Negative: inside the constraint.
+pub fn contact_excess(o: &Outputs, c: &ContactParams) -> [f64; N_CONTACT_LIMITS] {
+    let f = o.seat_force;
+    let fz = f[2];
+    let roll = if c.seat_roll_arm > 0.0 {
+        o.seat_moment[0].abs() / c.seat_roll_arm - fz
+    } else if o.seat_moment[0] != 0.0 {
+        f64::INFINITY
+    } else {
+        -fz
+    };
+    let (sa, ca) = c.footrest_angle.sin_cos();
+    let n = [-ca, 0.0, sa];
+    let t2 = [sa, 0.0, ca];
+    let mut strap = f64::NEG_INFINITY;
+    let mut friction = f64::NEG_INFINITY;
+    for foot in &o.foot_force {
+        let fn_ = n[0] * foot[0] + n[2] * foot[2];
+        strap = strap.max(-c.strap_force - fn_);
+        let cap = c.mu_foot * (fn_ + c.strap_force);
+        let t = foot[1].abs().max((t2[0] * foot[0] + t2[2] * foot[2]).abs());
+        friction = friction.max(t - cap);
+    }
+    [
+        -fz,
+        f[0].abs().max(f[1].abs()) - c.mu_seat * fz,
+        roll,
+        strap,
+        friction,
+    ]
+}
 
 /// Accumulated figures of a run's analysis window.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,6 +125,12 @@ pub struct Figures {
     pub infeasible_samples: usize,
     /// Mode switches in the window.
     pub mode_switches: i32,
+    /// Largest |q̈| of each of q1..q22 (window) [rad/s²].
+    pub joint_acc: [f64; N_PADDLER],
+    /// Largest excess of each contact constraint of the constrained model over the window,
+    /// in [`CONTACT_LIMITS`] order, computed from the outputs [N] (≤ 0: never active).
+    pub contact_excess: [f64; N_CONTACT_LIMITS],
+    contact: ContactParams,
     prev: Option<Outputs>,
     event_start: Option<i32>,
 }
@@ -121,6 +176,9 @@ impl Figures {
             contact_violation_max: 0.0,
             infeasible_samples: 0,
             mode_switches: 0,
+            joint_acc: [0.0; N_PADDLER],
+            contact_excess: [f64::NEG_INFINITY; N_CONTACT_LIMITS],
+            contact: p.contact,
             prev: None,
             event_start: None,
         }
@@ -160,6 +218,12 @@ impl Figures {
             self.joint_min[j] = self.joint_min[j].min(o.joint_angle[j]);
             self.joint_max[j] = self.joint_max[j].max(o.joint_angle[j]);
             self.joint_acc_max = self.joint_acc_max.max(o.joint_acceleration[j].abs());
+            self.joint_acc[j] = self.joint_acc[j].max(o.joint_acceleration[j].abs());
+        }
+        // both contact models judged against the same constraints
+        let e = contact_excess(o, &self.contact);
+        for (m, v) in self.contact_excess.iter_mut().zip(e) {
+            *m = m.max(v);
         }
         self.contact_violation_max = self.contact_violation_max.max(o.contact_violation);
         self.infeasible_samples += usize::from(o.contact_violation > 1e-6);

@@ -1,6 +1,10 @@
 //! Native command-line runs of the model (no FMI involved).
 //!
 //! ```text
+//! kayak continuity [--task NAME|all] [--range F] [--steps N] [--duration S] [--set ...]
+//!     the continuity sweep: each task signal's amplitude scaled over ±F (0.15) in N (31)
+//!     steps; the largest joint torque and per-foot force and their largest change between
+//!     neighbouring steps (a Markdown table)
 //! kayak biomod [--output FILE] [--params FILE.json] [--set NAME=VALUE ...]
 //!     the model in biorbd's .bioMod format (DoFs: q26, q1..q22)
 //! kayak crba [--q V0,V1,...,V22] [--params FILE.json]
@@ -18,10 +22,13 @@
 //!     an input file: the FMU's differentiator estimates the derivatives)
 //! kayak plausibility [--duration S] [--step S] [--params FILE.json] [--set ...] [--paper]
 //!     the run's figures over its last whole cycles against the plausibility targets
-//! kayak study [--variations N] [--seed S] [--duration S] [--perturbation F] [--threads N]
-//!             [--csv FILE]
-//!     the robustness study: seeded task variations and athletes, the default configuration
-//!     against the paper's, counted side by side (a Markdown table)
+//! kayak study [--variations N] [--seed S] [--duration S] [--perturbation P1,P2,..]
+//!             [--family coefficients,technique] [--configs default,pointwise,paper,...]
+//!             [--set NAME=VALUE ...] [--threads N] [--csv FILE]
+//!     the robustness study: seeded families of task variations and athletes at levels p,
+//!     each run with the configurations named, summarised side by side (a Markdown table per
+//!     family: plausible share, artefact counts, quantiles) and classified run by run in the
+//!     CSV (status, reasons)
 //! ```
 
 // Index loops over joints and coefficients read as the tables they print.
@@ -34,9 +41,12 @@ use std::process::ExitCode;
 
 use kayak_ergometer::ik::IkSolver;
 use kayak_ergometer::model::Model;
-use kayak_ergometer::params::{Params, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES};
+use kayak_ergometer::params::{
+    CycleCriterion, Params, Resolution, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES,
+};
 use kayak_ergometer::plausibility::Figures;
 use kayak_ergometer::simulation::{Simulation, TaskInputs};
+use kayak_ergometer::study::{self, Family};
 use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::variables;
 
@@ -120,8 +130,8 @@ fn kinematics(mut a: Args) -> Result<(), String> {
     let output = a.take("--output")?;
     a.finish()?;
     let p = Params::default();
-    let model = Model::new(&p).map_err(|e| e.to_string())?;
-    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    let (model, mut ik, cycle) = motion_solver(&p)?;
+    let omega = kayak_ergometer::tasks::cycle_frequency(&p.task);
     let mut w = open(&output)?;
     let mut header = vec!["time".to_string()];
     for suffix in ["angle", "velocity", "acceleration"] {
@@ -136,6 +146,7 @@ fn kinematics(mut a: Args) -> Result<(), String> {
     let mut worst: f64 = 0.0;
     for s in 0..=n {
         let t = s as f64 * dt;
+        ik.set_reference(cycle.as_ref().map(|c| c.reference(omega * t, omega)));
         let k = ik
             .solve(&model, &fourier(&p.task, t))
             .map_err(|e| e.to_string())?;
@@ -153,6 +164,47 @@ fn kinematics(mut a: Args) -> Result<(), String> {
         n + 1
     );
     Ok(())
+}
+
+/// The model, an IK solver and, with `ik.resolution` = 1, the whole-cycle solution of the
+/// Fourier tasks of `p` (the motion the simulation follows: set it as the solver's reference
+/// at the phase of each instant).
+fn motion_solver(
+    p: &Params,
+) -> Result<
+    (
+        Model,
+        IkSolver,
+        Option<kayak_ergometer::whole_cycle::WholeCycle>,
+    ),
+    String,
+> {
+    let model = Model::new(p).map_err(|e| e.to_string())?;
+    let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+    if p.ik.resolution != Resolution::WholeCycle {
+        return Ok((model, ik, None));
+    }
+    let ratio = if p.task.follow_athlete {
+        kayak_ergometer::model::anthropometry::arm_ratio(&p.athlete)
+    } else {
+        1.0
+    };
+    let follow =
+        |t: &kayak_ergometer::params::TaskParams| kayak_ergometer::tasks::follow_athlete(t, ratio);
+    let default_task = Params::default().task;
+    let start = kayak_ergometer::paddler::TaskProvider::fourier(follow(&default_task));
+    let target = kayak_ergometer::paddler::TaskProvider::fourier(follow(&p.task));
+    let mut cycle = kayak_ergometer::whole_cycle::WholeCycle::new(&p.ik);
+    cycle
+        .resolve(
+            &model,
+            &mut ik,
+            &|b| start.phase_tasks(b).unwrap_or_default(),
+            &|b| target.phase_tasks(b).unwrap_or_default(),
+        )
+        .map_err(|e| format!("whole-cycle resolution: {e}"))?;
+    ik.clear_warm_start();
+    Ok((model, ik, Some(cycle)))
 }
 
 /// Task inputs read from a CSV (`--inputs`): a `time` column and columns named as the task
@@ -455,171 +507,290 @@ fn figures_table(p: &Params, f: &Figures) -> String {
     s
 }
 
-/// SplitMix64: a small, seedable generator for the robustness study (reproducible runs).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
-
-/// One variation of the robustness study: tasks perturbed and an athlete drawn.
-fn study_variation(base: &Params, rng: &mut SplitMix, perturbation: f64) -> Params {
-    let mut p = *base;
-    for (i, c) in base.task.coefficients.iter().enumerate() {
-        // amplitude of the signal: the largest deviation from its mean, |c2,c3| + |c4,c5|
-        let amp = c[1].hypot(c[2]) + c[3].hypot(c[4]);
-        for k in 0..5 {
-            p.task.coefficients[i][k] = c[k] + rng.uniform(-perturbation, perturbation) * amp;
+/// A configuration of the study by name, applied to a variation (tasks and athlete drawn).
+fn study_config(name: &str, p: Params) -> Result<Params, String> {
+    let mut p = p;
+    match name {
+        "default" => {}
+        "pointwise" => p.ik.resolution = Resolution::Pointwise,
+        "paper" => p = p.paper(),
+        "min-acceleration" => p.ik.cycle_criterion = CycleCriterion::MinimumAcceleration,
+        // the External source fed the variation's tasks, with the default technique (at the
+        // variation's stroke rate) as its reference, or resolved pointwise
+        "external" | "external-pointwise" => {
+            p.task.coefficients = Params::default().task.coefficients;
+            if name == "external-pointwise" {
+                p.ik.resolution = Resolution::Pointwise;
+            }
+        }
+        other => {
+            return Err(format!(
+                "--configs: unknown configuration '{other}' (default, pointwise, paper, \
+                 min-acceleration, external, external-pointwise)"
+            ))
         }
     }
-    let stature = rng.uniform(1.62, 1.95);
-    let female = rng.uniform(0.0, 1.0) < 0.5;
-    let bmi = rng.uniform(21.0, 25.0);
-    p.athlete.stature = stature;
-    p.athlete.female = female;
-    p.athlete.mass = bmi * stature * stature;
-    p
+    Ok(p)
 }
 
-/// Counts of the robustness study for one configuration.
-#[derive(Default, Clone, Copy)]
-struct StudyCounts {
-    runs: usize,
-    failed: usize,
-    folds: usize,
-    jumps: usize,
-    range: usize,
-    missed: usize,
-    infeasible: usize,
-}
-
-/// The robustness study (`scripts/robustness-study`): seeded task variations and athletes,
-/// run with the default configuration and with the paper's, counted side by side.
+/// The robustness study (`scripts/robustness-study`): seeded families of variations of the
+/// tasks and athletes at one or more levels p, each run with one or more configurations;
+/// a Markdown table per family and a CSV row per run (see `kayak_ergometer::study`).
 fn study(mut a: Args) -> Result<(), String> {
     let n = a.number("--variations", 200.0)? as usize;
     let seed = a.number("--seed", 1.0)? as u64;
     let duration = a.number("--duration", 6.0)?;
-    let perturbation = a.number("--perturbation", 0.2)?;
+    let levels: Vec<f64> = a
+        .take("--perturbation")?
+        .unwrap_or_else(|| "0,0.05,0.1,0.2".into())
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--perturbation: '{v}' is not a number"))
+        })
+        .collect::<Result<_, _>>()?;
+    let families: Vec<Family> = a
+        .take("--family")?
+        .unwrap_or_else(|| "coefficients,technique".into())
+        .split(',')
+        .map(|f| {
+            Family::from_name(f.trim())
+                .ok_or_else(|| format!("--family: unknown family '{f}' (coefficients, technique)"))
+        })
+        .collect::<Result<_, _>>()?;
+    let configs: Vec<String> = a
+        .take("--configs")?
+        .unwrap_or_else(|| "default".into())
+        .split(',')
+        .map(|c| c.trim().to_string())
+        .collect();
     let threads = a.number("--threads", 2.0)?.max(1.0) as usize;
     let csv = a.take("--csv")?;
+    let mut base = Params::default();
+    for set in a.take_all("--set")? {
+        apply_set(&mut base, &set)?;
+    }
     a.finish()?;
-    let base = Params::default();
-    let mut rng = SplitMix(seed);
-    let variations: Vec<Params> = (0..n)
-        .map(|_| study_variation(&base, &mut rng, perturbation))
-        .collect();
-    type Config = (&'static str, fn(Params) -> Params);
-    let configs: [Config; 2] = [("default", |p| p), ("paper", |p: Params| p.paper())];
-    // (variation, config) → figures or error, in parallel over `threads`
-    let jobs: Vec<(usize, usize)> = (0..n).flat_map(|v| [(v, 0), (v, 1)]).collect();
-    let results = std::sync::Mutex::new(vec![None; jobs.len()]);
+    for c in &configs {
+        study_config(c, base)?;
+    }
+    // every (family, level, variation, configuration), run in parallel over `threads`
+    let mut jobs = Vec::new();
+    for &fam in &families {
+        for &p in &levels {
+            for (v, var) in study::family(&base, fam, n, seed, p)
+                .into_iter()
+                .enumerate()
+            {
+                for (c, name) in configs.iter().enumerate() {
+                    // the tasks the External configurations are fed
+                    let fed = name.starts_with("external").then_some(var.task);
+                    jobs.push((fam, p, v, c, study_config(name, var)?, fed));
+                }
+            }
+        }
+    }
+    let total = jobs.len();
+    eprintln!(
+        "kayak study: {total} runs ({} families x {} levels x {n} variations x {} configurations) on {threads} threads",
+        families.len(),
+        levels.len(),
+        configs.len()
+    );
+    let results = std::sync::Mutex::new(vec![None; total]);
     let next = std::sync::atomic::AtomicUsize::new(0);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let clock = std::time::Instant::now();
     std::thread::scope(|s| {
         for _ in 0..threads {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if i >= jobs.len() {
+                if i >= total {
                     break;
                 }
-                let (v, c) = jobs[i];
-                let p = configs[c].1(variations[v]);
-                let r = run_figures(p, duration, 1e-3);
-                results.lock().unwrap()[i] = Some((p, r));
+                let r = match &jobs[i].5 {
+                    Some(fed) => study::run_external(jobs[i].4, fed, duration, 1e-3),
+                    None => study::run(jobs[i].4, duration, 1e-3),
+                };
+                results.lock().unwrap()[i] = Some(r);
+                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if k * 100 / total != (k - 1) * 100 / total || k == total {
+                    let el = clock.elapsed().as_secs_f64();
+                    eprintln!(
+                        "  {k}/{total} runs, {:.0} s elapsed, about {:.0} s left",
+                        el,
+                        el / k as f64 * (total - k) as f64
+                    );
+                }
             });
         }
     });
-    let results = results.into_inner().unwrap();
-    let mut counts = [StudyCounts::default(); 2];
-    let mut rows = String::from(
-        "variation,config,stature,female,mass,failed,fold,jumps,range_excess_deg,missed,infeasible,com_lateral,com_total,foot_max,seat_fz_min,torque_max,positive_work\n",
-    );
-    for (i, &(v, c)) in jobs.iter().enumerate() {
-        let (p, r) = results[i].as_ref().expect("every job ran");
-        let k = &mut counts[c];
-        k.runs += 1;
-        let a = &p.athlete;
-        match r {
-            Err(e) => {
-                k.failed += 1;
-                let _ = writeln!(
-                    rows,
-                    "{v},{},{:.4},{},{:.2},\"{}\",,,,,,,,,,,",
-                    configs[c].0,
-                    a.stature,
-                    a.female,
-                    a.mass,
-                    e.replace('"', "'")
-                );
-            }
-            Ok(f) => {
-                let fold = f.folded();
-                let jumped = f.ik_jumps > 0;
-                let excess = f.range_excursions(p).map(|(_, e)| e).fold(0.0, f64::max);
-                let missed = f.missed_targets();
-                // both distributions judged against the same contact constraints
-                let infeasible = f.infeasible_samples > 0;
-                k.folds += usize::from(fold);
-                k.jumps += usize::from(jumped);
-                k.range += usize::from(excess > 0.0);
-                k.missed += usize::from(!missed.is_empty());
-                k.infeasible += usize::from(infeasible);
-                let _ = writeln!(
-                    rows,
-                    "{v},{},{:.4},{},{:.2},,{},{},{:.2},\"{}\",{},{:.3},{:.3},{:.1},{:.1},{:.1},{:.1}",
-                    configs[c].0,
-                    a.stature,
-                    a.female,
-                    a.mass,
-                    fold,
-                    f.ik_jumps,
-                    excess.to_degrees(),
-                    missed.join("; "),
-                    infeasible,
-                    f.com_acc_lateral,
-                    f.com_acc_total,
-                    f.largest_foot_force(),
-                    f.seat_fz_min,
-                    f.largest_torque().0,
-                    f.positive_work_per_cycle().0
-                );
-            }
-        }
-    }
+    let results: Vec<study::Run> = results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect();
     if let Some(path) = csv {
+        let mut rows = String::from(study::CSV_HEADER);
+        rows.push('\n');
+        for (job, r) in jobs.iter().zip(&results) {
+            rows.push_str(&study::csv_row(job.0, job.1, job.2, &configs[job.3], r));
+            rows.push('\n');
+        }
         std::fs::write(&path, rows).map_err(|e| format!("{path}: {e}"))?;
     }
-    println!(
-        "Robustness study: {n} variations (seed {seed}), every Fourier coefficient perturbed by up to \
-         ±{:.0} % of its signal's amplitude, athletes 1.62-1.95 m, female or male, BMI 21-25; \
-         {duration} s runs, figures over the last whole cycles.\n",
-        100.0 * perturbation
-    );
-    println!("| count (runs with …) | new default | paper's configuration |");
-    println!("|---|---|---|");
-    let line = |label: &str, f: fn(&StudyCounts) -> usize| {
-        println!("| {label} | {} | {} |", f(&counts[0]), f(&counts[1]));
-    };
-    line("runs", |k| k.runs);
-    line("failed runs (error)", |k| k.failed);
-    line("folds (conditioning < 1e-3)", |k| k.folds);
-    line("IK branch jumps", |k| k.jumps);
-    line("joint-range excursions", |k| k.range);
-    line("plausibility targets missed", |k| k.missed);
-    line(
-        "contact constraints violated (unilateral seat, friction, strap)",
-        |k| k.infeasible,
-    );
+    for &fam in &families {
+        println!(
+            "\nRobustness study, family '{}': {n} variations (seed {seed}), athletes 1.62-1.95 m, \
+             female or male, BMI 21-25; {duration} s runs, figures over the last whole cycles.\n",
+            fam.name()
+        );
+        let mut cols = Vec::new();
+        for (c, name) in configs.iter().enumerate() {
+            for &p in &levels {
+                let runs: Vec<study::Run> = jobs
+                    .iter()
+                    .zip(&results)
+                    .filter(|(j, _)| j.0 == fam && j.1 == p && j.3 == c)
+                    .map(|(_, r)| r.clone())
+                    .collect();
+                cols.push((
+                    format!("{name} p={:.0}%", 100.0 * p),
+                    study::summarise(&runs),
+                ));
+            }
+        }
+        print_summary_table(&cols);
+    }
     Ok(())
+}
+
+/// The continuity sweep (`kayak continuity`): the amplitude of each task signal (or of the
+/// one named) scaled over ±range in fine steps; the largest change of the largest joint
+/// torque and of the largest per-foot force between neighbouring steps.
+fn continuity(mut a: Args) -> Result<(), String> {
+    let range = a.number("--range", 0.15)?;
+    let steps = a.number("--steps", 31.0)? as usize;
+    let duration = a.number("--duration", 6.0)?;
+    let task = a.take("--task")?;
+    let threads = a.number("--threads", 2.0)?.max(1.0) as usize;
+    let mut base = Params::default();
+    for set in a.take_all("--set")? {
+        apply_set(&mut base, &set)?;
+    }
+    a.finish()?;
+    let tasks: Vec<usize> = match task.as_deref() {
+        None | Some("all") => (0..TASK_NAMES.len()).collect(),
+        Some(n) => vec![TASK_NAMES
+            .iter()
+            .position(|t| *t == n)
+            .ok_or_else(|| format!("--task: unknown task '{n}' ({})", TASK_NAMES.join(", ")))?],
+    };
+    eprintln!(
+        "kayak continuity: {} tasks x {steps} amplitudes from -{:.0} % to +{:.0} %, {duration} s runs",
+        tasks.len(),
+        100.0 * range,
+        100.0 * range
+    );
+    let results = std::sync::Mutex::new(vec![None; tasks.len()]);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|s| {
+        for _ in 0..threads.min(tasks.len()) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                if i >= tasks.len() {
+                    break;
+                }
+                let sweep = study::amplitude_sweep(&base, tasks[i], range, steps, duration);
+                eprintln!("  {} done", TASK_NAMES[tasks[i]]);
+                results.lock().unwrap()[i] = Some(sweep);
+            });
+        }
+    });
+    println!("| task | largest torque N.m (min..max) | neighbour change | largest per-foot force N (min..max) | neighbour change | runs not ok |");
+    println!("|---|---|---|---|---|---|");
+    for (i, sweep) in results.into_inner().unwrap().into_iter().enumerate() {
+        let sweep = sweep.expect("every sweep ran");
+        let figs: Vec<_> = sweep.iter().filter_map(|(_, r)| r.figures).collect();
+        let span = |f: &dyn Fn(&Figures) -> f64| {
+            let v: Vec<f64> = figs.iter().map(f).collect();
+            (
+                v.iter().cloned().fold(f64::INFINITY, f64::min),
+                v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            )
+        };
+        let (t0, t1) = span(&|f| f.largest_torque().0);
+        let (f0, f1) = span(&|f| f.largest_foot_force());
+        let dt = study::largest_neighbour_change(&sweep, |f| f.largest_torque().0);
+        let df = study::largest_neighbour_change(&sweep, |f| f.largest_foot_force());
+        let bad = sweep.iter().filter(|(_, r)| r.status() != "ok").count();
+        println!(
+            "| `{}` | {t0:.0}..{t1:.0} | {:.1} % | {f0:.0}..{f1:.0} | {:.1} % | {bad} |",
+            TASK_NAMES[tasks[i]],
+            100.0 * dt,
+            100.0 * df
+        );
+    }
+    Ok(())
+}
+
+/// The summaries side by side, one column each (a Markdown table).
+fn print_summary_table(cols: &[(String, study::Summary)]) {
+    let mut head = String::from("| |");
+    let mut rule = String::from("|---|");
+    for (name, _) in cols {
+        let _ = write!(head, " {name} |");
+        rule.push_str("---|");
+    }
+    println!("{head}\n{rule}");
+    let row = |label: &str, f: &dyn Fn(&study::Summary) -> String| {
+        let mut line = format!("| {label} |");
+        for (_, s) in cols {
+            let _ = write!(line, " {} |", f(s));
+        }
+        println!("{line}");
+    };
+    let q = |v: [f64; 4], d: usize| {
+        format!("{:.d$} / {:.d$} / {:.d$} / {:.d$}", v[0], v[1], v[2], v[3])
+    };
+    row("runs (failed)", &|s| format!("{} ({})", s.runs, s.failed));
+    row("plausible (every target)", &|s| {
+        format!("{:.1} %", 100.0 * s.plausible as f64 / s.runs.max(1) as f64)
+    });
+    row("whole-cycle fallbacks / branch changes", &|s| {
+        format!("{} / {}", s.fallbacks, s.branch_changes)
+    });
+    row("runs with IK jumps / folds", &|s| {
+        format!("{} / {}", s.jumps, s.folds)
+    });
+    row(
+        &format!(
+            "runs with a joint acc. > {:.0} rad/s2",
+            study::JOINT_ACC_ARTEFACT
+        ),
+        &|s| s.joint_acc_artefacts.to_string(),
+    );
+    row(
+        &format!("runs with a CoM acc. > {:.0} m/s2", study::COM_ACC_ARTEFACT),
+        &|s| s.com_acc_artefacts.to_string(),
+    );
+    row("runs with a range excursion (largest, deg)", &|s| {
+        format!("{} ({:.1})", s.range_excursions, s.range_excess_max)
+    });
+    row("runs violating a contact limit", &|s| {
+        s.contact_violations.to_string()
+    });
+    row("largest joint torque N.m: median / 90 / 99 % / max", &|s| {
+        q(s.torque, 0)
+    });
+    row("largest per-foot force N", &|s| q(s.foot, 0));
+    row("largest CoM acc. m/s2", &|s| q(s.com, 2));
+    row("largest joint acc. rad/s2", &|s| q(s.joint_acc, 0));
+    row("initialisation s (median)", &|s| {
+        format!("{:.2}", s.init_median)
+    });
 }
 
 fn load_params(file: Option<String>) -> Result<Params, String> {
@@ -652,8 +823,8 @@ fn crba(mut a: Args) -> Result<(), String> {
     a.finish()?;
     let Some(qs) = qs else {
         // the default pose: the default motion at t = 0 (q26 = 0)
-        let model = Model::new(&p).map_err(|e| e.to_string())?;
-        let mut ik = IkSolver::new(&model, &p.ik, p.geometry.paddle_length);
+        let (model, mut ik, cycle) = motion_solver(&p)?;
+        ik.set_reference(cycle.as_ref().map(|c| c.reference(0.0, 1.0)));
         let k = ik
             .solve(&model, &fourier(&p.task, 0.0))
             .map_err(|e| e.to_string())?;
@@ -710,6 +881,7 @@ fn main() -> ExitCode {
         "simulate" => simulate(args),
         "plausibility" => plausibility(args),
         "study" => study(args),
+        "continuity" => continuity(args),
         "biomod" => biomod(args),
         "crba" => crba(args),
         other => Err(format!("unknown command '{other}'\n{}", usage())),
