@@ -43,3 +43,4 @@ mod promises;
 mod ropes;
 mod simulation;
 mod task_table;
+mod whole_cycle;
