@@ -422,8 +422,8 @@ pub struct Summary {
     pub com: [f64; 4],
     /// Quantiles of the largest joint acceleration [rad/s²].
     pub joint_acc: [f64; 4],
-    /// Median initialisation time [s].
-    pub init_median: f64,
+    /// Median and largest initialisation time [s].
+    pub init: [f64; 2],
 }
 
 /// Counts and quantiles of `runs`.
@@ -434,7 +434,7 @@ pub fn summarise(runs: &[Run]) -> Summary {
     };
     let (mut torque, mut foot, mut com, mut acc) = (vec![], vec![], vec![], vec![]);
     let init: Vec<f64> = runs.iter().map(|r| r.init_seconds).collect();
-    s.init_median = quantile(&init, 0.5);
+    s.init = [quantile(&init, 0.5), quantile(&init, 1.0)];
     for r in runs {
         let Some(f) = &r.figures else {
             s.failed += 1;
@@ -466,20 +466,21 @@ pub fn summarise(runs: &[Run]) -> Summary {
 }
 
 /// Header of the per-run CSV.
-pub const CSV_HEADER: &str = "family,p,variation,config,status,stature,female,mass,stroke_rate,resolution,branch_changes,jumps,fold,joint_acc_max,com_lateral,com_total,foot_max,seat_fz_min,torque_max,torque_joint,positive_work,range_excess_deg,contact_limits,artefacts,missed";
+pub const CSV_HEADER: &str = "family,p,variation,config,status,stature,female,mass,stroke_rate,init_seconds,resolution,branch_changes,jumps,fold,joint_acc_max,com_lateral,com_total,foot_max,seat_fz_min,torque_max,torque_joint,positive_work,range_excess_deg,contact_limits,artefacts,missed";
 
 /// One CSV row of a run.
 pub fn csv_row(family: Family, p: f64, variation: usize, config: &str, r: &Run) -> String {
     let a = &r.params.athlete;
     let quote = |s: &str| format!("\"{}\"", s.replace('"', "'"));
     let head = format!(
-        "{},{p},{variation},{config},{},{:.4},{},{:.2},{:.2},{},{}",
+        "{},{p},{variation},{config},{},{:.4},{},{:.2},{:.2},{:.3},{},{}",
         family.name(),
         r.status(),
         a.stature,
         a.female,
         a.mass,
         r.params.task.stroke_rate,
+        r.init_seconds,
         quote(&r.resolved.to_string()),
         r.branch_changes,
     );

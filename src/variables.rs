@@ -2044,7 +2044,7 @@ fn build_table() -> Vec<Variable> {
         "diagnostics.ikConditioning",
         VarType::Real,
         None,
-        "Smallest eigenvalue of the inverse-kinematics criterion's reduced Hessian on the task manifold (goes to 0 at a fold)",
+        "Smallest eigenvalue of the inverse-kinematics criterion's reduced Hessian on the task manifold (goes to 0 at a fold): of the whole-cycle problem, the same at every instant (ik.resolution = 1), or of the pointwise criterion at this instant (ik.resolution = 0)",
         Access::OutReal(|o, _| o.ik_conditioning),
         0,
     );
@@ -2944,16 +2944,27 @@ except <code>force.bungee</code> and <code>force.friction</code>, which act on t
 </ul>
 <h2>Inverse kinematics and contact forces</h2>
 <ul>
-<li>The redundant upper body follows the minimum on the task manifold of the criterion
+<li>The redundant upper body is resolved over the whole paddling cycle
+(<code>ik.resolution</code> = 1, the default): the periodic motion that minimises the criterion
 H = &Sigma; w<sub>i</sub> ((q<sub>i</sub> &minus; mid<sub>i</sub>)/range<sub>i</sub>)<sup>2</sup>
 + &kappa; &Sigma; ((q<sub>i</sub> &minus; mid<sub>i</sub>)/half-range<sub>i</sub>)<sup>8</sup>
-(<code>ik.weight.*</code>, <code>ik.term.rangeBarrier</code>). The defaults (thorax lateral
-bending 6, shoulder internal rotation 3, every other weight 1, &kappa; = 0.2) make the default
-motion plausible: centre-of-mass acceleration relative to the trolley 2.0 m/s&sup2; sideways and
-4.9 m/s&sup2; in all, every joint inside its range. The paper's criterion (every weight 1,
-&kappa; = 0) is softer: about 0.3 s after each catch its thorax swings sideways and the centre of
-mass accelerates at about 12 m/s&sup2; (see <code>diagnostics.ikConditioning</code>, the
-smallest eigenvalue of the criterion's reduced Hessian, which goes to 0 at a fold).</li>
+(<code>ik.weight.*</code>, <code>ik.term.rangeBarrier</code>) summed over 256 phase nodes,
+plus the smoothing term &mu; &Sigma; |D Q''|<sup>2</sup> (<code>ik.wholeCycle.smoothing</code>)
+and a barrier that makes the joint ranges hard bounds (<code>ik.wholeCycle.boundBarrier</code>),
+solved at initialisation by a homotopy from the default technique; at every instant the pose is
+the one of the task manifold closest to that cycle. External tasks follow the whole-cycle motion
+of the parameter tasks (<code>task.*</code>, <code>task.strokeRate</code>). A failure of the
+resolution is logged and the motion then follows the pointwise criterion. The default run:
+centre-of-mass acceleration relative to the trolley 1.8 m/s&sup2; sideways and 2.6 m/s&sup2; in
+all, every joint inside its range, largest joint torque 237 N&middot;m.
+<code>ik.resolution</code> = 0 resolves it instant by instant, the paper's approach: the minimum
+of H at each instant, which folds and jumps between branches away from the tasks its weights
+were tuned for. The paper's criterion (every weight 1, &kappa; = 0, pointwise) is softer still:
+about 0.3 s after each catch its thorax swings sideways and the centre of mass accelerates at
+about 12 m/s&sup2;. <code>diagnostics.ikConditioning</code> is the smallest eigenvalue of the
+criterion's reduced Hessian (of the whole-cycle problem by default), which goes to 0 at a fold.
+The Fourier and Table tasks follow the athlete (<code>task.followAthlete</code>): the mean paddle
+position scales with the arm length.</li>
 <li>Contact forces (<code>contact.model</code>): 1, the default, is a constrained distribution
 of the seat force, a seat roll moment and the two foot forces: the six root equations hold
 exactly, the weighted norm of the forces is least, the seat is unilateral, friction pyramids
@@ -2969,7 +2980,8 @@ not reproduce measured forces; with it the per-foot forces and leg torques depen
 weights, and <code>diagnostics.contactViolation</code> tells how far it is from the constraints
 of model 1. A negative seat vertical force is reported by <code>diagnostics.seatLift</code>.</li>
 <li>The paper's configuration: every <code>ik.weight.*</code> = 1,
-<code>ik.term.rangeBarrier</code> = 0, <code>contact.model</code> = 0.</li>
+<code>ik.term.rangeBarrier</code> = 0, <code>ik.resolution</code> = 0,
+<code>task.followAthlete</code> = false, <code>contact.model</code> = 0.</li>
 <li>Ropes (<code>rope.model</code>): 0, the default and the paper's, inextensible; 1 compliant,
 each rope a damped linear spring between its tip and its pulley (after Hiley &amp; Yeadon 2003):
 stretch s = l &minus; l<sub>0</sub> &minus; R (&phi; &minus; &phi;<sub>0</sub>), tension

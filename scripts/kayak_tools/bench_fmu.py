@@ -12,7 +12,9 @@ time (this machine is shared and noisy).
    - the same with External tasks (`task.source` = 1): the seven inputs, their exact first and
      second derivatives (`fmi2SetRealInputDerivatives`) set every step, from the default
      Fourier motion;
-   - `fmi2GetReal` of the Real outputs alone, and `fmi2DoStep` alone.
+   - `fmi2GetReal` of the Real outputs alone, and `fmi2DoStep` alone;
+   - the initialisation, fmi2Instantiate to the end of fmi2ExitInitializationMode (median of
+     seven), where the whole-cycle resolution and the motion cache are built.
 2. `fmpy.simulate_fmu` for 60 s of paddling (1 ms steps, every output recorded).
 
 With `--baseline OTHER.fmu` (an earlier build, say) the same measurements run for both FMUs in
@@ -69,6 +71,7 @@ class RawFmu:
                                modelIdentifier=self.md.coSimulation.modelIdentifier,
                                instanceName="bench")
         s = self.slave
+        t0 = time.perf_counter()
         s.instantiate()
         by_name = {v.name: v for v in self.md.modelVariables}
         if external:
@@ -76,6 +79,9 @@ class RawFmu:
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
         s.exitInitializationMode()
+        # fmi2Instantiate to fmi2ExitInitializationMode (the whole-cycle resolution and the
+        # motion cache of the default tasks included)
+        self.init_seconds = time.perf_counter() - t0
         outs = [v for v in self.md.modelVariables if v.causality == "output"]
         self.reals = self._vrs([v for v in outs if v.type == "Real"])
         self.ints = self._vrs([v for v in outs if v.type == "Integer"])
@@ -180,6 +186,16 @@ def measure(fmu: str, external: bool, steps: int, warmup: int = 200) -> dict:
             "n_real": f.n_real}
 
 
+def measure_init(fmu: str, external: bool, repeats: int = 7) -> float:
+    """Median time from fmi2Instantiate to the end of fmi2ExitInitializationMode [s]."""
+    samples = []
+    for _ in range(repeats):
+        f = RawFmu(fmu, external)
+        samples.append(f.init_seconds)
+        f.close()
+    return statistics.median(samples)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmu", default=str(ROOT / "fmu" / "KayakErgometer.fmu"))
@@ -210,6 +226,7 @@ def main() -> None:
         for label, external in (("default (Fourier tasks)", False),
                                 ("External tasks, values and exact derivatives", True)):
             m = measure(fmu, external, a.steps)
+            m["init"] = measure_init(fmu, external)
             results[(tag, external)] = m
             print(f"{label}: 1 ms step with every output read median {m['full']:.1f} µs "
                   f"({1000.0 / m['full']:.0f}x real time{ratio(m['full'])})")
@@ -218,6 +235,8 @@ def main() -> None:
                   f"({1000.0 * m['read'] / m['n_real']:.0f} ns a value)"
                   + (f"; setting the 7 inputs and 14 derivatives {m['inputs']:.1f} µs"
                      if external else ""))
+            print(f"  initialisation (fmi2Instantiate to fmi2ExitInitializationMode) median "
+                  f"{m['init']:.3f} s{ratio(1e6 * m['init'])}")
     if rnea:  # the reference again, to show the drift of a noisy machine
         rnea2, _ = pinocchio_rnea_us()
         print(f"reference again after the FMU runs: median {rnea2:.2f} µs")
@@ -232,6 +251,10 @@ def main() -> None:
                                       "read")):
             b, n = results[("before", external)][key], results[("now", external)][key]
             print(f"| {label} | {cell(b)} | {cell(n)} |")
+        for label, external in (("initialisation, default", False),
+                                ("initialisation, External", True)):
+            b, n = results[("before", external)]["init"], results[("now", external)]["init"]
+            print(f"| {label} | {b:.3f} s{ratio(1e6 * b)} | {n:.3f} s{ratio(1e6 * n)} |")
 
     t0 = time.perf_counter()
     simulate_fmu(a.fmu, stop_time=a.duration, step_size=1e-3, output_interval=1e-3,

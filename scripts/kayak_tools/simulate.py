@@ -35,7 +35,8 @@ def parse_args(argv=None):
                         "--set given on the command line wins")
     p.add_argument("--paper", action="store_true",
                    help="the paper's configuration: every ik.weight.* = 1, "
-                        "ik.term.rangeBarrier = 0, contact.model = 0 (pseudo-inverse)")
+                        "ik.term.rangeBarrier = 0, ik.resolution = 0 (pointwise), "
+                        "task.followAthlete = false, contact.model = 0 (pseudo-inverse)")
     p.add_argument("--output", default="out", help="output folder (out/)")
     p.add_argument("--no-animation", action="store_true", help="skip paddler.gif")
     p.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU), help=argparse.SUPPRESS)
@@ -53,12 +54,13 @@ def parse_args(argv=None):
 
 def paper_preset(md) -> list:
     """The paper's configuration as --set specs: the equal-weight criterion (every
-    ik.weight.* = 1), no extra criterion term (every ik.term.* = 0) and the weighted
-    pseudo-inverse (contact.model = 0)."""
+    ik.weight.* = 1), no extra criterion term (every ik.term.* = 0), resolved instant by
+    instant (ik.resolution = 0), the tasks in absolute metres (task.followAthlete = false)
+    and the weighted pseudo-inverse (contact.model = 0)."""
     names = fmu_run.parameters(md)
     specs = [f"{n}=1" for n in names if n.startswith("ik.weight.")]
     specs += [f"{n}=0" for n in names if n.startswith("ik.term.")]
-    return specs + ["contact.model=0"]
+    return specs + ["ik.resolution=0", "task.followAthlete=false", "contact.model=0"]
 
 
 def run_split(a, sets, mono_names, mono_data):

@@ -788,8 +788,8 @@ fn print_summary_table(cols: &[(String, study::Summary)]) {
     row("largest per-foot force N", &|s| q(s.foot, 0));
     row("largest CoM acc. m/s2", &|s| q(s.com, 2));
     row("largest joint acc. rad/s2", &|s| q(s.joint_acc, 0));
-    row("initialisation s (median)", &|s| {
-        format!("{:.2}", s.init_median)
+    row("initialisation s: median / max", &|s| {
+        format!("{:.2} / {:.2}", s.init[0], s.init[1])
     });
 }
 
