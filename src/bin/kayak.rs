@@ -584,8 +584,12 @@ fn study(mut a: Args) -> Result<(), String> {
                 .enumerate()
             {
                 for (c, name) in configs.iter().enumerate() {
-                    // the tasks the External configurations are fed
-                    let fed = name.starts_with("external").then_some(var.task);
+                    // the tasks the External configurations are fed: the variation's tasks
+                    // as its Fourier run follows them (mapped to the athlete), in metres
+                    let fed = name.starts_with("external").then(|| {
+                        let r = kayak_ergometer::model::anthropometry::arm_ratio(&var.athlete);
+                        kayak_ergometer::tasks::follow_athlete(&var.task, r)
+                    });
                     jobs.push((fam, p, v, c, study_config(name, var)?, fed));
                 }
             }
