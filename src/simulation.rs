@@ -47,7 +47,7 @@ use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
 use crate::params::Resolution;
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
 use crate::task_table::TaskTable;
-use crate::tasks::{cycle_frequency, follow_athlete};
+use crate::tasks::{cycle_frequency, follow_athlete, Tasks};
 use crate::whole_cycle::WholeCycle;
 
 mod me;
@@ -200,6 +200,22 @@ pub struct TaskInputs {
     pub has_d1: [bool; 7],
     /// Whether `d2` was supplied by the caller for the coming step.
     pub has_d2: [bool; 7],
+}
+
+impl TaskInputs {
+    /// The values of `tasks` with their exact first and second derivatives (as a master that
+    /// sets input derivatives gives them).
+    pub fn with_derivatives(tasks: &Tasks) -> Self {
+        let mut i = Self::default();
+        for k in 0..7 {
+            i.value[k] = tasks.x[k].v;
+            i.d1[k] = tasks.x[k].d;
+            i.d2[k] = tasks.x[k].dd;
+            i.has_d1[k] = true;
+            i.has_d2[k] = true;
+        }
+        i
+    }
 }
 
 /// The last three input samples of the External source (newest last).

@@ -225,16 +225,7 @@ pub fn run_external(params: Params, fed: &TaskParams, duration: f64, step: f64) 
 }
 
 fn inputs_of(fed: &TaskParams, t: f64) -> TaskInputs {
-    let tk = fourier(fed, t);
-    let mut i = TaskInputs::default();
-    for k in 0..7 {
-        i.value[k] = tk.x[k].v;
-        i.d1[k] = tk.x[k].d;
-        i.d2[k] = tk.x[k].dd;
-        i.has_d1[k] = true;
-        i.has_d2[k] = true;
-    }
-    i
+    TaskInputs::with_derivatives(&fourier(fed, t))
 }
 
 fn run_fed(params: Params, fed: Option<&TaskParams>, duration: f64, step: f64) -> Run {

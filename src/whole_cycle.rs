@@ -455,10 +455,8 @@ impl WholeCycle {
             }
             self.stats.homotopy_steps += 1;
             let ok = self.project_all(model, ik) && self.newton(model, ik, MAX_NEWTON).is_ok();
-            let moved = (0..N_CYCLE)
-                .map(|k| max_diff(&self.q[k], &self.saved[k]))
-                .fold(0.0, f64::max);
-            if ok && moved <= MAX_HOMOTOPY_MOVE * (s1 - s) + self.jump {
+            let limit = MAX_HOMOTOPY_MOVE * (s1 - s) + self.jump;
+            if ok && self.moved() <= limit {
                 s = s1;
                 continue;
             }
@@ -466,10 +464,7 @@ impl WholeCycle {
                 // at the smallest step: past a fold of the branch Newton's method needs many
                 // iterations to reach the branch beyond it
                 let ok = ok || self.newton(model, ik, 8 * MAX_NEWTON).is_ok();
-                let moved = (0..N_CYCLE)
-                    .map(|k| max_diff(&self.q[k], &self.saved[k]))
-                    .fold(0.0, f64::max);
-                if ok && moved <= MAX_HOMOTOPY_MOVE * (s1 - s) + self.jump {
+                if ok && self.moved() <= limit {
                     s = s1;
                     continue;
                 }
@@ -508,6 +503,13 @@ impl WholeCycle {
         self.build_spline();
         self.valid = true;
         Ok(self.stats)
+    }
+
+    /// Largest joint move of any node since the solution saved before the homotopy step [rad].
+    fn moved(&self) -> f64 {
+        (0..N_CYCLE)
+            .map(|k| max_diff(&self.q[k], &self.saved[k]))
+            .fold(0.0, f64::max)
     }
 
     /// Raises the smoothing weight around the nodes whose phase acceleration exceeds

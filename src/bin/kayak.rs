@@ -540,16 +540,11 @@ fn study(mut a: Args) -> Result<(), String> {
     let n = a.number("--variations", 200.0)? as usize;
     let seed = a.number("--seed", 1.0)? as u64;
     let duration = a.number("--duration", 6.0)?;
-    let levels: Vec<f64> = a
-        .take("--perturbation")?
-        .unwrap_or_else(|| "0,0.05,0.1,0.2".into())
-        .split(',')
-        .map(|v| {
-            v.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("--perturbation: '{v}' is not a number"))
-        })
-        .collect::<Result<_, _>>()?;
+    let levels = numbers(
+        "--perturbation",
+        &a.take("--perturbation")?
+            .unwrap_or_else(|| "0,0.05,0.1,0.2".into()),
+    )?;
     let families: Vec<Family> = a
         .take("--family")?
         .unwrap_or_else(|| "coefficients,technique".into())
@@ -797,6 +792,17 @@ fn print_summary_table(cols: &[(String, study::Summary)]) {
     });
 }
 
+/// A comma-separated list of numbers given to `flag`.
+fn numbers(flag: &str, list: &str) -> Result<Vec<f64>, String> {
+    list.split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("{flag}: '{v}' is not a number"))
+        })
+        .collect()
+}
+
 fn load_params(file: Option<String>) -> Result<Params, String> {
     match file {
         Some(f) => {
@@ -834,14 +840,7 @@ fn crba(mut a: Args) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
         return print_crba(&model, &k.q);
     };
-    let vals: Vec<f64> = qs
-        .split(',')
-        .map(|v| {
-            v.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("--q: '{v}' is not a number"))
-        })
-        .collect::<Result<_, _>>()?;
+    let vals = numbers("--q", &qs)?;
     if vals.len() != kayak_ergometer::model::NQ {
         return Err(format!(
             "--q needs {} values, got {}",

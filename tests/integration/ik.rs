@@ -105,6 +105,29 @@ pub(crate) fn task_identities(m: &Model, ik: &IkSolver, k: &Kinematics) -> (f64,
     (ev, ea)
 }
 
+/// Relative errors of the exact rates of `k` (solved at `t`) against Richardson-extrapolated
+/// central differences (h = 5e-4 s and h/2) of q and q̇ of the solves `solve(t ± h)`.
+pub(crate) fn rates_against_differences(
+    mut solve: impl FnMut(f64) -> Kinematics,
+    k: &Kinematics,
+    t: f64,
+) -> (f64, f64) {
+    let mut diff = |h: f64| {
+        let a = solve(t - h);
+        let b = solve(t + h);
+        ((b.q - a.q) / (2.0 * h), (b.qd - a.qd) / (2.0 * h))
+    };
+    let h = 5e-4;
+    let (v1, a1) = diff(h);
+    let (v2, a2) = diff(h / 2.0);
+    let v = (v2 * 4.0 - v1) / 3.0;
+    let a = (a2 * 4.0 - a1) / 3.0;
+    (
+        (v - k.qd).amax() / k.qd.amax(),
+        (a - k.qdd).amax() / k.qdd.amax(),
+    )
+}
+
 #[test]
 fn rates_are_exact_and_match_richardson_differences() {
     let (p, m, mut ik) = setup();
@@ -121,19 +144,8 @@ fn rates_are_exact_and_match_richardson_differences() {
         assert!(ea < 1e-13, "|J q̈ + J̇ q̇ − ẍ| = {ea} at {t}");
         worst.0 = worst.0.max(ev);
         worst.1 = worst.1.max(ea);
-        // Richardson-extrapolated central differences of q(t) and q̇(t)
-        let mut diff = |h: f64| {
-            let a = fd.solve(&m, &fourier(&p.task, t - h)).unwrap();
-            let b = fd.solve(&m, &fourier(&p.task, t + h)).unwrap();
-            ((b.q - a.q) / (2.0 * h), (b.qd - a.qd) / (2.0 * h))
-        };
-        let h = 5e-4;
-        let (v1, a1) = diff(h);
-        let (v2, a2) = diff(h / 2.0);
-        let v = (v2 * 4.0 - v1) / 3.0;
-        let a = (a2 * 4.0 - a1) / 3.0;
-        let ev = (v - k.qd).amax() / k.qd.amax();
-        let ea = (a - k.qdd).amax() / k.qdd.amax();
+        let (ev, ea) =
+            rates_against_differences(|tt| fd.solve(&m, &fourier(&p.task, tt)).unwrap(), &k, t);
         assert!(ev < 1e-6, "q̇ vs differences: {ev} at {t}");
         assert!(ea < 1e-6, "q̈ vs differences: {ea} at {t}");
         worst.2 = worst.2.max(ev);

@@ -156,18 +156,7 @@ fn external_source_with_exact_derivatives_reproduces_the_fourier_run() {
     let mut f = Simulation::new(p, 0.0, None).unwrap();
     let mut pe = p;
     pe.task.source = TaskSource::External;
-    let inputs_at = |t: f64| {
-        let tk = fourier(&p.task, t);
-        let mut i = TaskInputs::default();
-        for k in 0..7 {
-            i.value[k] = tk.x[k].v;
-            i.d1[k] = tk.x[k].d;
-            i.d2[k] = tk.x[k].dd;
-            i.has_d1[k] = true;
-            i.has_d2[k] = true;
-        }
-        i
-    };
+    let inputs_at = |t: f64| TaskInputs::with_derivatives(&fourier(&p.task, t));
     let mut e = Simulation::new(pe, 0.0, Some(&inputs_at(0.0))).unwrap();
     let h = 1e-3;
     let mut worst: f64 = 0.0;

@@ -16,7 +16,7 @@ use kayak_ergometer::whole_cycle::{WholeCycle, GRADIENT_TOL, N_CYCLE};
 use kayak_ergometer::Simulation;
 
 use crate::common::Rng;
-use crate::ik::task_identities;
+use crate::ik::{rates_against_differences, task_identities};
 
 /// The whole cycle of `p`'s tasks resolved from the default technique (as the simulation
 /// does), with the model and a solver.
@@ -132,21 +132,14 @@ fn the_reference_motion_keeps_the_identities_of_the_inverse_kinematics() {
         worst[1] = worst[1].max(ev);
         worst[2] = worst[2].max(ea);
         // Richardson-extrapolated central differences of q and q̇ along the reference
-        let mut diff = |h: f64| {
-            let mut at = |tt: f64| {
+        let (ev, ea) = rates_against_differences(
+            |tt| {
                 fd.set_reference(Some(wc.reference(omega * tt, omega)));
                 fd.solve(&model, &fourier(&p.task, tt)).unwrap()
-            };
-            let (a, b) = (at(t - h), at(t + h));
-            ((b.q - a.q) / (2.0 * h), (b.qd - a.qd) / (2.0 * h))
-        };
-        let h = 5e-4;
-        let (v1, a1) = diff(h);
-        let (v2, a2) = diff(h / 2.0);
-        let v = (v2 * 4.0 - v1) / 3.0;
-        let a = (a2 * 4.0 - a1) / 3.0;
-        let ev = (v - k.qd).amax() / k.qd.amax();
-        let ea = (a - k.qdd).amax() / k.qdd.amax();
+            },
+            &k,
+            t,
+        );
         assert!(ev < 1e-6, "q̇ vs differences: {ev} at {t}");
         assert!(ea < 1e-6, "q̈ vs differences: {ea} at {t}");
         worst[3] = worst[3].max(ev);
