@@ -24,7 +24,10 @@ pub const BUILD: usize = 1024 * 1024;
 /// Stack that one `Simulation::step` or `Simulation::set_params` may use. Measured the same
 /// way: 300 steps of the default run fail at 200 KiB and run at 256 KiB (in the cdylib a
 /// painted stack showed 88 KB, so the need depends on the build's inlining); the bound keeps a
-/// margin over the larger figure. A thread with less stack left runs the step on the helper.
+/// margin over the larger figure. A `set_params` that changes the tasks re-solves the
+/// whole-cycle motion and rebuilds the cache; a painted stack showed 81 KiB for it (and 42 KiB
+/// for 2 000 steps, 220 KiB for a `Simulation::new` with its homotopy) in a release binary.
+/// A thread with less stack left runs the step on the helper.
 pub const STEP: usize = 384 * 1024;
 /// Stack of the helper thread.
 const HELPER: usize = 4 * 1024 * 1024;
