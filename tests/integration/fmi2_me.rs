@@ -85,7 +85,7 @@ fn refused(f: &Fmu, status: fmi2Status, needle: &str) {
 }
 
 /// Initialised and in continuous-time mode.
-fn running() -> Fmu {
+pub(crate) fn running() -> Fmu {
     let f = me_fmu();
     f.init();
     let info = new_discrete_states(&f).unwrap();
@@ -400,7 +400,7 @@ fn outputs_follow_the_time_and_states_set() {
 
 /// A small master: explicit midpoint steps of `h`, event handling on a sign change of an
 /// indicator (located by bisection to 1e-10 s). Returns the switch times.
-fn midpoint_run(f: &Fmu, t_end: f64, h: f64) -> Vec<f64> {
+pub(crate) fn midpoint_run(f: &Fmu, t_end: f64, h: f64) -> Vec<f64> {
     let mut t = 0.0;
     let mut switches = Vec::new();
     let mut z0 = indicators(f).unwrap();

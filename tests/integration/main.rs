@@ -40,6 +40,7 @@ mod model_exchange;
 mod motion_cache;
 mod no_alloc;
 mod promises;
+mod reference;
 mod ropes;
 mod simulation;
 mod task_table;
