@@ -193,7 +193,7 @@ pub enum TaskSource {
     /// Seven values (and derivatives) supplied by the caller at every instant.
     External = 1,
     /// A periodic table of one cycle read from the file named by the FMU parameter
-    /// `task.file` (see [`crate::task_table`]).
+    /// `task.file` (see [`crate::inverse_kinematics::task_table`]).
     Table = 2,
 }
 
@@ -308,7 +308,7 @@ pub enum Resolution {
     /// paper's eq. 3 approach).
     Pointwise,
     /// 1: over the whole cycle: Σ H + smoothing, periodic, with hard joint bounds
-    /// ([`crate::whole_cycle`]), for the Fourier or Table tasks themselves; External tasks
+    /// ([`crate::inverse_kinematics::whole_cycle`]), for the Fourier or Table tasks themselves; External tasks
     /// follow the whole-cycle solution of the parameters' Fourier tasks (the reference
     /// technique) as the pose closest to it on the inputs' task manifold.
     #[default]

@@ -31,24 +31,24 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::algorithms::kinematics::center_of_mass;
-use crate::algorithms::{Data, VecQ};
-use crate::ergometer::modes::Switch;
-use crate::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::error::SimError;
-use crate::ik::{IkSolver, Kinematics, WarmStart};
-use crate::integrator::{HybridIntegrator, StepReport};
+use crate::forward_dynamics::ergometer::modes::Switch;
+use crate::forward_dynamics::ergometer::{ErgoEval, ErgoState, ErgometerModel};
+use crate::forward_dynamics::integrator::{HybridIntegrator, StepReport};
 use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
-use crate::model::Model;
-use crate::motion::{PaddlerMotion, TrolleyResponse};
-use crate::motion_cache::MotionCache;
+use crate::inverse_kinematics::motion::{PaddlerMotion, TrolleyResponse};
+use crate::inverse_kinematics::motion_cache::MotionCache;
+use crate::inverse_kinematics::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
+use crate::inverse_kinematics::solver::{IkSolver, Kinematics, WarmStart};
+use crate::inverse_kinematics::task_table::TaskTable;
+use crate::inverse_kinematics::tasks::{cycle_frequency, follow_athlete, Tasks};
+use crate::inverse_kinematics::whole_cycle::WholeCycle;
+use crate::multibody::kinematics::center_of_mass;
+use crate::multibody::model::Model;
+use crate::multibody::{Data, VecQ};
 use crate::outputs::Outputs;
-use crate::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
 use crate::params::Resolution;
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
-use crate::task_table::TaskTable;
-use crate::tasks::{cycle_frequency, follow_athlete, Tasks};
-use crate::whole_cycle::WholeCycle;
 
 mod me;
 pub use me::{MeEvent, MeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NOMINALS, ME_NX, ME_NZ};
@@ -306,7 +306,7 @@ pub struct Snapshot {
     pub initial_response: TrolleyResponse,
     /// Model Exchange: which event indicators of the mode are armed (see `me`).
     #[serde(default)]
-    pub me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
+    pub me_armed: [bool; crate::forward_dynamics::ergometer::modes::MAX_INDICATORS],
     /// External source: the reference technique (the parameters' Fourier tasks) whose
     /// whole-cycle solution the motion follows, with its phase (absent: none).
     #[serde(default)]
@@ -350,7 +350,7 @@ pub struct Simulation {
     reference_tasks: Option<TaskProvider>,
     /// Why the last whole-cycle resolution failed (the motion then follows the pointwise
     /// criterion).
-    cycle_failure: Option<crate::whole_cycle::Failure>,
+    cycle_failure: Option<crate::inverse_kinematics::whole_cycle::Failure>,
     /// The athlete's arm length relative to the reference athlete's, when the tasks follow
     /// the athlete (`task.followAthlete`); else 1.
     arm_ratio: f64,
@@ -380,7 +380,7 @@ pub struct Simulation {
     /// Model Exchange: the prescribed motion at the last time asked for.
     me_motion: Option<me::MeMotion>,
     /// Model Exchange: which event indicators of the mode are armed.
-    me_armed: [bool; crate::ergometer::modes::MAX_INDICATORS],
+    me_armed: [bool; crate::forward_dynamics::ergometer::modes::MAX_INDICATORS],
 }
 
 /// What a whole-cycle solution was solved for: the Fourier tasks (stroke rate excluded) or a
@@ -513,7 +513,7 @@ pub(crate) fn fill_ergometer_outputs(o: &mut Outputs, s: &ErgoState, e: &ErgoEva
 
 /// Landmarks of [`crate::outputs::POINT_NAMES`] in W from the placements in `d`.
 pub fn landmark_points(model: &Model, d: &Data) -> [[f64; 3]; crate::outputs::N_POINTS] {
-    use crate::algorithms::kinematics::point_position;
+    use crate::multibody::kinematics::point_position;
     use nalgebra::Vector3;
     let lm = &model.landmarks;
     let a = &model.anthropometry;
@@ -616,7 +616,7 @@ impl Simulation {
         params.validate()?;
         response.check()?;
         let arm_ratio = if params.task.follow_athlete {
-            crate::model::anthropometry::arm_ratio(&params.athlete)
+            crate::multibody::anthropometry::arm_ratio(&params.athlete)
         } else {
             1.0
         };
@@ -636,7 +636,7 @@ impl Simulation {
             }
             (TaskSource::Table, None) => {
                 return Err(SimError::InvalidParameter {
-                    name: crate::task_table::FILE_PARAMETER.into(),
+                    name: crate::inverse_kinematics::task_table::FILE_PARAMETER.into(),
                     reason: "task.source = 2 (Table) needs a task table file".into(),
                 })
             }
@@ -686,7 +686,7 @@ impl Simulation {
             response: *response,
             initial_response: *response,
             me_motion: None,
-            me_armed: [false; crate::ergometer::modes::MAX_INDICATORS],
+            me_armed: [false; crate::forward_dynamics::ergometer::modes::MAX_INDICATORS],
         };
         sim.state.t = t0;
         sim.prepare_provider(t0);
@@ -961,7 +961,7 @@ impl Simulation {
     /// With `ik.resolution` = 1 and periodic tasks (Fourier or Table) the whole cycle is
     /// resolved again when the tasks changed (the stroke rate does not matter: the solution
     /// is a function of the phase), from the default technique for this athlete
-    /// ([`crate::whole_cycle`]); a failure is logged (the next step's warnings) and the
+    /// ([`crate::inverse_kinematics::whole_cycle`]); a failure is logged (the next step's warnings) and the
     /// motion then follows the pointwise criterion. The cache, when it is on, is rebuilt when
     /// the tasks changed, following the whole-cycle solution where there is one. A cycle that
     /// does not close leaves the cache invalid and the IK warm start as it was: every node is
@@ -1038,7 +1038,7 @@ impl Simulation {
 
     /// Why the whole-cycle resolution failed, when it did (the motion then follows the
     /// pointwise criterion).
-    pub fn cycle_failure(&self) -> Option<crate::whole_cycle::Failure> {
+    pub fn cycle_failure(&self) -> Option<crate::inverse_kinematics::whole_cycle::Failure> {
         self.cycle_failure
     }
 
@@ -1234,7 +1234,7 @@ impl Simulation {
 
     /// Inverse-kinematics statistics since the start (evaluations of the prescribed motion,
     /// solved or from the motion cache; the largest residual [m]; unconverged solves; jumps).
-    pub fn ik_stats(&self) -> &crate::paddler::IkStats {
+    pub fn ik_stats(&self) -> &crate::inverse_kinematics::paddler::IkStats {
         &self.stats
     }
 

@@ -17,7 +17,7 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use crate::coupling::{ModelKind, ERGOMETER_INPUTS, MASS_SIGNAL};
-use crate::motion::TrolleyResponse;
+use crate::inverse_kinematics::motion::TrolleyResponse;
 use crate::variables::{self, Access, Causality, VarType};
 
 /// Element name of the paddler side in the system.

@@ -23,11 +23,11 @@
 //! otherwise by the demand of its tasks: which target, by how much, at which joint or contact
 //! limit.
 
+use crate::inverse_kinematics::tasks::fourier;
 use crate::params::{Params, TaskParams, TaskSource, JOINT_NAMES};
 use crate::plausibility::{Figures, CONTACT_LIMITS, TARGET_TORQUE};
 use crate::simulation::Simulation;
 use crate::simulation::TaskInputs;
-use crate::tasks::fourier;
 
 /// Joint acceleration above which a run has an artefact [rad/s²]: 6.7 times the default run's
 /// largest (45 rad/s²), where the paper's criterion's fold reached 367 rad/s² in the thesis'

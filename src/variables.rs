@@ -2124,8 +2124,8 @@ fn depends_on_response(name: &str) -> bool {
 /// The default paddler's motion at t = 0 (the start values of AirBrakeErgometer's inputs and
 /// of its `athlete.totalMass`): that of a default simulation at its start (the whole-cycle
 /// resolution of the default tasks, as the KayakPaddler FMU computes it).
-pub fn default_paddler_motion() -> crate::motion::PaddlerMotion {
-    let fallback = crate::motion::PaddlerMotion {
+pub fn default_paddler_motion() -> crate::inverse_kinematics::motion::PaddlerMotion {
+    let fallback = crate::inverse_kinematics::motion::PaddlerMotion {
         t: 0.0,
         tip_pos: [nalgebra::Vector3::zeros(); 2],
         tip_vel: [nalgebra::Vector3::zeros(); 2],
@@ -2205,7 +2205,7 @@ fn tip_name(side: usize, kind: usize, axis: usize) -> String {
 }
 
 fn build_split_table(kind: ModelKind) -> Vec<Variable> {
-    use crate::motion::TrolleyResponse;
+    use crate::inverse_kinematics::motion::TrolleyResponse;
     let mono = table();
     let mut b = Builder {
         vars: Vec::with_capacity(512),

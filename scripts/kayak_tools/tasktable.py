@@ -1,5 +1,5 @@
 """Periodic cubic splines of the cycle phase, and the task-table file of the FMU's Table task
-source (`task.source = 2`, `task.file`), mirroring src/task_table.rs.
+source (`task.source = 2`, `task.file`), mirroring src/inverse_kinematics/task_table.rs.
 
 A periodic cubic spline with knots k_0 < ... < k_{n-1} in [0, 1) (period 1, k_n = k_0 + 1)
 and knot values y_i is, on [k_i, k_{i+1}] with h_i = k_{i+1} - k_i and s = u - k_i,

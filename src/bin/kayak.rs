@@ -39,15 +39,15 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::process::ExitCode;
 
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::model::Model;
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
+use kayak_ergometer::multibody::model::Model;
 use kayak_ergometer::params::{
     CycleCriterion, Params, Resolution, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES,
 };
 use kayak_ergometer::plausibility::Figures;
 use kayak_ergometer::simulation::{Simulation, TaskInputs};
 use kayak_ergometer::study::{self, Family};
-use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::variables;
 
 fn usage() -> &'static str {
@@ -131,7 +131,7 @@ fn kinematics(mut a: Args) -> Result<(), String> {
     a.finish()?;
     let p = Params::default();
     let (model, mut ik, cycle) = motion_solver(&p)?;
-    let omega = kayak_ergometer::tasks::cycle_frequency(&p.task);
+    let omega = kayak_ergometer::inverse_kinematics::tasks::cycle_frequency(&p.task);
     let mut w = open(&output)?;
     let mut header = vec!["time".to_string()];
     for suffix in ["angle", "velocity", "acceleration"] {
@@ -175,7 +175,7 @@ fn motion_solver(
     (
         Model,
         IkSolver,
-        Option<kayak_ergometer::whole_cycle::WholeCycle>,
+        Option<kayak_ergometer::inverse_kinematics::whole_cycle::WholeCycle>,
     ),
     String,
 > {
@@ -185,16 +185,19 @@ fn motion_solver(
         return Ok((model, ik, None));
     }
     let ratio = if p.task.follow_athlete {
-        kayak_ergometer::model::anthropometry::arm_ratio(&p.athlete)
+        kayak_ergometer::multibody::anthropometry::arm_ratio(&p.athlete)
     } else {
         1.0
     };
-    let follow =
-        |t: &kayak_ergometer::params::TaskParams| kayak_ergometer::tasks::follow_athlete(t, ratio);
+    let follow = |t: &kayak_ergometer::params::TaskParams| {
+        kayak_ergometer::inverse_kinematics::tasks::follow_athlete(t, ratio)
+    };
     let default_task = Params::default().task;
-    let start = kayak_ergometer::paddler::TaskProvider::fourier(follow(&default_task));
-    let target = kayak_ergometer::paddler::TaskProvider::fourier(follow(&p.task));
-    let mut cycle = kayak_ergometer::whole_cycle::WholeCycle::new(&p.ik);
+    let start =
+        kayak_ergometer::inverse_kinematics::paddler::TaskProvider::fourier(follow(&default_task));
+    let target =
+        kayak_ergometer::inverse_kinematics::paddler::TaskProvider::fourier(follow(&p.task));
+    let mut cycle = kayak_ergometer::inverse_kinematics::whole_cycle::WholeCycle::new(&p.ik);
     cycle
         .resolve(
             &model,
@@ -582,8 +585,8 @@ fn study(mut a: Args) -> Result<(), String> {
                     // the tasks the External configurations are fed: the variation's tasks
                     // as its Fourier run follows them (mapped to the athlete), in metres
                     let fed = name.starts_with("external").then(|| {
-                        let r = kayak_ergometer::model::anthropometry::arm_ratio(&var.athlete);
-                        kayak_ergometer::tasks::follow_athlete(&var.task, r)
+                        let r = kayak_ergometer::multibody::anthropometry::arm_ratio(&var.athlete);
+                        kayak_ergometer::inverse_kinematics::tasks::follow_athlete(&var.task, r)
                     });
                     jobs.push((fam, p, v, c, study_config(name, var)?, fed));
                 }
@@ -822,7 +825,7 @@ fn biomod(mut a: Args) -> Result<(), String> {
     a.finish()?;
     let model = Model::new(&p).map_err(|e| e.to_string())?;
     let mut w = open(&output)?;
-    w.write_all(kayak_ergometer::biomod::to_biomod(&model, &p).as_bytes())
+    w.write_all(kayak_ergometer::multibody::biomod::to_biomod(&model, &p).as_bytes())
         .and_then(|_| w.flush())
         .map_err(io_error)
 }
@@ -841,22 +844,22 @@ fn crba(mut a: Args) -> Result<(), String> {
         return print_crba(&model, &k.q);
     };
     let vals = numbers("--q", &qs)?;
-    if vals.len() != kayak_ergometer::model::NQ {
+    if vals.len() != kayak_ergometer::multibody::model::NQ {
         return Err(format!(
             "--q needs {} values, got {}",
-            kayak_ergometer::model::NQ,
+            kayak_ergometer::multibody::model::NQ,
             vals.len()
         ));
     }
     let model = Model::new(&p).map_err(|e| e.to_string())?;
-    let q = kayak_ergometer::algorithms::VecQ::from_column_slice(&vals);
+    let q = kayak_ergometer::multibody::VecQ::from_column_slice(&vals);
     print_crba(&model, &q)
 }
 
 /// Prints the mass matrix at `q` as JSON.
-fn print_crba(model: &Model, q: &kayak_ergometer::algorithms::VecQ) -> Result<(), String> {
-    let mut data = kayak_ergometer::algorithms::Data::new();
-    kayak_ergometer::algorithms::crba::crba(model, &mut data, q);
+fn print_crba(model: &Model, q: &kayak_ergometer::multibody::VecQ) -> Result<(), String> {
+    let mut data = kayak_ergometer::multibody::Data::new();
+    kayak_ergometer::multibody::crba::crba(model, &mut data, q);
     let rows: Vec<Vec<f64>> = (0..q.len())
         .map(|i| (0..q.len()).map(|j| data.mass[(i, j)]).collect())
         .collect();

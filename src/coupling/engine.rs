@@ -8,11 +8,11 @@ use serde::{Deserialize, Serialize};
 
 use super::{CouplingInputs, ErgoSnapshot, ErgometerSimulation, ModelKind};
 use crate::error::SimError;
-use crate::motion::TrolleyResponse;
+use crate::inverse_kinematics::motion::TrolleyResponse;
+use crate::inverse_kinematics::task_table::TaskTable;
 use crate::outputs::Outputs;
 use crate::params::Params;
 use crate::simulation::{Role, Simulation, Snapshot, StepInfo, TaskInputs};
-use crate::task_table::TaskTable;
 
 /// A running model.
 // The FMI layer keeps its engine in a Box: boxing the large variant too would add an

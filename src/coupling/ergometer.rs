@@ -25,10 +25,10 @@ use serde::{Deserialize, Serialize};
 use nalgebra::Vector3;
 
 use super::{tip_signal, CouplingInputs, ERGOMETER_INPUTS, MASS_SIGNAL, MOMENTUM_SIGNAL};
-use crate::ergometer::{ErgoState, ErgometerModel};
 use crate::error::SimError;
-use crate::integrator::HybridIntegrator;
-use crate::motion::{MotionSource, PaddlerMotion};
+use crate::forward_dynamics::ergometer::{ErgoState, ErgometerModel};
+use crate::forward_dynamics::integrator::HybridIntegrator;
+use crate::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
 use crate::outputs::Outputs;
 use crate::params::Params;
 use crate::simulation::{

@@ -10,7 +10,7 @@
 //!   dynamics uses at once (direct feedthrough).
 //! - **AirBrakeErgometer** ([`ModelKind::Ergometer`]): the trolley, bungee, rail friction,
 //!   ropes, pulleys, freewheels and air brake, [`ErgometerSimulation`]: the same
-//!   [`crate::ergometer::ErgometerModel`] and [`crate::integrator::HybridIntegrator`] as the
+//!   [`crate::forward_dynamics::ergometer::ErgometerModel`] and [`crate::forward_dynamics::integrator::HybridIntegrator`] as the
 //!   monolith, driven by [`TaylorSource`], the tip motion extended over the step from the
 //!   inputs at its start:
 //!
@@ -106,7 +106,7 @@ pub const MOMENTUM_SIGNAL: usize = 18;
 pub const MASS_SIGNAL: usize = 19;
 
 /// The coupling inputs of one side with optional time derivatives (KayakPaddler: the nine
-/// values of [`crate::motion::TrolleyResponse::NAMES`]; AirBrakeErgometer:
+/// values of [`crate::inverse_kinematics::motion::TrolleyResponse::NAMES`]; AirBrakeErgometer:
 /// [`ERGOMETER_INPUTS`]). Unused slots stay 0.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct CouplingInputs {

@@ -41,6 +41,7 @@ use super::types::*;
 use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
 use crate::fmi3::types::fmi3LogMessageCallback;
+use crate::inverse_kinematics::task_table::{TaskTable, FILE_PARAMETER};
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
@@ -48,7 +49,6 @@ use crate::simulation::{
     WARN_CYCLE_FALLBACK, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
     WARN_TASK_UNREACHABLE,
 };
-use crate::task_table::{TaskTable, FILE_PARAMETER};
 use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
 
 /// Marks a live instance (checked on every call: catches a pointer of another kind).

@@ -29,7 +29,7 @@
 use nalgebra::{SVector, Vector3};
 
 use super::qp::{RobustQp, N_MAX};
-use crate::model::G;
+use crate::multibody::model::G;
 use crate::params::ContactParams;
 
 /// Number of unknowns.

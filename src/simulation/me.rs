@@ -4,13 +4,13 @@
 //!
 //! **States** x = [q26, q̇26, q29, ω] (trolley position [m] and velocity [m/s] along W x,
 //! shaft angle [rad] and shaft speed [rad/s]): the first four components of the hybrid
-//! integrator's y ([`crate::integrator`]). With rigid ropes (the only rope model in Model
+//! integrator's y ([`crate::forward_dynamics::integrator`]). With rigid ropes (the only rope model in Model
 //! Exchange) the others are pulley and rope-work quadratures that no output uses; they are
 //! not states here.
 //!
 //! **Derivatives**, in the mode m of the state, from the prescribed motion at t (the motion
 //! cache where it holds the tasks, else the IK warm-started from the last call) and the
-//! ergometer's right-hand side ([`crate::ergometer::ErgometerModel`]):
+//! ergometer's right-hand side ([`crate::forward_dynamics::ergometer::ErgometerModel`]):
 //!
 //! ẋ = [q̇26, q̈26(t, q26, q̇26, m), ω_shaft, ω̇],
 //!
@@ -20,7 +20,7 @@
 //! integrator re-synchronises it after each step; the right-hand side does not use it there).
 //!
 //! **Event indicators** z = the first three indicators of the mode
-//! ([`crate::ergometer::modes`]): z_k rises through 0 where the switch k happens. The
+//! ([`crate::forward_dynamics::ergometer::modes`]): z_k rises through 0 where the switch k happens. The
 //! stopped mode has two; its third is the constant −1.
 //!
 //! **Arming** (the rule of the Co-Simulation integrator): an indicator fires only once it
@@ -44,12 +44,12 @@
 //! (beyond 1e-12 of its scale) fires at once, up to four times at one instant.
 //!
 //! **Switch**: ω := the shaft speed of the old mode at the switch, then as the integrator
-//! ([`crate::integrator`]): ω := φ̇_i in a new driving mode, 0 when stopped.
+//! ([`crate::forward_dynamics::integrator`]): ω := φ̇_i in a new driving mode, 0 when stopped.
 
 use super::*;
-use crate::ergometer::modes::MAX_INDICATORS;
-use crate::ergometer::BrakeMode;
-use crate::integrator::{switched, CASCADE_THRESHOLD, MAX_CASCADE};
+use crate::forward_dynamics::ergometer::modes::MAX_INDICATORS;
+use crate::forward_dynamics::ergometer::BrakeMode;
+use crate::forward_dynamics::integrator::{switched, CASCADE_THRESHOLD, MAX_CASCADE};
 use crate::params::RopeModel;
 
 /// Number of continuous states in Model Exchange.

@@ -15,10 +15,10 @@
 //! - fmi2DoStep of either side allocates nothing after initialisation.
 
 use kayak_ergometer::coupling::{CouplingInputs, ErgometerSimulation, TaylorSource};
-use kayak_ergometer::ergometer::ErgometerModel;
 use kayak_ergometer::fmi2::*;
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::{MotionSource, PaddlerMotion, TrolleyResponse};
+use kayak_ergometer::forward_dynamics::ergometer::ErgometerModel;
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::{MotionSource, PaddlerMotion, TrolleyResponse};
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::variables::{self, ModelKind};
 use kayak_ergometer::Params;
@@ -339,9 +339,9 @@ impl ConstantTension {
 
 #[test]
 fn swap_the_ergometer_for_a_constant_tension_rope() {
-    use kayak_ergometer::algorithms::Data;
     use kayak_ergometer::inverse_dynamics::{inverse_dynamics, ContactSolver};
-    use kayak_ergometer::model::Model;
+    use kayak_ergometer::multibody::model::Model;
+    use kayak_ergometer::multibody::Data;
     let p = Params::default();
     let g = &p.geometry;
     let fmu = fmu_of(PADDLER);

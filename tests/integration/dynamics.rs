@@ -4,15 +4,15 @@
 use crate::common;
 
 use common::Rng;
-use kayak_ergometer::algorithms::crba::crba;
-use kayak_ergometer::algorithms::kinematics::{center_of_mass, forward_placements};
-use kayak_ergometer::algorithms::rnea::rnea;
-use kayak_ergometer::algorithms::{Data, VecQ};
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::model::{Model, NJ, NQ};
-use kayak_ergometer::paddler::{motion_of, TaskProvider};
+use kayak_ergometer::inverse_kinematics::paddler::{motion_of, TaskProvider};
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::multibody::crba::crba;
+use kayak_ergometer::multibody::kinematics::{center_of_mass, forward_placements};
+use kayak_ergometer::multibody::model::{Model, NJ, NQ};
+use kayak_ergometer::multibody::rnea::rnea;
+use kayak_ergometer::multibody::spatial::Force;
+use kayak_ergometer::multibody::{Data, VecQ};
 use kayak_ergometer::params::Params;
-use kayak_ergometer::spatial::Force;
 
 #[test]
 fn crba_equals_mass_matrix_rebuilt_from_rnea_and_is_spd() {

@@ -4,9 +4,9 @@
 use crate::ergometer_common as common;
 
 use common::SineMotion;
-use kayak_ergometer::ergometer::ErgometerModel;
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::MotionSource;
+use kayak_ergometer::forward_dynamics::ergometer::ErgometerModel;
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::MotionSource;
 use kayak_ergometer::Params;
 
 use crate::alloc_counter::count;

@@ -10,9 +10,9 @@
 use crate::ergometer_common as common;
 
 use common::PayInMotion;
-use kayak_ergometer::ergometer::{BrakeMode, ErgometerModel};
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::MotionSource;
+use kayak_ergometer::forward_dynamics::ergometer::{BrakeMode, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::MotionSource;
 use kayak_ergometer::Params;
 
 fn params() -> Params {

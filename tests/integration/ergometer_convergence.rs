@@ -23,9 +23,9 @@
 use crate::ergometer_common as common;
 
 use common::SineMotion;
-use kayak_ergometer::ergometer::{BrakeMode, ErgometerModel};
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::MotionSource;
+use kayak_ergometer::forward_dynamics::ergometer::{BrakeMode, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::MotionSource;
 use kayak_ergometer::Params;
 
 const OMEGA_N_MIN: f64 = 1.67;

@@ -9,9 +9,11 @@
 use crate::ergometer_common as common;
 
 use common::SineMotion;
-use kayak_ergometer::ergometer::{BrakeMode, ErgoEval, ErgoState, ErgometerModel};
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::{MotionSource, PaddlerMotion};
+use kayak_ergometer::forward_dynamics::ergometer::{
+    BrakeMode, ErgoEval, ErgoState, ErgometerModel,
+};
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
 use kayak_ergometer::Params;
 
 struct Sample {

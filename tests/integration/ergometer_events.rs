@@ -5,10 +5,10 @@
 use crate::ergometer_common as common;
 
 use common::{run, SineMotion, PADDLER_MASS};
-use kayak_ergometer::ergometer::modes::Switch;
-use kayak_ergometer::ergometer::{BrakeMode, ErgoState, ErgometerModel};
-use kayak_ergometer::integrator::{Event, HybridIntegrator};
-use kayak_ergometer::motion::{MotionSource, PaddlerMotion};
+use kayak_ergometer::forward_dynamics::ergometer::modes::Switch;
+use kayak_ergometer::forward_dynamics::ergometer::{BrakeMode, ErgoState, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::{Event, HybridIntegrator};
+use kayak_ergometer::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
 use kayak_ergometer::{Params, SimError};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
@@ -386,7 +386,7 @@ fn shaft_stops_between_strokes_and_is_caught_again() {
         }
     }
     let e1 = model.evaluate(&s, &motion.motion(s.t).unwrap());
-    let stored = |e: &kayak_ergometer::ergometer::ErgoEval| {
+    let stored = |e: &kayak_ergometer::forward_dynamics::ergometer::ErgoEval| {
         e.shaft_kinetic
             + e.pulley_kinetic[0]
             + e.pulley_kinetic[1]

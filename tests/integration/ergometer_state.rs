@@ -4,9 +4,9 @@
 use crate::ergometer_common as common;
 
 use common::SineMotion;
-use kayak_ergometer::ergometer::{ErgoState, ErgometerModel};
-use kayak_ergometer::integrator::HybridIntegrator;
-use kayak_ergometer::motion::{MotionSource, PaddlerMotion};
+use kayak_ergometer::forward_dynamics::ergometer::{ErgoState, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
+use kayak_ergometer::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
 use kayak_ergometer::{Params, SimError};
 
 fn trajectory(model: &ErgometerModel, mut s: ErgoState, t_end: f64, dt: f64) -> Vec<ErgoState> {

@@ -1,12 +1,12 @@
 //! Inverse kinematics over the default motion (issue 2): residuals, stationarity,
 //! periodicity, warm/cold agreement, exact rates, unreachable tasks.
 
-use kayak_ergometer::algorithms::kinematics::{point_acceleration, point_position, point_velocity};
-use kayak_ergometer::algorithms::VecQ;
-use kayak_ergometer::ik::{IkSolver, Kinematics};
-use kayak_ergometer::model::{Model, NQ};
+use kayak_ergometer::inverse_kinematics::solver::{IkSolver, Kinematics};
+use kayak_ergometer::inverse_kinematics::tasks::{fourier, Tasks};
+use kayak_ergometer::multibody::kinematics::{point_acceleration, point_position, point_velocity};
+use kayak_ergometer::multibody::model::{Model, NQ};
+use kayak_ergometer::multibody::VecQ;
 use kayak_ergometer::params::Params;
-use kayak_ergometer::tasks::{fourier, Tasks};
 
 fn setup() -> (Params, Model, IkSolver) {
     let p = Params::default();

@@ -3,14 +3,14 @@
 //! wrench applied to both halves gives, and it is the least-squares minimum of the arm torques.
 #![allow(clippy::needless_range_loop)] // joint-indexed loops read several arrays by q index
 
-use kayak_ergometer::algorithms::kinematics::{forward_kinematics, point_position};
-use kayak_ergometer::algorithms::rnea::rnea_from_kinematics;
-use kayak_ergometer::algorithms::{Data, VecQ};
 use kayak_ergometer::inverse_dynamics::{inverse_dynamics, ContactSolver, JunctionMap};
-use kayak_ergometer::model::NJ;
+use kayak_ergometer::multibody::kinematics::{forward_kinematics, point_position};
+use kayak_ergometer::multibody::model::NJ;
+use kayak_ergometer::multibody::rnea::rnea_from_kinematics;
+use kayak_ergometer::multibody::spatial::Force;
+use kayak_ergometer::multibody::{Data, VecQ};
 use kayak_ergometer::params::{PaddleJunction, Params};
 use kayak_ergometer::simulation::Simulation;
-use kayak_ergometer::spatial::Force;
 use nalgebra::{SVector, Vector3};
 
 /// Full joint state (trolley included) and tip forces of a simulation's current evaluation.

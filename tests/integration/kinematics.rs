@@ -4,15 +4,15 @@
 use crate::common;
 
 use common::Rng;
-use kayak_ergometer::algorithms::jacobian::{angular_jacobian, point_jacobian};
-use kayak_ergometer::algorithms::kinematics::{
+use kayak_ergometer::inverse_kinematics::solver::{IkSolver, NU, UPPER};
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
+use kayak_ergometer::multibody::jacobian::{angular_jacobian, point_jacobian};
+use kayak_ergometer::multibody::kinematics::{
     forward_kinematics, forward_placements, point_acceleration, point_position, point_velocity,
 };
-use kayak_ergometer::algorithms::{Data, VecQ};
-use kayak_ergometer::ik::{IkSolver, NU, UPPER};
-use kayak_ergometer::model::{Anthropometry, Model, NJ, NQ};
+use kayak_ergometer::multibody::model::{Anthropometry, Model, NJ, NQ};
+use kayak_ergometer::multibody::{Data, VecQ};
 use kayak_ergometer::params::Params;
-use kayak_ergometer::tasks::fourier;
 use nalgebra::{Matrix3, SVector, Vector3};
 
 fn landmarks(model: &Model) -> Vec<(usize, Vector3<f64>)> {
@@ -246,7 +246,7 @@ fn model_is_a_tree_with_parents_first() {
 
 #[test]
 fn point_and_direction_hessians_match_differences_of_the_jacobian() {
-    use kayak_ergometer::algorithms::jacobian::{direction_hessian, point_hessian};
+    use kayak_ergometer::multibody::jacobian::{direction_hessian, point_hessian};
     let p = Params::default();
     let model = Model::new(&p).unwrap();
     let (mut d0, mut dp, mut dm) = (Data::new(), Data::new(), Data::new());

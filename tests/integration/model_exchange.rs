@@ -4,7 +4,7 @@
 //! ones, the outputs agree with the derivatives, the unsupported configurations are refused
 //! by name, and the derivative path allocates nothing.
 
-use kayak_ergometer::ergometer::BrakeMode;
+use kayak_ergometer::forward_dynamics::ergometer::BrakeMode;
 use kayak_ergometer::params::{RopeModel, TaskSource};
 use kayak_ergometer::simulation::{ModeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NX, ME_NZ};
 use kayak_ergometer::{variables, Params, SimError, Simulation};

@@ -6,14 +6,14 @@
 
 use crate::alloc_counter::count;
 use crate::common::Rng;
-use kayak_ergometer::algorithms::kinematics::{forward_placements, point_position};
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::model::{Model, NQ};
-use kayak_ergometer::motion_cache::MotionCache;
-use kayak_ergometer::paddler::MotionNode;
+use kayak_ergometer::inverse_kinematics::motion_cache::MotionCache;
+use kayak_ergometer::inverse_kinematics::paddler::MotionNode;
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::inverse_kinematics::tasks::{cycle_frequency, fourier};
+use kayak_ergometer::multibody::kinematics::{forward_placements, point_position};
+use kayak_ergometer::multibody::model::{Model, NQ};
 use kayak_ergometer::params::Params;
 use kayak_ergometer::simulation::Simulation;
-use kayak_ergometer::tasks::{cycle_frequency, fourier};
 use kayak_ergometer::variables;
 
 #[test]
@@ -70,7 +70,7 @@ fn cache_matches_exact_solves_at_random_phases() {
             };
             res = res.max(v.abs() * scale);
         }
-        let mut data = kayak_ergometer::algorithms::Data::new();
+        let mut data = kayak_ergometer::multibody::Data::new();
         forward_placements(&model, &mut data, &kc.q);
         let lm = &model.landmarks;
         for s in 0..2 {

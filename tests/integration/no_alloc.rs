@@ -2,11 +2,11 @@
 //! `Simulation::step` (counting global allocator, the test's own thread only).
 
 use crate::alloc_counter::count;
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::model::Model;
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
+use kayak_ergometer::multibody::model::Model;
 use kayak_ergometer::params::Params;
 use kayak_ergometer::simulation::Simulation;
-use kayak_ergometer::tasks::fourier;
 
 #[test]
 fn step_does_not_allocate_after_warm_up() {

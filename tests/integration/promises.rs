@@ -17,15 +17,15 @@ use std::time::Instant;
 use crate::ergometer_common as common;
 
 use common::{PayInMotion, PADDLER_MASS};
-use kayak_ergometer::ergometer::ErgometerModel;
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::integrator::{HybridIntegrator, MAX_STEPS_PER_ADVANCE};
-use kayak_ergometer::model::Model;
-use kayak_ergometer::motion::MotionSource;
-use kayak_ergometer::paddler::{IkStats, PaddlerSource, TaskProvider};
+use kayak_ergometer::forward_dynamics::ergometer::ErgometerModel;
+use kayak_ergometer::forward_dynamics::integrator::{HybridIntegrator, MAX_STEPS_PER_ADVANCE};
+use kayak_ergometer::inverse_kinematics::motion::MotionSource;
+use kayak_ergometer::inverse_kinematics::paddler::{IkStats, PaddlerSource, TaskProvider};
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
+use kayak_ergometer::multibody::model::Model;
 use kayak_ergometer::params::{ContactModel, Params, RopeModel, TaskSource};
 use kayak_ergometer::simulation::{Simulation, TaskInputs};
-use kayak_ergometer::tasks::fourier;
 
 /// Values only (no derivatives) of the default Fourier tasks at `t`.
 fn values_at(p: &Params, t: f64) -> TaskInputs {
@@ -120,10 +120,11 @@ impl MotionSource for FixedTips<'_> {
     fn motion(
         &mut self,
         t: f64,
-    ) -> Result<kayak_ergometer::motion::PaddlerMotion, kayak_ergometer::SimError> {
+    ) -> Result<kayak_ergometer::inverse_kinematics::motion::PaddlerMotion, kayak_ergometer::SimError>
+    {
         let (x, v, a) = (self.exact)(t);
         let ex = nalgebra::Vector3::x();
-        Ok(kayak_ergometer::motion::PaddlerMotion {
+        Ok(kayak_ergometer::inverse_kinematics::motion::PaddlerMotion {
             t,
             tip_pos: self.p0.map(|p| p - ex * (x - self.x0)),
             tip_vel: [-ex * v; 2],
@@ -534,9 +535,9 @@ fn rail_friction_enters_the_rigid_rope_trolley_equation() {
 /// The paddler's mechanical energy E_p = ½ q̇ᵀ M q̇ − ½ m_T q̇0² − m_p g·c_p of the bodies
 /// carried by joints 1.. (paddler and paddle; joint 0 is the trolley) from the outputs [J].
 fn paddler_energy(model: &Model, o: &kayak_ergometer::Outputs) -> f64 {
-    use kayak_ergometer::algorithms::crba::crba;
-    use kayak_ergometer::algorithms::kinematics::center_of_mass;
-    use kayak_ergometer::algorithms::{Data, VecQ};
+    use kayak_ergometer::multibody::crba::crba;
+    use kayak_ergometer::multibody::kinematics::center_of_mass;
+    use kayak_ergometer::multibody::{Data, VecQ};
     let mut q = VecQ::zeros();
     let mut qd = VecQ::zeros();
     q[0] = o.trolley_position;

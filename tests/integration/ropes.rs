@@ -4,10 +4,10 @@
 
 use crate::ergometer_common::SineMotion;
 
-use kayak_ergometer::ergometer::modes::Switch;
-use kayak_ergometer::ergometer::{BrakeMode, ErgoState, ErgometerModel};
-use kayak_ergometer::integrator::{Event, HybridIntegrator};
-use kayak_ergometer::motion::MotionSource;
+use kayak_ergometer::forward_dynamics::ergometer::modes::Switch;
+use kayak_ergometer::forward_dynamics::ergometer::{BrakeMode, ErgoState, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::{Event, HybridIntegrator};
+use kayak_ergometer::inverse_kinematics::motion::MotionSource;
 use kayak_ergometer::params::RopeModel;
 use kayak_ergometer::simulation::Simulation;
 use kayak_ergometer::Params;
@@ -220,7 +220,7 @@ fn compliant_rope_energy_balance_closes() {
     let spring =
         (e1.spring_energy[0] + e1.spring_energy[1]) - (e0.spring_energy[0] + e0.spring_energy[1]);
     let rope_residual = tip - pulleys - spring - s.damper_work;
-    let stored = |e: &kayak_ergometer::ergometer::ErgoEval| {
+    let stored = |e: &kayak_ergometer::forward_dynamics::ergometer::ErgoEval| {
         e.shaft_kinetic
             + e.pulley_kinetic[0]
             + e.pulley_kinetic[1]

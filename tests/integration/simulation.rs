@@ -1,9 +1,9 @@
 //! The `Simulation` API (issue 3): balances checked from the outputs alone, state snapshot
 //! and restore, reset, parameter validation, External task source, slack detection.
 
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
 use kayak_ergometer::params::{Params, TaskSource};
 use kayak_ergometer::simulation::{Simulation, TaskInputs, WARN_ROPE_SLACK};
-use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::Outputs;
 
 fn run(sim: &mut Simulation, n: usize, h: f64) -> Vec<Outputs> {

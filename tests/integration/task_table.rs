@@ -8,10 +8,10 @@ use crate::alloc_counter::allocations;
 use crate::common::TempDir;
 use crate::fmi2_common::*;
 use kayak_ergometer::fmi2::*;
+use kayak_ergometer::inverse_kinematics::task_table::{format_table, TaskTable};
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
 use kayak_ergometer::params::{TaskSource, TASK_NAMES};
 use kayak_ergometer::simulation::Simulation;
-use kayak_ergometer::task_table::{format_table, TaskTable};
-use kayak_ergometer::tasks::fourier;
 use kayak_ergometer::{variables, Params};
 
 /// The default Fourier tasks sampled at `n` equally spaced phases of one cycle (closing row

@@ -5,14 +5,14 @@
 //! give a periodic motion over a family, the default athlete does not change with the task
 //! scaling, and a small seeded family and the stature extremes stay free of artefacts.
 
-use kayak_ergometer::ik::{IkSolver, UPPER};
-use kayak_ergometer::model::{Model, NQ};
-use kayak_ergometer::motion_cache::MotionCache;
-use kayak_ergometer::paddler::TaskProvider;
+use kayak_ergometer::inverse_kinematics::motion_cache::MotionCache;
+use kayak_ergometer::inverse_kinematics::paddler::TaskProvider;
+use kayak_ergometer::inverse_kinematics::solver::{IkSolver, UPPER};
+use kayak_ergometer::inverse_kinematics::tasks::{cycle_frequency, follow_athlete, fourier};
+use kayak_ergometer::inverse_kinematics::whole_cycle::{WholeCycle, GRADIENT_TOL, N_CYCLE};
+use kayak_ergometer::multibody::model::{Model, NQ};
 use kayak_ergometer::params::{Params, Resolution};
 use kayak_ergometer::study::{self, Family};
-use kayak_ergometer::tasks::{cycle_frequency, follow_athlete, fourier};
-use kayak_ergometer::whole_cycle::{WholeCycle, GRADIENT_TOL, N_CYCLE};
 use kayak_ergometer::Simulation;
 
 use crate::common::Rng;
@@ -236,7 +236,7 @@ fn the_tasks_follow_the_athlete_by_the_arm_length() {
     let mut p = Params::default();
     p.athlete.stature = 1.62;
     p.athlete.female = true;
-    let r = kayak_ergometer::model::anthropometry::arm_ratio(&p.athlete);
+    let r = kayak_ergometer::multibody::anthropometry::arm_ratio(&p.athlete);
     assert!(r < 0.93 && r > 0.8, "arm ratio {r}");
     let mapped = follow_athlete(&p.task, r);
     for (i, (a, b)) in mapped

@@ -1,8 +1,8 @@
 //! Shared helpers of the integration tests.
 #![allow(dead_code)]
 
-use kayak_ergometer::algorithms::VecQ;
-use kayak_ergometer::model::NQ;
+use kayak_ergometer::multibody::model::NQ;
+use kayak_ergometer::multibody::VecQ;
 use kayak_ergometer::params::Params;
 
 /// A small deterministic generator (xorshift64*), so the tests need no extra crate.

@@ -2,9 +2,9 @@
 //! and accelerations, no allocation, no inverse kinematics).
 #![allow(dead_code)]
 
-use kayak_ergometer::ergometer::{ErgoState, ErgometerModel};
-use kayak_ergometer::integrator::{Event, HybridIntegrator, StepReport};
-use kayak_ergometer::motion::{MotionSource, PaddlerMotion};
+use kayak_ergometer::forward_dynamics::ergometer::{ErgoState, ErgometerModel};
+use kayak_ergometer::forward_dynamics::integrator::{Event, HybridIntegrator, StepReport};
+use kayak_ergometer::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
 use kayak_ergometer::{Params, SimError};
 use nalgebra::Vector3;
 

@@ -74,15 +74,15 @@ impl BrakeMode {
     /// Index of the pulley that drives the shaft (`RIGHT` = 0, `LEFT` = 1), if any.
     pub fn driving_pulley(self) -> Option<usize> {
         match self {
-            Self::RightDrives => Some(crate::motion::RIGHT),
-            Self::LeftDrives => Some(crate::motion::LEFT),
+            Self::RightDrives => Some(crate::inverse_kinematics::motion::RIGHT),
+            Self::LeftDrives => Some(crate::inverse_kinematics::motion::LEFT),
             _ => None,
         }
     }
 
     /// The mode in which pulley `i` (0 right, 1 left) drives.
     pub fn driven_by(i: usize) -> Self {
-        if i == crate::motion::RIGHT {
+        if i == crate::inverse_kinematics::motion::RIGHT {
             Self::RightDrives
         } else {
             Self::LeftDrives

@@ -9,8 +9,8 @@
 
 use super::kinematics::forward_kinematics;
 use super::{Data, VecQ};
-use crate::model::{Model, NJ};
-use crate::spatial::{Force, Motion};
+use crate::multibody::model::{Model, NJ};
+use crate::multibody::spatial::{Force, Motion};
 
 /// Generalized forces τ (written to `data.tau`) for `q, qd, qdd` and external spatial forces
 /// `fext[i]` acting on the bodies of joint frame i (in W at O). Also leaves `data.f[i]`, the

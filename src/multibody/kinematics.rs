@@ -10,8 +10,8 @@
 use nalgebra::Vector3;
 
 use super::{Data, VecQ};
-use crate::model::{JointKind, Model, NJ};
-use crate::spatial::{axis_angle, Motion};
+use crate::multibody::model::{JointKind, Model, NJ};
+use crate::multibody::spatial::{axis_angle, Motion};
 
 /// Placements and motion subspaces for configuration `q`.
 pub fn forward_placements(model: &Model, data: &mut Data, q: &VecQ) {

@@ -36,8 +36,8 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
+use crate::inverse_kinematics::tasks::{Jet, Tasks};
 use crate::params::TASK_NAMES;
-use crate::tasks::{Jet, Tasks};
 
 /// The FMU parameter naming the table file (used in error messages).
 pub const FILE_PARAMETER: &str = "task.file";

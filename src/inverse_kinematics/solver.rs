@@ -30,7 +30,7 @@
 //! ü: the task-level identity J ü + J̇ u̇ = ẍ holds to solver precision).
 //!
 //! **Reference (proximity) criterion**: with a reference pose r(t) set
-//! ([`IkSolver::set_reference`], the whole-cycle resolution of [`crate::whole_cycle`]) the
+//! ([`IkSolver::set_reference`], the whole-cycle resolution of [`crate::inverse_kinematics::whole_cycle`]) the
 //! criterion is H_r(q, t) = Σᵢ ((qᵢ − rᵢ(t))/Δqᵢ)² over the same joints instead of H: the
 //! solution is the pose of the task manifold closest to r(t). The criterion then depends on t,
 //! and its ∂ₜ∇H_r = −2 ṙ/Δq² joins the rates: the first right-hand side becomes
@@ -46,15 +46,15 @@
 use nalgebra::{SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::algorithms::kinematics::{
+use crate::error::SimError;
+use crate::inverse_kinematics::tasks::Tasks;
+use crate::multibody::kinematics::{
     forward_accelerations, forward_placements, forward_placements_of, forward_velocities,
     point_acceleration, point_position,
 };
-use crate::algorithms::{Data, VecQ};
-use crate::error::SimError;
-use crate::model::{Model, NQ};
+use crate::multibody::model::{Model, NQ};
+use crate::multibody::{Data, VecQ};
 use crate::params::{IkParams, IK_WEIGHT_JOINTS};
-use crate::tasks::Tasks;
 
 /// Number of upper-body coordinates.
 pub const NU: usize = 16;
@@ -155,7 +155,7 @@ pub struct Kinematics {
 }
 
 /// A reference pose for the proximity criterion of the whole-cycle resolution
-/// ([`crate::whole_cycle`]): value, first and second time derivative of each model coordinate
+/// ([`crate::inverse_kinematics::whole_cycle`]): value, first and second time derivative of each model coordinate
 /// (index 0, the legs, q1 and q10 unused) [rad, rad/s, rad/s²].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference {

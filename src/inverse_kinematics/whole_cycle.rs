@@ -11,10 +11,10 @@
 //! nodes β_k = k h, h = 2π/N, and u_k the 16 upper-body coordinates at node k:
 //!
 //!   min Φ(U) = Σ_k [H(u_k) + B(u_k)] + μ/h⁴ Σ_k ‖D (u_{k+1} − 2 u_k + u_{k−1})‖²
-//!   s.t.  f(u_k, β_k) = 0 for every k (the 12 task equations of [`crate::ik`]),
+//!   s.t.  f(u_k, β_k) = 0 for every k (the 12 task equations of [`crate::inverse_kinematics::solver`]),
 //!
 //! indices modulo N (periodic), D = diag(1/Δq_i) over the 14 free joints (Δq_i the range), H
-//! the pointwise criterion of [`crate::ik`] (weights and range barrier), and
+//! the pointwise criterion of [`crate::inverse_kinematics::solver`] (weights and range barrier), and
 //! B(u) = τ Σ_i −ln(1 − x_i²), x_i = (q_i − q̄_i)/(Δq_i/2), a logarithmic barrier that makes
 //! the joint ranges hard bounds (B → ∞ at a limit; it is τ x² near mid-range). The smoothing
 //! term is μ Σ_k ‖D Q″(β_k)‖² to O(h²): μ weighs the phase acceleration (rad/rad², in ranges)
@@ -44,7 +44,7 @@
 //!
 //! **Result.** The N nodes, and the periodic cubic spline S(β) through them (knots at the
 //! nodes) that the motion cache and the node solves follow: the IK then solves the projection
-//! of S(β) onto the task manifold ([`crate::ik::Reference`]), which has exact rates and equals
+//! of S(β) onto the task manifold ([`crate::inverse_kinematics::solver::Reference`]), which has exact rates and equals
 //! the nodes at β_k. The diagnostic conditioning is the smallest eigenvalue of the exact
 //! reduced Hessian at the solution (inverse iteration on the band): positive at a strict
 //! minimum, zero at a fold of the cycle family.
@@ -54,11 +54,13 @@
 
 use nalgebra::{Cholesky, SMatrix, SVector, SymmetricEigen};
 
-use crate::algorithms::VecQ;
-use crate::ik::{IkSolver, MatTU, Reference, VecT, VecU, BASIC, FREE, NT, NU, UPPER};
-use crate::model::{Model, NQ};
+use crate::inverse_kinematics::solver::{
+    IkSolver, MatTU, Reference, VecT, VecU, BASIC, FREE, NT, NU, UPPER,
+};
+use crate::inverse_kinematics::tasks::{Jet, Tasks};
+use crate::multibody::model::{Model, NQ};
+use crate::multibody::VecQ;
 use crate::params::{CycleCriterion, IkParams, IK_WEIGHT_JOINTS};
-use crate::tasks::{Jet, Tasks};
 
 /// Phase nodes of the whole-cycle problem.
 pub const N_CYCLE: usize = 256;

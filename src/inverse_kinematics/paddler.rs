@@ -10,17 +10,17 @@ use std::sync::Arc;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::algorithms::kinematics::{point_acceleration, point_position, point_velocity};
-use crate::algorithms::rnea::rnea_from_kinematics;
 use crate::error::SimError;
-use crate::ik::{IkSolver, Kinematics};
-use crate::model::{Model, NJ};
-use crate::motion::{MotionSource, PaddlerMotion};
+use crate::inverse_kinematics::motion::{MotionSource, PaddlerMotion};
+use crate::inverse_kinematics::solver::{IkSolver, Kinematics};
+use crate::inverse_kinematics::task_table::TaskTable;
+use crate::inverse_kinematics::tasks::{cycle_frequency, external, fourier_with_phase, Tasks};
+use crate::inverse_kinematics::whole_cycle::WholeCycle;
+use crate::multibody::kinematics::{point_acceleration, point_position, point_velocity};
+use crate::multibody::model::{Model, NJ};
+use crate::multibody::rnea::rnea_from_kinematics;
+use crate::multibody::spatial::Force;
 use crate::params::TaskParams;
-use crate::spatial::Force;
-use crate::task_table::TaskTable;
-use crate::tasks::{cycle_frequency, external, fourier_with_phase, Tasks};
-use crate::whole_cycle::WholeCycle;
 
 /// Where the seven task signals come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -226,7 +226,7 @@ impl MotionNode {
     /// The node of a solved pose (the IK workspace holds its kinematics).
     pub fn of(model: &Model, ik: &mut IkSolver, k: &Kinematics) -> (Self, PaddlerMotion) {
         let m = motion_of(model, ik, k);
-        let (mass, c, v, _) = crate::algorithms::kinematics::center_of_mass(model, &ik.data, 1);
+        let (mass, c, v, _) = crate::multibody::kinematics::center_of_mass(model, &ik.data, 1);
         let node = Self {
             t: m.t,
             tip_pos: [m.tip_pos[0].into(), m.tip_pos[1].into()],

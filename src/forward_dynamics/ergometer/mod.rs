@@ -11,7 +11,7 @@
 //!   and the shaft equation in each mode, the state and the evaluated outputs;
 //! - [`special`]: the error function for the cord energy.
 //!
-//! The integration with located mode switches is in [`crate::integrator`].
+//! The integration with located mode switches is in [`crate::forward_dynamics::integrator`].
 
 pub mod brake;
 pub mod model;

@@ -13,7 +13,7 @@ use std::fmt::Write;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::model::{JointKind, Model, NJ};
+use crate::multibody::model::{JointKind, Model, NJ};
 use crate::params::Params;
 
 /// Constant rotation taking a biorbd axis onto the joint axis, and that axis' letter.

@@ -1,5 +1,5 @@
 //! The paddler–paddle–trolley kinematic tree (DESIGN §3), built once from parameters and never
-//! changed afterwards (the per-evaluation workspace lives in [`crate::algorithms::Data`]).
+//! changed afterwards (the per-evaluation workspace lives in [`crate::multibody::Data`]).
 //!
 //! Coordinates: the model's configuration vector has `NQ = 23` entries, index 0 the trolley
 //! translation q26 and index k = 1..22 the paddler's q_k. Joint k of the tree moves
@@ -21,15 +21,13 @@
 //! the middle (x_R = −d) and the left hand's from the middle to the left tip... reversed:
 //! x_L = +d, where d is the unit vector from the middle to the right tip.
 
-pub mod anthropometry;
-
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::SimError;
+use crate::multibody::spatial::Inertia;
 use crate::params::Params;
-use crate::spatial::Inertia;
 
-pub use anthropometry::Anthropometry;
+pub use super::anthropometry::Anthropometry;
 
 /// Number of tree coordinates (q26 and q1..q22).
 pub const NQ: usize = 23;

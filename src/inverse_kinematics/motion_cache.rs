@@ -20,14 +20,14 @@
 
 use nalgebra::Vector3;
 
-use crate::ik::{IkSolver, Kinematics, WarmStart, NT};
-use crate::model::{Model, NQ};
-use crate::motion::PaddlerMotion;
-use crate::paddler::{hermite5, MotionNode, TaskProvider};
+use crate::inverse_kinematics::motion::PaddlerMotion;
+use crate::inverse_kinematics::paddler::{hermite5, MotionNode, TaskProvider};
+use crate::inverse_kinematics::solver::{IkSolver, Kinematics, WarmStart, NT};
+use crate::inverse_kinematics::task_table::TaskTable;
+use crate::inverse_kinematics::tasks::{cycle_frequency, fourier_with_phase, Tasks};
+use crate::inverse_kinematics::whole_cycle::WholeCycle;
+use crate::multibody::model::{Model, NQ};
 use crate::params::{TaskParams, MAX_HARMONICS, N_HIGHER};
-use crate::task_table::TaskTable;
-use crate::tasks::{cycle_frequency, fourier_with_phase, Tasks};
-use crate::whole_cycle::WholeCycle;
 
 /// What the cached motion is a function of.
 // one per cache and built on the stack by `holds`: boxing the large variant would allocate

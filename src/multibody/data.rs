@@ -1,16 +1,11 @@
-//! Rigid-body algorithms over the model, as free functions `algo(model, data, …)` that write
-//! into the preallocated [`Data`] workspace (Pinocchio's Model/Data split). All spatial
-//! quantities are in W at its origin (see [`crate::spatial`]).
-
-pub mod crba;
-pub mod jacobian;
-pub mod kinematics;
-pub mod rnea;
+//! The workspace of the rigid-body algorithms, sized once from the model and written by every
+//! algorithm (Pinocchio's Data). All spatial quantities are in W at its origin (see
+//! [`crate::multibody::spatial`]).
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-use crate::model::{NJ, NQ};
-use crate::spatial::{Force, Inertia, Motion};
+use crate::multibody::model::{NJ, NQ};
+use crate::multibody::spatial::{Force, Inertia, Motion};
 
 /// Configuration-sized vector.
 pub type VecQ = nalgebra::SVector<f64, NQ>;

@@ -9,7 +9,7 @@
 //!       φ̇_R, φ̇_L, φ̈_R, φ̈_L, τ_R ℓ̇_R, τ_L ℓ̇_L, Σ D_i],
 //!
 //! the last seven with compliant ropes only (pulley angles and speeds, the ropes' work on the
-//! tip side V_i and the rope damping loss W_D; see [`crate::ergometer`]); with rigid ropes
+//! tip side V_i and the rope damping loss W_D; see [`crate::forward_dynamics::ergometer`]); with rigid ropes
 //! their derivatives are 0 and they take no part in the error control, so the rigid
 //! integration is the same, operation for operation, as with seven components. A compliant
 //! rope's taut/slack switch is an event like a freewheel switch.
@@ -31,7 +31,7 @@
 //! so a copy of the state restores the integration bit-identically.
 //!
 //! **Events**: after each accepted step [t0, t1] every indicator of the mode (see
-//! [`crate::ergometer::modes`]) is evaluated at `interior_samples` equally spaced dense-output
+//! [`crate::forward_dynamics::ergometer::modes`]) is evaluated at `interior_samples` equally spaced dense-output
 //! points and at t1, so that a double crossing inside one step is not missed. An indicator
 //! fires where it goes from strictly negative to ≥ 0. The earliest crossing is located by
 //! the Illinois variant of regula falsi (with bisection whenever the bracket fails to halve)
@@ -58,10 +58,12 @@
 //!
 //! Nothing here allocates: every buffer lives in [`HybridIntegrator`] or on the stack.
 
-use crate::ergometer::modes::{Switch, MAX_INDICATORS};
-use crate::ergometer::{BrakeMode, ErgoEval, ErgoState, ErgometerModel, Indicators};
 use crate::error::SimError;
-use crate::motion::{MotionSource, PaddlerMotion, LEFT, RIGHT};
+use crate::forward_dynamics::ergometer::modes::{Switch, MAX_INDICATORS};
+use crate::forward_dynamics::ergometer::{
+    BrakeMode, ErgoEval, ErgoState, ErgometerModel, Indicators,
+};
+use crate::inverse_kinematics::motion::{MotionSource, PaddlerMotion, LEFT, RIGHT};
 
 /// Number of integrated components.
 const NY: usize = 14;

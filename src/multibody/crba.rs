@@ -5,7 +5,7 @@
 
 use super::kinematics::forward_placements;
 use super::{Data, VecQ};
-use crate::model::{Model, NJ};
+use crate::multibody::model::{Model, NJ};
 
 /// Mass matrix of configuration `q`, written to `data.mass`.
 pub fn crba(model: &Model, data: &mut Data, q: &VecQ) {

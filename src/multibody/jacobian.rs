@@ -10,7 +10,7 @@
 use nalgebra::Vector3;
 
 use super::Data;
-use crate::model::{JointKind, Model, NJ};
+use crate::multibody::model::{JointKind, Model, NJ};
 
 /// Linear Jacobian columns of the point `p` (in W) carried by joint frame `j`; columns of
 /// joints not supporting `j` are zero.

@@ -52,7 +52,7 @@ use super::modes::{BrakeMode, Indicators};
 use super::rope::{rope_kinematics, RopeKinematics};
 use super::trolley::{bungee_force, rail_friction};
 use crate::error::SimError;
-use crate::motion::{PaddlerMotion, LEFT, RIGHT};
+use crate::inverse_kinematics::motion::{PaddlerMotion, LEFT, RIGHT};
 use crate::params::{ErgometerParams, InitialParams, Params, RopeModel, SolverParams};
 
 /// Integration state of the trolley and the air brake. A copy restores the integration
