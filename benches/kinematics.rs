@@ -4,19 +4,19 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use kayak_ergometer::algorithms::jacobian::{angular_jacobian, point_jacobian};
-use kayak_ergometer::algorithms::kinematics::{forward_placements, point_position};
-use kayak_ergometer::algorithms::Data;
-use kayak_ergometer::ergometer::ErgometerModel;
-use kayak_ergometer::ik::IkSolver;
-use kayak_ergometer::integrator::HybridIntegrator;
+use kayak_ergometer::forward_dynamics::ergometer::ErgometerModel;
+use kayak_ergometer::forward_dynamics::integrator::HybridIntegrator;
 use kayak_ergometer::inverse_dynamics::{inverse_dynamics, ContactSolver};
-use kayak_ergometer::model::{Model, NJ};
-use kayak_ergometer::motion_cache::MotionCache;
-use kayak_ergometer::paddler::{motion_of, InterpolatedSource, MotionNode};
+use kayak_ergometer::inverse_kinematics::motion_cache::MotionCache;
+use kayak_ergometer::inverse_kinematics::paddler::{motion_of, InterpolatedSource, MotionNode};
+use kayak_ergometer::inverse_kinematics::solver::IkSolver;
+use kayak_ergometer::inverse_kinematics::tasks::fourier;
+use kayak_ergometer::multibody::jacobian::{angular_jacobian, point_jacobian};
+use kayak_ergometer::multibody::kinematics::{forward_placements, point_position};
+use kayak_ergometer::multibody::model::{Model, NJ};
+use kayak_ergometer::multibody::Data;
 use kayak_ergometer::params::{ContactModel, Params};
 use kayak_ergometer::simulation::Simulation;
-use kayak_ergometer::tasks::fourier;
 use nalgebra::Vector3;
 
 /// Median time per call [µs] over `rounds` rounds of `batch` calls.
