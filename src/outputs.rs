@@ -1,4 +1,5 @@
-//! Plain-data results of the simulation at one communication point (DESIGN §9).
+//! Plain-data results of the simulation at one communication point (`docs/MODEL.md`,
+//! section 11 "The FMU").
 //!
 //! Vectors are in the world frame W (x forward towards the air brake, y to the paddler's
 //! left, z up) unless named otherwise. Forces are those acting *on the paddler* (rope on tip,

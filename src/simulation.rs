@@ -958,14 +958,14 @@ impl Simulation {
 
     /// Brings the whole-cycle solution and the motion cache up to the tasks in force.
     ///
-    /// With `ik.resolution` = 1 and periodic tasks (Fourier or Table) the whole cycle is
-    /// resolved again when the tasks changed (the stroke rate does not matter: the solution
-    /// is a function of the phase), from the default technique for this athlete
-    /// ([`crate::inverse_kinematics::whole_cycle`]); a failure is logged (the next step's warnings) and the
-    /// motion then follows the pointwise criterion. The cache, when it is on, is rebuilt when
-    /// the tasks changed, following the whole-cycle solution where there is one. A cycle that
-    /// does not close leaves the cache invalid and the IK warm start as it was: every node is
-    /// then solved directly.
+    /// With `ik.resolution` = 1 and periodic tasks (Fourier or Table) the whole cycle is resolved
+    /// again when the tasks changed (the stroke rate does not matter: the solution is a function of
+    /// the phase), from the default technique for this athlete
+    /// ([`crate::inverse_kinematics::whole_cycle`]); a failure is logged (the next step's warnings)
+    /// and the motion then follows the pointwise criterion. The cache, when it is on, is rebuilt
+    /// when the tasks changed, following the whole-cycle solution where there is one. A cycle that
+    /// does not close leaves the cache invalid and the IK warm start as it was: every node is then
+    /// solved directly.
     fn refresh_cache(&mut self) {
         let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
         let key = CycleKey::of(periodic);

@@ -1,6 +1,6 @@
 //! Embedded Runge–Kutta integration of the trolley and the air-brake shaft with located mode
-//! switches (DESIGN §7: "each crossing is located inside the communication step … by root
-//! finding on the indicator").
+//! switches: each crossing is located inside the communication step by root finding on its
+//! indicator (`docs/MODEL.md`, section 8 "Integrator").
 //!
 //! **State** y = [q26, q̇26, q29, ω, W_R, W_L, W_B, φ_R, φ_L, φ̇_R, φ̇_L, V_R, V_L, W_D] with,
 //! in the mode of the state,
@@ -8,11 +8,11 @@
 //! y′ = [q̇26, q̈26, ω_shaft, ω̇, τ_R R φ̇_R, τ_L R φ̇_L, −τ29 ω_shaft,
 //!       φ̇_R, φ̇_L, φ̈_R, φ̈_L, τ_R ℓ̇_R, τ_L ℓ̇_L, Σ D_i],
 //!
-//! the last seven with compliant ropes only (pulley angles and speeds, the ropes' work on the
-//! tip side V_i and the rope damping loss W_D; see [`crate::forward_dynamics::ergometer`]); with rigid ropes
-//! their derivatives are 0 and they take no part in the error control, so the rigid
-//! integration is the same, operation for operation, as with seven components. A compliant
-//! rope's taut/slack switch is an event like a freewheel switch.
+//! the last seven with compliant ropes only (pulley angles and speeds, the ropes' work on the tip
+//! side V_i and the rope damping loss W_D; see [`crate::forward_dynamics::ergometer`]); with rigid
+//! ropes their derivatives are 0 and they take no part in the error control, so the rigid
+//! integration is the same, operation for operation, as with seven components. A compliant rope's
+//! taut/slack switch is an event like a freewheel switch.
 //!
 //! where ω_shaft is ω (free), φ̇_i (pulley i drives) or 0 (stopped) and ω̇ is τ29(ω)/I29
 //! (free), φ̈_i (driving) or 0 (stopped). W_R, W_L (rope work on the pulleys) and W_B (brake
@@ -31,17 +31,17 @@
 //! so a copy of the state restores the integration bit-identically.
 //!
 //! **Events**: after each accepted step [t0, t1] every indicator of the mode (see
-//! [`crate::forward_dynamics::ergometer::modes`]) is evaluated at `interior_samples` equally spaced dense-output
-//! points and at t1, so that a double crossing inside one step is not missed. An indicator
-//! fires where it goes from strictly negative to ≥ 0. The earliest crossing is located by
-//! the Illinois variant of regula falsi (with bisection whenever the bracket fails to halve)
-//! on the indicator of the dense-output state and `source.motion(t)`, until the bracket is
-//! narrower than `solver.event_tolerance`; the right end of the bracket (where the indicator
-//! has already crossed) becomes the switch time t*. The state moves there, the mode switches
-//! with ω continuous (in the new driving mode ω := φ̇_i, when stopped ω := 0), the event
-//! counter increments, the derivative is recomputed and integration restarts at t*.
-//! Chattering guard: the reverse indicator of the new mode starts at zero (exactly or within
-//! roundoff) and is not armed until it has been strictly negative.
+//! [`crate::forward_dynamics::ergometer::modes`]) is evaluated at `interior_samples` equally spaced
+//! dense-output points and at t1, so that a double crossing inside one step is not missed. An
+//! indicator fires where it goes from strictly negative to ≥ 0. The earliest crossing is located by
+//! the Illinois variant of regula falsi (with bisection whenever the bracket fails to halve) on the
+//! indicator of the dense-output state and `source.motion(t)`, until the bracket is narrower than
+//! `solver.event_tolerance`; the right end of the bracket (where the indicator has already crossed)
+//! becomes the switch time t*. The state moves there, the mode switches with ω continuous (in the
+//! new driving mode ω := φ̇_i, when stopped ω := 0), the event counter increments, the derivative
+//! is recomputed and integration restarts at t*. Chattering guard: the reverse indicator of the new
+//! mode starts at zero (exactly or within roundoff) and is not armed until it has been strictly
+//! negative.
 //!
 //! **Screening** (no search where no indicator can cross): the Runge–Kutta stages already
 //! evaluate every indicator at t0 + c_j h (c = 0.2, 0.3, 0.8, 8/9, 1) on the stage states. With

@@ -1,4 +1,5 @@
-//! The constrained contact distribution (`contact.model` = 1, beyond the paper; DESIGN §8).
+//! The constrained contact distribution (`contact.model` = 1, beyond the paper;
+//! `docs/MODEL.md`, section 9 "Inverse dynamics").
 //!
 //! Unknowns (10, W axes, on the paddler): the seat force f_S at the seat point S, the seat's
 //! roll moment M_Sx, and the footrest forces f_R, f_L at the ankle joint centres A_R, A_L. The

@@ -10,13 +10,13 @@
 //! every quantity is the quintic Hermite interpolant of its value and first two derivatives
 //! (errors O(h⁶), O(h⁵), O(h⁴) in the value and the derivatives, h = 2π/N).
 //!
-//! The cache is valid only when the cycle closes: solved twice around from a cold start (the
-//! first lap at every 16th node, to settle on the branch), the second lap must cross no fold
-//! or branch jump, converge everywhere and return to its start (|ΔQ| ≤ 1e-9 rad). Otherwise the simulation keeps solving the IK at every node.
-//! It depends on the task coefficients, the anthropometry and the IK parameters, not on the
-//! stroke rate; it is never serialised (a function of the parameters, rebuilt on demand).
-//! The tasks of a task table (the Table source) are a function of the same phase, and are
-//! cached the same way (keyed by the table's content fingerprint).
+//! The cache is valid only when the cycle closes: solved twice around from a cold start (the first
+//! lap at every 16th node, to settle on the branch), the second lap must cross no fold or branch
+//! jump, converge everywhere and return to its start (|ΔQ| ≤ 1e-9 rad). Otherwise the simulation
+//! keeps solving the IK at every node. It depends on the task coefficients, the anthropometry and
+//! the IK parameters, not on the stroke rate; it is never serialised (a function of the parameters,
+//! rebuilt on demand). The tasks of a task table (the Table source) are a function of the same
+//! phase, and are cached the same way (keyed by the table's content fingerprint).
 
 use nalgebra::Vector3;
 

@@ -1,4 +1,5 @@
-//! Inverse kinematics with two closed loops (DESIGN §6, the paper's section 4).
+//! Inverse kinematics with two closed loops (the paper's section 4; `docs/MODEL.md`,
+//! section 5 "Inverse kinematics").
 //!
 //! q1 and q10 come straight from their tasks.
 //!
@@ -30,11 +31,12 @@
 //! ü: the task-level identity J ü + J̇ u̇ = ẍ holds to solver precision).
 //!
 //! **Reference (proximity) criterion**: with a reference pose r(t) set
-//! ([`IkSolver::set_reference`], the whole-cycle resolution of [`crate::inverse_kinematics::whole_cycle`]) the
-//! criterion is H_r(q, t) = Σᵢ ((qᵢ − rᵢ(t))/Δqᵢ)² over the same joints instead of H: the
-//! solution is the pose of the task manifold closest to r(t). The criterion then depends on t,
-//! and its ∂ₜ∇H_r = −2 ṙ/Δq² joins the rates: the first right-hand side becomes
-//! −[(∂ₜJ)ᵀλ + ∂ₜ∇H_r; ∂ₜf], and Ψ(s) gains ∂ₜ∇H_r(t + s) = −2 (ṙ + s r̈)/Δq².
+//! ([`IkSolver::set_reference`], the whole-cycle resolution of
+//! [`crate::inverse_kinematics::whole_cycle`]) the criterion is H_r(q, t) = Σᵢ ((qᵢ − rᵢ(t))/Δqᵢ)²
+//! over the same joints instead of H: the solution is the pose of the task manifold closest to
+//! r(t). The criterion then depends on t, and its ∂ₜ∇H_r = −2 ṙ/Δq² joins the rates: the first
+//! right-hand side becomes −[(∂ₜJ)ᵀλ + ∂ₜ∇H_r; ∂ₜf], and Ψ(s) gains
+//! ∂ₜ∇H_r(t + s) = −2 (ṙ + s r̈)/Δq².
 //!
 //! **Folds**: a converged pose farther than `ik.jump_threshold` from the warm-start prediction
 //! is a branch jump; it is counted and flagged, never hidden.
@@ -155,8 +157,8 @@ pub struct Kinematics {
 }
 
 /// A reference pose for the proximity criterion of the whole-cycle resolution
-/// ([`crate::inverse_kinematics::whole_cycle`]): value, first and second time derivative of each model coordinate
-/// (index 0, the legs, q1 and q10 unused) [rad, rad/s, rad/s²].
+/// ([`crate::inverse_kinematics::whole_cycle`]): value, first and second time derivative of each
+/// model coordinate (index 0, the legs, q1 and q10 unused) [rad, rad/s, rad/s²].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference {
     /// `q[k] = [r_k, ṙ_k, r̈_k]` for coordinate k.

@@ -1,5 +1,5 @@
-//! Kinematic task sources (DESIGN §5): the seven task signals in the trolley frame T with their
-//! first and second time derivatives.
+//! Kinematic task sources (`docs/MODEL.md`, section 4 "Kinematic tasks"): the seven task signals in
+//! the trolley frame T with their first and second time derivatives.
 //!
 //! Fourier source (the paper's eq. 2), β = Ω t, Ω = 2π / T_cycle, T_cycle = 120 / stroke rate:
 //!   x  = c1 + c2 cos β + c3 sin β + c4 cos 2β + c5 sin 2β
@@ -8,7 +8,8 @@
 //! extended to N = `task.harmonics` harmonics (0..=10, default 2 = eq. 2):
 //!   x  = c1 + Σ_{k=1..N} (c_{2k} cos kβ + c_{2k+1} sin kβ),
 //!   ẋ  = Ω Σ k (−c_{2k} sin kβ + c_{2k+1} cos kβ),   ẍ = −Ω² Σ k² (c_{2k} cos kβ + c_{2k+1} sin kβ).
-//! Table source: a periodic cubic spline of the phase, see [`crate::inverse_kinematics::task_table`].
+//! Table source: a periodic cubic spline of the phase, see
+//! [`crate::inverse_kinematics::task_table`].
 //! External source: a quadratic in τ = t − t_k from the last communication point t_k,
 //!   x(t) = x_k + ẋ_k τ + ẍ_k τ²/2,
 //! with the caller's derivatives or, where none are given, those of the differentiator in

@@ -11,14 +11,14 @@
 //! nodes β_k = k h, h = 2π/N, and u_k the 16 upper-body coordinates at node k:
 //!
 //!   min Φ(U) = Σ_k [H(u_k) + B(u_k)] + μ/h⁴ Σ_k ‖D (u_{k+1} − 2 u_k + u_{k−1})‖²
-//!   s.t.  f(u_k, β_k) = 0 for every k (the 12 task equations of [`crate::inverse_kinematics::solver`]),
+//!   s.t.  f(u_k, β_k) = 0 for every k (the 12 task equations of
+//!         [`crate::inverse_kinematics::solver`]),
 //!
-//! indices modulo N (periodic), D = diag(1/Δq_i) over the 14 free joints (Δq_i the range), H
-//! the pointwise criterion of [`crate::inverse_kinematics::solver`] (weights and range barrier), and
-//! B(u) = τ Σ_i −ln(1 − x_i²), x_i = (q_i − q̄_i)/(Δq_i/2), a logarithmic barrier that makes
-//! the joint ranges hard bounds (B → ∞ at a limit; it is τ x² near mid-range). The smoothing
-//! term is μ Σ_k ‖D Q″(β_k)‖² to O(h²): μ weighs the phase acceleration (rad/rad², in ranges)
-//! against H.
+//! indices modulo N (periodic), D = diag(1/Δq_i) over the 14 free joints (Δq_i the range), H the
+//! pointwise criterion of [`crate::inverse_kinematics::solver`] (weights and range barrier), and
+//! B(u) = τ Σ_i −ln(1 − x_i²), x_i = (q_i − q̄_i)/(Δq_i/2), a logarithmic barrier that makes the
+//! joint ranges hard bounds (B → ∞ at a limit; it is τ x² near mid-range). The smoothing term is μ
+//! Σ_k ‖D Q″(β_k)‖² to O(h²): μ weighs the phase acceleration (rad/rad², in ranges) against H.
 //!
 //! **Method: reduced-space Newton (SQP) on the manifold.** Every iterate keeps each node on
 //! its task manifold. At node k, Z_k is an orthonormal basis of ker J_k (16 × 4), the step is
@@ -42,12 +42,12 @@
 //! [`MAX_HOMOTOPY_MOVE`] per unit of s, or a solution with neighbouring nodes farther apart
 //! than the IK's jump threshold, is a jump: an error, never a silent change of branch.
 //!
-//! **Result.** The N nodes, and the periodic cubic spline S(β) through them (knots at the
-//! nodes) that the motion cache and the node solves follow: the IK then solves the projection
-//! of S(β) onto the task manifold ([`crate::inverse_kinematics::solver::Reference`]), which has exact rates and equals
-//! the nodes at β_k. The diagnostic conditioning is the smallest eigenvalue of the exact
-//! reduced Hessian at the solution (inverse iteration on the band): positive at a strict
-//! minimum, zero at a fold of the cycle family.
+//! **Result.** The N nodes, and the periodic cubic spline S(β) through them (knots at the nodes)
+//! that the motion cache and the node solves follow: the IK then solves the projection of S(β) onto
+//! the task manifold ([`crate::inverse_kinematics::solver::Reference`]), which has exact rates and
+//! equals the nodes at β_k. The diagnostic conditioning is the smallest eigenvalue of the exact
+//! reduced Hessian at the solution (inverse iteration on the band): positive at a strict minimum,
+//! zero at a fold of the cycle family.
 //!
 //! All storage is allocated at construction: a resolution (also the one a tunable change of
 //! the tasks triggers) allocates nothing.

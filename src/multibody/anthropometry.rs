@@ -1,4 +1,5 @@
-//! Segment inertia parameters from de Leva (1996), Table 4 (DESIGN §4).
+//! Segment inertia parameters from de Leva (1996), Table 4 (`docs/MODEL.md`, section 3
+//! "Anthropometry").
 //!
 //! For a segment of length L (scaled from de Leva's mean length by stature / reference
 //! stature unless overridden), mass fraction μ, CoM fraction κ from the first-named endpoint and

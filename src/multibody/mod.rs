@@ -1,8 +1,8 @@
-//! Step 1 of the paper: the multibody tree of the paddler, the paddle and the trolley, and
-//! the rigid-body algorithms over it (the paper's section 3; `docs/MODEL.md`, sections 2 "The
-//! tree" and 3 "Anthropometry"). Pinocchio's split: a [`Model`] built once from the parameters and never changed, a
-//! [`Data`] workspace that every algorithm writes into, free functions `algo(model, data, …)`.
-//! Every spatial quantity is in the world frame W at its origin O.
+//! Step 1 of the paper: the multibody tree of the paddler, the paddle and the trolley, and the
+//! rigid-body algorithms over it (the paper's section 3; `docs/MODEL.md`, sections 2 "The tree" and
+//! 3 "Anthropometry"). Pinocchio's split: a [`Model`] built once from the parameters and never
+//! changed, a [`Data`] workspace that every algorithm writes into, free functions `algo(model,
+//! data, …)`. Every spatial quantity is in the world frame W at its origin O.
 //!
 //! - [`spatial`]: Plücker algebra, V = [ω; v_O], F = [n_O; f], V ×ₘ M, V ×_f F, I·V.
 //! - [`anthropometry`]: de Leva (1996) segment masses, CoM and radii of gyration,

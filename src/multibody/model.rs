@@ -1,5 +1,6 @@
-//! The paddler–paddle–trolley kinematic tree (DESIGN §3), built once from parameters and never
-//! changed afterwards (the per-evaluation workspace lives in [`crate::multibody::Data`]).
+//! The paddler–paddle–trolley kinematic tree (`docs/MODEL.md`, section 2 "The tree"), built once
+//! from parameters and never changed afterwards (the per-evaluation workspace lives in
+//! [`crate::multibody::Data`]).
 //!
 //! Coordinates: the model's configuration vector has `NQ = 23` entries, index 0 the trolley
 //! translation q26 and index k = 1..22 the paddler's q_k. Joint k of the tree moves
@@ -55,7 +56,7 @@ pub enum JointKind {
 /// One single-axis joint of the tree.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Joint {
-    /// Name (DESIGN §9 names for paddler joints).
+    /// Name (the FMU's joint names, `docs/MODEL.md` section 11 "The FMU").
     pub name: &'static str,
     /// Parent joint index, `None` for the world.
     pub parent: Option<usize>,

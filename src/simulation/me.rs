@@ -2,11 +2,11 @@
 //! integrates the trolley and the air-brake shaft, the FMU gives their derivatives, the mode
 //! switch indicators and the mode switches at events. No FMI here (see [`crate::fmi2`]).
 //!
-//! **States** x = [q26, q̇26, q29, ω] (trolley position [m] and velocity [m/s] along W x,
-//! shaft angle [rad] and shaft speed [rad/s]): the first four components of the hybrid
-//! integrator's y ([`crate::forward_dynamics::integrator`]). With rigid ropes (the only rope model in Model
-//! Exchange) the others are pulley and rope-work quadratures that no output uses; they are
-//! not states here.
+//! **States** x = [q26, q̇26, q29, ω] (trolley position [m] and velocity [m/s] along W x, shaft
+//! angle [rad] and shaft speed [rad/s]): the first four components of the hybrid integrator's y
+//! ([`crate::forward_dynamics::integrator`]). With rigid ropes (the only rope model in Model
+//! Exchange) the others are pulley and rope-work quadratures that no output uses; they are not
+//! states here.
 //!
 //! **Derivatives**, in the mode m of the state, from the prescribed motion at t (the motion
 //! cache where it holds the tasks, else the IK warm-started from the last call) and the
@@ -20,8 +20,8 @@
 //! integrator re-synchronises it after each step; the right-hand side does not use it there).
 //!
 //! **Event indicators** z = the first three indicators of the mode
-//! ([`crate::forward_dynamics::ergometer::modes`]): z_k rises through 0 where the switch k happens. The
-//! stopped mode has two; its third is the constant −1.
+//! ([`crate::forward_dynamics::ergometer::modes`]): z_k rises through 0 where the switch k happens.
+//! The stopped mode has two; its third is the constant −1.
 //!
 //! **Arming** (the rule of the Co-Simulation integrator): an indicator fires only once it
 //! has been strictly negative in the current mode. Right after a switch the reverse

@@ -1,4 +1,4 @@
-//! Air-brake shaft and return cords (DESIGN §7, the paper's eqs. 8–9).
+//! Air-brake shaft and return cords (the paper's eqs. 8–9; `docs/MODEL.md`, section 7).
 //!
 //! - Air-brake torque on the shaft (eq. 9): τ29(ω) = p2 ω² + p1 ω + p0 [N·m] while the shaft
 //!   turns (ω > 0), resisting with the default negative coefficients; a stopped shaft has no

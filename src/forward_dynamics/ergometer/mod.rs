@@ -1,5 +1,5 @@
-//! Ergometer dynamics (DESIGN §7): bungee, rail friction, ropes, pulleys, return cords,
-//! air-brake shaft and freewheel modes.
+//! Ergometer dynamics (the paper's section 5; `docs/MODEL.md`, section 7 "Ergometer"): bungee,
+//! rail friction, ropes, pulleys, return cords, air-brake shaft and freewheel modes.
 //!
 //! - [`trolley`]: bungee λ1(q26) (eq. 4) and rail friction on the trolley;
 //! - [`rope`]: rope length, direction, pulley angle, speed and acceleration φ̈ = A + B q̈26

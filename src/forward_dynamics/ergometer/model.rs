@@ -1,5 +1,5 @@
-//! The ergometer model: trolley, ropes, pulleys and shaft in one mode (DESIGN §7, the
-//! paper's eqs. 5–17).
+//! The ergometer model: trolley, ropes, pulleys and shaft in one mode (the paper's eqs. 5–17;
+//! `docs/MODEL.md`, section 7 "Ergometer").
 //!
 //! With b_i = 1 when pulley i drives the shaft (0 otherwise), each rope's tension is
 //!
@@ -279,9 +279,9 @@ impl ErgometerModel {
         self.trolley_mass
     }
 
-    /// Consistent initial state at `motion0.t` (DESIGN §7): ω(0) = max(ω0, φ̇_R(0), φ̇_L(0))
-    /// and the mode is the pulley that sets it (the right one on a tie), free if ω0 does,
-    /// stopped if all are ≤ 0. A driving pulley whose clutch torque would be negative (it
+    /// Consistent initial state at `motion0.t` (`docs/MODEL.md`, section 7): ω(0) = max(ω0,
+    /// φ̇_R(0), φ̇_L(0)) and the mode is the pulley that sets it (the right one on a tie), free if
+    /// ω0 does, stopped if all are ≤ 0. A driving pulley whose clutch torque would be negative (it
     /// decelerates faster than the shaft coasts) lets go at once: the start is then free.
     pub fn initial_state(&self, motion0: &PaddlerMotion) -> ErgoState {
         let q26 = self.initial.trolley_position;

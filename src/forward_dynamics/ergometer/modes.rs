@@ -1,4 +1,5 @@
-//! Freewheel modes of the air brake and their switching indicators (DESIGN §7).
+//! Freewheel modes of the air brake and their switching indicators (`docs/MODEL.md`,
+//! section 7 "Ergometer").
 //!
 //! Four modes: free (no pulley drives the shaft), right drives, left drives, shaft stopped.
 //! Every transition is the zero crossing of an indicator g, written here so that the switch

@@ -1,4 +1,4 @@
-//! Rope kinematics (DESIGN §7, the paper's eqs. 10–12).
+//! Rope kinematics (the paper's eqs. 10–12; `docs/MODEL.md`, section 7).
 //!
 //! Rope i runs straight from its guide point G_i (the pulley exit, fixed in W) to the paddle
 //! tip T_i. With the tip in W, T = T_T + (q26, 0, 0), Ṫ = Ṫ_T + (q̇26, 0, 0) and

@@ -1,4 +1,4 @@
-//! Forces on the trolley from the frame (DESIGN §7, the paper's eq. 4).
+//! Forces on the trolley from the frame (the paper's eq. 4; `docs/MODEL.md`, section 7).
 //!
 //! - Bungee: λ1(q26) = a3 q26³ + a2 q26² + a1 q26 for q26 > 0, and 0 for q26 ≤ 0 (a cord
 //!   cannot push). q26 = 0 is the bungee's unstretched length; with the default negative
