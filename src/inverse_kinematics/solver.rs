@@ -181,6 +181,15 @@ struct UpperEval {
     w: MatUU,
 }
 
+/// The upper body's solution: the evaluation at it, the task residual [m, rad], the KKT
+/// residual (projected gradient) and whether it converged.
+struct UpperSolve {
+    ev: UpperEval,
+    task_res: f64,
+    kkt_res: f64,
+    converged: bool,
+}
+
 /// The inverse-kinematics solver: settings, warm start and preallocated workspaces.
 #[derive(Debug, Clone)]
 pub struct IkSolver {
@@ -391,6 +400,8 @@ impl IkSolver {
         self.solve(model, tasks)
     }
 
+    /// One instant: the legs' loops, the upper body's minimum on the task manifold, then the
+    /// exact rates (the module header gives the equations of each part).
     fn solve_from(
         &mut self,
         model: &Model,
@@ -399,22 +410,65 @@ impl IkSolver {
         lam0: [f64; NT],
         cold: bool,
     ) -> Result<Kinematics, SimError> {
-        let tol = self.params.tolerance;
-        let max_it = self.params.max_iterations;
         q[0] = 0.0;
         q[1] = tasks.x[5].v;
         q[10] = tasks.x[6].v;
         let mut iterations = 0u32;
+        let leg_res = self.solve_legs(model, &mut q, &mut iterations);
+        let mut lam = VecT::from_column_slice(&lam0);
+        let upper = self.solve_upper(model, tasks, &mut q, &mut lam, cold, &mut iterations);
+        let converged = upper.converged && leg_res <= self.params.tolerance.max(1e-10);
+        let (kkt, reduced_hessian_min) = self.rate_system(&upper.ev, &q, &mut lam, converged);
+        let (qd, lam_d) = self.velocities(model, tasks, &upper.ev, &kkt, &lam)?;
+        let qdd = self.accelerations(model, tasks, &q, &qd, &lam, &lam_d, &kkt)?;
 
-        // ---- lower limbs: Newton–Raphson per leg (only the leg's frames move)
+        let all_finite = q
+            .iter()
+            .chain(qd.iter())
+            .chain(qdd.iter())
+            .all(|v| v.is_finite());
+        if !all_finite {
+            return Err(SimError::Kinematics {
+                time: tasks.t,
+                reason: "non-finite joint state".into(),
+            });
+        }
+        self.warm = WarmStart {
+            valid: true,
+            t: tasks.t,
+            q: q.into(),
+            qd: qd.into(),
+            qdd: qdd.into(),
+            lambda: lam.into(),
+            lambda_d: lam_d.into(),
+        };
+        Ok(Kinematics {
+            tasks: *tasks,
+            q,
+            qd,
+            qdd,
+            residual: upper.task_res.max(leg_res),
+            projected_gradient: upper.kkt_res,
+            reduced_hessian_min,
+            iterations,
+            converged,
+            jumped: false,
+        })
+    }
+
+    /// The lower limbs: Newton–Raphson per leg on f(q) = a − F = 0 (only the leg's frames
+    /// move), a damped step when the Newton step is too long. Returns the larger of the two
+    /// legs' residuals [m]; `q` holds the legs' solution.
+    fn solve_legs(&mut self, model: &Model, q: &mut VecQ, iterations: &mut u32) -> f64 {
+        let tol = self.params.tolerance;
         let mut leg_res = 0.0f64;
-        forward_placements(model, &mut self.data, &q);
+        forward_placements(model, &mut self.data, q);
         for side in 0..2 {
             let cols = LEGS[side];
             let mut res = f64::INFINITY;
-            for _ in 0..max_it {
-                iterations += 1;
-                forward_placements_of(model, &mut self.data, &q, &cols);
+            for _ in 0..self.params.max_iterations {
+                *iterations += 1;
+                forward_placements_of(model, &mut self.data, q, &cols);
                 let (f, j) = self.leg_system(model, side);
                 res = f.amax();
                 let jtj = j * j.transpose();
@@ -434,14 +488,27 @@ impl IkSolver {
                     break;
                 }
             }
-            forward_placements_of(model, &mut self.data, &q, &cols);
+            forward_placements_of(model, &mut self.data, q, &cols);
             res = res.min(self.leg_system(model, side).0.amax());
             leg_res = leg_res.max(res);
         }
+        leg_res
+    }
 
-        // ---- upper limbs: inertia-corrected Newton on the KKT system (a minimum of H on the
-        // task manifold, never a saddle), the damped pseudo-inverse iteration as fallback
-        let mut lam = VecT::from_column_slice(&lam0);
+    /// The upper limbs: inertia-corrected Newton on the KKT system (a minimum of H on the task
+    /// manifold, never a saddle), the damped pseudo-inverse iteration as fallback. `q` and `lam`
+    /// hold the solution and its multipliers; the placements in `data` are those of `q`.
+    fn solve_upper(
+        &mut self,
+        model: &Model,
+        tasks: &Tasks,
+        q: &mut VecQ,
+        lam: &mut VecT,
+        cold: bool,
+        iterations: &mut u32,
+    ) -> UpperSolve {
+        let tol = self.params.tolerance;
+        let max_it = self.params.max_iterations;
         let mut kkt_res = f64::INFINITY;
         let mut task_res = f64::INFINITY;
         let mut converged = false;
@@ -449,69 +516,90 @@ impl IkSolver {
         let mut final_ev: Option<UpperEval> = None;
         let upper_it = if cold { 8 * max_it } else { max_it };
         for _ in 0..upper_it {
-            iterations += 1;
-            forward_placements_of(model, &mut self.data, &q, &UPPER_CHAIN);
-            let ev = self.upper_system(model, &self.data, &q, &lam, tasks, true);
+            *iterations += 1;
+            forward_placements_of(model, &mut self.data, q, &UPPER_CHAIN);
+            let ev = self.upper_system(model, &self.data, q, lam, tasks, true);
             task_res = self.task_norm(&ev.f);
-            kkt_res = (ev.g + ev.j.transpose() * lam).amax();
+            kkt_res = (ev.g + ev.j.transpose() * *lam).amax();
             if task_res <= tol && kkt_res <= tol && newton_steps > 0 {
                 converged = true;
                 final_ev = Some(ev);
                 break;
             }
-            let mut took_newton = false;
-            if let Some(mut ns) = NullSpaceKkt::new(&ev.j, &ev.w) {
-                // shift W until the reduced Hessian is positive definite: the step is then a
-                // descent step of H on the linearised manifold (a minimum, never a saddle)
-                let mut sigma = 0.0;
-                if !ns.positive_definite(MIN_CURVATURE) {
-                    sigma = MIN_CURVATURE - ns.min_eig() + 0.1;
-                    let mut w = ev.w;
-                    for d in 0..NU {
-                        w[(d, d)] += sigma;
-                    }
-                    ns = NullSpaceKkt::new(&ev.j, &w).unwrap_or(ns);
-                }
-                if let Some((dq, lam_new)) = ns.solve(&(-ev.g), &(-ev.f)) {
-                    let big = dq.amax();
-                    let alpha = if big > MAX_NEWTON_STEP {
-                        MAX_NEWTON_STEP / big
-                    } else {
-                        1.0
-                    };
+            match self.newton_step(&ev, q, lam) {
+                Some(full) => newton_steps += full as i32,
+                None => {
+                    let dq = self.damped_step(&ev, q);
                     for (c, &kq) in UPPER.iter().enumerate() {
-                        q[kq] += alpha * dq[c];
+                        q[kq] += dq[c];
                     }
-                    lam += (lam_new - lam) * alpha;
-                    took_newton = true;
-                    if alpha == 1.0 && sigma == 0.0 {
-                        newton_steps += 1;
-                    }
+                    *lam = least_squares_multipliers(&ev.j, &ev.g);
                 }
-            }
-            if !took_newton {
-                let dq = self.damped_step(&ev, &q);
-                for (c, &kq) in UPPER.iter().enumerate() {
-                    q[kq] += dq[c];
-                }
-                lam = least_squares_multipliers(&ev.j, &ev.g);
             }
         }
-
-        // ---- final evaluation at the solution (placements in `data` are those of q)
+        // the final evaluation at the solution (placements in `data` are those of q)
         let ev = match final_ev {
             Some(ev) => ev,
             None => {
-                forward_placements_of(model, &mut self.data, &q, &UPPER_CHAIN);
-                self.upper_system(model, &self.data, &q, &lam, tasks, true)
+                forward_placements_of(model, &mut self.data, q, &UPPER_CHAIN);
+                self.upper_system(model, &self.data, q, lam, tasks, true)
             }
         };
         task_res = task_res.min(self.task_norm(&ev.f));
-        kkt_res = kkt_res.min((ev.g + ev.j.transpose() * lam).amax());
+        kkt_res = kkt_res.min((ev.g + ev.j.transpose() * *lam).amax());
         if !converged {
             converged = task_res <= tol.max(1e-10) && kkt_res <= 1e-8;
         }
-        let converged = converged && leg_res <= tol.max(1e-10);
+        UpperSolve {
+            ev,
+            task_res,
+            kkt_res,
+            converged,
+        }
+    }
+
+    /// One Newton step of the upper body on the null-space KKT system, W shifted until the
+    /// reduced Hessian is positive definite (the step is then a descent step of H on the
+    /// linearised manifold) and the step limited to [`MAX_NEWTON_STEP`]. `None` when the
+    /// system is singular; otherwise whether the step was a full, unshifted Newton step.
+    fn newton_step(&self, ev: &UpperEval, q: &mut VecQ, lam: &mut VecT) -> Option<bool> {
+        let mut ns = NullSpaceKkt::new(&ev.j, &ev.w)?;
+        let mut sigma = 0.0;
+        if !ns.positive_definite(MIN_CURVATURE) {
+            sigma = MIN_CURVATURE - ns.min_eig() + 0.1;
+            let mut w = ev.w;
+            for d in 0..NU {
+                w[(d, d)] += sigma;
+            }
+            ns = NullSpaceKkt::new(&ev.j, &w).unwrap_or(ns);
+        }
+        let (dq, lam_new) = ns.solve(&(-ev.g), &(-ev.f))?;
+        let big = dq.amax();
+        let alpha = if big > MAX_NEWTON_STEP {
+            MAX_NEWTON_STEP / big
+        } else {
+            1.0
+        };
+        for (c, &kq) in UPPER.iter().enumerate() {
+            q[kq] += alpha * dq[c];
+        }
+        *lam += (lam_new - *lam) * alpha;
+        Some(alpha == 1.0 && sigma == 0.0)
+    }
+
+    /// The KKT system of the rates at the solution, and the smallest eigenvalue of the
+    /// reduced Hessian. Converged: the null-space method with the exact W. Otherwise (an
+    /// unreachable task) the multipliers and the constraint curvature mean nothing, so the
+    /// rates come from the damped system with the criterion's own (positive) Hessian, λ = 0
+    /// (written to `lam`) and no Ψ′ term; they stay bounded by the damping instead of following
+    /// a near-singular Jacobian.
+    fn rate_system(
+        &self,
+        ev: &UpperEval,
+        q: &VecQ,
+        lam: &mut VecT,
+        converged: bool,
+    ) -> (Kkt, f64) {
         let mu = if converged {
             0.0
         } else {
@@ -526,13 +614,8 @@ impl IkSolver {
             Some(ns) => ns.min_eig(),
             None => reduced_hessian_min_eig(&ev.j, &ev.w),
         };
-        // Degraded rates away from the task manifold (unreachable task): the multipliers and
-        // the constraint curvature mean nothing there, so the rates come from the damped
-        // system with the criterion's own (positive) Hessian, λ = 0 and no Ψ′ term; they stay
-        // bounded by the damping instead of following a near-singular Jacobian.
-        let upper_ok = null_space.is_some();
-        if !upper_ok {
-            lam = VecT::zeros();
+        if null_space.is_none() {
+            *lam = VecT::zeros();
         }
         let kkt = match null_space {
             Some(ns) => Kkt::NullSpace(ns),
@@ -544,8 +627,19 @@ impl IkSolver {
                 Kkt::Full(kkt_matrix(&w, &ev.j, mu).lu())
             }
         };
+        (kkt, reduced_hessian_min)
+    }
 
-        // ---- velocities
+    /// The velocities: K [u̇; λ̇] = −[(∂ₜJ)ᵀλ + ∂ₜ∇H; ∂ₜf] for the upper body, then each leg's
+    /// J q̇_leg = −J_q1 q̇1. Leaves the velocities of the solution in `data`.
+    fn velocities(
+        &mut self,
+        model: &Model,
+        tasks: &Tasks,
+        ev: &UpperEval,
+        kkt: &Kkt,
+        lam: &VecT,
+    ) -> Result<(VecQ, VecT), SimError> {
         let mut qd = VecQ::zeros();
         qd[1] = tasks.x[5].d;
         qd[10] = tasks.x[6].d;
@@ -570,17 +664,33 @@ impl IkSolver {
             }
         }
         forward_velocities(model, &mut self.data, &qd);
+        Ok((qd, lam_d))
+    }
 
-        // ---- accelerations: bias recursion (q̈ = 0), then the KKT rows
+    /// The accelerations: the bias recursion (q̈ = 0), K [ü; λ̈] = −[Ψ′(0); b] for the upper
+    /// body (Ψ′ by central differences of step [`PSI_STEP`]), then each leg's
+    /// J q̈_leg = −(bias + J_q1 q̈1). Leaves the accelerations of the solution in `data`.
+    #[allow(clippy::too_many_arguments)]
+    fn accelerations(
+        &mut self,
+        model: &Model,
+        tasks: &Tasks,
+        q: &VecQ,
+        qd: &VecQ,
+        lam: &VecT,
+        lam_d: &VecT,
+        kkt: &Kkt,
+    ) -> Result<VecQ, SimError> {
+        let upper_ok = matches!(kkt, Kkt::NullSpace(_));
         let zero = VecQ::zeros();
-        forward_accelerations(model, &mut self.data, &qd, &zero);
-        let b = self.upper_bias(model, tasks, &q);
+        forward_accelerations(model, &mut self.data, qd, &zero);
+        let b = self.upper_bias(model, tasks, q);
         let mut qd_u = VecU::zeros();
         for (c, &kq) in UPPER.iter().enumerate() {
             qd_u[c] = qd[kq];
         }
-        let psi_p = self.psi(model, &q, &qd, &lam, &lam_d, tasks, PSI_STEP, &qd_u);
-        let psi_m = self.psi(model, &q, &qd, &lam, &lam_d, tasks, -PSI_STEP, &qd_u);
+        let psi_p = self.psi(model, q, qd, lam, lam_d, tasks, PSI_STEP, &qd_u);
+        let psi_m = self.psi(model, q, qd, lam, lam_d, tasks, -PSI_STEP, &qd_u);
         let dpsi = if upper_ok {
             (psi_p - psi_m) / (2.0 * PSI_STEP)
         } else {
@@ -608,40 +718,8 @@ impl IkSolver {
                 qdd[k] = a[c];
             }
         }
-        forward_accelerations(model, &mut self.data, &qd, &qdd);
-
-        let all_finite = q
-            .iter()
-            .chain(qd.iter())
-            .chain(qdd.iter())
-            .all(|v| v.is_finite());
-        if !all_finite {
-            return Err(SimError::Kinematics {
-                time: tasks.t,
-                reason: "non-finite joint state".into(),
-            });
-        }
-        self.warm = WarmStart {
-            valid: true,
-            t: tasks.t,
-            q: q.into(),
-            qd: qd.into(),
-            qdd: qdd.into(),
-            lambda: lam.into(),
-            lambda_d: lam_d.into(),
-        };
-        Ok(Kinematics {
-            tasks: *tasks,
-            q,
-            qd,
-            qdd,
-            residual: task_res.max(leg_res),
-            projected_gradient: kkt_res,
-            reduced_hessian_min,
-            iterations,
-            converged,
-            jumped: false,
-        })
+        forward_accelerations(model, &mut self.data, qd, &qdd);
+        Ok(qdd)
     }
 
     /// Ankle error and its 3×3 Jacobian for one leg (placements current).
