@@ -593,13 +593,7 @@ impl IkSolver {
     /// rates come from the damped system with the criterion's own (positive) Hessian, λ = 0
     /// (written to `lam`) and no Ψ′ term; they stay bounded by the damping instead of following
     /// a near-singular Jacobian.
-    fn rate_system(
-        &self,
-        ev: &UpperEval,
-        q: &VecQ,
-        lam: &mut VecT,
-        converged: bool,
-    ) -> (Kkt, f64) {
+    fn rate_system(&self, ev: &UpperEval, q: &VecQ, lam: &mut VecT, converged: bool) -> (Kkt, f64) {
         let mu = if converged {
             0.0
         } else {

@@ -26,7 +26,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::error::SimError;
 use crate::multibody::spatial::Inertia;
-use crate::params::Params;
+use crate::params::{GeometryParams, Params};
 
 pub use super::anthropometry::Anthropometry;
 
@@ -158,212 +158,9 @@ impl Model {
         p.validate()?;
         let g = &p.geometry;
         let a = Anthropometry::new(&p.athlete);
-        let x = Vector3::x();
-        let y = Vector3::y();
-        let z = Vector3::z();
-        let zero = Vector3::zeros();
-        let id = Matrix3::identity();
-        let j = |name, parent, kind, axis: Vector3<f64>, pp: Vector3<f64>| Joint {
-            name,
-            parent,
-            kind,
-            axis,
-            placement_r: id,
-            placement_p: pp,
-        };
-        use JointKind::{Prismatic as P, Revolute as R};
-        let (lt, ua, fa, sh) = (
-            a.thigh.length,
-            a.upper_arm.length,
-            a.forearm.length,
-            a.shank.length,
-        );
-        let hw = g.hip_half_width;
-        let sw = g.shoulder_half_width;
-        let joints = [
-            j("trolleyPosition", None, P, x, zero),
-            j("pelvisRotation", Some(0), R, z, zero),
-            j(
-                "hipFlexionRight",
-                Some(1),
-                R,
-                -y,
-                Vector3::new(0.0, -hw, 0.0),
-            ),
-            j("hipAbductionRight", Some(2), R, -x, zero),
-            j(
-                "kneeFlexionRight",
-                Some(3),
-                R,
-                y,
-                Vector3::new(0.0, 0.0, -lt),
-            ),
-            j("hipFlexionLeft", Some(1), R, -y, Vector3::new(0.0, hw, 0.0)),
-            j("hipAbductionLeft", Some(5), R, x, zero),
-            j(
-                "kneeFlexionLeft",
-                Some(6),
-                R,
-                y,
-                Vector3::new(0.0, 0.0, -lt),
-            ),
-            j(
-                "thoraxFlexion",
-                Some(1),
-                R,
-                y,
-                Vector3::new(0.0, 0.0, g.lumbar_height),
-            ),
-            j("thoraxLateralBending", Some(8), R, x, zero),
-            j("thoraxRotation", Some(9), R, z, zero),
-            j(
-                "shoulderFlexionRight",
-                Some(10),
-                R,
-                -y,
-                Vector3::new(0.0, -sw, g.shoulder_height),
-            ),
-            j("shoulderAbductionRight", Some(11), R, -x, zero),
-            j("shoulderRotationRight", Some(12), R, z, zero),
-            j(
-                "elbowFlexionRight",
-                Some(13),
-                R,
-                -y,
-                Vector3::new(0.0, 0.0, -ua),
-            ),
-            j("forearmPronationRight", Some(14), R, z, zero),
-            j(
-                "wristFlexionRight",
-                Some(15),
-                R,
-                x,
-                Vector3::new(0.0, 0.0, -fa),
-            ),
-            j(
-                "shoulderFlexionLeft",
-                Some(10),
-                R,
-                -y,
-                Vector3::new(0.0, sw, g.shoulder_height),
-            ),
-            j("shoulderAbductionLeft", Some(17), R, x, zero),
-            j("shoulderRotationLeft", Some(18), R, -z, zero),
-            j(
-                "elbowFlexionLeft",
-                Some(19),
-                R,
-                -y,
-                Vector3::new(0.0, 0.0, -ua),
-            ),
-            j("forearmPronationLeft", Some(20), R, -z, zero),
-            j(
-                "wristFlexionLeft",
-                Some(21),
-                R,
-                -x,
-                Vector3::new(0.0, 0.0, -fa),
-            ),
-        ];
-
-        // bodies, inertia in their joint frame
-        let lo = &a.lower_trunk;
-        let mi = &a.middle_trunk;
-        let up = &a.upper_trunk;
-        let hd = &a.head;
-        let pelvis = segment(
-            lo.mass,
-            Vector3::new(0.0, 0.0, lo.length - lo.com),
-            lo.moments,
-        );
-        let middle = segment(
-            mi.mass,
-            Vector3::new(0.0, 0.0, mi.length - mi.com),
-            mi.moments,
-        );
-        let upper = segment(
-            up.mass,
-            Vector3::new(0.0, 0.0, mi.length + up.length - up.com),
-            up.moments,
-        );
-        let thorax = middle.add(&upper);
-        let head_base = g.shoulder_height + g.neck_height;
-        let head = segment(
-            hd.mass,
-            Vector3::new(0.0, 0.0, head_base + hd.length - hd.com),
-            hd.moments,
-        );
-        let thigh = segment(
-            a.thigh.mass,
-            Vector3::new(0.0, 0.0, -a.thigh.com),
-            a.thigh.moments,
-        );
-        let shank = segment(
-            a.shank.mass,
-            Vector3::new(0.0, 0.0, -a.shank.com),
-            a.shank.moments,
-        );
-        let ft = &a.foot;
-        // the foot's long axis is x: longitudinal moment about x, transverse about y,
-        // sagittal about z (see the model document)
-        let foot = segment(
-            ft.mass,
-            Vector3::new(g.heel_x + ft.com, 0.0, -sh + g.heel_z),
-            [ft.moments[2], ft.moments[1], ft.moments[0]],
-        );
-        let upper_arm = segment(
-            a.upper_arm.mass,
-            Vector3::new(0.0, 0.0, -a.upper_arm.com),
-            a.upper_arm.moments,
-        );
-        let forearm = segment(
-            a.forearm.mass,
-            Vector3::new(0.0, 0.0, -a.forearm.com),
-            a.forearm.moments,
-        );
-        let hand = segment(
-            a.hand.mass,
-            Vector3::new(0.0, 0.0, -a.hand.com),
-            a.hand.moments,
-        );
-        let s = g.grip_half_spacing;
-        let half = 0.5 * g.paddle_length;
-        let grip_r = Vector3::new(0.0, g.grip_palm_offset, -0.5 * a.hand.length);
-        let grip_l = Vector3::new(0.0, -g.grip_palm_offset, -0.5 * a.hand.length);
-        let half_paddle = |grip: Vector3<f64>| {
-            rod_inertia(0.5 * g.paddle_mass, half, grip + x * (s - 0.5 * half), x)
-        };
-        let trolley = Inertia {
-            m: g.trolley_mass,
-            c: zero,
-            ic: Matrix3::zeros(),
-        };
-        let b = |name, joint, inertia: Inertia, length| Body {
-            name,
-            joint,
-            inertia,
-            length,
-        };
-        let bodies = [
-            b("trolley", 0, trolley, 0.0),
-            b("pelvis", 1, pelvis, lo.length),
-            b("thorax", 10, thorax, mi.length + up.length),
-            b("head", 10, head, hd.length),
-            b("thighRight", 3, thigh, a.thigh.length),
-            b("shankRight", 4, shank, a.shank.length),
-            b("footRight", 4, foot, ft.length),
-            b("thighLeft", 6, thigh, a.thigh.length),
-            b("shankLeft", 7, shank, a.shank.length),
-            b("footLeft", 7, foot, ft.length),
-            b("upperArmRight", 13, upper_arm, a.upper_arm.length),
-            b("forearmRight", 15, forearm, a.forearm.length),
-            b("handRight", 16, hand, a.hand.length),
-            b("halfPaddleRight", 16, half_paddle(grip_r), half),
-            b("upperArmLeft", 19, upper_arm, a.upper_arm.length),
-            b("forearmLeft", 21, forearm, a.forearm.length),
-            b("handLeft", 22, hand, a.hand.length),
-            b("halfPaddleLeft", 22, half_paddle(grip_l), half),
-        ];
+        let joints = joints(g, &a);
+        let grip = grips(g, &a);
+        let bodies = bodies(g, &a, grip);
         let mut joint_inertia = [Inertia::zero(); NJ];
         for body in &bodies {
             joint_inertia[body.joint] = joint_inertia[body.joint].add(&body.inertia);
@@ -373,20 +170,7 @@ impl Model {
             support[k] = (1 << k) | jt.parent.map_or(0, |pa| support[pa]);
         }
         let paddler_mass = bodies[1..].iter().map(|b| b.inertia.m).sum();
-        let landmarks = Landmarks {
-            hand_joint: [16, 22],
-            grip: [grip_r, grip_l],
-            paddle_middle: [grip_r + x * s, grip_l + x * s],
-            tip: [grip_r + x * (s - half), grip_l + x * (s - half)],
-            shaft_axis: x,
-            shank_joint: [4, 7],
-            ankle: [Vector3::new(0.0, 0.0, -sh); 2],
-            footrest: [
-                Vector3::new(g.footrest_x, -g.footrest_half_width, g.footrest_z),
-                Vector3::new(g.footrest_x, g.footrest_half_width, g.footrest_z),
-            ],
-            seat: Vector3::new(0.0, 0.0, g.seat_z),
-        };
+        let landmarks = landmarks(g, &a, grip);
         Ok(Self {
             joints,
             bodies,
@@ -405,5 +189,161 @@ impl Model {
     #[inline]
     pub fn supports(&self, k: usize, j: usize) -> bool {
         self.support[j] & (1 << k) != 0
+    }
+}
+
+/// The 23 joints in tree order: name, parent, kind, axis in the joint frame and the
+/// placement of the joint frame in its parent's [m] (every joint frame parallel to its
+/// parent's in the zero pose; the axes give positive flexion, abduction, internal rotation and
+/// pronation on both sides, see the module header).
+fn joints(g: &GeometryParams, a: &Anthropometry) -> [Joint; NJ] {
+    let (x, y, z, o) = (Vector3::x(), Vector3::y(), Vector3::z(), Vector3::zeros());
+    let at = |px: f64, py: f64, pz: f64| Vector3::new(px, py, pz);
+    let j = |name, parent, kind, axis: Vector3<f64>, placement_p: Vector3<f64>| Joint {
+        name,
+        parent,
+        kind,
+        axis,
+        placement_r: Matrix3::identity(),
+        placement_p,
+    };
+    use JointKind::{Prismatic as P, Revolute as R};
+    let (lt, ua, fa) = (a.thigh.length, a.upper_arm.length, a.forearm.length);
+    let (hw, sw, sh, lh) = (
+        g.hip_half_width,
+        g.shoulder_half_width,
+        g.shoulder_height,
+        g.lumbar_height,
+    );
+    #[rustfmt::skip]
+    let joints = [
+        //  name                      parent    kind axis placement
+        j("trolleyPosition",          None,     P,   x,  o),
+        j("pelvisRotation",           Some(0),  R,   z,  o),
+        j("hipFlexionRight",          Some(1),  R,  -y,  at(0.0, -hw, 0.0)),
+        j("hipAbductionRight",        Some(2),  R,  -x,  o),
+        j("kneeFlexionRight",         Some(3),  R,   y,  at(0.0, 0.0, -lt)),
+        j("hipFlexionLeft",           Some(1),  R,  -y,  at(0.0, hw, 0.0)),
+        j("hipAbductionLeft",         Some(5),  R,   x,  o),
+        j("kneeFlexionLeft",          Some(6),  R,   y,  at(0.0, 0.0, -lt)),
+        j("thoraxFlexion",            Some(1),  R,   y,  at(0.0, 0.0, lh)),
+        j("thoraxLateralBending",     Some(8),  R,   x,  o),
+        j("thoraxRotation",           Some(9),  R,   z,  o),
+        j("shoulderFlexionRight",     Some(10), R,  -y,  at(0.0, -sw, sh)),
+        j("shoulderAbductionRight",   Some(11), R,  -x,  o),
+        j("shoulderRotationRight",    Some(12), R,   z,  o),
+        j("elbowFlexionRight",        Some(13), R,  -y,  at(0.0, 0.0, -ua)),
+        j("forearmPronationRight",    Some(14), R,   z,  o),
+        j("wristFlexionRight",        Some(15), R,   x,  at(0.0, 0.0, -fa)),
+        j("shoulderFlexionLeft",      Some(10), R,  -y,  at(0.0, sw, sh)),
+        j("shoulderAbductionLeft",    Some(17), R,   x,  o),
+        j("shoulderRotationLeft",     Some(18), R,  -z,  o),
+        j("elbowFlexionLeft",         Some(19), R,  -y,  at(0.0, 0.0, -ua)),
+        j("forearmPronationLeft",     Some(20), R,  -z,  o),
+        j("wristFlexionLeft",         Some(21), R,  -x,  at(0.0, 0.0, -fa)),
+    ];
+    joints
+}
+
+/// The grip points of the right and left hands in their hand frames [m]: half the hand length
+/// from the wrist, offset towards the palm.
+fn grips(g: &GeometryParams, a: &Anthropometry) -> [Vector3<f64>; 2] {
+    [
+        Vector3::new(0.0, g.grip_palm_offset, -0.5 * a.hand.length),
+        Vector3::new(0.0, -g.grip_palm_offset, -0.5 * a.hand.length),
+    ]
+}
+
+/// The 18 bodies with their inertia in the frame of the joint that carries them (de Leva
+/// segments; the thorax is the middle and upper trunk together; each half-paddle a rod from
+/// the paddle middle to its tip).
+fn bodies(g: &GeometryParams, a: &Anthropometry, grip: [Vector3<f64>; 2]) -> [Body; NB] {
+    let x = Vector3::x();
+    let along = |z: f64| Vector3::new(0.0, 0.0, z);
+    let (lo, mi, up, hd, ft) = (
+        &a.lower_trunk,
+        &a.middle_trunk,
+        &a.upper_trunk,
+        &a.head,
+        &a.foot,
+    );
+    let pelvis = segment(lo.mass, along(lo.length - lo.com), lo.moments);
+    let middle = segment(mi.mass, along(mi.length - mi.com), mi.moments);
+    let upper = segment(up.mass, along(mi.length + up.length - up.com), up.moments);
+    let thorax = middle.add(&upper);
+    let head_base = g.shoulder_height + g.neck_height;
+    let head = segment(hd.mass, along(head_base + hd.length - hd.com), hd.moments);
+    let thigh = segment(a.thigh.mass, along(-a.thigh.com), a.thigh.moments);
+    let shank = segment(a.shank.mass, along(-a.shank.com), a.shank.moments);
+    // the foot's long axis is x: longitudinal moment about x, transverse about y,
+    // sagittal about z (see the model document)
+    let foot = segment(
+        ft.mass,
+        Vector3::new(g.heel_x + ft.com, 0.0, -a.shank.length + g.heel_z),
+        [ft.moments[2], ft.moments[1], ft.moments[0]],
+    );
+    let upper_arm = segment(
+        a.upper_arm.mass,
+        along(-a.upper_arm.com),
+        a.upper_arm.moments,
+    );
+    let forearm = segment(a.forearm.mass, along(-a.forearm.com), a.forearm.moments);
+    let hand = segment(a.hand.mass, along(-a.hand.com), a.hand.moments);
+    let s = g.grip_half_spacing;
+    let half = 0.5 * g.paddle_length;
+    let half_paddle =
+        |grip: Vector3<f64>| rod_inertia(0.5 * g.paddle_mass, half, grip + x * (s - 0.5 * half), x);
+    let trolley = Inertia {
+        m: g.trolley_mass,
+        c: Vector3::zeros(),
+        ic: Matrix3::zeros(),
+    };
+    let b = |name, joint, inertia: Inertia, length| Body {
+        name,
+        joint,
+        inertia,
+        length,
+    };
+    [
+        b("trolley", 0, trolley, 0.0),
+        b("pelvis", 1, pelvis, lo.length),
+        b("thorax", 10, thorax, mi.length + up.length),
+        b("head", 10, head, hd.length),
+        b("thighRight", 3, thigh, a.thigh.length),
+        b("shankRight", 4, shank, a.shank.length),
+        b("footRight", 4, foot, ft.length),
+        b("thighLeft", 6, thigh, a.thigh.length),
+        b("shankLeft", 7, shank, a.shank.length),
+        b("footLeft", 7, foot, ft.length),
+        b("upperArmRight", 13, upper_arm, a.upper_arm.length),
+        b("forearmRight", 15, forearm, a.forearm.length),
+        b("handRight", 16, hand, a.hand.length),
+        b("halfPaddleRight", 16, half_paddle(grip[0]), half),
+        b("upperArmLeft", 19, upper_arm, a.upper_arm.length),
+        b("forearmLeft", 21, forearm, a.forearm.length),
+        b("handLeft", 22, hand, a.hand.length),
+        b("halfPaddleLeft", 22, half_paddle(grip[1]), half),
+    ]
+}
+
+/// The points and directions the tasks and contacts use, in the frames of their joints [m].
+fn landmarks(g: &GeometryParams, a: &Anthropometry, grip: [Vector3<f64>; 2]) -> Landmarks {
+    let x = Vector3::x();
+    let s = g.grip_half_spacing;
+    let half = 0.5 * g.paddle_length;
+    let [grip_r, grip_l] = grip;
+    Landmarks {
+        hand_joint: [16, 22],
+        grip,
+        paddle_middle: [grip_r + x * s, grip_l + x * s],
+        tip: [grip_r + x * (s - half), grip_l + x * (s - half)],
+        shaft_axis: x,
+        shank_joint: [4, 7],
+        ankle: [Vector3::new(0.0, 0.0, -a.shank.length); 2],
+        footrest: [
+            Vector3::new(g.footrest_x, -g.footrest_half_width, g.footrest_z),
+            Vector3::new(g.footrest_x, g.footrest_half_width, g.footrest_z),
+        ],
+        seat: Vector3::new(0.0, 0.0, g.seat_z),
     }
 }
