@@ -256,6 +256,31 @@ struct Bracket {
     gb: f64,
 }
 
+/// Refuses an end time that is not finite or before the state's time, and a non-finite
+/// state.
+fn check_advance(state: &ErgoState, t_end: f64) -> Result<(), SimError> {
+    if !t_end.is_finite() || t_end < state.t {
+        return Err(integration_error(
+            state.t,
+            "the end time must be finite and not before the state's time",
+        ));
+    }
+    if !pack(state).iter().all(|v| v.is_finite()) || !state.t.is_finite() {
+        return Err(integration_error(state.t, "non-finite state"));
+    }
+    Ok(())
+}
+
+/// The step-size factor of the controller for the error norm `err` of a fifth-order step:
+/// 0.9 err^(−1/5), within [0.2, 5].
+fn step_factor(err: f64) -> f64 {
+    if err == 0.0 {
+        5.0
+    } else {
+        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+    }
+}
+
 /// The freewheel mode after `switch` from `mode`.
 fn brake_target(mode: BrakeMode, switch: Switch) -> BrakeMode {
     match switch {
@@ -597,15 +622,7 @@ impl HybridIntegrator {
         t_end: f64,
     ) -> Result<StepReport, SimError> {
         let mut report = StepReport::default();
-        if !t_end.is_finite() || t_end < state.t {
-            return Err(integration_error(
-                state.t,
-                "the end time must be finite and not before the state's time",
-            ));
-        }
-        if !pack(state).iter().all(|v| v.is_finite()) || !state.t.is_finite() {
-            return Err(integration_error(state.t, "non-finite state"));
-        }
+        check_advance(state, t_end)?;
         if t_end == state.t {
             return Ok(report);
         }
@@ -656,11 +673,7 @@ impl HybridIntegrator {
             if !err.is_finite() {
                 return Err(integration_error(t0, "non-finite error estimate"));
             }
-            let fac = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-            };
+            let fac = step_factor(err);
             if err > 1.0 {
                 report.rejected += 1;
                 rejected_last = true;
@@ -699,50 +712,11 @@ impl HybridIntegrator {
                     g0 = g1;
                 }
                 Some((k, t_star)) => {
-                    let (g_root, mut s_root, e_root) =
-                        self.indicators_at(model, source, &cur, t_star)?;
-                    s_root.omega = e_root.shaft_speed;
-                    let switch = g_root.target[k];
-                    report.push(Event {
-                        time: t_star,
-                        from: cur.mode,
-                        to: brake_target(cur.mode, switch),
-                        switch,
-                        indicator: g_root.value[k],
-                        state: s_root,
-                    });
-                    let mut s_new = switched(&s_root, &e_root, switch);
-                    let mut cascade = 0;
-                    let (f_new, g_new) = loop {
-                        self.y0 = pack(&s_new);
-                        let (_, e, f) = Self::eval_at(model, source, &s_new, t_star, &self.y0)?;
-                        let g = model.indicators_of(&e);
-                        if g.has_nan() {
-                            return Err(integration_error(t_star, "non-finite indicator"));
-                        }
-                        let fire =
-                            (0..g.len).find(|&j| g.value[j] > CASCADE_THRESHOLD * g.scale[j]);
-                        let Some(j) = fire else { break (f, g) };
-                        cascade += 1;
-                        if cascade > MAX_CASCADE {
-                            return Err(integration_error(t_star, "air-brake mode chattering"));
-                        }
-                        let mut s_before = s_new;
-                        s_before.omega = e.shaft_speed;
-                        report.push(Event {
-                            time: t_star,
-                            from: s_new.mode,
-                            to: brake_target(s_new.mode, g.target[j]),
-                            switch: g.target[j],
-                            indicator: g.value[j],
-                            state: s_before,
-                        });
-                        s_new = switched(&s_before, &e, g.target[j]);
-                    };
+                    let (s_new, f_new, g_new) =
+                        self.switch_at(model, source, &cur, k, t_star, &mut report)?;
                     self.k[0] = f_new;
                     g0 = g_new;
-                    s_new.h_next = h;
-                    cur = s_new;
+                    cur = ErgoState { h_next: h, ..s_new };
                 }
             }
             *state = cur;
@@ -782,6 +756,62 @@ impl HybridIntegrator {
             }
         }
         true
+    }
+
+    /// Applies the switch `k` located at `t_star` (inside the step just accepted from `cur`):
+    /// the state at the root with ω continuous, the event reported, the new mode; then every
+    /// switch that the new mode's indicators already call for at `t_star` (above
+    /// [`CASCADE_THRESHOLD`] of their scale; at most [`MAX_CASCADE`]). Returns the state after
+    /// the last switch, its derivative and its indicators, from which integration restarts.
+    fn switch_at<S: MotionSource>(
+        &mut self,
+        model: &ErgometerModel,
+        source: &mut S,
+        cur: &ErgoState,
+        k: usize,
+        t_star: f64,
+        report: &mut StepReport,
+    ) -> Result<(ErgoState, [f64; NY], Indicators), SimError> {
+        let (g_root, mut s_root, e_root) = self.indicators_at(model, source, cur, t_star)?;
+        s_root.omega = e_root.shaft_speed;
+        let switch = g_root.target[k];
+        report.push(Event {
+            time: t_star,
+            from: cur.mode,
+            to: brake_target(cur.mode, switch),
+            switch,
+            indicator: g_root.value[k],
+            state: s_root,
+        });
+        let mut s_new = switched(&s_root, &e_root, switch);
+        let mut cascade = 0;
+        loop {
+            self.y0 = pack(&s_new);
+            let (_, e, f) = Self::eval_at(model, source, &s_new, t_star, &self.y0)?;
+            let g = model.indicators_of(&e);
+            if g.has_nan() {
+                return Err(integration_error(t_star, "non-finite indicator"));
+            }
+            let fire = (0..g.len).find(|&j| g.value[j] > CASCADE_THRESHOLD * g.scale[j]);
+            let Some(j) = fire else {
+                return Ok((s_new, f, g));
+            };
+            cascade += 1;
+            if cascade > MAX_CASCADE {
+                return Err(integration_error(t_star, "air-brake mode chattering"));
+            }
+            let mut s_before = s_new;
+            s_before.omega = e.shaft_speed;
+            report.push(Event {
+                time: t_star,
+                from: s_new.mode,
+                to: brake_target(s_new.mode, g.target[j]),
+                switch: g.target[j],
+                indicator: g.value[j],
+                state: s_before,
+            });
+            s_new = switched(&s_before, &e, g.target[j]);
+        }
     }
 
     /// Earliest crossing in the accepted step [t0, t1]: indicator index and switch time.
