@@ -43,7 +43,7 @@ use kayak_ergometer::inverse_kinematics::solver::IkSolver;
 use kayak_ergometer::inverse_kinematics::tasks::fourier;
 use kayak_ergometer::multibody::model::Model;
 use kayak_ergometer::params::{
-    CycleCriterion, Params, Resolution, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES,
+    CycleCriterion, Params, Resolution, TaskParams, TaskSource, JOINT_NAMES, N_PADDLER, TASK_NAMES,
 };
 use kayak_ergometer::plausibility::Figures;
 use kayak_ergometer::simulation::{Simulation, TaskInputs};
@@ -539,6 +539,10 @@ fn study_config(name: &str, p: Params) -> Result<Params, String> {
 /// The robustness study (`scripts/robustness-study`): seeded families of variations of the
 /// tasks and athletes at one or more levels p, each run with one or more configurations;
 /// a Markdown table per family and a CSV row per run (see `kayak_ergometer::study`).
+/// One run of the study: family, level, variation index, configuration index, its
+/// parameters and, for the External configurations, the tasks it is fed.
+type StudyJob = (Family, f64, usize, usize, Params, Option<TaskParams>);
+
 fn study(mut a: Args) -> Result<(), String> {
     let n = a.number("--variations", 200.0)? as usize;
     let seed = a.number("--seed", 1.0)? as u64;
@@ -573,67 +577,15 @@ fn study(mut a: Args) -> Result<(), String> {
     for c in &configs {
         study_config(c, base)?;
     }
-    // every (family, level, variation, configuration), run in parallel over `threads`
-    let mut jobs = Vec::new();
-    for &fam in &families {
-        for &p in &levels {
-            for (v, var) in study::family(&base, fam, n, seed, p)
-                .into_iter()
-                .enumerate()
-            {
-                for (c, name) in configs.iter().enumerate() {
-                    // the tasks the External configurations are fed: the variation's tasks
-                    // as its Fourier run follows them (mapped to the athlete), in metres
-                    let fed = name.starts_with("external").then(|| {
-                        let r = kayak_ergometer::multibody::anthropometry::arm_ratio(&var.athlete);
-                        kayak_ergometer::inverse_kinematics::tasks::follow_athlete(&var.task, r)
-                    });
-                    jobs.push((fam, p, v, c, study_config(name, var)?, fed));
-                }
-            }
-        }
-    }
-    let total = jobs.len();
+    let jobs = study_jobs(&base, &families, &levels, &configs, n, seed)?;
     eprintln!(
-        "kayak study: {total} runs ({} families x {} levels x {n} variations x {} configurations) on {threads} threads",
+        "kayak study: {} runs ({} families x {} levels x {n} variations x {} configurations) on {threads} threads",
+        jobs.len(),
         families.len(),
         levels.len(),
         configs.len()
     );
-    let results = std::sync::Mutex::new(vec![None; total]);
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let clock = std::time::Instant::now();
-    std::thread::scope(|s| {
-        for _ in 0..threads {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if i >= total {
-                    break;
-                }
-                let r = match &jobs[i].5 {
-                    Some(fed) => study::run_external(jobs[i].4, fed, duration, 1e-3),
-                    None => study::run(jobs[i].4, duration, 1e-3),
-                };
-                results.lock().unwrap()[i] = Some(r);
-                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                if k * 100 / total != (k - 1) * 100 / total || k == total {
-                    let el = clock.elapsed().as_secs_f64();
-                    eprintln!(
-                        "  {k}/{total} runs, {:.0} s elapsed, about {:.0} s left",
-                        el,
-                        el / k as f64 * (total - k) as f64
-                    );
-                }
-            });
-        }
-    });
-    let results: Vec<study::Run> = results
-        .into_inner()
-        .unwrap()
-        .into_iter()
-        .map(|r| r.expect("every job ran"))
-        .collect();
+    let results = run_study_jobs(&jobs, threads, duration);
     if let Some(path) = csv {
         let mut rows = String::from(study::CSV_HEADER);
         rows.push('\n');
@@ -667,6 +619,74 @@ fn study(mut a: Args) -> Result<(), String> {
         print_summary_table(&cols);
     }
     Ok(())
+}
+
+/// Every (family, level, variation, configuration) of the study.
+fn study_jobs(
+    base: &Params,
+    families: &[Family],
+    levels: &[f64],
+    configs: &[String],
+    n: usize,
+    seed: u64,
+) -> Result<Vec<StudyJob>, String> {
+    let mut jobs = Vec::new();
+    for &fam in families {
+        for &p in levels {
+            for (v, var) in study::family(base, fam, n, seed, p).into_iter().enumerate() {
+                for (c, name) in configs.iter().enumerate() {
+                    // the tasks the External configurations are fed: the variation's tasks
+                    // as its Fourier run follows them (mapped to the athlete), in metres
+                    let fed = name.starts_with("external").then(|| {
+                        let r = kayak_ergometer::multibody::anthropometry::arm_ratio(&var.athlete);
+                        kayak_ergometer::inverse_kinematics::tasks::follow_athlete(&var.task, r)
+                    });
+                    jobs.push((fam, p, v, c, study_config(name, var)?, fed));
+                }
+            }
+        }
+    }
+    Ok(jobs)
+}
+
+/// Runs the jobs on `threads` threads (each takes the next job), with a progress line on
+/// stderr at every percent; the results in the jobs' order.
+fn run_study_jobs(jobs: &[StudyJob], threads: usize, duration: f64) -> Vec<study::Run> {
+    let total = jobs.len();
+    let results = std::sync::Mutex::new(vec![None; total]);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let clock = std::time::Instant::now();
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                if i >= total {
+                    break;
+                }
+                let r = match &jobs[i].5 {
+                    Some(fed) => study::run_external(jobs[i].4, fed, duration, 1e-3),
+                    None => study::run(jobs[i].4, duration, 1e-3),
+                };
+                results.lock().unwrap()[i] = Some(r);
+                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if k * 100 / total != (k - 1) * 100 / total || k == total {
+                    let el = clock.elapsed().as_secs_f64();
+                    eprintln!(
+                        "  {k}/{total} runs, {:.0} s elapsed, about {:.0} s left",
+                        el,
+                        el / k as f64 * (total - k) as f64
+                    );
+                }
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect()
 }
 
 /// The continuity sweep (`kayak continuity`): the amplitude of each task signal (or of the
