@@ -51,7 +51,9 @@ use crate::params::Resolution;
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
 
 mod me;
-pub use me::{MeEvent, MeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NOMINALS, ME_NX, ME_NZ};
+pub use me::{
+    MeEvent, MeSwitch, ME_ARM_FRACTION, ME_DERIVATIVE_DEPENDENCIES, ME_NOMINALS, ME_NX, ME_NZ,
+};
 
 /// Maximum number of mode switches reported by one `step` (more are counted in
 /// `StepInfo::switches_dropped`).

@@ -43,6 +43,19 @@
 //! integrator's cascade, an indicator of the new mode that is already clearly positive
 //! (beyond 1e-12 of its scale) fires at once, up to four times at one instant.
 //!
+//! **Restart away from zero** (hysteresis by the arming state): the indicator that the
+//! master's solver sees is z_k = g_k when armed and z_k = g_k − b_k when not, b_k =
+//! [`ME_ARM_FRACTION`] × its scale (10⁻⁶ of the shaft-speed or clutch-torque scale). Right
+//! after an event (and at the start) every indicator that sits at zero is not armed, so the
+//! master restarts with it at −b_k instead of 0: a root finder that refuses a root at its
+//! starting point (CVode's "root found at and very near" the start, fmusim at its defaults)
+//! starts clean, and one that re-detects a root leaving zero sees none. An indicator is armed
+//! only below −b_k, so arming moves z_k from g_k − b_k < −2 b_k to g_k < −b_k: the sign never
+//! changes there, and the armed indicator's root is g_k = 0 exactly, where the event update
+//! fires it. An indicator that is not armed can still cross z_k = 0 (g_k = b_k, the pulley
+//! that comes within the band and falls back): the master then calls an event in which nothing
+//! switches, as before at g_k = 0.
+//!
 //! **Switch**: ω := the shaft speed of the old mode at the switch, then as the integrator
 //! ([`crate::forward_dynamics::integrator`]): ω := φ̇_i in a new driving mode, 0 when stopped.
 
@@ -201,17 +214,25 @@ impl Simulation {
         Ok([self.state.v26, e.trolley_acc, e.shaft_speed, e.shaft_acc])
     }
 
-    /// The event indicators at the current (t, x, mode) (rad/s or N·m); arms those that are
-    /// strictly negative (module header).
+    /// The event indicators at the current (t, x, mode) (rad/s or N·m): arms those below the
+    /// band, and reports an indicator not yet armed one band lower, so that none is at zero
+    /// where the master restarts after an event (module header).
     pub fn me_indicators(&mut self) -> Result<[f64; ME_NZ], SimError> {
         let e = self.me_eval()?;
         let g = self.ergo_model.indicators_of(&e);
         let mut z = [-1.0; ME_NZ];
         for (k, zk) in z.iter_mut().enumerate().take(g.len.min(ME_NZ)) {
-            *zk = g.value[k];
-            if g.value[k] < -ME_ARM_FRACTION * g.scale[k] {
+            let band = ME_ARM_FRACTION * g.scale[k];
+            if g.value[k] < -band {
                 self.me_armed[k] = true;
             }
+            // an indicator not yet armed is reported one band lower (module header, "Restart
+            // away from zero"); arming happens only below −band, so the jump keeps the sign
+            *zk = if self.me_armed[k] {
+                g.value[k]
+            } else {
+                g.value[k] - band
+            };
         }
         if z.iter().any(|v| v.is_nan()) {
             return Err(SimError::Integration {

@@ -6,7 +6,9 @@
 
 use kayak_ergometer::forward_dynamics::ergometer::BrakeMode;
 use kayak_ergometer::params::{RopeModel, TaskSource};
-use kayak_ergometer::simulation::{ModeSwitch, ME_DERIVATIVE_DEPENDENCIES, ME_NX, ME_NZ};
+use kayak_ergometer::simulation::{
+    ModeSwitch, ME_ARM_FRACTION, ME_DERIVATIVE_DEPENDENCIES, ME_NX, ME_NZ,
+};
 use kayak_ergometer::{variables, Params, SimError, Simulation};
 
 use crate::alloc_counter::allocations;
@@ -149,11 +151,18 @@ fn the_event_update_respects_the_arming_rule() {
     assert_eq!(s.me_mode(), BrakeMode::Free);
     let z = s.me_indicators().unwrap();
     let k = (release.from - 1) as usize; // the catch indicator of the pulley that let go
-    assert!(
-        z[k].abs() <= 1e-12 * (1.0 + s.me_states()[3].abs()),
-        "{z:?}"
-    );
     assert!(!s.me_armed()[k], "the reverse indicator must not be armed");
+    // it sits at zero (within roundoff), and the master sees it one band lower: the restart
+    // is away from zero (the scale of a speed indicator is 1 + |φ̇_R| + |φ̇_L| + |ω_shaft|)
+    s.me_evaluate_outputs().unwrap();
+    let o = *s.outputs();
+    let scale = 1.0 + o.pulley_speed[0].abs() + o.pulley_speed[1].abs() + o.shaft_speed.abs();
+    let band = ME_ARM_FRACTION * scale;
+    assert!((z[k] + band).abs() <= 1e-12 * scale, "{z:?}, band {band:e}");
+    assert!(
+        z.iter().all(|v| *v <= -0.5 * band),
+        "every indicator below zero: {z:?}"
+    );
     let again = s.me_event().unwrap();
     assert_eq!(again.n, 0, "{:?}", again.switches());
     assert_eq!(s.me_mode(), BrakeMode::Free);
