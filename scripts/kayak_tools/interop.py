@@ -1,0 +1,346 @@
+"""scripts/interop: every FMI importer found on the machine runs every FMU and the SSP at the
+tool's own defaults, and one table says what each produced.
+
+Rows (a tool that is not installed gets one line saying how to build it):
+- fmpy: KayakErgometer.fmu as FMI 2.0 Co-Simulation (the reference run) and Model Exchange
+  (CVode, then Euler), KayakErgometer3.fmu as FMI 3.0 Co-Simulation;
+- libcosim (libcosimpy): KayakSplit.ssp (the two FMI 2.0 Co-Simulation sides);
+- fmuCheck (the FMU Compliance Checker), OMSimulator and the Reference-FMUs' fmusim, where
+  installed: on PATH, under ~/.cache/fmu-tools (where ../shared/importers/build, or any build
+  of them, puts them) or named by FMUCHECK, OMSIMULATOR, FMUSIM.
+
+"Defaults" means no tolerance, step or stop time is given: each tool reads the FMU's
+DefaultExperiment (0-10 s, tolerance 1e-6, step 1 ms) or uses its own defaults. The result of
+each run is the number of air-brake mode switches (brake.eventCount at its end) and the largest
+difference of trolley.position from fmpy's Co-Simulation run, interpolated at the run's output
+times (the SSP's is the ergometer side's). A run that fails shows the first error line.
+
+    scripts/interop [--markdown] [--only fmpy,libcosim] [--out DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import dataclasses
+import datetime
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from .fmu_run import ROOT
+
+FMU_DIR = ROOT / "fmu"
+CS2 = FMU_DIR / "KayakErgometer.fmu"
+CS3 = FMU_DIR / "KayakErgometer3.fmu"
+SSP = FMU_DIR / "KayakSplit.ssp"
+CACHE = pathlib.Path(os.environ.get("XDG_CACHE_HOME", pathlib.Path.home() / ".cache")) / "fmu-tools"
+HINTS = {
+    "fmuCheck": "not installed: build github.com/modelica-tools/FMUComplianceChecker (cmake; "
+                "it fetches fmi-library) and put fmuCheck.linux64 on PATH or in FMUCHECK",
+    "OMSimulator": "not installed: install OpenModelica's OMSimulator 3.0 (or build "
+                   "github.com/OpenModelica/OMSimulator with its 3rdParty submodule) and put "
+                   "OMSimulator on PATH or in OMSIMULATOR",
+    "fmusim": "not installed: build fmusim from github.com/modelica/Reference-FMUs at commit "
+              "31d7d40 (the last with fmusim; cmake, with sundials, libxml2 and zlib) and put "
+              "it on PATH or in FMUSIM",
+}
+
+
+@dataclasses.dataclass
+class Row:
+    tool: str
+    version: str
+    fmu: str
+    interface: str
+    settings: str
+    events: str = ""
+    difference: str = ""
+    seconds: str = ""
+    result: str = ""
+
+
+@dataclasses.dataclass
+class Trace:
+    time: np.ndarray
+    position: np.ndarray
+    events: int
+
+
+def find_tool(env: str, names: list[str], cache: list[str]) -> str | None:
+    path = os.environ.get(env)
+    if path:
+        return path if os.access(path, os.X_OK) else None
+    for n in names:
+        p = shutil.which(n)
+        if p:
+            return p
+    for c in cache:
+        p = CACHE / c
+        if os.access(p, os.X_OK):
+            return str(p)
+    return None
+
+
+def read_csv(path: pathlib.Path, position: str, events: str) -> Trace:
+    """A result CSV: the column whose name ends with `position` and the one ending with
+    `events` (tools prefix the names with the instance or model name and may quote them)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head = [h.strip().strip('"') for h in rows[0]]
+
+    def col(suffix):
+        for i, h in enumerate(head):
+            if h == suffix or h.endswith("." + suffix):
+                return i
+        raise KeyError(f"{path.name}: no column {suffix} in {head[:6]}...")
+
+    it, ip, ie = 0, col(position), col(events)
+    data = np.array([[float(r[it]), float(r[ip]), float(r[ie])] for r in rows[1:] if r])
+    return Trace(data[:, 0], data[:, 1], int(round(data[-1, 2])))
+
+
+def compare(trace: Trace, ref: Trace) -> float:
+    keep = (trace.time >= ref.time[0]) & (trace.time <= ref.time[-1])
+    q = np.interp(trace.time[keep], ref.time, ref.position)
+    return float(np.max(np.abs(trace.position[keep] - q)))
+
+
+def timed(f):
+    t0 = time.perf_counter()
+    out = f()
+    return out, time.perf_counter() - t0
+
+
+def fill(row: Row, trace: Trace | None, ref: Trace | None, seconds: float, error: str | None):
+    row.seconds = f"{seconds:.1f}"
+    if error is not None:
+        row.result = "failed: " + error.strip().splitlines()[0][:120] if error.strip() else "failed"
+        return row
+    row.events = str(trace.events)
+    if ref is not None:
+        d = compare(trace, ref)
+        row.difference = f"{d:.1e} m"
+    row.result = "ok"
+    return row
+
+
+# ---- fmpy and libcosim (in this process)
+
+def fmpy_rows(ref_holder: dict, everything=True) -> list[Row]:
+    """fmpy's rows; the first (Co-Simulation at its defaults) is the reference, kept in
+    `ref_holder`. `everything` False: the reference run only."""
+    import fmpy
+    from fmpy import simulate_fmu
+
+    version = fmpy.__version__
+    out = []
+
+    def run(path, **kw):
+        r = simulate_fmu(str(path), output=["trolley.position", "brake.eventCount"], **kw)
+        return Trace(r["time"], r["trolley.position"], int(r["brake.eventCount"][-1]))
+
+    cases = [
+        (CS2, "FMI 2.0 CS", "defaults (DefaultExperiment: 1 ms, 10 s)", {"fmi_type": "CoSimulation"}),
+        (CS2, "FMI 2.0 ME", "CVode at its defaults (rtol from DefaultExperiment 1e-6)",
+         {"fmi_type": "ModelExchange"}),
+        (CS2, "FMI 2.0 ME", "Euler at its defaults (fmpy's step)",
+         {"fmi_type": "ModelExchange", "solver": "Euler"}),
+        (CS3, "FMI 3.0 CS", "defaults (DefaultExperiment: 1 ms, 10 s)", {}),
+    ]
+    for path, interface, settings, kw in (cases if everything else cases[:1]):
+        row = Row("fmpy", version, path.name, interface, settings)
+        if not path.is_file():
+            out.append(fill(row, None, None, 0.0, f"{path} missing: run scripts/build-fmu"))
+            continue
+        try:
+            trace, dt = timed(lambda: run(path, **kw))
+            err = None
+        except Exception as e:  # noqa: BLE001 - fmpy raises plain Exceptions
+            trace, dt, err = None, 0.0, str(e)
+        if "ref" not in ref_holder and err is None:
+            ref_holder["ref"] = trace
+            fill(row, trace, None, dt, None)
+            row.difference = "(reference)"
+            out.append(row)
+            continue
+        out.append(fill(row, trace, ref_holder.get("ref"), dt, err))
+    return out
+
+
+def libcosim_rows(ref: Trace | None) -> list[Row]:
+    try:
+        from . import split
+    except ImportError as e:
+        return [Row("libcosim", "-", SSP.name, "SSP 1.0", "-", result=f"not available: {e}")]
+    try:
+        versions = split.engine_versions()
+    except Exception as e:  # noqa: BLE001
+        return [Row("libcosim", "-", SSP.name, "SSP 1.0", "-",
+                    result=f"not installed (pip install libcosimpy, Python >= 3.11): {e}")]
+    row = Row("libcosim", f"{versions['libcosim']} (libcosimpy {versions['libcosimpy']})",
+              SSP.name, "SSP 1.0, 2 x FMI 2.0 CS", "the package's defaults (1 ms, 10 s)")
+    try:
+        run, dt = timed(lambda: split.run_libcosim(SSP))
+        trace = Trace(run.col("time"), run.col("trolley.position"),
+                      int(run.col("brake.eventCount")[-1]))
+        return [fill(row, trace, ref, dt, None)]
+    except Exception as e:  # noqa: BLE001
+        return [fill(row, None, None, 0.0, str(e))]
+
+
+# ---- external tools (subprocesses)
+
+def run_cli(args, cwd, timeout=600):
+    t0 = time.perf_counter()
+    p = subprocess.run(args, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    return p, time.perf_counter() - t0
+
+
+def first_error(p) -> str:
+    lines = [ln for ln in (p.stdout + "\n" + p.stderr).splitlines()
+             if any(w in ln.lower() for w in ("error", "fatal", "abort", "failed"))]
+    return lines[0] if lines else f"exit status {p.returncode}"
+
+
+def tool_version(args) -> str:
+    try:
+        p = subprocess.run(args, capture_output=True, text=True, timeout=30)
+        text = (p.stdout + p.stderr).strip().splitlines()
+        return text[0][:60] if text else "?"
+    except Exception:  # noqa: BLE001
+        return "?"
+
+
+def fmucheck_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
+    exe = find_tool("FMUCHECK", ["fmuCheck.linux64", "fmuCheck"], ["fmuchk-install/fmuCheck.linux64"])
+    if exe is None:
+        return [Row("fmuCheck", "-", "-", "-", "-", result=HINTS["fmuCheck"])]
+    version = tool_version([exe, "-v"]).replace("FMI compliance checker", "").strip() or "?"
+    out = []
+    for path, kind, interface in ((CS2, "cs", "FMI 2.0 CS"), (CS2, "me", "FMI 2.0 ME"),
+                                  (CS3, "cs", "FMI 3.0 CS")):
+        row = Row("fmuCheck", version, path.name, interface, "defaults (-k %s)" % kind)
+        res = work / f"fmucheck-{path.stem}-{kind}.csv"
+        p, dt = run_cli([exe, "-k", kind, "-o", str(res), str(path)], work)
+        # its exit status is 0 even with errors: read the file and the log
+        if not res.is_file() or "FATAL" in p.stdout + p.stderr:
+            out.append(fill(row, None, None, dt, first_error(p)))
+            continue
+        try:
+            out.append(fill(row, read_csv(res, "trolley.position", "brake.eventCount"), ref, dt, None))
+        except Exception as e:  # noqa: BLE001
+            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+    return out
+
+
+def omsimulator_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
+    exe = find_tool("OMSIMULATOR", ["OMSimulator"], ["oms-install/bin/OMSimulator"])
+    if exe is None:
+        return [Row("OMSimulator", "-", "-", "-", "-", result=HINTS["OMSimulator"])]
+    version = tool_version([exe, "--version"])
+    out = []
+    for path, interface, pos in ((CS2, "FMI 2.0 CS", "trolley.position"),
+                                 (CS2, "FMI 2.0 ME", "trolley.position"),
+                                 (SSP, "SSP 1.0", "trolley.position")):
+        mode = ["--mode=me"] if interface.endswith("ME") else []
+        row = Row("OMSimulator", version, path.name, interface,
+                  "defaults" + (" (--mode=me)" if mode else ""))
+        res = work / f"oms-{path.stem}-{interface[-2:].lower()}.csv"
+        p, dt = run_cli([exe, *mode, f"--resultFile={res}", str(path)], work)
+        if p.returncode != 0 or not res.is_file():
+            out.append(fill(row, None, None, dt, first_error(p)))
+            continue
+        try:
+            out.append(fill(row, read_csv(res, pos, "brake.eventCount"), ref, dt, None))
+        except Exception as e:  # noqa: BLE001
+            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+    return out
+
+
+def fmusim_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
+    exe = find_tool("FMUSIM", ["fmusim"], ["fmusim/fmusim"])
+    if exe is None:
+        return [Row("fmusim", "-", "-", "-", "-", result=HINTS["fmusim"])]
+    version = "Reference-FMUs " + (tool_version([exe, "--version"]) or "?")
+    out = []
+    for path, itype, solver, interface in ((CS2, "cs", None, "FMI 2.0 CS"),
+                                           (CS2, "me", "cvode", "FMI 2.0 ME"),
+                                           (CS2, "me", "euler", "FMI 2.0 ME"),
+                                           (CS3, "cs", None, "FMI 3.0 CS")):
+        args = ["--interface-type", itype] + (["--solver", solver] if solver else [])
+        row = Row("fmusim", version, path.name, interface,
+                  "defaults" + (f" (--solver {solver})" if solver else ""))
+        res = work / f"fmusim-{path.stem}-{itype}-{solver or 'cs'}.csv"
+        p, dt = run_cli([exe, *args, "--output-file", str(res), str(path)], work)
+        if p.returncode != 0 or not res.is_file():
+            out.append(fill(row, None, None, dt, first_error(p)))
+            continue
+        try:
+            out.append(fill(row, read_csv(res, "trolley.position", "brake.eventCount"), ref, dt, None))
+        except Exception as e:  # noqa: BLE001
+            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+    return out
+
+
+TOOLS = ["fmpy", "libcosim", "fmuCheck", "OMSimulator", "fmusim"]
+HEADER = ["tool", "version", "FMU", "interface", "settings", "switches",
+          "largest difference of trolley.position to fmpy CS", "wall s", "result"]
+
+
+def table(rows: list[Row]) -> str:
+    lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
+    for r in rows:
+        cells = [r.tool, r.version, r.fmu, r.interface, r.settings, r.events, r.difference,
+                 r.seconds, r.result]
+        lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
+    return "\n".join(lines)
+
+
+def run(only: list[str] | None = None, out_dir: pathlib.Path | None = None) -> list[Row]:
+    only = only or TOOLS
+    rows: list[Row] = []
+    holder: dict = {}
+    with tempfile.TemporaryDirectory(prefix="kayak-interop-") as tmp:
+        work = pathlib.Path(out_dir or tmp)
+        work.mkdir(parents=True, exist_ok=True)
+        # fmpy's Co-Simulation run (the first fmpy row) is the reference of every difference
+        fmpy = fmpy_rows(holder, everything="fmpy" in only)
+        if "fmpy" in only:
+            rows += fmpy
+        ref = holder.get("ref")
+        if "libcosim" in only:
+            rows += libcosim_rows(ref)
+        if "fmuCheck" in only:
+            rows += fmucheck_rows(ref, work)
+        if "OMSimulator" in only:
+            rows += omsimulator_rows(ref, work)
+        if "fmusim" in only:
+            rows += fmusim_rows(ref, work)
+    return rows
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="scripts/interop", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--only", help="comma-separated tools (%s)" % ", ".join(TOOLS))
+    ap.add_argument("--out", type=pathlib.Path, help="keep the tools' result files here")
+    args = ap.parse_args(argv)
+    only = [t.strip() for t in args.only.split(",")] if args.only else None
+    for t in only or []:
+        if t not in TOOLS:
+            ap.error(f"--only: unknown tool {t!r} ({', '.join(TOOLS)})")
+    rows = run(only, args.out)
+    print(f"Interoperability, {datetime.date.today().isoformat()} "
+          f"(Python {sys.version.split()[0]}, {os.uname().sysname} {os.uname().machine}):\n")
+    print(table(rows))
+    failed = [r for r in rows if r.result.startswith("failed")]
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

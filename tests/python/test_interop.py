@@ -1,0 +1,71 @@
+"""scripts/interop: the fmpy and libcosim rows of the interoperability table, as CI runs them
+(the other importers are not installed there: their rows must say how to get them)."""
+import importlib.util
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from kayak_tools import interop  # noqa: E402
+
+needs_libcosim = pytest.mark.skipif(
+    sys.version_info < (3, 11) and importlib.util.find_spec("libcosimpy") is None,
+    reason="libcosimpy needs Python 3.11 or newer")
+
+
+@pytest.fixture(scope="module")
+def rows(fmu_path):
+    return interop.run(["fmpy", "libcosim"])
+
+
+def row(rows, tool, interface, settings=""):
+    found = [r for r in rows if r.tool == tool and r.interface.startswith(interface)
+             and settings in r.settings]
+    assert len(found) == 1, [(r.tool, r.interface, r.settings) for r in rows]
+    return found[0]
+
+
+def metres(r):
+    return float(r.difference.split()[0])
+
+
+def test_fmpy_runs_every_fmu_at_its_defaults(rows):
+    ref = row(rows, "fmpy", "FMI 2.0 CS")
+    assert ref.result == "ok" and ref.difference == "(reference)"
+    # the default 10 s run switches 31 times (docs/MODEL.md, section 10)
+    assert int(ref.events) == 31
+    for r in rows:
+        if r.tool == "fmpy":
+            assert r.result == "ok", r
+            assert r.events == ref.events, r
+    # FMI 3.0 is the same library: bit-identical outputs
+    assert metres(row(rows, "fmpy", "FMI 3.0 CS")) == 0.0
+    # CVode at fmpy's defaults (rtol 1e-6 from the DefaultExperiment): measured 6.3e-5 m
+    assert metres(row(rows, "fmpy", "FMI 2.0 ME", "CVode")) < 1e-4
+    # forward Euler at fmpy's default step (10 ms for 10 s): first order, measured 1.6 cm
+    assert metres(row(rows, "fmpy", "FMI 2.0 ME", "Euler")) < 0.05
+
+
+@needs_libcosim
+def test_libcosim_runs_the_ssp_at_its_defaults(rows):
+    r = row(rows, "libcosim", "SSP 1.0")
+    assert r.result == "ok", r
+    assert int(r.events) == 31
+    # the split pair against the monolith: the coupling error of a 1 ms step, within 1 mm
+    assert metres(r) < 1e-3
+
+
+def test_the_script_prints_the_table_and_says_how_to_get_missing_tools(fmu_path, tmp_path):
+    env = {"PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "KAYAK_NO_BUILD": "1",
+           "XDG_CACHE_HOME": str(tmp_path / "cache")}
+    p = subprocess.run([str(ROOT / "scripts" / "interop"), "--only", "fmuCheck,OMSimulator,fmusim"],
+                       capture_output=True, text=True, env=env, timeout=600)
+    assert p.returncode == 0, p.stderr
+    out = p.stdout
+    assert "| tool | version | FMU |" in out
+    for tool in ("fmuCheck", "OMSimulator", "fmusim"):
+        line = next(ln for ln in out.splitlines() if ln.startswith(f"| {tool} "))
+        assert "not installed" in line and "PATH" in line, line
