@@ -221,10 +221,14 @@ def fmucheck_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
     exe = find_tool("FMUCHECK", ["fmuCheck.linux64", "fmuCheck"], ["fmuchk-install/fmuCheck.linux64"])
     if exe is None:
         return [Row("fmuCheck", "-", "-", "-", "-", result=HINTS["fmuCheck"])]
-    version = tool_version([exe, "-v"]).replace("FMI compliance checker", "").strip() or "?"
+    # its banner gives the build date only ("FMI compliance checker Test [FMILibrary: Test]
+    # build date: ..."); FMUCHECK_VERSION may name the source commit
+    banner = tool_version([exe])
+    version = os.environ.get("FMUCHECK_VERSION") or (
+        "built " + banner.split("build date:")[-1].strip() if "build date:" in banner else "?")
     out = []
-    for path, kind, interface in ((CS2, "cs", "FMI 2.0 CS"), (CS2, "me", "FMI 2.0 ME"),
-                                  (CS3, "cs", "FMI 3.0 CS")):
+    # fmuCheck reads FMI 1.0 and 2.0 only (FMIL 2): no FMI 3.0 row
+    for path, kind, interface in ((CS2, "cs", "FMI 2.0 CS"), (CS2, "me", "FMI 2.0 ME")):
         row = Row("fmuCheck", version, path.name, interface, "defaults (-k %s)" % kind)
         res = work / f"fmucheck-{path.stem}-{kind}.csv"
         p, dt = run_cli([exe, "-k", kind, "-o", str(res), str(path)], work)
