@@ -26,7 +26,7 @@ use std::io;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-use crate::fmi2::unload::Releasable;
+use crate::ffi::unload::Releasable;
 use crate::variables::{
     self, Causality, Initial, ModelKind, Start, VarType, Variability, Variable, LOG_CATEGORIES,
     UNITS,

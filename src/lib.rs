@@ -28,6 +28,8 @@ pub mod coupling;
 pub mod description3;
 pub mod error;
 #[allow(unsafe_code)]
+pub mod ffi;
+#[allow(unsafe_code)]
 pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;

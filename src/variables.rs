@@ -38,7 +38,7 @@ use std::io;
 use quick_xml::events::{BytesDecl, BytesText, Event};
 use quick_xml::Writer;
 
-use crate::fmi2::unload::Releasable;
+use crate::ffi::unload::Releasable;
 use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{
     ContactModel, CycleCriterion, PaddleJunction, Params, Resolution, RopeModel, TaskSource,
@@ -314,7 +314,7 @@ const fn unit(
 }
 
 /// Storage of the variable tables of the three models (index: `ModelKind as usize`): built
-/// on first use, released when the library is unloaded ([`crate::fmi2::unload`]).
+/// on first use, released when the library is unloaded ([`crate::ffi::unload`]).
 pub(crate) static TABLES: [Releasable<Vec<Variable>>; 3] = [const { Releasable::new() }; 3];
 
 /// The monolith's variable table (built once, then immutable), in modelDescription order.

@@ -36,10 +36,10 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::stack::{self, with_stack};
 use super::types::*;
 use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
+use crate::ffi::stack::{self, with_stack};
 use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::inverse_kinematics::task_table::{TaskTable, FILE_PARAMETER};
 use crate::outputs::Outputs;

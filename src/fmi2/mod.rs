@@ -6,11 +6,11 @@
 //! `KayakErgometer.so`, is the FMU's binary. The physics ([`crate::simulation`]) knows
 //! nothing of FMI; this module maps its API to the FMI state machine, statuses and logs:
 //!
-//! - [`types`]: the C types; [`boundary`]: the panic boundary; [`uri`]: the resource URI;
-//!   [`instance`]: one instance (state machine, logger, get/set, stepping, FMU state);
-//!   [`state`]: the FMU-state byte format; [`stack`]: small host stacks; [`unload`]: the
-//!   process-wide items and their release at dlclose.
-//! - Each exported body runs behind one panic boundary ([`boundary::guard`]): a panic becomes
+//! - [`types`]: the C types; [`instance`]: one instance (state machine, logger, get/set,
+//!   stepping, FMU state); [`state`]: the FMU-state byte format. The panic boundary, the
+//!   resource URI, small host stacks and the release of the process-wide items at dlclose are
+//!   [`crate::ffi`]'s, shared with the FMI 3.0 layer.
+//! - Each exported body runs behind one panic boundary ([`crate::ffi::boundary::guard`]): a panic becomes
 //!   fmi2Fatal (NULL for fmi2Instantiate), its message goes to the logger, the instance moves
 //!   to the Fatal state (every later call but fmi2FreeInstance returns fmi2Error), and nothing
 //!   unwinds into C or is printed to stderr.
@@ -48,15 +48,15 @@
 //!   progress). The memory callbacks are not used (canNotUseMemoryManagementFunctions).
 //!
 //! Threads: instances share no mutable state (the only process-wide items are the read-only
-//! variable table and GUID, built once and released at unload by [`unload`], and the
-//! allocation-free chaining panic hook of [`boundary`]), so different instances may run on
+//! variable table and GUID, built once and released at unload by [`crate::ffi::unload`], and the
+//! allocation-free chaining panic hook of [`crate::ffi::boundary`]), so different instances may run on
 //! different threads; one instance must not be called from two threads at once (as the
 //! standard requires).
 //!
 //! Hosts: the instance and FMU states are `#[repr(C)]` with their tag first, so that a
 //! foreign pointer is refused after reading 8 bytes; the simulations are boxed; a call whose
 //! physics needs more stack than the calling thread has left runs on a helper thread
-//! ([`stack`]), so every function works on a 128 KiB stack.
+//! ([`crate::ffi::stack`]), so every function works on a 128 KiB stack.
 //!
 //! # Safety
 //!
@@ -66,13 +66,9 @@
 //! states returned by this FMU and not yet freed. NULL pointers are detected and refused.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-pub mod boundary;
 pub mod instance;
-pub mod stack;
 pub mod state;
 pub mod types;
-pub mod unload;
-pub mod uri;
 
 use std::ffi::{CStr, CString};
 use std::fmt;
@@ -83,6 +79,9 @@ use state::{FmuState, STATE_MAGIC};
 pub use types::*;
 
 use crate::coupling::ModelKind;
+use crate::ffi::pointers::tagged;
+pub(crate) use crate::ffi::pointers::{c_str, slice, slice_mut};
+use crate::ffi::{boundary, stack, uri};
 use crate::params::Params;
 use crate::variables;
 
@@ -91,49 +90,12 @@ use crate::variables;
 /// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance
 /// (also the FMI 3.0 layer's: an `fmi3Instance` is the same pointer type).
 pub(crate) unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
-    let p = c as *mut Instance;
-    if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
-        return None;
-    }
-    Some(p)
+    tagged(c, INSTANCE_MAGIC)
 }
 
 /// The live FMU state behind `s`.
 pub(crate) unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
-    let p = s as *mut FmuState;
-    if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
-        return None;
-    }
-    Some(&mut *p)
-}
-
-/// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
-/// a misaligned pointer.
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts(p, n))
-    }
-}
-
-/// A mutable slice of `n` elements at `p`.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
-    }
+    tagged::<FmuState>(s, STATE_MAGIC).map(|p| &mut *p)
 }
 
 /// Runs `f` on the instance behind `c` inside the panic boundary.
@@ -162,14 +124,6 @@ pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
         "{func}: the argument {what} is NULL (or misaligned)"
     ));
     fmi2Error
-}
-
-unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
-    if s.is_null() {
-        None
-    } else {
-        CStr::from_ptr(s).to_str().ok()
-    }
 }
 
 // ---------------------------------------------------------------------------- common API

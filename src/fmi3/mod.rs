@@ -31,7 +31,7 @@
 //!   variable is a scalar). The other types (Float32, Int8 … UInt64, Binary, Clock) have no
 //!   variables: a call naming a value reference fails with a log line that names its type.
 //! - The panic boundary, pointer checks and state checks are those of the FMI 2.0 layer:
-//!   each body runs in [`crate::fmi2::boundary::guard`]; a NULL or foreign instance gives
+//!   each body runs in [`crate::ffi::boundary::guard`]; a NULL or foreign instance gives
 //!   fmi3Error; NULL arrays with a non-zero length, NULL out-pointers, wrong `nValues`,
 //!   unknown value references and wrong types give fmi3Error with a log line and change
 //!   nothing; `fmi3FreeInstance(NULL)` is a no-op.
@@ -60,22 +60,15 @@ pub use types::*;
 
 use crate::coupling::ModelKind;
 use crate::description3::{self, VR_TIME};
-use crate::fmi2::boundary;
+use crate::ffi::boundary;
+use crate::ffi::pointers::{c_str, slice, slice_mut};
 use crate::fmi2::instance::{allowed, Category, Instance, Logger};
 use crate::fmi2::types::{fmi2Boolean, fmi2Error, fmi2False, fmi2OK, fmi2True};
-use crate::fmi2::{call, live, null_arg, slice, slice_mut};
+use crate::fmi2::{call, live, null_arg};
 use crate::params::Params;
 use crate::variables;
 
 // ---------------------------------------------------------------------------- helpers
-
-unsafe fn c_str<'a>(s: fmi3String) -> Option<&'a str> {
-    if s.is_null() {
-        None
-    } else {
-        CStr::from_ptr(s).to_str().ok()
-    }
-}
 
 /// Logs a usage error of `func` and returns fmi3Error.
 fn fail(inst: &Instance, func: &str, args: fmt::Arguments<'_>) -> fmi3Status {
@@ -223,7 +216,7 @@ fn load_defaults(logger: &Logger, dir: Option<&Path>) -> Params {
 /// some FMI 2-era importers still pass, is accepted too.
 fn resource_dir(path: &str) -> PathBuf {
     if path.starts_with("file:") {
-        if let Some(p) = crate::fmi2::uri::resource_dir(path) {
+        if let Some(p) = crate::ffi::uri::resource_dir(path) {
             return p;
         }
     }

@@ -8,6 +8,7 @@ use std::ffi::{CStr, CString};
 use std::ptr;
 
 use fmi2_common::*;
+use kayak_ergometer::ffi::boundary;
 use kayak_ergometer::fmi2::instance::{Instance, Logger, State};
 use kayak_ergometer::fmi2::*;
 use kayak_ergometer::variables::ModelKind;

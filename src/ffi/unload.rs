@@ -6,9 +6,33 @@
 //! [`super::boundary`] allocates nothing.
 //!
 //! [`Releasable`] is the storage of such an item: lazily initialised, lock-free, and
-//! releasable once no code of the library runs any more.
+//! releasable once no code of the library runs any more. Each item registers itself in a
+//! process-wide registry when it is built, and the destructor releases what the registry
+//! holds: this module knows nothing of the items (the variable tables, the GUIDs, the FMI 3.0
+//! instantiation token) that use it.
 
 use std::sync::atomic::{AtomicPtr, Ordering};
+use std::sync::Mutex;
+
+/// An item that can be released at unload (a built [`Releasable`]).
+trait Release: Sync {
+    /// Drops the value.
+    ///
+    /// # Safety
+    ///
+    /// As [`Releasable::release`].
+    unsafe fn release_now(&self);
+}
+
+/// The built items, in the order they were built (each one registered by the call of
+/// [`Releasable::get_or_init`] that built it).
+static REGISTRY: Mutex<Vec<&'static dyn Release>> = Mutex::new(Vec::new());
+
+/// Registers a freshly built item.
+fn register(item: &'static dyn Release) {
+    let mut r = REGISTRY.lock().unwrap_or_else(|e| e.into_inner());
+    r.push(item);
+}
 
 /// A lazily built, process-wide value that can be released at unload.
 pub struct Releasable<T> {
@@ -35,7 +59,10 @@ impl<T> Releasable<T> {
                 Ordering::AcqRel,
                 Ordering::Acquire,
             ) {
-                Ok(_) => fresh,
+                Ok(_) => {
+                    register(self);
+                    fresh
+                }
                 Err(winner) => {
                     // SAFETY: `fresh` came from Box::into_raw above and was never shared.
                     drop(unsafe { Box::from_raw(fresh) });
@@ -73,20 +100,23 @@ impl<T> Default for Releasable<T> {
     }
 }
 
+impl<T> Release for Releasable<T> {
+    unsafe fn release_now(&self) {
+        self.release();
+    }
+}
+
 /// Releases the process-wide items (the library is being unloaded or the process ends).
 extern "C" fn release_at_unload() {
     // nothing may unwind out of a destructor called by the C runtime
     let _ = std::panic::catch_unwind(|| {
-        // SAFETY: the loader runs this when the library is unloaded (or at exit): no FMU
-        // function runs any more, so no reference into the table or the GUID is in use.
-        unsafe {
-            for k in 0..3 {
-                crate::variables::VR_INDEXES[k].release();
-                crate::variables::TABLES[k].release();
-                crate::variables::GUIDS[k].release();
-            }
-            crate::description3::TOKEN.release();
+        let items = std::mem::take(&mut *REGISTRY.lock().unwrap_or_else(|e| e.into_inner()));
+        for item in items.iter().rev() {
+            // SAFETY: the loader runs this when the library is unloaded (or at exit): no FMU
+            // function runs any more, so no reference into an item is in use.
+            unsafe { item.release_now() };
         }
+        // `items` (the registry's storage) is dropped here: nothing stays allocated
     });
 }
 
