@@ -33,6 +33,7 @@ pub mod ffi;
 pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
+pub mod fmu_core;
 pub mod forward_dynamics;
 pub mod inverse_dynamics;
 pub mod inverse_kinematics;

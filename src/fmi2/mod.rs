@@ -64,26 +64,27 @@
 //! pointers as the FMI 2.0 standard requires: an `fmi2Component` returned by fmi2Instantiate
 //! and not yet freed, arrays of at least the given length, NUL-terminated strings, and FMU
 //! states returned by this FMU and not yet freed. NULL pointers are detected and refused.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
-pub mod instance;
-pub mod state;
 pub mod types;
 
 use std::ffi::{CStr, CString};
 use std::fmt;
 use std::ptr;
 
-use instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
-use state::{FmuState, STATE_MAGIC};
 pub use types::*;
 
 use crate::coupling::ModelKind;
 use crate::ffi::pointers::tagged;
 pub(crate) use crate::ffi::pointers::{c_str, slice, slice_mut};
 use crate::ffi::{boundary, stack, uri};
+use crate::fmu_core::{
+    allowed, fmu_state, Category, Dialect, Flag, FmuState, Instance, LogSink, Logger, State,
+    Status, INSTANCE_MAGIC, STATE_MAGIC,
+};
 use crate::params::Params;
 use crate::variables;
+use crate::variables::VarType;
 
 // ---------------------------------------------------------------------------- helpers
 
@@ -98,11 +99,12 @@ pub(crate) unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState>
     tagged::<FmuState>(s, STATE_MAGIC).map(|p| &mut *p)
 }
 
-/// Runs `f` on the instance behind `c` inside the panic boundary.
+/// Runs `f` on the instance behind `c` inside the panic boundary; its [`Status`] becomes the
+/// fmi2Status of the same code.
 pub(crate) unsafe fn call(
     c: fmi2Component,
     func: &str,
-    f: impl FnOnce(&mut Instance) -> fmi2Status,
+    f: impl FnOnce(&mut Instance) -> Status,
 ) -> fmi2Status {
     let Some(p) = live(c) else {
         return fmi2Error;
@@ -110,7 +112,7 @@ pub(crate) unsafe fn call(
     // SAFETY: `p` is a live instance (checked above); the master calls one instance from one
     // thread at a time, so this is the only reference.
     match boundary::guard(|| f(unsafe { &mut *p })) {
-        Ok(s) => s,
+        Ok(s) => s as fmi2Status,
         Err(msg) => {
             let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
             fmi2Fatal
@@ -118,12 +120,88 @@ pub(crate) unsafe fn call(
     }
 }
 
-/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi2Error.
-pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
+/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns Error.
+pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
     inst.logger.error(format_args!(
         "{func}: the argument {what} is NULL (or misaligned)"
     ));
-    fmi2Error
+    Status::Error
+}
+
+/// The messages of an FMI 2.0 instance go to the master's `fmi2CallbackLogger`.
+struct Fmi2Sink {
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+}
+
+impl LogSink for Fmi2Sink {
+    fn present(&self) -> bool {
+        self.callbacks.logger.is_some()
+    }
+
+    fn emit(&self, status: Status, category: Category, message: &CStr) {
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        // SAFETY: the callback is the master's fmi2CallbackLogger; every pointer passed is a
+        // valid NUL-terminated string that outlives the call, and the variadic part receives
+        // exactly one `char*` for the single `%s` of the format.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.name.as_ptr(),
+                status as fmi2Status,
+                category.name().as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// The FMI 2.0 names of the states and types in the instance's log lines.
+static DIALECT: Dialect = Dialect {
+    state_name: State::name,
+    type_name: |t| match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    },
+    do_step: "fmi2DoStep",
+};
+
+/// The logger of an FMI 2.0 instance named `name`, with the master's callbacks.
+pub fn callback_logger(
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+    logging_on: bool,
+) -> Logger {
+    Logger::new(Box::new(Fmi2Sink { callbacks, name }), &DIALECT, logging_on)
+}
+
+// the core's status codes are the FMI 2.0 ones (checked at compile time)
+const _: () = assert!(
+    Status::Ok as fmi2Status == fmi2OK
+        && Status::Warning as fmi2Status == fmi2Warning
+        && Status::Discard as fmi2Status == fmi2Discard
+        && Status::Error as fmi2Status == fmi2Error
+        && Status::Fatal as fmi2Status == fmi2Fatal
+);
+
+/// An `fmi2Boolean` (a C `int`).
+impl Flag for fmi2Boolean {
+    fn from_bool(b: bool) -> Self {
+        if b {
+            fmi2True
+        } else {
+            fmi2False
+        }
+    }
+
+    fn is_true(self) -> bool {
+        self != fmi2False
+    }
 }
 
 // ---------------------------------------------------------------------------- common API
@@ -141,7 +219,7 @@ pub unsafe extern "C" fn fmi2GetVersion() -> *const fmi2Char {
 }
 
 /// fmi2SetDebugLogging: with `nCategories == 0` `loggingOn` applies to every category;
-/// otherwise to the named ones (unknown names: fmi2Error, nothing changed).
+/// otherwise to the named ones (unknown names: Status::Error, nothing changed).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: fmi2Component,
@@ -155,6 +233,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             return null_arg(inst, F, "categories");
         };
         inst.set_debug_logging(
+            F,
             loggingOn != fmi2False,
             cats.iter().map(|p| unsafe { c_str(*p) }),
         )
@@ -190,7 +269,7 @@ fn load_defaults(logger: &Logger, location: Option<&str>, kind: ModelKind) -> Pa
         return warn(format_args!("{} is invalid: {e}", file.display()));
     }
     logger.log(
-        fmi2OK,
+        Status::Ok,
         Category::All,
         format_args!("{F}: default parameters read from {}", file.display()),
     );
@@ -221,7 +300,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else {
             Some(CString::from(unsafe { CStr::from_ptr(instanceName) }))
         };
-        let logger = Logger::new(
+        let logger = callback_logger(
             callbacks,
             name.clone().unwrap_or_default(),
             loggingOn != fmi2False,
@@ -297,6 +376,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     call(c, "fmi2SetupExperiment", |inst| {
         inst.setup_experiment(
+            "fmi2SetupExperiment",
             (toleranceDefined != fmi2False).then_some(tolerance),
             startTime,
             (stopTimeDefined != fmi2False).then_some(stopTime),
@@ -308,29 +388,29 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2EnterInitializationMode", |inst| {
-        inst.enter_initialization_mode()
+        inst.enter_initialization_mode("fmi2EnterInitializationMode")
     })
 }
 
 /// fmi2ExitInitializationMode: builds the simulation; an invalid parameter set gives
-/// fmi2Error naming the parameter (the instance stays in InitializationMode).
+/// Status::Error naming the parameter (the instance stays in InitializationMode).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2ExitInitializationMode", |inst| {
-        inst.exit_initialization_mode()
+        inst.exit_initialization_mode("fmi2ExitInitializationMode")
     })
 }
 
 /// fmi2Terminate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", |inst| inst.terminate())
+    call(c, "fmi2Terminate", |inst| inst.terminate("fmi2Terminate"))
 }
 
 /// fmi2Reset: back to the state right after fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", |inst| inst.reset())
+    call(c, "fmi2Reset", |inst| inst.reset("fmi2Reset"))
 }
 
 macro_rules! getter {
@@ -351,7 +431,7 @@ macro_rules! getter {
                 let Some(value) = slice_mut(value, nvr) else {
                     return null_arg(inst, F, "value");
                 };
-                inst.$method(vr, value)
+                inst.$method(F, vr, value)
             })
         }
     };
@@ -375,7 +455,7 @@ macro_rules! setter {
                 let Some(value) = slice(value, nvr) else {
                     return null_arg(inst, F, "value");
                 };
-                inst.$method(vr, value)
+                inst.$method(F, vr, value)
             })
         }
     };
@@ -396,7 +476,7 @@ getter!(
 );
 setter!(
     /// fmi2SetReal: all or nothing; non-finite values, fixed parameters after
-    /// initialisation and values refused by `Params::validate` give fmi2Error.
+    /// initialisation and values refused by `Params::validate` give Status::Error.
     fmi2SetReal, fmi2Real, set_real
 );
 setter!(
@@ -421,7 +501,7 @@ pub unsafe extern "C" fn fmi2GetString(
         let (Some(vr), Some(value)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
             return null_arg(inst, F, "vr or value");
         };
-        inst.get_string(vr, value)
+        inst.get_string(F, vr, |i, s| value[i] = s.as_ptr())
     })
 }
 
@@ -441,7 +521,7 @@ pub unsafe extern "C" fn fmi2SetString(
         // SAFETY: each entry is NULL or a NUL-terminated string of the master, valid for the
         // call (the standard); the text is copied by the instance.
         let texts: Vec<Option<&str>> = value.iter().map(|p| unsafe { c_str(*p) }).collect();
-        inst.set_string(vr, &texts)
+        inst.set_string(F, vr, &texts)
     })
 }
 
@@ -469,12 +549,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
                 inst.logger.error(format_args!(
                     "{F}: *FMUstate is not an FMU state of this FMU"
                 ));
-                return fmi2Error;
+                return Status::Error;
             };
             s.saved = saved;
             s.bytes = None;
         }
-        fmi2OK
+        Status::Ok
     })
 }
 
@@ -491,10 +571,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         match inst.restore(F, &s.saved) {
-            Ok(()) => fmi2OK,
+            Ok(()) => Status::Ok,
             Err(st) => st,
         }
     })
@@ -516,18 +596,18 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         }
         let current = unsafe { *FMUstate };
         if current.is_null() {
-            return fmi2OK;
+            return Status::Ok;
         }
         let Some(s) = (unsafe { live_state(current) }) else {
             inst.logger.error(format_args!(
                 "{F}: *FMUstate is not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         s.magic = 0;
         drop(unsafe { Box::from_raw(s as *mut FmuState) });
         unsafe { *FMUstate = ptr::null_mut() };
-        fmi2OK
+        Status::Ok
     })
 }
 
@@ -550,16 +630,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         match s.bytes() {
             Ok(b) => {
                 unsafe { *size = b.len() };
-                fmi2OK
+                Status::Ok
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
@@ -583,7 +663,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         let Some(out) = (unsafe { slice_mut(serializedState as *mut u8, size) }) else {
             return null_arg(inst, F, "serializedState");
@@ -591,18 +671,18 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         match s.bytes() {
             Ok(b) if b.len() <= out.len() => {
                 out[..b.len()].copy_from_slice(b);
-                fmi2OK
+                Status::Ok
             }
             Ok(b) => {
                 inst.logger.error(format_args!(
                     "{F}: size {size} is smaller than the serialised state ({} bytes)",
                     b.len()
                 ));
-                fmi2Error
+                Status::Error
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
@@ -630,30 +710,30 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // the derived deserialiser keeps several copies of the large parts of the state on the
         // stack: parsed on the helper thread when this one has little stack left, boxed there
         let parsed = stack::with_stack(stack::BUILD, || {
-            state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
+            fmu_state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
         });
         match parsed {
             Ok(saved) if saved.saved.guid == variables::guid_of(inst.kind()) => {
                 unsafe { *FMUstate = Box::into_raw(saved) as fmi2FMUstate };
-                fmi2OK
+                Status::Ok
             }
             Ok(saved) => {
                 inst.logger.error(format_args!(
                     "{F}: the serialised state belongs to another model (GUID {})",
                     saved.saved.guid
                 ));
-                fmi2Error
+                Status::Error
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
 }
 
 /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false):
-/// fmi2Error with a log line.
+/// Status::Error with a log line.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -664,8 +744,15 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetDirectionalDerivative", |inst| {
-        inst.directional_derivative()
+    const F: &str = "fmi2GetDirectionalDerivative";
+    call(c, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::DIRECTIONAL_DERIVATIVE) {
+            return s;
+        }
+        inst.logger.error(format_args!(
+            "{F}: not provided (providesDirectionalDerivative=false)"
+        ));
+        Status::Error
     })
 }
 
@@ -687,7 +774,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         else {
             return null_arg(inst, F, "vr, order or value");
         };
-        inst.set_real_input_derivatives(vr, order, value)
+        inst.set_real_input_derivatives(F, vr, order, value)
     })
 }
 
@@ -708,7 +795,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         else {
             return null_arg(inst, F, "vr, order or value");
         };
-        inst.get_real_output_derivatives(vr, order, value)
+        inst.get_real_output_derivatives(F, vr, order, value)
     })
 }
 
@@ -723,14 +810,82 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     call(c, "fmi2DoStep", |inst| {
-        inst.do_step(currentCommunicationPoint, communicationStepSize)
+        inst.do_step(
+            "fmi2DoStep",
+            currentCommunicationPoint,
+            communicationStepSize,
+        )
     })
 }
 
-/// fmi2CancelStep: never a step in progress: fmi2Error.
+/// fmi2CancelStep: never a step in progress: Status::Error.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2CancelStep", |inst| inst.cancel_step())
+    const F: &str = "fmi2CancelStep";
+    call(c, F, |inst| {
+        match inst
+            .check_interface(F, false)
+            .and_then(|_| inst.check(F, allowed::CANCEL_STEP))
+        {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
+    })
+}
+
+/// The common checks of the status queries (Co-Simulation, in a state that has a status).
+fn status_query(inst: &Instance, func: &str) -> Result<(), Status> {
+    inst.check_interface(func, false)?;
+    inst.check(func, allowed::GET_STATUS)
+}
+
+/// A status kind the query does not provide: fmi2Discard with a log line.
+fn discard<T>(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<T, Status> {
+    inst.logger.log(
+        Status::Discard,
+        Category::Warning,
+        format_args!("{func}: status kind {kind} is not provided"),
+    );
+    Err(Status::Discard)
+}
+
+/// fmi2GetStatus: fmi2DoStepStatus, the status of the last fmi2DoStep.
+fn get_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<fmi2Status, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2DoStepStatus => Ok(inst.last_step_status() as fmi2Status),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetRealStatus: fmi2LastSuccessfulTime.
+fn get_real_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<f64, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2LastSuccessfulTime => Ok(inst.last_successful_time()),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetIntegerStatus (no integer status kinds exist).
+fn get_integer_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<i32, Status> {
+    status_query(inst, func)?;
+    discard(inst, func, kind)
+}
+
+/// fmi2GetBooleanStatus: fmi2Terminated is always false (the FMU never asks to stop).
+fn get_boolean_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<bool, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2Terminated => Ok(false),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetStringStatus (fmi2PendingStatus: never pending).
+fn get_string_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<(), Status> {
+    status_query(inst, func)?;
+    discard(inst, func, kind)
 }
 
 macro_rules! status_getter {
@@ -747,10 +902,10 @@ macro_rules! status_getter {
                 if value.is_null() || !value.is_aligned() {
                     return null_arg(inst, F, "value");
                 }
-                match inst.$method(s) {
+                match $method(inst, F, s) {
                     Ok(v) => {
                         unsafe { *value = $conv(v) };
-                        fmi2OK
+                        Status::Ok
                     }
                     Err(st) => st,
                 }
@@ -785,7 +940,9 @@ status_getter!(
 /// fmi2EnterEventMode (Model Exchange).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2EnterEventMode", |inst| inst.enter_event_mode())
+    call(c, "fmi2EnterEventMode", |inst| {
+        inst.enter_event_mode("fmi2EnterEventMode")
+    })
 }
 
 /// fmi2NewDiscreteStates: applies the air-brake mode switch whose indicator reached zero
@@ -800,9 +957,13 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
         if fmi2eventInfo.is_null() || !fmi2eventInfo.is_aligned() {
             return null_arg(inst, F, "fmi2eventInfo");
         }
-        let mut info = fmi2EventInfo::default();
-        let st = inst.new_discrete_states(&mut info);
-        if st == fmi2OK {
+        let mut changed = false;
+        let st = inst.new_discrete_states(F, &mut changed);
+        let info = fmi2EventInfo {
+            valuesOfContinuousStatesChanged: fmi2Boolean::from_bool(changed),
+            ..fmi2EventInfo::default()
+        };
+        if st == Status::Ok {
             // SAFETY: checked non-NULL and aligned; the master's struct.
             unsafe { *fmi2eventInfo = info };
         }
@@ -814,7 +975,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2EnterContinuousTimeMode", |inst| {
-        inst.enter_continuous_time_mode()
+        inst.enter_continuous_time_mode("fmi2EnterContinuousTimeMode")
     })
 }
 
@@ -837,14 +998,14 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 return null_arg(inst, F, what);
             }
         }
-        match inst.completed_integrator_step() {
+        match inst.completed_integrator_step(F) {
             Ok((event, terminate)) => {
                 // SAFETY: both checked non-NULL and aligned above.
                 unsafe {
                     *enterEventMode = if event { fmi2True } else { fmi2False };
                     *terminateSimulation = if terminate { fmi2True } else { fmi2False };
                 }
-                fmi2OK
+                Status::Ok
             }
             Err(st) => st,
         }
@@ -854,7 +1015,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 /// fmi2SetTime [s].
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    call(c, "fmi2SetTime", |inst| inst.set_time(time))
+    call(c, "fmi2SetTime", |inst| inst.set_time("fmi2SetTime", time))
 }
 
 /// fmi2SetContinuousStates: `nx` must be 4 (trolley position and velocity, shaft angle and
@@ -870,7 +1031,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
         let Some(x) = slice(x, nx) else {
             return null_arg(inst, F, "x");
         };
-        inst.set_continuous_states(x)
+        inst.set_continuous_states(F, x)
     })
 }
 
@@ -884,7 +1045,7 @@ macro_rules! me_array {
                 let Some(v) = slice_mut(v, n) else {
                     return null_arg(inst, F, $arg);
                 };
-                inst.$method(v)
+                inst.$method(F, v)
             })
         }
     };

@@ -60,20 +60,113 @@ pub use types::*;
 
 use crate::coupling::ModelKind;
 use crate::description3::{self, VR_TIME};
-use crate::ffi::boundary;
-use crate::ffi::pointers::{c_str, slice, slice_mut};
-use crate::fmi2::instance::{allowed, Category, Instance, Logger};
-use crate::fmi2::types::{fmi2Boolean, fmi2Error, fmi2False, fmi2OK, fmi2True};
-use crate::fmi2::{call, live, null_arg};
+use crate::ffi::pointers::{c_str, slice, slice_mut, tagged};
+use crate::ffi::{boundary, stack};
+use crate::fmu_core::{
+    allowed, fmu_state, Category, Dialect, Flag, FmuState, Instance, LogSink, Logger, State,
+    Status, INSTANCE_MAGIC, STATE_MAGIC,
+};
 use crate::params::Params;
 use crate::variables;
 
 // ---------------------------------------------------------------------------- helpers
 
+/// The live instance behind `instance`, or `None` for NULL or a pointer that is not one.
+unsafe fn live(instance: fmi3Instance) -> Option<*mut Instance> {
+    tagged(instance, INSTANCE_MAGIC)
+}
+
+/// The live FMU state behind `s`.
+unsafe fn live_state<'a>(s: fmi3FMUState) -> Option<&'a mut FmuState> {
+    tagged::<FmuState>(s, STATE_MAGIC).map(|p| &mut *p)
+}
+
+/// Runs `f` on the instance behind `instance` inside the panic boundary; its [`Status`]
+/// becomes the fmi3Status of the same code (a caught panic: fmi3Fatal, the instance Fatal).
+unsafe fn call(
+    instance: fmi3Instance,
+    func: &str,
+    f: impl FnOnce(&mut Instance) -> Status,
+) -> fmi3Status {
+    let Some(p) = live(instance) else {
+        return fmi3Error;
+    };
+    // SAFETY: `p` is a live instance (checked above); the importer calls one instance from
+    // one thread at a time, so this is the only reference.
+    match boundary::guard(|| f(unsafe { &mut *p })) {
+        Ok(s) => s as fmi3Status,
+        Err(msg) => {
+            let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
+            fmi3Fatal
+        }
+    }
+}
+
+/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns Error.
+fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+    inst.logger.error(format_args!(
+        "{func}: the argument {what} is NULL (or misaligned)"
+    ));
+    Status::Error
+}
+
+/// The messages of an FMI 3.0 instance go to the importer's `fmi3LogMessageCallback`.
+struct Fmi3Sink {
+    environment: fmi3InstanceEnvironment,
+    log: fmi3LogMessageCallback,
+}
+
+impl LogSink for Fmi3Sink {
+    fn present(&self) -> bool {
+        self.log.is_some()
+    }
+
+    fn emit(&self, status: Status, category: Category, message: &CStr) {
+        let Some(log) = self.log else {
+            return;
+        };
+        // SAFETY: the callback is the importer's fmi3LogMessageCallback (not variadic); both
+        // strings are valid NUL-terminated strings that outlive the call.
+        unsafe {
+            log(
+                self.environment,
+                status as fmi3Status,
+                category.name().as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// The FMI 3.0 names of the states (Step Mode) and types (Float64, Int32) in log lines.
+static DIALECT: Dialect = Dialect {
+    state_name: |s| match s {
+        State::StepComplete => "StepMode",
+        s => s.name(),
+    },
+    type_name: description3::type_name,
+    do_step: "fmi3DoStep",
+};
+
+/// An `fmi3Boolean` (a C `bool`, read as a byte: anything but 0 is true).
+impl Flag for fmi3Boolean {
+    fn from_bool(b: bool) -> Self {
+        if b {
+            fmi3True
+        } else {
+            fmi3False
+        }
+    }
+
+    fn is_true(self) -> bool {
+        self != fmi3False
+    }
+}
+
 /// Logs a usage error of `func` and returns fmi3Error.
-fn fail(inst: &Instance, func: &str, args: fmt::Arguments<'_>) -> fmi3Status {
+fn fail(inst: &Instance, func: &str, args: fmt::Arguments<'_>) -> Status {
     inst.logger.error(format_args!("{func}: {args}"));
-    fmi3Error
+    Status::Error
 }
 
 /// Checks that `nValues` equals `nValueReferences` (every variable is a scalar).
@@ -86,7 +179,7 @@ unsafe fn out_args<'a, T>(
     n_vr: usize,
     values: *mut T,
     n_values: usize,
-) -> Result<(&'a [fmi3ValueReference], &'a mut [T]), fmi3Status> {
+) -> Result<(&'a [fmi3ValueReference], &'a mut [T]), Status> {
     let vr = slice(vrs, n_vr).ok_or_else(|| null_arg(inst, func, "valueReferences"))?;
     check_n(inst, func, n_vr, n_values)?;
     let out = slice_mut(values, n_values).ok_or_else(|| null_arg(inst, func, "values"))?;
@@ -101,14 +194,14 @@ unsafe fn in_args<'a, T>(
     n_vr: usize,
     values: *const T,
     n_values: usize,
-) -> Result<(&'a [fmi3ValueReference], &'a [T]), fmi3Status> {
+) -> Result<(&'a [fmi3ValueReference], &'a [T]), Status> {
     let vr = slice(vrs, n_vr).ok_or_else(|| null_arg(inst, func, "valueReferences"))?;
     check_n(inst, func, n_vr, n_values)?;
     let v = slice(values, n_values).ok_or_else(|| null_arg(inst, func, "values"))?;
     Ok((vr, v))
 }
 
-fn check_n(inst: &Instance, func: &str, n_vr: usize, n_values: usize) -> Result<(), fmi3Status> {
+fn check_n(inst: &Instance, func: &str, n_vr: usize, n_values: usize) -> Result<(), Status> {
     if n_vr == n_values {
         Ok(())
     } else {
@@ -123,7 +216,7 @@ fn check_n(inst: &Instance, func: &str, n_vr: usize, n_values: usize) -> Result<
 }
 
 /// Refuses value reference 0 (`time`, a Float64) in a call for another type `t`.
-fn no_time(inst: &Instance, func: &str, vrs: &[u32], t: &str) -> Result<(), fmi3Status> {
+fn no_time(inst: &Instance, func: &str, vrs: &[u32], t: &str) -> Result<(), Status> {
     if vrs.contains(&VR_TIME) {
         Err(fail(
             inst,
@@ -176,7 +269,7 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
         let Some(cats) = slice(categories, nCategories) else {
             return null_arg(inst, F, "categories");
         };
-        inst.set_debug_logging(loggingOn != 0, cats.iter().map(|p| unsafe { c_str(*p) }))
+        inst.set_debug_logging(F, loggingOn != 0, cats.iter().map(|p| unsafe { c_str(*p) }))
     })
 }
 
@@ -205,7 +298,7 @@ fn load_defaults(logger: &Logger, dir: Option<&Path>) -> Params {
         return warn(format_args!("{} is invalid: {e}", file.display()));
     }
     logger.log(
-        fmi2OK,
+        Status::Ok,
         Category::All,
         format_args!("{F}: default parameters read from {}", file.display()),
     );
@@ -248,13 +341,11 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         } else {
             Some(CString::from(unsafe { CStr::from_ptr(instanceName) }))
         };
-        let logger = Logger::fmi3(
-            instanceEnvironment,
-            logMessage,
-            description3::rename,
-            name.clone().unwrap_or_default(),
-            loggingOn != 0,
-        );
+        let sink = Fmi3Sink {
+            environment: instanceEnvironment,
+            log: logMessage,
+        };
+        let logger = Logger::new(Box::new(sink), &DIALECT, loggingOn != 0);
         if name.is_none() {
             logger.error(format_args!("{F}: instanceName is NULL"));
             return ptr::null_mut();
@@ -375,14 +466,15 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
             return s;
         }
         let s = inst.setup_experiment(
+            F,
             (toleranceDefined != 0).then_some(tolerance),
             startTime,
             (stopTimeDefined != 0).then_some(stopTime),
         );
-        if s != fmi3OK {
+        if s != Status::Ok {
             return s;
         }
-        inst.enter_initialization_mode()
+        inst.enter_initialization_mode(F)
     })
 }
 
@@ -391,21 +483,22 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 /// InitializationMode).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
-    call(instance, "fmi3ExitInitializationMode", |inst| {
-        inst.exit_initialization_mode()
-    })
+    const F: &str = "fmi3ExitInitializationMode";
+    call(instance, F, |inst| inst.exit_initialization_mode(F))
 }
 
 /// fmi3Terminate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
-    call(instance, "fmi3Terminate", |inst| inst.terminate())
+    call(instance, "fmi3Terminate", |inst| {
+        inst.terminate("fmi3Terminate")
+    })
 }
 
 /// fmi3Reset: back to the state right after fmi3InstantiateCoSimulation.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
-    call(instance, "fmi3Reset", |inst| inst.reset())
+    call(instance, "fmi3Reset", |inst| inst.reset("fmi3Reset"))
 }
 
 // ---------------------------------------------------------------------------- values
@@ -428,7 +521,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
             Err(s) => return s,
         };
         if !vr.contains(&VR_TIME) {
-            return inst.get_real(vr, out);
+            return inst.get_real(F, vr, out);
         }
         if let Err(s) = inst.check(F, allowed::GET) {
             return s;
@@ -438,13 +531,13 @@ pub unsafe extern "C" fn fmi3GetFloat64(
             if *r == VR_TIME {
                 out[k] = inst.time();
             } else {
-                let s = inst.get_real(&vr[k..k + 1], &mut out[k..k + 1]);
-                if s != fmi3OK {
+                let s = inst.get_real(F, &vr[k..k + 1], &mut out[k..k + 1]);
+                if s != Status::Ok {
                     return s;
                 }
             }
         }
-        fmi3OK
+        Status::Ok
     })
 }
 
@@ -475,7 +568,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
                 ),
             );
         }
-        inst.set_real(vr, v)
+        inst.set_real(F, vr, v)
     })
 }
 
@@ -498,7 +591,7 @@ pub unsafe extern "C" fn fmi3GetInt32(
         if let Err(s) = no_time(inst, F, vr, "Int32") {
             return s;
         }
-        inst.get_integer(vr, out)
+        inst.get_integer(F, vr, out)
     })
 }
 
@@ -520,12 +613,9 @@ pub unsafe extern "C" fn fmi3SetInt32(
         if let Err(s) = no_time(inst, F, vr, "Int32") {
             return s;
         }
-        inst.set_integer(vr, v)
+        inst.set_integer(F, vr, v)
     })
 }
-
-/// Booleans converted per chunk on the stack.
-const CHUNK: usize = 64;
 
 /// fmi3GetBoolean: C `bool` values (0 or 1).
 #[no_mangle]
@@ -546,22 +636,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
         if let Err(s) = no_time(inst, F, vr, "Boolean") {
             return s;
         }
-        if vr.is_empty() {
-            // the state check of the instance
-            return inst.get_boolean(&[], &mut []);
-        }
-        let mut buf = [fmi2False; CHUNK];
-        for (vrs, outs) in vr.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
-            let b = &mut buf[..vrs.len()];
-            let s = inst.get_boolean(vrs, b);
-            if s != fmi3OK {
-                return s;
-            }
-            for (o, x) in outs.iter_mut().zip(b.iter()) {
-                *o = if *x != fmi2False { fmi3True } else { fmi3False };
-            }
-        }
-        fmi3OK
+        inst.get_boolean(F, vr, out)
     })
 }
 
@@ -583,23 +658,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(
         if let Err(s) = no_time(inst, F, vr, "Boolean") {
             return s;
         }
-        let conv = |b: &u8| -> fmi2Boolean {
-            if *b != 0 {
-                fmi2True
-            } else {
-                fmi2False
-            }
-        };
-        if v.len() <= CHUNK {
-            let mut buf = [fmi2False; CHUNK];
-            for (o, b) in buf.iter_mut().zip(v) {
-                *o = conv(b);
-            }
-            inst.set_boolean(vr, &buf[..v.len()])
-        } else {
-            let buf: Vec<fmi2Boolean> = v.iter().map(conv).collect();
-            inst.set_boolean(vr, &buf)
-        }
+        inst.set_boolean(F, vr, v)
     })
 }
 
@@ -622,7 +681,7 @@ pub unsafe extern "C" fn fmi3GetString(
         if let Err(s) = no_time(inst, F, vr, "String") {
             return s;
         }
-        inst.get_string(vr, out)
+        inst.get_string(F, vr, |i, s| out[i] = s.as_ptr())
     })
 }
 
@@ -647,7 +706,7 @@ pub unsafe extern "C" fn fmi3SetString(
         // SAFETY: each entry is NULL or a NUL-terminated string of the importer, valid for
         // the call; the text is copied by the instance.
         let texts: Vec<Option<&str>> = v.iter().map(|p| unsafe { c_str(*p) }).collect();
-        inst.set_string(vr, &texts)
+        inst.set_string(F, vr, &texts)
     })
 }
 
@@ -662,7 +721,7 @@ fn no_variables_of_type(
     vr: Option<&[u32]>,
     values_ok: bool,
     counts: Option<(usize, usize)>,
-) -> fmi3Status {
+) -> Status {
     if let Err(s) = inst.check(func, if set { allowed::SET } else { allowed::GET }) {
         return s;
     }
@@ -678,7 +737,7 @@ fn no_variables_of_type(
         return null_arg(inst, func, "values");
     }
     let Some(first) = vr.first() else {
-        return fmi3OK;
+        return Status::Ok;
     };
     if *first == VR_TIME {
         return fail(
@@ -853,24 +912,61 @@ pub unsafe extern "C" fn fmi3SetClock(
 // ---------------------------------------------------------------------------- FMU state
 
 /// fmi3GetFMUState: saves the complete instance state (a new state if `*FMUState` is NULL,
-/// otherwise overwrites the given one). The FMU states, their checks and their byte format
-/// are the FMI 2.0 layer's (the log lines name the FMI 3.0 functions and arguments).
+/// otherwise overwrites the given one).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    crate::fmi2::fmi2GetFMUstate(instance, FMUState)
+    const F: &str = "fmi3GetFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let saved = inst.save();
+        let current = unsafe { *FMUState };
+        if current.is_null() {
+            unsafe { *FMUState = Box::into_raw(Box::new(FmuState::new(saved))) as fmi3FMUState };
+        } else {
+            let Some(s) = (unsafe { live_state(current) }) else {
+                inst.logger.error(format_args!(
+                    "{F}: *FMUState is not an FMU state of this FMU"
+                ));
+                return Status::Error;
+            };
+            s.saved = saved;
+            s.bytes = None;
+        }
+        Status::Ok
+    })
 }
 
-/// fmi3SetFMUState: restores a state saved by this FMU (any instance, or after
-/// deserialisation in another process).
+/// fmi3SetFMUState: restores a state saved by this FMU (any instance or, after
+/// deserialisation, any process).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetFMUState(
     instance: fmi3Instance,
     FMUState: fmi3FMUState,
 ) -> fmi3Status {
-    crate::fmi2::fmi2SetFMUstate(instance, FMUState)
+    const F: &str = "fmi3SetFMUState";
+    call(instance, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUState is NULL or not an FMU state of this FMU"
+            ));
+            return Status::Error;
+        };
+        match inst.restore(F, &s.saved) {
+            Ok(()) => Status::Ok,
+            Err(st) => st,
+        }
+    })
 }
 
 /// fmi3FreeFMUState: frees `*FMUState` and sets it to NULL (a NULL `*FMUState` is a no-op).
@@ -879,21 +975,67 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     instance: fmi3Instance,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    crate::fmi2::fmi2FreeFMUstate(instance, FMUState)
+    const F: &str = "fmi3FreeFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let current = unsafe { *FMUState };
+        if current.is_null() {
+            return Status::Ok;
+        }
+        let Some(s) = (unsafe { live_state(current) }) else {
+            inst.logger.error(format_args!(
+                "{F}: *FMUState is not an FMU state of this FMU"
+            ));
+            return Status::Error;
+        };
+        s.magic = 0;
+        drop(unsafe { Box::from_raw(s as *mut FmuState) });
+        unsafe { *FMUState = ptr::null_mut() };
+        Status::Ok
+    })
 }
 
-/// fmi3SerializedFMUStateSize: the size of the serialised state [bytes].
+/// fmi3SerializedFMUStateSize: the size of the serialised form (see [`crate::fmu_core::fmu_state`]).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     instance: fmi3Instance,
     FMUState: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    crate::fmi2::fmi2SerializedFMUstateSize(instance, FMUState, size)
+    const F: &str = "fmi3SerializedFMUStateSize";
+    call(instance, F, |inst| {
+        if size.is_null() || !size.is_aligned() {
+            return null_arg(inst, F, "size");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUState is NULL or not an FMU state of this FMU"
+            ));
+            return Status::Error;
+        };
+        match s.bytes() {
+            Ok(b) => {
+                unsafe { *size = b.len() };
+                Status::Ok
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                Status::Error
+            }
+        }
+    })
 }
 
-/// fmi3SerializeFMUState: writes the state into `serializedState` (`size` bytes, as
-/// fmi3SerializedFMUStateSize says).
+/// fmi3SerializeFMUState: writes the serialised form into `serializedState` (`size` bytes,
+/// at least fmi3SerializedFMUStateSize).
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SerializeFMUState(
     instance: fmi3Instance,
@@ -901,11 +1043,41 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     serializedState: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    crate::fmi2::fmi2SerializeFMUstate(instance, FMUState, serializedState.cast(), size)
+    const F: &str = "fmi3SerializeFMUState";
+    call(instance, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(s) = (unsafe { live_state(FMUState) }) else {
+            inst.logger.error(format_args!(
+                "{F}: FMUState is NULL or not an FMU state of this FMU"
+            ));
+            return Status::Error;
+        };
+        let Some(out) = (unsafe { slice_mut(serializedState, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        match s.bytes() {
+            Ok(b) if b.len() <= out.len() => {
+                out[..b.len()].copy_from_slice(b);
+                Status::Ok
+            }
+            Ok(b) => {
+                inst.logger.error(format_args!(
+                    "{F}: size {size} is smaller than the serialised state ({} bytes)",
+                    b.len()
+                ));
+                Status::Error
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                Status::Error
+            }
+        }
+    })
 }
 
-/// fmi3DeserializeFMUState: a new state (or `*FMUState` overwritten) from serialised bytes,
-/// also those of another process or of the FMI 2.0 FMU (the same format).
+/// fmi3DeserializeFMUState: parses a serialised state into a new FMU state.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(
     instance: fmi3Instance,
@@ -913,7 +1085,40 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     size: usize,
     FMUState: *mut fmi3FMUState,
 ) -> fmi3Status {
-    crate::fmi2::fmi2DeSerializeFMUstate(instance, serializedState.cast(), size, FMUState)
+    const F: &str = "fmi3DeserializeFMUState";
+    call(instance, F, |inst| {
+        if FMUState.is_null() || !FMUState.is_aligned() {
+            return null_arg(inst, F, "FMUState");
+        }
+        if let Err(s) = inst.check(F, allowed::FMU_STATE) {
+            return s;
+        }
+        let Some(bytes) = (unsafe { slice(serializedState, size) }) else {
+            return null_arg(inst, F, "serializedState");
+        };
+        // the derived deserialiser keeps several copies of the large parts of the state on the
+        // stack: parsed on the helper thread when this one has little stack left, boxed there
+        let parsed = stack::with_stack(stack::BUILD, || {
+            fmu_state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
+        });
+        match parsed {
+            Ok(saved) if saved.saved.guid == variables::guid_of(inst.kind()) => {
+                unsafe { *FMUState = Box::into_raw(saved) as fmi3FMUState };
+                Status::Ok
+            }
+            Ok(saved) => {
+                inst.logger.error(format_args!(
+                    "{F}: the serialised state belongs to another model (GUID {})",
+                    saved.saved.guid
+                ));
+                Status::Error
+            }
+            Err(e) => {
+                inst.logger.error(format_args!("{F}: {e}"));
+                Status::Error
+            }
+        }
+    })
 }
 
 // ---------------------------------------------------------------------------- Co-Simulation
@@ -950,7 +1155,7 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
                 format_args!("time (value reference 0) is not an output"),
             );
         }
-        inst.get_real_output_derivatives(vr, order, out)
+        inst.get_real_output_derivatives(F, vr, order, out)
     })
 }
 
@@ -983,7 +1188,7 @@ pub unsafe extern "C" fn fmi3DoStep(
         if lastSuccessfulTime.is_null() || !lastSuccessfulTime.is_aligned() {
             return null_arg(inst, F, "lastSuccessfulTime");
         }
-        let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+        let s = inst.do_step(F, currentCommunicationPoint, communicationStepSize);
         // SAFETY: the four out-pointers were checked non-NULL (and aligned) above.
         unsafe {
             *eventHandlingNeeded = fmi3False;
@@ -1000,7 +1205,7 @@ pub unsafe extern "C" fn fmi3DoStep(
 pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status {
     const F: &str = "fmi3EnterStepMode";
     call(instance, F, |inst| {
-        let state = inst.state();
+        let state = inst.state_name();
         fail(
             inst,
             F,
@@ -1349,5 +1554,11 @@ pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
     unsupported(instance, "fmi3GetNumberOfContinuousStates", CS_ONLY)
 }
 
-// the FMI 2 status values are the FMI 3 ones (checked at compile time)
-const _: () = assert!(fmi2OK == fmi3OK && fmi2Error == fmi3Error);
+// the core's status codes are the FMI 3.0 ones (checked at compile time)
+const _: () = assert!(
+    Status::Ok as fmi3Status == fmi3OK
+        && Status::Warning as fmi3Status == fmi3Warning
+        && Status::Discard as fmi3Status == fmi3Discard
+        && Status::Error as fmi3Status == fmi3Error
+        && Status::Fatal as fmi3Status == fmi3Fatal
+);

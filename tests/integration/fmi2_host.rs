@@ -444,8 +444,8 @@ fn an_fmu_state_passed_as_instance_and_an_instance_as_state_are_refused() {
 
 #[test]
 fn the_tags_come_first_and_the_instance_is_small() {
-    use kayak_ergometer::fmi2::instance::Instance;
-    use kayak_ergometer::fmi2::state::FmuState;
+    use kayak_ergometer::fmu_core::FmuState;
+    use kayak_ergometer::fmu_core::Instance;
     assert_eq!(std::mem::offset_of!(Instance, magic), 0);
     assert_eq!(std::mem::offset_of!(FmuState, magic), 0);
     let size = std::mem::size_of::<Instance>();

@@ -9,8 +9,8 @@ use std::ptr;
 
 use fmi2_common::*;
 use kayak_ergometer::ffi::boundary;
-use kayak_ergometer::fmi2::instance::{Instance, Logger, State};
 use kayak_ergometer::fmi2::*;
+use kayak_ergometer::fmu_core::{Instance, State};
 use kayak_ergometer::variables::ModelKind;
 use kayak_ergometer::{variables, Params};
 
@@ -411,7 +411,7 @@ fn the_panic_boundary_turns_a_panic_into_an_error_message() {
 fn a_poisoned_instance_refuses_every_call_but_free() {
     let log = Box::<Log>::default();
     let cb = callbacks(&log);
-    let logger = Logger::new(*cb, CString::new("poisoned").unwrap(), true);
+    let logger = callback_logger(*cb, CString::new("poisoned").unwrap(), true);
     let mut inst = Box::new(Instance::new(logger, Params::default()));
     inst.poison("fmi2DoStep", "simulated internal error");
     assert_eq!(inst.state(), State::Fatal);

@@ -1,4 +1,4 @@
-//! FMU states (fmi2GetFMUstate …) and their portable byte format.
+//! FMU states (fmi2GetFMUstate, fmi3GetFMUState …) and their portable byte format.
 //!
 //! An `fmi2FMUstate` is a pointer to a boxed [`FmuState`]: a [`SavedState`] (plain data,
 //! never a memory image) plus a magic number. The serialised form is

@@ -1,7 +1,9 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation or Model Exchange state machine, the logger, parameters and
+//! One FMU instance: the state machine ([`super::machine`]), the logger, parameters and
 //! inputs, and the [`Engine`] it drives (the monolith's or the paddler side's
 //! [`crate::Simulation`], or the ergometer side). Everything here is safe Rust on plain
-//! slices; the pointer handling lives in [`super`].
+//! slices; the pointer handling lives in the FMI layers. Each function takes the name of the
+//! calling C function (`func`), which starts its log lines; the statuses below are the
+//! neutral [`Status`] (what FMI 2.0 calls fmi2Error is [`Status::Error`], and so on).
 //!
 //! The paddler side's inverse-dynamics outputs depend directly on its coupling inputs: the
 //! coupling inputs set at a communication point are passed to the simulation before outputs
@@ -27,20 +29,19 @@
 //!   or the mode changed, and their warnings are logged then. Parameters cannot be set after
 //!   initialisation (inputs can, and are unused: the Fourier and Table sources ignore them).
 
-#![allow(non_upper_case_globals)]
-
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::types::*;
+use super::logger::{Category, Logger};
+use super::machine::{allowed, State, INSTANCE_MAGIC};
+use super::{Flag, Status};
 use crate::coupling::{CouplingInputs, Engine, EngineSnapshot, ModelKind};
 use crate::error::SimError;
 use crate::ffi::stack::{self, with_stack};
-use crate::fmi3::types::fmi3LogMessageCallback;
 use crate::inverse_kinematics::task_table::{TaskTable, FILE_PARAMETER};
 use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
@@ -49,416 +50,7 @@ use crate::simulation::{
     WARN_CYCLE_FALLBACK, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK, WARN_SEAT_LIFT,
     WARN_TASK_UNREACHABLE,
 };
-use crate::variables::{self, Access, Causality, VarType, Variability, LOG_CATEGORIES};
-
-/// Marks a live instance (checked on every call: catches a pointer of another kind).
-pub const INSTANCE_MAGIC: u64 = 0x4b41_5941_4b5f_494e; // "KAYAK_IN"
-
-/// The states of the FMI 2.0 Co-Simulation state machine (standard, section 4.2.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum State {
-    /// After fmi2Instantiate or fmi2Reset.
-    Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-    InitializationMode,
-    /// At a communication point.
-    StepComplete,
-    /// An asynchronous step runs (never entered: steps are synchronous).
-    StepInProgress,
-    /// After fmi2DoStep returned fmi2Discard (never entered: see the module docs).
-    StepFailed,
-    /// After fmi2CancelStep (never entered).
-    StepCanceled,
-    /// After fmi2Terminate.
-    Terminated,
-    /// After a failed step.
-    Error,
-    /// After an internal error (a caught panic): the instance is unusable.
-    Fatal,
-    /// Model Exchange: Event Mode (after fmi2ExitInitializationMode or fmi2EnterEventMode).
-    EventMode,
-    /// Model Exchange: Continuous-Time Mode (after fmi2EnterContinuousTimeMode).
-    ContinuousTimeMode,
-}
-
-impl State {
-    const fn bit(self) -> u16 {
-        1 << self as u16
-    }
-
-    /// The state's name in the standard's state machine, for log lines.
-    pub const fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::StepInProgress => "StepInProgress",
-            State::StepFailed => "StepFailed",
-            State::StepCanceled => "StepCanceled",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::Fatal => "Fatal",
-            State::EventMode => "EventMode",
-            State::ContinuousTimeMode => "ContinuousTimeMode",
-        }
-    }
-}
-
-impl fmt::Display for State {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// The FMI type name of a variable type, for log lines.
-fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
-}
-
-/// Allowed-state sets of the FMI functions (the standard's tables for Co-Simulation and for
-/// Model Exchange; an instance is in the states of its interface only, and the functions of
-/// the other interface are refused by [`Instance::check_interface`]).
-pub mod allowed {
-    use super::State::*;
-
-    const fn set(states: &[super::State]) -> u16 {
-        let mut m = 0;
-        let mut i = 0;
-        while i < states.len() {
-            m |= states[i].bit();
-            i += 1;
-        }
-        m
-    }
-
-    /// fmi2SetDebugLogging.
-    pub const SET_DEBUG_LOGGING: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepInProgress,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2SetupExperiment.
-    pub const SETUP_EXPERIMENT: u16 = set(&[Instantiated]);
-    /// fmi2EnterInitializationMode.
-    pub const ENTER_INITIALIZATION_MODE: u16 = set(&[Instantiated]);
-    /// fmi2ExitInitializationMode.
-    pub const EXIT_INITIALIZATION_MODE: u16 = set(&[InitializationMode]);
-    /// fmi2Terminate.
-    pub const TERMINATE: u16 = set(&[
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2Reset.
-    pub const RESET: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2GetReal/Integer/Boolean/String.
-    pub const GET: u16 = set(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2SetReal/Integer/Boolean/String (in StepComplete, EventMode and ContinuousTimeMode
-    /// only inputs, and tunable parameters in StepComplete).
-    pub const SET: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, serialisation.
-    pub const FMU_STATE: u16 = set(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2GetDirectionalDerivative.
-    pub const DIRECTIONAL_DERIVATIVE: u16 = set(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-        EventMode,
-        ContinuousTimeMode,
-    ]);
-    /// fmi2EnterEventMode (Model Exchange).
-    pub const ENTER_EVENT_MODE: u16 = set(&[EventMode, ContinuousTimeMode]);
-    /// fmi2NewDiscreteStates.
-    pub const NEW_DISCRETE_STATES: u16 = set(&[EventMode]);
-    /// fmi2EnterContinuousTimeMode.
-    pub const ENTER_CONTINUOUS_TIME_MODE: u16 = set(&[EventMode]);
-    /// fmi2CompletedIntegratorStep.
-    pub const COMPLETED_INTEGRATOR_STEP: u16 = set(&[ContinuousTimeMode]);
-    /// fmi2SetTime.
-    pub const SET_TIME: u16 = set(&[EventMode, ContinuousTimeMode]);
-    /// fmi2SetContinuousStates.
-    pub const SET_CONTINUOUS_STATES: u16 = set(&[ContinuousTimeMode]);
-    /// fmi2GetEventIndicators, fmi2GetContinuousStates.
-    pub const GET_EVENT_INDICATORS: u16 = set(&[
-        InitializationMode,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ]);
-    /// fmi2GetDerivatives.
-    pub const GET_DERIVATIVES: u16 = set(&[EventMode, ContinuousTimeMode, Terminated, Error]);
-    /// fmi2GetNominalsOfContinuousStates.
-    pub const GET_NOMINALS: u16 = set(&[
-        Instantiated,
-        EventMode,
-        ContinuousTimeMode,
-        Terminated,
-        Error,
-    ]);
-    /// fmi2SetRealInputDerivatives.
-    pub const SET_INPUT_DERIVATIVES: u16 = set(&[Instantiated, InitializationMode, StepComplete]);
-    /// fmi2GetRealOutputDerivatives.
-    pub const GET_OUTPUT_DERIVATIVES: u16 =
-        set(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
-    /// fmi2DoStep.
-    pub const DO_STEP: u16 = set(&[StepComplete]);
-    /// fmi2CancelStep.
-    pub const CANCEL_STEP: u16 = set(&[StepInProgress]);
-    /// fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus, fmi2GetBooleanStatus,
-    /// fmi2GetStringStatus.
-    pub const GET_STATUS: u16 = set(&[
-        StepComplete,
-        StepInProgress,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-    ]);
-}
-
-/// Log categories, indices into [`LOG_CATEGORIES`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Category {
-    /// `logEvents`.
-    Events = 0,
-    /// `logStatusWarning`.
-    Warning = 1,
-    /// `logStatusError`.
-    Error = 2,
-    /// `logAll`.
-    All = 3,
-}
-
-const CATEGORY_CSTR: [&std::ffi::CStr; 4] = [
-    c"logEvents",
-    c"logStatusWarning",
-    c"logStatusError",
-    c"logAll",
-];
-
-/// Where an instance's messages go: the FMI 2.0 callbacks, or the FMI 3.0 log-message
-/// callback (with the renaming of the FMI 2.0 names in the messages).
-#[derive(Clone, Copy)]
-enum Sink {
-    Fmi2(fmi2CallbackFunctions),
-    Fmi3 {
-        environment: *mut std::ffi::c_void,
-        log: fmi3LogMessageCallback,
-        rename: fn(&str) -> String,
-    },
-}
-
-/// The logger of an instance: the master's callback and the debug-logging settings.
-///
-/// A message is passed to the callback when its status is fmi2Error or fmi2Fatal (errors are
-/// always reported, as the standard allows), or when logging is on and its category is
-/// enabled (`logAll` is the category of the call trace; naming it in fmi2SetDebugLogging
-/// switches every category). The text is formatted only then: nothing is allocated for a message
-/// that is not emitted.
-pub struct Logger {
-    sink: Sink,
-    name: CString,
-    /// `loggingOn` of fmi2Instantiate (restored by fmi2Reset).
-    initial_on: bool,
-    on: bool,
-    enabled: [bool; 4],
-}
-
-impl Logger {
-    /// A logger for `name` with the master's callbacks.
-    pub fn new(callbacks: fmi2CallbackFunctions, name: CString, logging_on: bool) -> Self {
-        Self {
-            sink: Sink::Fmi2(callbacks),
-            name,
-            initial_on: logging_on,
-            on: logging_on,
-            enabled: [true; 4],
-        }
-    }
-
-    /// A logger for an FMI 3.0 instance (the FMI 3 layer, [`crate::fmi3`]): the master's
-    /// `fmi3LogMessageCallback` and environment; `rename` turns the FMI 2.0 function names
-    /// of the messages into their FMI 3.0 counterparts.
-    pub fn fmi3(
-        environment: *mut std::ffi::c_void,
-        log: fmi3LogMessageCallback,
-        rename: fn(&str) -> String,
-        name: CString,
-        logging_on: bool,
-    ) -> Self {
-        Self {
-            sink: Sink::Fmi3 {
-                environment,
-                log,
-                rename,
-            },
-            name,
-            initial_on: logging_on,
-            on: logging_on,
-            enabled: [true; 4],
-        }
-    }
-
-    /// Whether a message of this status and category would be emitted.
-    pub fn enabled(&self, status: fmi2Status, cat: Category) -> bool {
-        let has = match &self.sink {
-            Sink::Fmi2(c) => c.logger.is_some(),
-            Sink::Fmi3 { log, .. } => log.is_some(),
-        };
-        has && (status >= fmi2Error || (self.on && self.enabled[cat as usize]))
-    }
-
-    /// Emits a message (if enabled) through the callback, with the format `"%s"`.
-    pub fn log(&self, status: fmi2Status, cat: Category, args: fmt::Arguments<'_>) {
-        if !self.enabled(status, cat) {
-            return;
-        }
-        let mut text = fmt::format(args).replace('\0', " ");
-        let callbacks = match self.sink {
-            Sink::Fmi2(c) => c,
-            Sink::Fmi3 {
-                environment,
-                log: Some(log),
-                rename,
-            } => {
-                text = rename(&text);
-                let Ok(msg) = CString::new(text) else {
-                    return;
-                };
-                // SAFETY: the callback is the master's fmi3LogMessageCallback (not variadic);
-                // both strings are valid NUL-terminated strings that outlive the call.
-                unsafe {
-                    log(
-                        environment,
-                        status,
-                        CATEGORY_CSTR[cat as usize].as_ptr(),
-                        msg.as_ptr(),
-                    );
-                }
-                return;
-            }
-            Sink::Fmi3 { log: None, .. } => return,
-        };
-        let Some(logger) = callbacks.logger else {
-            return;
-        };
-        let Ok(msg) = CString::new(text) else {
-            return;
-        };
-        // SAFETY: the callback is the master's fmi2CallbackLogger; every pointer passed is a
-        // valid NUL-terminated string that outlives the call, and the variadic part receives
-        // exactly one `char*` for the single `%s` of the format.
-        unsafe {
-            logger(
-                callbacks.componentEnvironment,
-                self.name.as_ptr(),
-                status,
-                CATEGORY_CSTR[cat as usize].as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            );
-        }
-    }
-
-    /// Logs an error (always emitted when there is a logger).
-    pub fn error(&self, args: fmt::Arguments<'_>) {
-        self.log(fmi2Error, Category::Error, args);
-    }
-
-    /// Logs a warning under `logStatusWarning`.
-    pub fn warning(&self, args: fmt::Arguments<'_>) {
-        self.log(fmi2Warning, Category::Warning, args);
-    }
-
-    /// fmi2SetDebugLogging: with no categories (or with `logAll`) `on` applies to all;
-    /// otherwise to the listed ones (and logging is on while any category is). Unknown names are refused and nothing
-    /// is changed.
-    pub fn set_debug_logging<'a>(
-        &mut self,
-        on: bool,
-        categories: impl Iterator<Item = Option<&'a str>>,
-    ) -> Result<(), String> {
-        let mut enabled = self.enabled;
-        let mut any = false;
-        for c in categories {
-            any = true;
-            let Some(c) = c else {
-                return Err("a category name is NULL or not UTF-8".into());
-            };
-            match LOG_CATEGORIES.iter().position(|(n, _)| *n == c) {
-                Some(i) if i == Category::All as usize => enabled = [on; 4],
-                Some(i) => enabled[i] = on,
-                None => return Err(format!("unknown log category \"{c}\"")),
-            }
-        }
-        if any {
-            self.enabled = enabled;
-            self.on = enabled.iter().any(|e| *e);
-        } else {
-            self.enabled = [on; 4];
-            self.on = on;
-        }
-        Ok(())
-    }
-
-    /// Back to the settings of fmi2Instantiate.
-    pub fn reset(&mut self) {
-        self.on = self.initial_on;
-        self.enabled = [true; 4];
-    }
-}
+use crate::variables::{self, Access, Causality, VarType, Variability};
 
 /// Everything of an instance that an FMU state saves (and the serialised payload).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -526,7 +118,7 @@ pub struct Instance {
     tolerance: Option<f64>,
     time: f64,
     last_successful_time: f64,
-    last_step_status: fmi2Status,
+    last_step_status: Status,
     sim: Option<Box<Engine>>,
     /// Simulation built on demand in InitializationMode to answer output requests; dropped
     /// whenever a parameter, an input or the start time changes.
@@ -600,12 +192,12 @@ impl FlatOutputs {
     }
 }
 
-/// Short form of `Err(fmi2Error)` after a logged error.
-type Res<T> = Result<T, fmi2Status>;
+/// Short form of `Err(Status::Error)` after a logged error.
+type Res<T> = Result<T, Status>;
 
-fn status_of<T>(r: Res<T>) -> fmi2Status {
+fn status_of<T>(r: Res<T>) -> Status {
     match r {
-        Ok(_) => fmi2OK,
+        Ok(_) => Status::Ok,
         Err(s) => s,
     }
 }
@@ -699,7 +291,7 @@ impl Instance {
             tolerance: None,
             time: variables::DEFAULT_START_TIME,
             last_successful_time: variables::DEFAULT_START_TIME,
-            last_step_status: fmi2OK,
+            last_step_status: Status::Ok,
             sim: None,
             provisional: None,
             flat: FlatOutputs::new(kind),
@@ -746,6 +338,11 @@ impl Instance {
         self.state
     }
 
+    /// The current state's name in the standard of the instance's layer, for log lines.
+    pub fn state_name(&self) -> &'static str {
+        (self.logger.dialect.state_name)(self.state)
+    }
+
     /// The FMU's time [s]: the current communication point (the start time before the first
     /// step).
     pub fn time(&self) -> f64 {
@@ -756,7 +353,7 @@ impl Instance {
     pub fn poison(&mut self, func: &str, msg: &str) {
         self.state = State::Fatal;
         self.logger.log(
-            fmi2Fatal,
+            Status::Fatal,
             Category::Error,
             format_args!("{func}: internal error, the instance is unusable: {msg}"),
         );
@@ -767,20 +364,22 @@ impl Instance {
         if self.state.bit() & allowed != 0 {
             Ok(())
         } else {
-            self.logger
-                .error(format_args!("{func}: not allowed in state {}", self.state));
-            Err(fmi2Error)
+            self.logger.error(format_args!(
+                "{func}: not allowed in state {}",
+                self.state_name()
+            ));
+            Err(Status::Error)
         }
     }
 
-    /// Logs a usage error of `func` and returns fmi2Error.
+    /// Logs a usage error of `func` and returns Status::Error.
     fn fail<T>(&self, func: &str, args: fmt::Arguments<'_>) -> Res<T> {
         self.logger.error(format_args!("{func}: {args}"));
-        Err(fmi2Error)
+        Err(Status::Error)
     }
 
     fn trace(&self, args: fmt::Arguments<'_>) {
-        self.logger.log(fmi2OK, Category::All, args);
+        self.logger.log(Status::Ok, Category::All, args);
     }
 
     // ------------------------------------------------------------------ life cycle
@@ -788,36 +387,35 @@ impl Instance {
     /// fmi2SetDebugLogging.
     pub fn set_debug_logging<'a>(
         &mut self,
+        func: &str,
         on: bool,
         categories: impl Iterator<Item = Option<&'a str>>,
-    ) -> fmi2Status {
-        let r = self
-            .check("fmi2SetDebugLogging", allowed::SET_DEBUG_LOGGING)
-            .and_then(|_| {
-                self.logger
-                    .set_debug_logging(on, categories)
-                    .or_else(|e| self.fail("fmi2SetDebugLogging", format_args!("{e}")))
-            });
+    ) -> Status {
+        let r = self.check(func, allowed::SET_DEBUG_LOGGING).and_then(|_| {
+            self.logger
+                .set_debug_logging(on, categories)
+                .or_else(|e| self.fail(func, format_args!("{e}")))
+        });
         status_of(r)
     }
 
     /// fmi2SetupExperiment.
     pub fn setup_experiment(
         &mut self,
+        func: &str,
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
-    ) -> fmi2Status {
-        const F: &str = "fmi2SetupExperiment";
+    ) -> Status {
         let r = (|| {
-            self.check(F, allowed::SETUP_EXPERIMENT)?;
+            self.check(func, allowed::SETUP_EXPERIMENT)?;
             if !start_time.is_finite() {
-                return self.fail(F, format_args!("startTime {start_time} is not finite"));
+                return self.fail(func, format_args!("startTime {start_time} is not finite"));
             }
             if let Some(stop) = stop_time {
                 if !(stop.is_finite() && stop >= start_time) {
                     return self.fail(
-                        F,
+                        func,
                         format_args!(
                             "stopTime {stop} must be finite and >= startTime {start_time}"
                         ),
@@ -828,7 +426,7 @@ impl Instance {
             if let Some(tol) = tolerance {
                 params.solver.tolerance = tol;
                 if let Err(e) = params.validate() {
-                    return self.fail(F, format_args!("tolerance {tol} refused: {e}"));
+                    return self.fail(func, format_args!("tolerance {tol} refused: {e}"));
                 }
             }
             self.params = params;
@@ -838,9 +436,9 @@ impl Instance {
             self.time = start_time;
             self.last_successful_time = start_time;
             self.provisional = None;
-            if self.logger.enabled(fmi2OK, Category::All) {
+            if self.logger.enabled(Status::Ok, Category::All) {
                 self.trace(format_args!(
-                    "{F}: tolerance {}, start {start_time} s, stop {}",
+                    "{func}: tolerance {}, start {start_time} s, stop {}",
                     opt(tolerance, ""),
                     opt(stop_time, " s")
                 ));
@@ -851,11 +449,8 @@ impl Instance {
     }
 
     /// fmi2EnterInitializationMode.
-    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
-        let r = self.check(
-            "fmi2EnterInitializationMode",
-            allowed::ENTER_INITIALIZATION_MODE,
-        );
+    pub fn enter_initialization_mode(&mut self, func: &str) -> Status {
+        let r = self.check(func, allowed::ENTER_INITIALIZATION_MODE);
         if r.is_ok() {
             self.state = State::InitializationMode;
         }
@@ -863,11 +458,10 @@ impl Instance {
     }
 
     /// fmi2ExitInitializationMode: builds the simulation (or adopts the provisional one).
-    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
-        const F: &str = "fmi2ExitInitializationMode";
+    pub fn exit_initialization_mode(&mut self, func: &str) -> Status {
         let mut warned = false;
         let r = (|| {
-            self.check(F, allowed::EXIT_INITIALIZATION_MODE)?;
+            self.check(func, allowed::EXIT_INITIALIZATION_MODE)?;
             let mut sim = match self.provisional.take() {
                 Some(s) => s,
                 None => match self.load_table().and_then(|t| {
@@ -881,7 +475,7 @@ impl Instance {
                     )
                 }) {
                     Ok(s) => s,
-                    Err(e) => return self.fail(F, format_args!("{e}")),
+                    Err(e) => return self.fail(func, format_args!("{e}")),
                 },
             };
             // the coupling inputs must fit this side (the split FMUs: the masses); that they
@@ -893,13 +487,14 @@ impl Instance {
                 Ok(_) => {}
                 Err(e @ SimError::Coupling { .. }) => {
                     self.logger.warning(format_args!(
-                        "{F}: {e}; fmi2DoStep refuses to step until the inputs fit"
+                        "{func}: {e}; {} refuses to step until the inputs fit",
+                        self.logger.dialect.do_step
                     ));
                     warned = true;
                 }
                 Err(e) => {
                     self.provisional = Some(sim);
-                    return self.fail(F, format_args!("{e}"));
+                    return self.fail(func, format_args!("{e}"));
                 }
             }
             if self.model_exchange {
@@ -911,7 +506,7 @@ impl Instance {
                 };
                 if let Err(e) = r {
                     self.provisional = Some(sim);
-                    return self.fail(F, format_args!("{e}"));
+                    return self.fail(func, format_args!("{e}"));
                 }
                 self.me_stale = false;
             }
@@ -928,12 +523,12 @@ impl Instance {
                     .and_then(|s| s.cycle_failure())
                 {
                     self.logger.warning(format_args!(
-                        "{F}: the whole-cycle resolution failed: {why}"
+                        "{func}: the whole-cycle resolution failed: {why}"
                     ));
                 }
             }
             self.last_successful_time = self.start_time;
-            self.last_step_status = fmi2OK;
+            self.last_step_status = Status::Ok;
             self.clear_input_derivatives();
             self.state = if self.model_exchange {
                 State::EventMode
@@ -943,14 +538,14 @@ impl Instance {
             Ok(())
         })();
         match r {
-            Ok(()) if warned => fmi2Warning,
+            Ok(()) if warned => Status::Warning,
             r => status_of(r),
         }
     }
 
     /// fmi2Terminate.
-    pub fn terminate(&mut self) -> fmi2Status {
-        let r = self.check("fmi2Terminate", allowed::TERMINATE);
+    pub fn terminate(&mut self, func: &str) -> Status {
+        let r = self.check(func, allowed::TERMINATE);
         if r.is_ok() {
             self.state = State::Terminated;
         }
@@ -959,8 +554,8 @@ impl Instance {
 
     /// fmi2Reset: back to "just instantiated" (resource default parameters, default inputs,
     /// default experiment, logging settings of fmi2Instantiate).
-    pub fn reset(&mut self) -> fmi2Status {
-        let r = self.check("fmi2Reset", allowed::RESET);
+    pub fn reset(&mut self, func: &str) -> Status {
+        let r = self.check(func, allowed::RESET);
         if r.is_ok() {
             let defaults = self.resource_defaults;
             self.state = State::Instantiated;
@@ -974,7 +569,7 @@ impl Instance {
             self.tolerance = None;
             self.time = variables::DEFAULT_START_TIME;
             self.last_successful_time = variables::DEFAULT_START_TIME;
-            self.last_step_status = fmi2OK;
+            self.last_step_status = Status::Ok;
             self.sim = None;
             self.provisional = None;
             self.me_stale = false;
@@ -1058,7 +653,7 @@ impl Instance {
             Some(s) => Ok(s),
             None => self.fail(
                 func,
-                format_args!("no outputs available in state {}", self.state),
+                format_args!("no outputs available in state {}", self.state_name()),
             ),
         }
     }
@@ -1083,22 +678,24 @@ impl Instance {
                 format_args!(
                     "value reference {vr} ({}) is of type {}, not {}",
                     v.name,
-                    type_name(v.var_type),
-                    type_name(t)
+                    (self.logger.dialect.type_name)(v.var_type),
+                    (self.logger.dialect.type_name)(t)
                 ),
             ),
             None => self.fail(
                 func,
-                format_args!("unknown value reference {vr} for type {}", type_name(t)),
+                format_args!(
+                    "unknown value reference {vr} for type {}",
+                    (self.logger.dialect.type_name)(t)
+                ),
             ),
         }
     }
 
     /// fmi2GetReal.
-    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetReal";
+    pub fn get_real(&mut self, func: &str, vrs: &[u32], values: &mut [f64]) -> Status {
         let r = (|| {
-            self.check(F, allowed::GET)?;
+            self.check(func, allowed::GET)?;
             // value references resolve in O(1); the Real outputs are copied into one array
             // once per change of the outputs (a step, a restore) and read from it
             let kind = self.kind;
@@ -1108,7 +705,7 @@ impl Instance {
                         .is_some_and(|v| matches!(v.access, Access::OutReal(_)))
                 })
             {
-                self.prepare_outputs(F)?;
+                self.prepare_outputs(func)?;
             }
             {
                 let Instance {
@@ -1126,7 +723,7 @@ impl Instance {
             }
             let this = &*self;
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let (pos, v) = this.var_at(F, *vr, VarType::Real)?;
+                let (pos, v) = this.var_at(func, *vr, VarType::Real)?;
                 *out = match v.access {
                     Access::Input(i) => this.inputs.value[i],
                     Access::Signal(i) => this.signals.value[i],
@@ -1135,12 +732,15 @@ impl Instance {
                         Some(x) => x,
                         None => {
                             return this.fail(
-                                F,
-                                format_args!("no outputs available in state {}", this.state),
+                                func,
+                                format_args!("no outputs available in state {}", this.state_name()),
                             )
                         }
                     },
-                    _ => return this.fail(F, format_args!("value reference {vr} is not readable")),
+                    _ => {
+                        return this
+                            .fail(func, format_args!("value reference {vr} is not readable"))
+                    }
                 };
             }
             Ok(())
@@ -1149,16 +749,18 @@ impl Instance {
     }
 
     /// fmi2GetInteger.
-    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> fmi2Status {
-        const F: &str = "fmi2GetInteger";
+    pub fn get_integer(&mut self, func: &str, vrs: &[u32], values: &mut [i32]) -> Status {
         let r = (|| {
-            self.check(F, allowed::GET)?;
+            self.check(func, allowed::GET)?;
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let v = self.var(F, *vr, VarType::Integer)?;
+                let v = self.var(func, *vr, VarType::Integer)?;
                 *out = match v.access {
                     Access::ParamInteger(g, _) => g(&self.params, v.index),
-                    Access::OutInteger(g) => g(self.outputs(F)?, v.index),
-                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                    Access::OutInteger(g) => g(self.outputs(func)?, v.index),
+                    _ => {
+                        return self
+                            .fail(func, format_args!("value reference {vr} is not readable"))
+                    }
                 };
             }
             Ok(())
@@ -1167,18 +769,20 @@ impl Instance {
     }
 
     /// fmi2GetBoolean.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [fmi2Boolean]) -> fmi2Status {
-        const F: &str = "fmi2GetBoolean";
+    pub fn get_boolean<B: Flag>(&mut self, func: &str, vrs: &[u32], values: &mut [B]) -> Status {
         let r = (|| {
-            self.check(F, allowed::GET)?;
+            self.check(func, allowed::GET)?;
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                let v = self.var(F, *vr, VarType::Boolean)?;
+                let v = self.var(func, *vr, VarType::Boolean)?;
                 let b = match v.access {
                     Access::ParamBoolean(g, _) => g(&self.params, v.index),
-                    Access::OutBoolean(g) => g(self.outputs(F)?, v.index),
-                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
+                    Access::OutBoolean(g) => g(self.outputs(func)?, v.index),
+                    _ => {
+                        return self
+                            .fail(func, format_args!("value reference {vr} is not readable"))
+                    }
                 };
-                *out = if b { fmi2True } else { fmi2False };
+                *out = B::from_bool(b);
             }
             Ok(())
         })();
@@ -1203,16 +807,23 @@ impl Instance {
 
     /// fmi2GetString: `out[i]` receives a pointer to the value, valid until the string is set
     /// again or the instance is freed.
-    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> fmi2Status {
-        const F: &str = "fmi2GetString";
+    pub fn get_string(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        mut put: impl FnMut(usize, &CStr),
+    ) -> Status {
         let r = (|| {
-            self.check(F, allowed::GET)?;
-            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-                let v = self.var(F, *vr, VarType::String)?;
-                *o = match v.access {
-                    Access::ParamString => self.task_file.as_ptr(),
-                    _ => return self.fail(F, format_args!("value reference {vr} is not readable")),
-                };
+            self.check(func, allowed::GET)?;
+            for (i, vr) in vrs.iter().enumerate() {
+                let v = self.var(func, *vr, VarType::String)?;
+                match v.access {
+                    Access::ParamString => put(i, &self.task_file),
+                    _ => {
+                        return self
+                            .fail(func, format_args!("value reference {vr} is not readable"))
+                    }
+                }
             }
             Ok(())
         })();
@@ -1221,28 +832,27 @@ impl Instance {
 
     /// fmi2SetString: `task.file` (before initialisation). `values[i]` is `None` for a NULL or
     /// non-UTF-8 string, which is refused; all or nothing.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&str>]) -> fmi2Status {
-        const F: &str = "fmi2SetString";
+    pub fn set_string(&mut self, func: &str, vrs: &[u32], values: &[Option<&str>]) -> Status {
         let r = (|| {
-            self.check(F, allowed::SET)?;
+            self.check(func, allowed::SET)?;
             let mut file = None;
             for (vr, x) in vrs.iter().zip(values) {
-                let v = self.var(F, *vr, VarType::String)?;
-                self.check_settable(F, v)?;
+                let v = self.var(func, *vr, VarType::String)?;
+                self.check_settable(func, v)?;
                 let Some(x) = x else {
-                    return self.fail(F, format_args!("{}: NULL or not UTF-8 refused", v.name));
+                    return self.fail(func, format_args!("{}: NULL or not UTF-8 refused", v.name));
                 };
                 match v.access {
                     Access::ParamString => file = Some(*x),
-                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                    _ => return self.fail(func, format_args!("{} cannot be set", v.name)),
                 }
             }
             if let Some(x) = file {
                 let Ok(c) = CString::new(x) else {
-                    return self.fail(F, format_args!("task.file contains a NUL character"));
+                    return self.fail(func, format_args!("task.file contains a NUL character"));
                 };
-                if self.logger.enabled(fmi2OK, Category::All) {
-                    self.trace(format_args!("{F}: task.file = \"{x}\""));
+                if self.logger.enabled(Status::Ok, Category::All) {
+                    self.trace(format_args!("{func}: task.file = \"{x}\""));
                 }
                 self.task_file = c;
                 self.provisional = None;
@@ -1266,7 +876,7 @@ impl Instance {
                     func,
                     format_args!(
                         "{} is a parameter and cannot be set after initialisation in Model Exchange (state {})",
-                        v.name, self.state
+                        v.name, self.state_name()
                     ),
                 )
             }
@@ -1277,7 +887,7 @@ impl Instance {
                     func,
                     format_args!(
                         "{} is a fixed parameter and cannot be set after initialisation (state {})",
-                        v.name, self.state
+                        v.name, self.state_name()
                     ),
                 )
             }
@@ -1332,17 +942,16 @@ impl Instance {
 
     /// fmi2SetReal: parameters (before initialisation; tunable ones also at communication
     /// points) and inputs. Non-finite values are refused; all or nothing.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        const F: &str = "fmi2SetReal";
+    pub fn set_real(&mut self, func: &str, vrs: &[u32], values: &[f64]) -> Status {
         let r = (|| {
-            self.check(F, allowed::SET)?;
+            self.check(func, allowed::SET)?;
             let (mut params, mut inputs, mut signals, mut changed) =
                 (self.params, self.inputs, self.signals, false);
             for (vr, x) in vrs.iter().zip(values) {
-                let v = self.var(F, *vr, VarType::Real)?;
-                self.check_settable(F, v)?;
+                let v = self.var(func, *vr, VarType::Real)?;
+                self.check_settable(func, v)?;
                 if !x.is_finite() {
-                    return self.fail(F, format_args!("{} = {x} refused: not finite", v.name));
+                    return self.fail(func, format_args!("{} = {x} refused: not finite", v.name));
                 }
                 match v.access {
                     Access::Input(i) => inputs.value[i] = *x,
@@ -1351,55 +960,53 @@ impl Instance {
                         s(&mut params, v.index, *x);
                         changed = true;
                     }
-                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                    _ => return self.fail(func, format_args!("{} cannot be set", v.name)),
                 }
             }
-            self.commit(F, vrs, params, inputs, signals, changed)
+            self.commit(func, vrs, params, inputs, signals, changed)
         })();
         status_of(r)
     }
 
     /// fmi2SetInteger.
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> fmi2Status {
-        const F: &str = "fmi2SetInteger";
+    pub fn set_integer(&mut self, func: &str, vrs: &[u32], values: &[i32]) -> Status {
         let r = (|| {
-            self.check(F, allowed::SET)?;
+            self.check(func, allowed::SET)?;
             let mut params = self.params;
             for (vr, x) in vrs.iter().zip(values) {
-                let v = self.var(F, *vr, VarType::Integer)?;
-                self.check_settable(F, v)?;
+                let v = self.var(func, *vr, VarType::Integer)?;
+                self.check_settable(func, v)?;
                 match v.access {
                     Access::ParamInteger(_, s) => {
                         if let Err(reason) = s(&mut params, v.index, *x) {
                             return self
-                                .fail(F, format_args!("{} = {x} refused: {reason}", v.name));
+                                .fail(func, format_args!("{} = {x} refused: {reason}", v.name));
                         }
                     }
-                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                    _ => return self.fail(func, format_args!("{} cannot be set", v.name)),
                 }
             }
             let (inputs, signals) = (self.inputs, self.signals);
-            self.commit(F, vrs, params, inputs, signals, !vrs.is_empty())
+            self.commit(func, vrs, params, inputs, signals, !vrs.is_empty())
         })();
         status_of(r)
     }
 
     /// fmi2SetBoolean.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[fmi2Boolean]) -> fmi2Status {
-        const F: &str = "fmi2SetBoolean";
+    pub fn set_boolean<B: Flag>(&mut self, func: &str, vrs: &[u32], values: &[B]) -> Status {
         let r = (|| {
-            self.check(F, allowed::SET)?;
+            self.check(func, allowed::SET)?;
             let mut params = self.params;
             for (vr, x) in vrs.iter().zip(values) {
-                let v = self.var(F, *vr, VarType::Boolean)?;
-                self.check_settable(F, v)?;
+                let v = self.var(func, *vr, VarType::Boolean)?;
+                self.check_settable(func, v)?;
                 match v.access {
-                    Access::ParamBoolean(_, s) => s(&mut params, v.index, *x != fmi2False),
-                    _ => return self.fail(F, format_args!("{} cannot be set", v.name)),
+                    Access::ParamBoolean(_, s) => s(&mut params, v.index, x.is_true()),
+                    _ => return self.fail(func, format_args!("{} cannot be set", v.name)),
                 }
             }
             let (inputs, signals) = (self.inputs, self.signals);
-            self.commit(F, vrs, params, inputs, signals, !vrs.is_empty())
+            self.commit(func, vrs, params, inputs, signals, !vrs.is_empty())
         })();
         status_of(r)
     }
@@ -1408,17 +1015,17 @@ impl Instance {
     /// coming step (cleared after each fmi2DoStep).
     pub fn set_real_input_derivatives(
         &mut self,
+        func: &str,
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> fmi2Status {
-        const F: &str = "fmi2SetRealInputDerivatives";
+    ) -> Status {
         let r = (|| {
-            self.check_interface(F, false)?;
-            self.check(F, allowed::SET_INPUT_DERIVATIVES)?;
+            self.check_interface(func, false)?;
+            self.check(func, allowed::SET_INPUT_DERIVATIVES)?;
             let (mut inputs, mut signals) = (self.inputs, self.signals);
             for ((vr, order), x) in vrs.iter().zip(orders).zip(values) {
-                let v = self.var(F, *vr, VarType::Real)?;
+                let v = self.var(func, *vr, VarType::Real)?;
                 let (d1, d2, has_d1, has_d2, i) = match v.access {
                     Access::Input(i) => (
                         &mut inputs.d1[..],
@@ -1434,11 +1041,11 @@ impl Instance {
                         &mut signals.has_d2[..],
                         i,
                     ),
-                    _ => return self.fail(F, format_args!("{} is not an input", v.name)),
+                    _ => return self.fail(func, format_args!("{} is not an input", v.name)),
                 };
                 if !x.is_finite() {
                     return self.fail(
-                        F,
+                        func,
                         format_args!(
                             "derivative of order {order} of {} = {x} refused: not finite",
                             v.name
@@ -1456,7 +1063,7 @@ impl Instance {
                     }
                     _ => {
                         return self.fail(
-                            F,
+                            func,
                             format_args!(
                                 "order {order} of {} refused: orders 1 and 2 are supported",
                                 v.name
@@ -1476,19 +1083,19 @@ impl Instance {
     /// fmi2GetRealOutputDerivatives: order 1 of the outputs whose derivative is an output.
     pub fn get_real_output_derivatives(
         &mut self,
+        func: &str,
         vrs: &[u32],
         orders: &[i32],
         values: &mut [f64],
-    ) -> fmi2Status {
-        const F: &str = "fmi2GetRealOutputDerivatives";
+    ) -> Status {
         let r = (|| {
-            self.check_interface(F, false)?;
-            self.check(F, allowed::GET_OUTPUT_DERIVATIVES)?;
+            self.check_interface(func, false)?;
+            self.check(func, allowed::GET_OUTPUT_DERIVATIVES)?;
             for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
-                let v = self.var(F, *vr, VarType::Real)?;
+                let v = self.var(func, *vr, VarType::Real)?;
                 if *order != 1 {
                     return self.fail(
-                        F,
+                        func,
                         format_args!(
                             "order {order} of {} is not available (maxOutputDerivativeOrder = 1)",
                             v.name
@@ -1501,17 +1108,17 @@ impl Instance {
                     .and_then(|vr| variables::lookup_of(kind, vr))
                 else {
                     return self.fail(
-                        F,
+                        func,
                         format_args!("no time derivative is available for {}", v.name),
                     );
                 };
                 let Access::OutReal(g) = d.access else {
                     return self.fail(
-                        F,
+                        func,
                         format_args!("no time derivative is available for {}", v.name),
                     );
                 };
-                *out = g(self.outputs(F)?, d.index);
+                *out = g(self.outputs(func)?, d.index);
             }
             Ok(())
         })();
@@ -1527,14 +1134,13 @@ impl Instance {
     }
 
     /// fmi2DoStep.
-    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
-        const F: &str = "fmi2DoStep";
+    pub fn do_step(&mut self, func: &str, t: f64, h: f64) -> Status {
         let r = (|| {
-            self.check_interface(F, false)?;
-            self.check(F, allowed::DO_STEP)?;
+            self.check_interface(func, false)?;
+            self.check(func, allowed::DO_STEP)?;
             if !(h.is_finite() && h > 0.0) {
                 return self.fail(
-                    F,
+                    func,
                     format_args!("communicationStepSize {h} must be finite and > 0"),
                 );
             }
@@ -1542,7 +1148,7 @@ impl Instance {
             let off = (t - self.time).abs();
             if off.is_nan() || off > tol {
                 return self.fail(
-                    F,
+                    func,
                     format_args!(
                         "currentCommunicationPoint {t} s does not match the FMU time {} s",
                         self.time
@@ -1552,14 +1158,14 @@ impl Instance {
             if let Some(stop) = self.stop_time {
                 if t + h > stop + 1e-9 * stop.abs().max(1.0) {
                     return self.fail(
-                        F,
+                        func,
                         format_args!("a step from {t} s by {h} s passes the stop time {stop} s"),
                     );
                 }
             }
-            self.trace(format_args!("{F}: t = {t} s, h = {h} s"));
+            self.trace(format_args!("{func}: t = {t} s, h = {h} s"));
             let Some(sim) = self.sim.as_mut() else {
-                return self.fail(F, format_args!("no simulation"));
+                return self.fail(func, format_args!("no simulation"));
             };
             let (inputs, signals) = (self.inputs, self.signals);
             match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
@@ -1569,19 +1175,19 @@ impl Instance {
                         self.log_warnings(info.warnings);
                     }
                 }
-                Err(e) => return self.fail(F, format_args!("{e}")),
+                Err(e) => return self.fail(func, format_args!("{e}")),
             }
             let Some(sim) = self.sim.as_mut() else {
-                return self.fail(F, format_args!("no simulation"));
+                return self.fail(func, format_args!("no simulation"));
             };
             match with_stack(stack::STEP, || sim.step(h)) {
                 Ok(info) => {
                     self.time = sim.time();
                     self.last_successful_time = self.time;
-                    self.last_step_status = fmi2OK;
+                    self.last_step_status = Status::Ok;
                     for s in &info.switches[..info.n_switches.min(info.switches.len())] {
                         self.logger.log(
-                            fmi2OK,
+                            Status::Ok,
                             Category::Events,
                             format_args!(
                                 "t = {} s: air-brake mode {} ({}) -> {} ({})",
@@ -1595,7 +1201,7 @@ impl Instance {
                     }
                     if info.switches_dropped > 0 {
                         self.logger.log(
-                            fmi2OK,
+                            Status::Ok,
                             Category::Events,
                             format_args!(
                                 "{} more mode switches in the step to {} s",
@@ -1610,9 +1216,9 @@ impl Instance {
                     Ok(())
                 }
                 Err(e) => {
-                    self.last_step_status = fmi2Error;
+                    self.last_step_status = Status::Error;
                     self.state = State::Error;
-                    self.fail(F, format_args!("step from {t} s by {h} s failed: {e}"))
+                    self.fail(func, format_args!("step from {t} s by {h} s failed: {e}"))
                 }
             }
         })();
@@ -1638,70 +1244,14 @@ impl Instance {
         }
     }
 
-    /// fmi2CancelStep: there is never a step in progress.
-    pub fn cancel_step(&self) -> fmi2Status {
-        status_of(
-            self.check_interface("fmi2CancelStep", false)
-                .and_then(|_| self.check("fmi2CancelStep", allowed::CANCEL_STEP)),
-        )
+    /// The status of the last step (FMI 2.0's fmi2GetStatus(fmi2DoStepStatus)).
+    pub fn last_step_status(&self) -> Status {
+        self.last_step_status
     }
 
-    /// fmi2GetStatus.
-    pub fn get_status(&self, kind: fmi2StatusKind) -> Res<fmi2Status> {
-        const F: &str = "fmi2GetStatus";
-        self.check_interface(F, false)?;
-        self.check(F, allowed::GET_STATUS)?;
-        match kind {
-            fmi2DoStepStatus => Ok(self.last_step_status),
-            _ => self.discard(F, kind),
-        }
-    }
-
-    /// fmi2GetRealStatus.
-    pub fn get_real_status(&self, kind: fmi2StatusKind) -> Res<f64> {
-        const F: &str = "fmi2GetRealStatus";
-        self.check_interface(F, false)?;
-        self.check(F, allowed::GET_STATUS)?;
-        match kind {
-            fmi2LastSuccessfulTime => Ok(self.last_successful_time),
-            _ => self.discard(F, kind),
-        }
-    }
-
-    /// fmi2GetIntegerStatus (no integer status kinds exist).
-    pub fn get_integer_status(&self, kind: fmi2StatusKind) -> Res<i32> {
-        const F: &str = "fmi2GetIntegerStatus";
-        self.check_interface(F, false)?;
-        self.check(F, allowed::GET_STATUS)?;
-        self.discard(F, kind)
-    }
-
-    /// fmi2GetBooleanStatus: fmi2Terminated is always false (the FMU never asks to stop).
-    pub fn get_boolean_status(&self, kind: fmi2StatusKind) -> Res<bool> {
-        const F: &str = "fmi2GetBooleanStatus";
-        self.check_interface(F, false)?;
-        self.check(F, allowed::GET_STATUS)?;
-        match kind {
-            fmi2Terminated => Ok(false),
-            _ => self.discard(F, kind),
-        }
-    }
-
-    /// fmi2GetStringStatus (fmi2PendingStatus: never pending).
-    pub fn get_string_status(&self, kind: fmi2StatusKind) -> Res<()> {
-        const F: &str = "fmi2GetStringStatus";
-        self.check_interface(F, false)?;
-        self.check(F, allowed::GET_STATUS)?;
-        self.discard(F, kind)
-    }
-
-    fn discard<T>(&self, func: &str, kind: fmi2StatusKind) -> Res<T> {
-        self.logger.log(
-            fmi2Discard,
-            Category::Warning,
-            format_args!("{func}: status kind {kind} is not provided"),
-        );
-        Err(fmi2Discard)
+    /// The time of the last successful step [s].
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
     }
 
     // ------------------------------------------------------------------ Model Exchange
@@ -1722,14 +1272,17 @@ impl Instance {
         }
         .is_some();
         if !present {
-            return self.fail(func, format_args!("no simulation in state {}", self.state));
+            return self.fail(
+                func,
+                format_args!("no simulation in state {}", self.state_name()),
+            );
         }
         let engine = if init {
             self.provisional.as_mut()
         } else {
             self.sim.as_mut()
         };
-        engine.and_then(|s| s.simulation_mut()).ok_or(fmi2Error)
+        engine.and_then(|s| s.simulation_mut()).ok_or(Status::Error)
     }
 
     /// Refuses an array length other than `want` (`what` names it: nx or ni).
@@ -1741,18 +1294,17 @@ impl Instance {
         }
     }
 
-    /// A physics failure in Model Exchange: fmi2Error and the Error state.
+    /// A physics failure in Model Exchange: Status::Error and the Error state.
     fn me_failed<T>(&mut self, func: &str, e: SimError) -> Res<T> {
         self.state = State::Error;
         self.fail(func, format_args!("{e}"))
     }
 
     /// fmi2EnterEventMode.
-    pub fn enter_event_mode(&mut self) -> fmi2Status {
-        const F: &str = "fmi2EnterEventMode";
+    pub fn enter_event_mode(&mut self, func: &str) -> Status {
         let r = self
-            .check_interface(F, true)
-            .and_then(|_| self.check(F, allowed::ENTER_EVENT_MODE));
+            .check_interface(func, true)
+            .and_then(|_| self.check(func, allowed::ENTER_EVENT_MODE));
         if r.is_ok() {
             self.state = State::EventMode;
         }
@@ -1760,11 +1312,10 @@ impl Instance {
     }
 
     /// fmi2EnterContinuousTimeMode.
-    pub fn enter_continuous_time_mode(&mut self) -> fmi2Status {
-        const F: &str = "fmi2EnterContinuousTimeMode";
+    pub fn enter_continuous_time_mode(&mut self, func: &str) -> Status {
         let r = self
-            .check_interface(F, true)
-            .and_then(|_| self.check(F, allowed::ENTER_CONTINUOUS_TIME_MODE));
+            .check_interface(func, true)
+            .and_then(|_| self.check(func, allowed::ENTER_CONTINUOUS_TIME_MODE));
         if r.is_ok() {
             self.state = State::ContinuousTimeMode;
         }
@@ -1774,17 +1325,16 @@ impl Instance {
     /// fmi2NewDiscreteStates: switches the freewheel mode where an armed indicator reached
     /// zero (see [`crate::simulation`]'s Model Exchange part); the states change then (ω is
     /// reset).
-    pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> fmi2Status {
-        const F: &str = "fmi2NewDiscreteStates";
+    pub fn new_discrete_states(&mut self, func: &str, changed_states: &mut bool) -> Status {
         let r = (|| {
-            let sim = self.me_sim(F, allowed::NEW_DISCRETE_STATES)?;
+            let sim = self.me_sim(func, allowed::NEW_DISCRETE_STATES)?;
             let ev = match with_stack(stack::STEP, || sim.me_event()) {
                 Ok(ev) => ev,
-                Err(e) => return self.me_failed(F, e),
+                Err(e) => return self.me_failed(func, e),
             };
             for s in ev.switches() {
                 self.logger.log(
-                    fmi2OK,
+                    Status::Ok,
                     Category::Events,
                     format_args!(
                         "t = {} s: air-brake mode {} ({}) -> {} ({})",
@@ -1800,10 +1350,7 @@ impl Instance {
             if changed {
                 self.me_stale = true;
             }
-            *info = fmi2EventInfo {
-                valuesOfContinuousStatesChanged: if changed { fmi2True } else { fmi2False },
-                ..fmi2EventInfo::default()
-            };
+            *changed_states = changed;
             Ok(())
         })();
         status_of(r)
@@ -1811,25 +1358,23 @@ impl Instance {
 
     /// fmi2CompletedIntegratorStep: arms the indicators that are negative at the accepted
     /// point; never asks for an event or termination.
-    pub fn completed_integrator_step(&mut self) -> Res<(bool, bool)> {
-        const F: &str = "fmi2CompletedIntegratorStep";
-        let sim = self.me_sim(F, allowed::COMPLETED_INTEGRATOR_STEP)?;
+    pub fn completed_integrator_step(&mut self, func: &str) -> Res<(bool, bool)> {
+        let sim = self.me_sim(func, allowed::COMPLETED_INTEGRATOR_STEP)?;
         match with_stack(stack::STEP, || sim.me_indicators()) {
             Ok(_) => Ok((false, false)),
-            Err(e) => self.me_failed(F, e),
+            Err(e) => self.me_failed(func, e),
         }
     }
 
     /// fmi2SetTime.
-    pub fn set_time(&mut self, t: f64) -> fmi2Status {
-        const F: &str = "fmi2SetTime";
+    pub fn set_time(&mut self, func: &str, t: f64) -> Status {
         let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::SET_TIME)?;
+            self.check_interface(func, true)?;
+            self.check(func, allowed::SET_TIME)?;
             if !t.is_finite() {
-                return self.fail(F, format_args!("time {t} is not finite"));
+                return self.fail(func, format_args!("time {t} is not finite"));
             }
-            let sim = self.me_sim(F, allowed::SET_TIME)?;
+            let sim = self.me_sim(func, allowed::SET_TIME)?;
             sim.me_set_time(t);
             self.time = t;
             self.me_stale = true;
@@ -1840,18 +1385,17 @@ impl Instance {
 
     /// fmi2SetContinuousStates: x = [trolley.position, trolley.velocity, brake.shaft.angle,
     /// brake.shaft.speed] (m, m/s, rad, rad/s); non-finite values are refused.
-    pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
-        const F: &str = "fmi2SetContinuousStates";
+    pub fn set_continuous_states(&mut self, func: &str, x: &[f64]) -> Status {
         let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::SET_CONTINUOUS_STATES)?;
-            self.check_len(F, "nx", x.len(), ME_NX)?;
+            self.check_interface(func, true)?;
+            self.check(func, allowed::SET_CONTINUOUS_STATES)?;
+            self.check_len(func, "nx", x.len(), ME_NX)?;
             if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-                return self.fail(F, format_args!("x[{i}] = {} refused: not finite", x[i]));
+                return self.fail(func, format_args!("x[{i}] = {} refused: not finite", x[i]));
             }
             let mut v = [0.0; ME_NX];
             v.copy_from_slice(x);
-            let sim = self.me_sim(F, allowed::SET_CONTINUOUS_STATES)?;
+            let sim = self.me_sim(func, allowed::SET_CONTINUOUS_STATES)?;
             sim.me_set_states(&v);
             self.me_stale = true;
             Ok(())
@@ -1860,13 +1404,12 @@ impl Instance {
     }
 
     /// fmi2GetContinuousStates.
-    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetContinuousStates";
+    pub fn get_continuous_states(&mut self, func: &str, x: &mut [f64]) -> Status {
         let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::GET_EVENT_INDICATORS)?;
-            self.check_len(F, "nx", x.len(), ME_NX)?;
-            let sim = self.me_sim(F, allowed::GET_EVENT_INDICATORS)?;
+            self.check_interface(func, true)?;
+            self.check(func, allowed::GET_EVENT_INDICATORS)?;
+            self.check_len(func, "nx", x.len(), ME_NX)?;
+            let sim = self.me_sim(func, allowed::GET_EVENT_INDICATORS)?;
             x.copy_from_slice(&sim.me_states());
             Ok(())
         })();
@@ -1874,9 +1417,9 @@ impl Instance {
     }
 
     /// fmi2GetDerivatives at the current (t, x, mode).
-    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
+    pub fn get_derivatives(&mut self, func: &str, dx: &mut [f64]) -> Status {
         self.me_read(
-            "fmi2GetDerivatives",
+            func,
             allowed::GET_DERIVATIVES,
             "nx",
             dx,
@@ -1885,9 +1428,9 @@ impl Instance {
     }
 
     /// fmi2GetEventIndicators at the current (t, x, mode).
-    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> fmi2Status {
+    pub fn get_event_indicators(&mut self, func: &str, z: &mut [f64]) -> Status {
         self.me_read(
-            "fmi2GetEventIndicators",
+            func,
             allowed::GET_EVENT_INDICATORS,
             "ni",
             z,
@@ -1905,7 +1448,7 @@ impl Instance {
         what: &str,
         out: &mut [f64],
         eval: fn(&mut Simulation) -> Result<[f64; N], SimError>,
-    ) -> fmi2Status {
+    ) -> Status {
         let r = (|| {
             self.check_interface(func, true)?;
             self.check(func, allowed)?;
@@ -1923,12 +1466,11 @@ impl Instance {
     }
 
     /// fmi2GetNominalsOfContinuousStates: [0.1 m, 1 m/s, 100 rad, 10 rad/s].
-    pub fn get_nominals(&mut self, x: &mut [f64]) -> fmi2Status {
-        const F: &str = "fmi2GetNominalsOfContinuousStates";
+    pub fn get_nominals(&mut self, func: &str, x: &mut [f64]) -> Status {
         let r = (|| {
-            self.check_interface(F, true)?;
-            self.check(F, allowed::GET_NOMINALS)?;
-            self.check_len(F, "nx", x.len(), ME_NX)?;
+            self.check_interface(func, true)?;
+            self.check(func, allowed::GET_NOMINALS)?;
+            self.check_len(func, "nx", x.len(), ME_NX)?;
             x.copy_from_slice(&ME_NOMINALS);
             Ok(())
         })();
@@ -1949,7 +1491,7 @@ impl Instance {
             tolerance: self.tolerance,
             time: self.time,
             last_successful_time: self.last_successful_time,
-            last_step_status: self.last_step_status,
+            last_step_status: self.last_step_status as i32,
             simulation: self.sim.as_ref().map(|s| s.snapshot()),
             signals: self.signals,
             task_file: self.task_file().to_string(),
@@ -1982,7 +1524,10 @@ impl Instance {
         if matches!(s.state, State::Fatal | State::StepInProgress) {
             return self.fail(
                 func,
-                format_args!("an FMU state in state {} cannot be restored", s.state),
+                format_args!(
+                    "an FMU state in state {} cannot be restored",
+                    (self.logger.dialect.state_name)(s.state)
+                ),
             );
         }
         if let Err(e) = s.params.validate() {
@@ -2034,25 +1579,11 @@ impl Instance {
         self.tolerance = s.tolerance;
         self.time = s.time;
         self.last_successful_time = s.last_successful_time;
-        self.last_step_status = s.last_step_status;
+        self.last_step_status = Status::from_code(s.last_step_status);
         self.sim = sim;
         self.task_file = task_file;
         self.provisional = None;
         self.me_stale = self.model_exchange && self.sim.is_some();
         Ok(())
-    }
-
-    /// fmi2GetDirectionalDerivative: not provided.
-    pub fn directional_derivative(&self) -> fmi2Status {
-        const F: &str = "fmi2GetDirectionalDerivative";
-        let r = self
-            .check(F, allowed::DIRECTIONAL_DERIVATIVE)
-            .and_then(|_| {
-                self.fail::<()>(
-                    F,
-                    format_args!("not provided (providesDirectionalDerivative=false)"),
-                )
-            });
-        status_of(r)
     }
 }
