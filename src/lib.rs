@@ -15,9 +15,14 @@
 //! and output data, [`plausibility`] and [`study`] judge runs and families of runs. The same
 //! code also builds the paddler and the ergometer as two separate models for co-simulation
 //! ([`coupling`], with the SSP in [`ssp`]). [`variables`] is the one variable table that every
-//! description and the dispatch come from. The only `unsafe` code lives in the FMI layers
-//! [`fmi2`] (FMI 2.0 Co-Simulation and Model Exchange) and [`fmi3`] (FMI 3.0 Co-Simulation;
-//! its description is written by [`description3`]).
+//! description and the dispatch come from. [`fmu_core`] is the FMU itself in Rust types (the
+//! instance, its state machine, logger, parameters and saved states; safe code). The only
+//! `unsafe` code lives in the two C layers, [`fmi2`] (FMI 2.0 Co-Simulation and Model
+//! Exchange) and [`fmi3`] (FMI 3.0 Co-Simulation; its description is written by
+//! [`description3`]), which only convert arguments, word their own log lines and return their
+//! own status codes, and in the boundary module [`ffi`] that both share (the panic guard, the
+//! small-stack runner, the unload registry, the pointer helpers); neither layer imports from
+//! the other.
 #![deny(unsafe_code)]
 // Units are written in brackets ([m], [N·m]) in doc comments, not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]

@@ -6,10 +6,14 @@
 //! `KayakErgometer.so`, is the FMU's binary. The physics ([`crate::simulation`]) knows
 //! nothing of FMI; this module maps its API to the FMI state machine, statuses and logs:
 //!
-//! - [`types`]: the C types; [`instance`]: one instance (state machine, logger, get/set,
-//!   stepping, FMU state); [`state`]: the FMU-state byte format. The panic boundary, the
-//!   resource URI, small host stacks and the release of the process-wide items at dlclose are
-//!   [`crate::ffi`]'s, shared with the FMI 3.0 layer.
+//! - [`types`]: the C types. The instance (state machine, logger, get/set, stepping, FMU
+//!   state and its byte format) is [`crate::fmu_core`]'s, in Rust types; this layer converts
+//!   the C arguments, names its functions in the instance's log lines, gives the FMI 2.0 words
+//!   for states and types, logs through the variadic `fmi2CallbackLogger`, and returns
+//!   fmi2Status codes. The panic boundary, the resource URI, small host stacks and the release
+//!   of the process-wide items at dlclose are [`crate::ffi`]'s, shared with the FMI 3.0 layer.
+//!   The status queries (fmi2GetStatus …) and fmi2GetDirectionalDerivative, FMI 2.0 only, are
+//!   answered here.
 //! - Each exported body runs behind one panic boundary ([`crate::ffi::boundary::guard`]): a panic becomes
 //!   fmi2Fatal (NULL for fmi2Instantiate), its message goes to the logger, the instance moves
 //!   to the Fatal state (every later call but fmi2FreeInstance returns fmi2Error), and nothing
@@ -17,7 +21,7 @@
 //! - Pointers are checked before use: a NULL or foreign `fmi2Component` gives fmi2Error
 //!   (nothing can be logged without an instance); NULL arrays with a non-zero length, and
 //!   NULL output pointers, give fmi2Error with a log line; `fmi2FreeInstance(NULL)` is a no-op.
-//! - Illegal calls for the current state (the standard's table, see [`instance::allowed`])
+//! - Illegal calls for the current state (the standard's table, see [`crate::fmu_core::allowed`])
 //!   return fmi2Error with a log line naming the function and the state, and change nothing.
 //! - Logging: errors are always passed to the logger (the standard allows it, and a master
 //!   that switched logging off still learns why a call failed); other messages only when
@@ -39,7 +43,7 @@
 //!   a warning.
 //! - Model Exchange (KayakErgometer only; fmi2Instantiate with fmi2ModelExchange): the
 //!   standard's state machine (Instantiated → InitializationMode → EventMode ⇄
-//!   ContinuousTimeMode → Terminated, see [`instance::allowed`]); the physics is
+//!   ContinuousTimeMode → Terminated, see [`crate::fmu_core::allowed`]); the physics is
 //!   [`crate::Simulation`]'s Model Exchange part (4 states, 3 event indicators, the event
 //!   update and its arming rule). A function of the other interface is refused with a log
 //!   line; so are nx ≠ 4, ni ≠ 3, NULL arrays and non-finite times or states.
@@ -611,7 +615,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
-/// fmi2SerializedFMUstateSize: the size of the serialised form (see [`state`]).
+/// fmi2SerializedFMUstateSize: the size of the serialised form (see [`crate::fmu_core::fmu_state`]).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,

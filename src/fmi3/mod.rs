@@ -7,10 +7,12 @@
 //! cdylib as the fmi2* functions; the FMI 3.0 FMU ships that library under
 //! `binaries/x86_64-linux/KayakErgometer.so`.
 //!
-//! A thin adapter: an FMI 3.0 instance *is* the FMI 2.0 layer's safe
-//! [`crate::fmi2::instance::Instance`] (state machine, get/set, stepping, FMU state), with a
-//! logger that calls the FMI 3.0 log-message callback and names the FMI 3.0 functions
-//! ([`crate::description3::rename`]). This module maps the FMI 3.0 calls onto it:
+//! A thin adapter: an FMI 3.0 instance is the core's [`crate::fmu_core::Instance`] (state
+//! machine, get/set, stepping, FMU state, in Rust types), with a logger that calls the FMI 3.0
+//! log-message callback. This module converts the C arguments, names the FMI 3.0 functions in
+//! the instance's log lines (each call passes its own name), gives the FMI 3.0 words for
+//! states and types (Step Mode, Float64, Int32) and returns fmi3Status codes; it imports
+//! nothing from the FMI 2.0 layer. It maps the FMI 3.0 calls onto the core:
 //!
 //! - States: Instantiated, InitializationMode, StepMode (the instance's StepComplete),
 //!   Terminated, Error (a failed step), Fatal (a caught panic). There is no Event Mode
@@ -26,16 +28,16 @@
 //!   fmi2EnterInitializationMode); fmi3DoStep sets its out-arguments: `eventHandlingNeeded`,
 //!   `terminateSimulation`, `earlyReturn` false, `lastSuccessfulTime` the FMU's time.
 //! - Values: Float64 (the table's Reals and `time`, value reference 0, read-only), Int32,
-//!   Boolean (C `bool`, converted to and from the instance's fmi2Boolean on the stack in
-//!   chunks: no allocation for a get), String. `nValues` must equal `nValueReferences` (every
+//!   Boolean (C `bool`, read and written by the core's generic Boolean getter and setter
+//!   through [`crate::fmu_core::Flag`]: no conversion, no allocation), String. `nValues` must equal `nValueReferences` (every
 //!   variable is a scalar). The other types (Float32, Int8 … UInt64, Binary, Clock) have no
 //!   variables: a call naming a value reference fails with a log line that names its type.
-//! - The panic boundary, pointer checks and state checks are those of the FMI 2.0 layer:
+//! - The panic boundary and pointer helpers are [`crate::ffi`]'s, the state checks the core's:
 //!   each body runs in [`crate::ffi::boundary::guard`]; a NULL or foreign instance gives
 //!   fmi3Error; NULL arrays with a non-zero length, NULL out-pointers, wrong `nValues`,
 //!   unknown value references and wrong types give fmi3Error with a log line and change
 //!   nothing; `fmi3FreeInstance(NULL)` is a no-op.
-//! - FMU state: the FMI 2.0 layer's [`crate::fmi2::state::FmuState`] and byte format;
+//! - FMU state: the core's [`crate::fmu_core::FmuState`] and byte format (the same as FMI 2.0's);
 //!   fmi3DeserializeFMUState refuses a state of another model.
 //! - Functions of capabilities the FMU does not declare (event mode, clocks, configuration
 //!   mode, directional and adjoint derivatives, variable dependencies, Model Exchange and

@@ -1,0 +1,133 @@
+//! Stepping (Co-Simulation): DoStep, its warnings and mode-switch events, and the status of
+//! the last step.
+
+use super::*;
+
+impl Instance {
+    pub(super) fn clear_input_derivatives(&mut self) {
+        self.inputs.has_d1 = [false; 7];
+        self.inputs.has_d2 = [false; 7];
+        self.signals.clear_derivatives();
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, func: &str, t: f64, h: f64) -> Status {
+        let r = (|| {
+            self.check_interface(func, false)?;
+            self.check(func, allowed::DO_STEP)?;
+            if !(h.is_finite() && h > 0.0) {
+                return self.fail(
+                    func,
+                    format_args!("communicationStepSize {h} must be finite and > 0"),
+                );
+            }
+            let tol = 1e-9 * self.time.abs().max(1.0);
+            let off = (t - self.time).abs();
+            if off.is_nan() || off > tol {
+                return self.fail(
+                    func,
+                    format_args!(
+                        "currentCommunicationPoint {t} s does not match the FMU time {} s",
+                        self.time
+                    ),
+                );
+            }
+            if let Some(stop) = self.stop_time {
+                if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                    return self.fail(
+                        func,
+                        format_args!("a step from {t} s by {h} s passes the stop time {stop} s"),
+                    );
+                }
+            }
+            self.trace(format_args!("{func}: t = {t} s, h = {h} s"));
+            let Some(sim) = self.sim.as_mut() else {
+                return self.fail(func, format_args!("no simulation"));
+            };
+            let (inputs, signals) = (self.inputs, self.signals);
+            match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
+                Ok(info) => {
+                    self.signals_pending = false;
+                    if info.warnings != 0 {
+                        self.log_warnings(info.warnings);
+                    }
+                }
+                Err(e) => return self.fail(func, format_args!("{e}")),
+            }
+            let Some(sim) = self.sim.as_mut() else {
+                return self.fail(func, format_args!("no simulation"));
+            };
+            match with_stack(stack::STEP, || sim.step(h)) {
+                Ok(info) => {
+                    self.time = sim.time();
+                    self.last_successful_time = self.time;
+                    self.last_step_status = Status::Ok;
+                    for s in &info.switches[..info.n_switches.min(info.switches.len())] {
+                        self.logger.log(
+                            Status::Ok,
+                            Category::Events,
+                            format_args!(
+                                "t = {} s: air-brake mode {} ({}) -> {} ({})",
+                                s.time,
+                                s.from,
+                                mode_name(s.from),
+                                s.to,
+                                mode_name(s.to)
+                            ),
+                        );
+                    }
+                    if info.switches_dropped > 0 {
+                        self.logger.log(
+                            Status::Ok,
+                            Category::Events,
+                            format_args!(
+                                "{} more mode switches in the step to {} s",
+                                info.switches_dropped, self.time
+                            ),
+                        );
+                    }
+                    if info.warnings != 0 {
+                        self.log_warnings(info.warnings);
+                    }
+                    self.clear_input_derivatives();
+                    Ok(())
+                }
+                Err(e) => {
+                    self.last_step_status = Status::Error;
+                    self.state = State::Error;
+                    self.fail(func, format_args!("step from {t} s by {h} s failed: {e}"))
+                }
+            }
+        })();
+        status_of(r)
+    }
+
+    pub(super) fn log_warnings(&self, bits: u32) {
+        const TEXT: [(u32, &str); 8] = [
+            (WARN_CYCLE_FALLBACK, "the whole-cycle resolution of the redundancy failed: the motion follows the pointwise criterion (as with ik.resolution = 0)"),
+            (WARN_CYCLE_BRANCH, "the whole-cycle homotopy from the default technique crossed a fold: the motion is a whole-cycle solution of the tasks on another branch, not the continuation of the default technique's"),
+            (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
+            (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
+            (WARN_ROPE_SLACK, "a rope went slack: a rigid rope's tension went negative (the taut-rope assumption fails) or a compliant rope carries no force (see diagnostics.ropeSlack)"),
+            (WARN_SEAT_LIFT, "the seat's vertical force went negative (see diagnostics.seatLift)"),
+            (WARN_RAIL, "the trolley left the rail travel"),
+            (WARN_CONTACT_SINGULAR, "the contact system is singular (seat point and ankles collinear): the contact forces are the least-squares distribution"),
+        ];
+        for (bit, text) in TEXT {
+            if bits & bit != 0 {
+                self.logger
+                    .warning(format_args!("t = {} s: {text}", self.time));
+            }
+        }
+    }
+
+    /// The status of the last step (FMI 2.0's fmi2GetStatus(fmi2DoStepStatus)).
+    pub fn last_step_status(&self) -> Status {
+        self.last_step_status
+    }
+
+    /// The time of the last successful step [s].
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+}
