@@ -6,18 +6,22 @@
 //! `KayakErgometer.so`, is the FMU's binary. The physics ([`crate::simulation`]) knows
 //! nothing of FMI; this module maps its API to the FMI state machine, statuses and logs:
 //!
-//! - [`types`]: the C types; [`boundary`]: the panic boundary; [`uri`]: the resource URI;
-//!   [`instance`]: one instance (state machine, logger, get/set, stepping, FMU state);
-//!   [`state`]: the FMU-state byte format; [`stack`]: small host stacks; [`unload`]: the
-//!   process-wide items and their release at dlclose.
-//! - Each exported body runs behind one panic boundary ([`boundary::guard`]): a panic becomes
+//! - [`types`]: the C types. The instance (state machine, logger, get/set, stepping, FMU
+//!   state and its byte format) is [`crate::fmu_core`]'s, in Rust types; this layer converts
+//!   the C arguments, names its functions in the instance's log lines, gives the FMI 2.0 words
+//!   for states and types, logs through the variadic `fmi2CallbackLogger`, and returns
+//!   fmi2Status codes. The panic boundary, the resource URI, small host stacks and the release
+//!   of the process-wide items at dlclose are [`crate::ffi`]'s, shared with the FMI 3.0 layer.
+//!   The status queries (fmi2GetStatus …) and fmi2GetDirectionalDerivative, FMI 2.0 only, are
+//!   answered here.
+//! - Each exported body runs behind one panic boundary ([`crate::ffi::boundary::guard`]): a panic becomes
 //!   fmi2Fatal (NULL for fmi2Instantiate), its message goes to the logger, the instance moves
 //!   to the Fatal state (every later call but fmi2FreeInstance returns fmi2Error), and nothing
 //!   unwinds into C or is printed to stderr.
 //! - Pointers are checked before use: a NULL or foreign `fmi2Component` gives fmi2Error
 //!   (nothing can be logged without an instance); NULL arrays with a non-zero length, and
 //!   NULL output pointers, give fmi2Error with a log line; `fmi2FreeInstance(NULL)` is a no-op.
-//! - Illegal calls for the current state (the standard's table, see [`instance::allowed`])
+//! - Illegal calls for the current state (the standard's table, see [`crate::fmu_core::allowed`])
 //!   return fmi2Error with a log line naming the function and the state, and change nothing.
 //! - Logging: errors are always passed to the logger (the standard allows it, and a master
 //!   that switched logging off still learns why a call failed); other messages only when
@@ -39,7 +43,7 @@
 //!   a warning.
 //! - Model Exchange (KayakErgometer only; fmi2Instantiate with fmi2ModelExchange): the
 //!   standard's state machine (Instantiated → InitializationMode → EventMode ⇄
-//!   ContinuousTimeMode → Terminated, see [`instance::allowed`]); the physics is
+//!   ContinuousTimeMode → Terminated, see [`crate::fmu_core::allowed`]); the physics is
 //!   [`crate::Simulation`]'s Model Exchange part (4 states, 3 event indicators, the event
 //!   update and its arming rule). A function of the other interface is refused with a log
 //!   line; so are nx ≠ 4, ni ≠ 3, NULL arrays and non-finite times or states.
@@ -48,15 +52,15 @@
 //!   progress). The memory callbacks are not used (canNotUseMemoryManagementFunctions).
 //!
 //! Threads: instances share no mutable state (the only process-wide items are the read-only
-//! variable table and GUID, built once and released at unload by [`unload`], and the
-//! allocation-free chaining panic hook of [`boundary`]), so different instances may run on
+//! variable table and GUID, built once and released at unload by [`crate::ffi::unload`], and the
+//! allocation-free chaining panic hook of [`crate::ffi::boundary`]), so different instances may run on
 //! different threads; one instance must not be called from two threads at once (as the
 //! standard requires).
 //!
 //! Hosts: the instance and FMU states are `#[repr(C)]` with their tag first, so that a
 //! foreign pointer is refused after reading 8 bytes; the simulations are boxed; a call whose
 //! physics needs more stack than the calling thread has left runs on a helper thread
-//! ([`stack`]), so every function works on a 128 KiB stack.
+//! ([`crate::ffi::stack`]), so every function works on a 128 KiB stack.
 //!
 //! # Safety
 //!
@@ -64,83 +68,47 @@
 //! pointers as the FMI 2.0 standard requires: an `fmi2Component` returned by fmi2Instantiate
 //! and not yet freed, arrays of at least the given length, NUL-terminated strings, and FMU
 //! states returned by this FMU and not yet freed. NULL pointers are detected and refused.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
-pub mod boundary;
-pub mod instance;
-pub mod stack;
-pub mod state;
 pub mod types;
-pub mod unload;
-pub mod uri;
 
 use std::ffi::{CStr, CString};
 use std::fmt;
 use std::ptr;
 
-use instance::{allowed, Category, Instance, Logger, INSTANCE_MAGIC};
-use state::{FmuState, STATE_MAGIC};
 pub use types::*;
 
 use crate::coupling::ModelKind;
+use crate::ffi::pointers::tagged;
+pub(crate) use crate::ffi::pointers::{c_str, slice, slice_mut};
+use crate::ffi::{boundary, stack, uri};
+use crate::fmu_core::{
+    allowed, fmu_state, Category, Dialect, Flag, FmuState, Instance, LogSink, Logger, State,
+    Status, INSTANCE_MAGIC, STATE_MAGIC,
+};
 use crate::params::Params;
 use crate::variables;
+use crate::variables::VarType;
 
 // ---------------------------------------------------------------------------- helpers
 
 /// The live instance behind `c`, or `None` for NULL or a pointer that is not an instance
 /// (also the FMI 3.0 layer's: an `fmi3Instance` is the same pointer type).
 pub(crate) unsafe fn live(c: fmi2Component) -> Option<*mut Instance> {
-    let p = c as *mut Instance;
-    if p.is_null() || !p.is_aligned() || (*p).magic != INSTANCE_MAGIC {
-        return None;
-    }
-    Some(p)
+    tagged(c, INSTANCE_MAGIC)
 }
 
 /// The live FMU state behind `s`.
 pub(crate) unsafe fn live_state<'a>(s: fmi2FMUstate) -> Option<&'a mut FmuState> {
-    let p = s as *mut FmuState;
-    if p.is_null() || !p.is_aligned() || (*p).magic != STATE_MAGIC {
-        return None;
-    }
-    Some(&mut *p)
+    tagged::<FmuState>(s, STATE_MAGIC).map(|p| &mut *p)
 }
 
-/// A slice of `n` elements at `p` (empty for `n == 0`, whatever `p`), or `None` for NULL or
-/// a misaligned pointer.
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts(p, n))
-    }
-}
-
-/// A mutable slice of `n` elements at `p`.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null()
-        || !p.is_aligned()
-        || n > isize::MAX as usize / std::mem::size_of::<T>().max(1)
-    {
-        None
-    } else {
-        Some(std::slice::from_raw_parts_mut(p, n))
-    }
-}
-
-/// Runs `f` on the instance behind `c` inside the panic boundary.
+/// Runs `f` on the instance behind `c` inside the panic boundary; its [`Status`] becomes the
+/// fmi2Status of the same code.
 pub(crate) unsafe fn call(
     c: fmi2Component,
     func: &str,
-    f: impl FnOnce(&mut Instance) -> fmi2Status,
+    f: impl FnOnce(&mut Instance) -> Status,
 ) -> fmi2Status {
     let Some(p) = live(c) else {
         return fmi2Error;
@@ -148,7 +116,7 @@ pub(crate) unsafe fn call(
     // SAFETY: `p` is a live instance (checked above); the master calls one instance from one
     // thread at a time, so this is the only reference.
     match boundary::guard(|| f(unsafe { &mut *p })) {
-        Ok(s) => s,
+        Ok(s) => s as fmi2Status,
         Err(msg) => {
             let _ = boundary::guard(|| unsafe { &mut *p }.poison(func, &msg));
             fmi2Fatal
@@ -156,19 +124,87 @@ pub(crate) unsafe fn call(
     }
 }
 
-/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns fmi2Error.
-pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> fmi2Status {
+/// Logs that a pointer argument of `func` is NULL (or misaligned) and returns Error.
+pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
     inst.logger.error(format_args!(
         "{func}: the argument {what} is NULL (or misaligned)"
     ));
-    fmi2Error
+    Status::Error
 }
 
-unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
-    if s.is_null() {
-        None
-    } else {
-        CStr::from_ptr(s).to_str().ok()
+/// The messages of an FMI 2.0 instance go to the master's `fmi2CallbackLogger`.
+struct Fmi2Sink {
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+}
+
+impl LogSink for Fmi2Sink {
+    fn present(&self) -> bool {
+        self.callbacks.logger.is_some()
+    }
+
+    fn emit(&self, status: Status, category: Category, message: &CStr) {
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        // SAFETY: the callback is the master's fmi2CallbackLogger; every pointer passed is a
+        // valid NUL-terminated string that outlives the call, and the variadic part receives
+        // exactly one `char*` for the single `%s` of the format.
+        unsafe {
+            logger(
+                self.callbacks.componentEnvironment,
+                self.name.as_ptr(),
+                status as fmi2Status,
+                category.name().as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// The FMI 2.0 names of the states and types in the instance's log lines.
+static DIALECT: Dialect = Dialect {
+    state_name: State::name,
+    type_name: |t| match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    },
+    do_step: "fmi2DoStep",
+};
+
+/// The logger of an FMI 2.0 instance named `name`, with the master's callbacks.
+pub fn callback_logger(
+    callbacks: fmi2CallbackFunctions,
+    name: CString,
+    logging_on: bool,
+) -> Logger {
+    Logger::new(Box::new(Fmi2Sink { callbacks, name }), &DIALECT, logging_on)
+}
+
+// the core's status codes are the FMI 2.0 ones (checked at compile time)
+const _: () = assert!(
+    Status::Ok as fmi2Status == fmi2OK
+        && Status::Warning as fmi2Status == fmi2Warning
+        && Status::Discard as fmi2Status == fmi2Discard
+        && Status::Error as fmi2Status == fmi2Error
+        && Status::Fatal as fmi2Status == fmi2Fatal
+);
+
+/// An `fmi2Boolean` (a C `int`).
+impl Flag for fmi2Boolean {
+    fn from_bool(b: bool) -> Self {
+        if b {
+            fmi2True
+        } else {
+            fmi2False
+        }
+    }
+
+    fn is_true(self) -> bool {
+        self != fmi2False
     }
 }
 
@@ -187,7 +223,7 @@ pub unsafe extern "C" fn fmi2GetVersion() -> *const fmi2Char {
 }
 
 /// fmi2SetDebugLogging: with `nCategories == 0` `loggingOn` applies to every category;
-/// otherwise to the named ones (unknown names: fmi2Error, nothing changed).
+/// otherwise to the named ones (unknown names: Status::Error, nothing changed).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: fmi2Component,
@@ -201,6 +237,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             return null_arg(inst, F, "categories");
         };
         inst.set_debug_logging(
+            F,
             loggingOn != fmi2False,
             cats.iter().map(|p| unsafe { c_str(*p) }),
         )
@@ -236,7 +273,7 @@ fn load_defaults(logger: &Logger, location: Option<&str>, kind: ModelKind) -> Pa
         return warn(format_args!("{} is invalid: {e}", file.display()));
     }
     logger.log(
-        fmi2OK,
+        Status::Ok,
         Category::All,
         format_args!("{F}: default parameters read from {}", file.display()),
     );
@@ -267,7 +304,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         } else {
             Some(CString::from(unsafe { CStr::from_ptr(instanceName) }))
         };
-        let logger = Logger::new(
+        let logger = callback_logger(
             callbacks,
             name.clone().unwrap_or_default(),
             loggingOn != fmi2False,
@@ -343,6 +380,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> fmi2Status {
     call(c, "fmi2SetupExperiment", |inst| {
         inst.setup_experiment(
+            "fmi2SetupExperiment",
             (toleranceDefined != fmi2False).then_some(tolerance),
             startTime,
             (stopTimeDefined != fmi2False).then_some(stopTime),
@@ -354,29 +392,29 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2EnterInitializationMode", |inst| {
-        inst.enter_initialization_mode()
+        inst.enter_initialization_mode("fmi2EnterInitializationMode")
     })
 }
 
 /// fmi2ExitInitializationMode: builds the simulation; an invalid parameter set gives
-/// fmi2Error naming the parameter (the instance stays in InitializationMode).
+/// Status::Error naming the parameter (the instance stays in InitializationMode).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2ExitInitializationMode", |inst| {
-        inst.exit_initialization_mode()
+        inst.exit_initialization_mode("fmi2ExitInitializationMode")
     })
 }
 
 /// fmi2Terminate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", |inst| inst.terminate())
+    call(c, "fmi2Terminate", |inst| inst.terminate("fmi2Terminate"))
 }
 
 /// fmi2Reset: back to the state right after fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Reset", |inst| inst.reset())
+    call(c, "fmi2Reset", |inst| inst.reset("fmi2Reset"))
 }
 
 macro_rules! getter {
@@ -397,7 +435,7 @@ macro_rules! getter {
                 let Some(value) = slice_mut(value, nvr) else {
                     return null_arg(inst, F, "value");
                 };
-                inst.$method(vr, value)
+                inst.$method(F, vr, value)
             })
         }
     };
@@ -421,7 +459,7 @@ macro_rules! setter {
                 let Some(value) = slice(value, nvr) else {
                     return null_arg(inst, F, "value");
                 };
-                inst.$method(vr, value)
+                inst.$method(F, vr, value)
             })
         }
     };
@@ -442,7 +480,7 @@ getter!(
 );
 setter!(
     /// fmi2SetReal: all or nothing; non-finite values, fixed parameters after
-    /// initialisation and values refused by `Params::validate` give fmi2Error.
+    /// initialisation and values refused by `Params::validate` give Status::Error.
     fmi2SetReal, fmi2Real, set_real
 );
 setter!(
@@ -467,7 +505,7 @@ pub unsafe extern "C" fn fmi2GetString(
         let (Some(vr), Some(value)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
             return null_arg(inst, F, "vr or value");
         };
-        inst.get_string(vr, value)
+        inst.get_string(F, vr, |i, s| value[i] = s.as_ptr())
     })
 }
 
@@ -487,7 +525,7 @@ pub unsafe extern "C" fn fmi2SetString(
         // SAFETY: each entry is NULL or a NUL-terminated string of the master, valid for the
         // call (the standard); the text is copied by the instance.
         let texts: Vec<Option<&str>> = value.iter().map(|p| unsafe { c_str(*p) }).collect();
-        inst.set_string(vr, &texts)
+        inst.set_string(F, vr, &texts)
     })
 }
 
@@ -515,12 +553,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
                 inst.logger.error(format_args!(
                     "{F}: *FMUstate is not an FMU state of this FMU"
                 ));
-                return fmi2Error;
+                return Status::Error;
             };
             s.saved = saved;
             s.bytes = None;
         }
-        fmi2OK
+        Status::Ok
     })
 }
 
@@ -537,10 +575,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         match inst.restore(F, &s.saved) {
-            Ok(()) => fmi2OK,
+            Ok(()) => Status::Ok,
             Err(st) => st,
         }
     })
@@ -562,22 +600,22 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         }
         let current = unsafe { *FMUstate };
         if current.is_null() {
-            return fmi2OK;
+            return Status::Ok;
         }
         let Some(s) = (unsafe { live_state(current) }) else {
             inst.logger.error(format_args!(
                 "{F}: *FMUstate is not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         s.magic = 0;
         drop(unsafe { Box::from_raw(s as *mut FmuState) });
         unsafe { *FMUstate = ptr::null_mut() };
-        fmi2OK
+        Status::Ok
     })
 }
 
-/// fmi2SerializedFMUstateSize: the size of the serialised form (see [`state`]).
+/// fmi2SerializedFMUstateSize: the size of the serialised form (see [`crate::fmu_core::fmu_state`]).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
@@ -596,16 +634,16 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         match s.bytes() {
             Ok(b) => {
                 unsafe { *size = b.len() };
-                fmi2OK
+                Status::Ok
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
@@ -629,7 +667,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
             inst.logger.error(format_args!(
                 "{F}: FMUstate is NULL or not an FMU state of this FMU"
             ));
-            return fmi2Error;
+            return Status::Error;
         };
         let Some(out) = (unsafe { slice_mut(serializedState as *mut u8, size) }) else {
             return null_arg(inst, F, "serializedState");
@@ -637,18 +675,18 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         match s.bytes() {
             Ok(b) if b.len() <= out.len() => {
                 out[..b.len()].copy_from_slice(b);
-                fmi2OK
+                Status::Ok
             }
             Ok(b) => {
                 inst.logger.error(format_args!(
                     "{F}: size {size} is smaller than the serialised state ({} bytes)",
                     b.len()
                 ));
-                fmi2Error
+                Status::Error
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
@@ -676,30 +714,30 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         // the derived deserialiser keeps several copies of the large parts of the state on the
         // stack: parsed on the helper thread when this one has little stack left, boxed there
         let parsed = stack::with_stack(stack::BUILD, || {
-            state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
+            fmu_state::deserialize(bytes).map(|s| Box::new(FmuState::new(s)))
         });
         match parsed {
             Ok(saved) if saved.saved.guid == variables::guid_of(inst.kind()) => {
                 unsafe { *FMUstate = Box::into_raw(saved) as fmi2FMUstate };
-                fmi2OK
+                Status::Ok
             }
             Ok(saved) => {
                 inst.logger.error(format_args!(
                     "{F}: the serialised state belongs to another model (GUID {})",
                     saved.saved.guid
                 ));
-                fmi2Error
+                Status::Error
             }
             Err(e) => {
                 inst.logger.error(format_args!("{F}: {e}"));
-                fmi2Error
+                Status::Error
             }
         }
     })
 }
 
 /// fmi2GetDirectionalDerivative: not provided (providesDirectionalDerivative=false):
-/// fmi2Error with a log line.
+/// Status::Error with a log line.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -710,8 +748,15 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, "fmi2GetDirectionalDerivative", |inst| {
-        inst.directional_derivative()
+    const F: &str = "fmi2GetDirectionalDerivative";
+    call(c, F, |inst| {
+        if let Err(s) = inst.check(F, allowed::DIRECTIONAL_DERIVATIVE) {
+            return s;
+        }
+        inst.logger.error(format_args!(
+            "{F}: not provided (providesDirectionalDerivative=false)"
+        ));
+        Status::Error
     })
 }
 
@@ -733,7 +778,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         else {
             return null_arg(inst, F, "vr, order or value");
         };
-        inst.set_real_input_derivatives(vr, order, value)
+        inst.set_real_input_derivatives(F, vr, order, value)
     })
 }
 
@@ -754,7 +799,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         else {
             return null_arg(inst, F, "vr, order or value");
         };
-        inst.get_real_output_derivatives(vr, order, value)
+        inst.get_real_output_derivatives(F, vr, order, value)
     })
 }
 
@@ -769,14 +814,82 @@ pub unsafe extern "C" fn fmi2DoStep(
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     call(c, "fmi2DoStep", |inst| {
-        inst.do_step(currentCommunicationPoint, communicationStepSize)
+        inst.do_step(
+            "fmi2DoStep",
+            currentCommunicationPoint,
+            communicationStepSize,
+        )
     })
 }
 
-/// fmi2CancelStep: never a step in progress: fmi2Error.
+/// fmi2CancelStep: never a step in progress: Status::Error.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2CancelStep", |inst| inst.cancel_step())
+    const F: &str = "fmi2CancelStep";
+    call(c, F, |inst| {
+        match inst
+            .check_interface(F, false)
+            .and_then(|_| inst.check(F, allowed::CANCEL_STEP))
+        {
+            Ok(()) => Status::Ok,
+            Err(s) => s,
+        }
+    })
+}
+
+/// The common checks of the status queries (Co-Simulation, in a state that has a status).
+fn status_query(inst: &Instance, func: &str) -> Result<(), Status> {
+    inst.check_interface(func, false)?;
+    inst.check(func, allowed::GET_STATUS)
+}
+
+/// A status kind the query does not provide: fmi2Discard with a log line.
+fn discard<T>(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<T, Status> {
+    inst.logger.log(
+        Status::Discard,
+        Category::Warning,
+        format_args!("{func}: status kind {kind} is not provided"),
+    );
+    Err(Status::Discard)
+}
+
+/// fmi2GetStatus: fmi2DoStepStatus, the status of the last fmi2DoStep.
+fn get_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<fmi2Status, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2DoStepStatus => Ok(inst.last_step_status() as fmi2Status),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetRealStatus: fmi2LastSuccessfulTime.
+fn get_real_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<f64, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2LastSuccessfulTime => Ok(inst.last_successful_time()),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetIntegerStatus (no integer status kinds exist).
+fn get_integer_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<i32, Status> {
+    status_query(inst, func)?;
+    discard(inst, func, kind)
+}
+
+/// fmi2GetBooleanStatus: fmi2Terminated is always false (the FMU never asks to stop).
+fn get_boolean_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<bool, Status> {
+    status_query(inst, func)?;
+    match kind {
+        fmi2Terminated => Ok(false),
+        _ => discard(inst, func, kind),
+    }
+}
+
+/// fmi2GetStringStatus (fmi2PendingStatus: never pending).
+fn get_string_status(inst: &Instance, func: &str, kind: fmi2StatusKind) -> Result<(), Status> {
+    status_query(inst, func)?;
+    discard(inst, func, kind)
 }
 
 macro_rules! status_getter {
@@ -793,10 +906,10 @@ macro_rules! status_getter {
                 if value.is_null() || !value.is_aligned() {
                     return null_arg(inst, F, "value");
                 }
-                match inst.$method(s) {
+                match $method(inst, F, s) {
                     Ok(v) => {
                         unsafe { *value = $conv(v) };
-                        fmi2OK
+                        Status::Ok
                     }
                     Err(st) => st,
                 }
@@ -831,7 +944,9 @@ status_getter!(
 /// fmi2EnterEventMode (Model Exchange).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2EnterEventMode", |inst| inst.enter_event_mode())
+    call(c, "fmi2EnterEventMode", |inst| {
+        inst.enter_event_mode("fmi2EnterEventMode")
+    })
 }
 
 /// fmi2NewDiscreteStates: applies the air-brake mode switch whose indicator reached zero
@@ -846,9 +961,13 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
         if fmi2eventInfo.is_null() || !fmi2eventInfo.is_aligned() {
             return null_arg(inst, F, "fmi2eventInfo");
         }
-        let mut info = fmi2EventInfo::default();
-        let st = inst.new_discrete_states(&mut info);
-        if st == fmi2OK {
+        let mut changed = false;
+        let st = inst.new_discrete_states(F, &mut changed);
+        let info = fmi2EventInfo {
+            valuesOfContinuousStatesChanged: fmi2Boolean::from_bool(changed),
+            ..fmi2EventInfo::default()
+        };
+        if st == Status::Ok {
             // SAFETY: checked non-NULL and aligned; the master's struct.
             unsafe { *fmi2eventInfo = info };
         }
@@ -860,7 +979,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     call(c, "fmi2EnterContinuousTimeMode", |inst| {
-        inst.enter_continuous_time_mode()
+        inst.enter_continuous_time_mode("fmi2EnterContinuousTimeMode")
     })
 }
 
@@ -883,14 +1002,14 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 return null_arg(inst, F, what);
             }
         }
-        match inst.completed_integrator_step() {
+        match inst.completed_integrator_step(F) {
             Ok((event, terminate)) => {
                 // SAFETY: both checked non-NULL and aligned above.
                 unsafe {
                     *enterEventMode = if event { fmi2True } else { fmi2False };
                     *terminateSimulation = if terminate { fmi2True } else { fmi2False };
                 }
-                fmi2OK
+                Status::Ok
             }
             Err(st) => st,
         }
@@ -900,7 +1019,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 /// fmi2SetTime [s].
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    call(c, "fmi2SetTime", |inst| inst.set_time(time))
+    call(c, "fmi2SetTime", |inst| inst.set_time("fmi2SetTime", time))
 }
 
 /// fmi2SetContinuousStates: `nx` must be 4 (trolley position and velocity, shaft angle and
@@ -916,7 +1035,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
         let Some(x) = slice(x, nx) else {
             return null_arg(inst, F, "x");
         };
-        inst.set_continuous_states(x)
+        inst.set_continuous_states(F, x)
     })
 }
 
@@ -930,7 +1049,7 @@ macro_rules! me_array {
                 let Some(v) = slice_mut(v, n) else {
                     return null_arg(inst, F, $arg);
                 };
-                inst.$method(v)
+                inst.$method(F, v)
             })
         }
     };
