@@ -11,7 +11,7 @@
 //! - `<ModelStructure>` lists `<Output>` and `<InitialUnknown>` by value reference;
 //! - the capabilities are those of the FMI 3.0 `<CoSimulation>` element; `hasEventMode` is
 //!   false (the air-brake mode switches stay internal events located inside fmi3DoStep to
-//!   `solver.eventTolerance`, as the design card decides: no input of the FMU changes at a switch, so
+//!   `solver.eventTolerance` (`docs/MODEL.md` section 11, "The FMU"): no input of the FMU changes at a switch, so
 //!   a master has nothing to do there, and handing the switches to it would only stop every
 //!   step at each catch and release), `providesIntermediateUpdate` false (no intermediate-update callback is
 //!   ever called), `canGetAndSetFMUState` and `canSerializeFMUState` true (the FMI 2 layer's

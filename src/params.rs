@@ -1,18 +1,20 @@
-//! Model parameters: every number of DESIGN sections 3–8, with its default and its validation.
+//! Model parameters: every number of the model (`docs/MODEL.md` sections 3–10), with its default and its
+//! validation.
 //!
-//! All values are SI (m, kg, s, rad, N, N·m). Angles are stored in rad even where the design
-//! document quotes degrees. Each group is a plain serde struct so that a parameter set can be
+//! All values are SI (m, kg, s, rad, N, N·m). Angles are stored in rad even where `docs/MODEL.md`
+//! quotes degrees. Each group is a plain serde struct so that a parameter set can be
 //! written to and read from `resources/` and the command line; `Params::validate` refuses an
 //! invalid set with an error naming the parameter (by its public FMU name) and the reason.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
+use crate::variables::{Check, MAX_TIP_JUMP, TOTAL_MASS};
 
 /// Number of paddler degrees of freedom q1..q22.
 pub const N_PADDLER: usize = 22;
 
-/// Public names of q1..q22 (DESIGN §9), in model order.
+/// Public names of q1..q22 (`docs/MODEL.md` section 11, "The FMU"), in model order.
 pub const JOINT_NAMES: [&str; N_PADDLER] = [
     "pelvisRotation",
     "hipFlexionRight",
@@ -38,7 +40,7 @@ pub const JOINT_NAMES: [&str; N_PADDLER] = [
     "wristFlexionLeft",
 ];
 
-/// Public names of the seven task signals (DESIGN §5), in task order.
+/// Public names of the seven task signals (`docs/MODEL.md` section 4, "Kinematic tasks"), in task order.
 pub const TASK_NAMES: [&str; 7] = [
     "task.paddle.x",
     "task.paddle.y",
@@ -49,7 +51,7 @@ pub const TASK_NAMES: [&str; 7] = [
     "task.thorax.rotation",
 ];
 
-/// Athlete anthropometry inputs (DESIGN §4).
+/// Athlete anthropometry inputs (`docs/MODEL.md` section 3, "Anthropometry").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AthleteParams {
     /// Body mass [kg] (default 75 kg, Begon's thesis p.49).
@@ -136,7 +138,7 @@ impl SegmentLengths {
     }
 }
 
-/// Reference geometry of the paddler, paddle, trolley and ropes (DESIGN §3), all *estimated*
+/// Reference geometry of the paddler, paddle, trolley and ropes (`docs/MODEL.md` section 10, "Defaults and the default run"), all *estimated*
 /// unless noted.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct GeometryParams {
@@ -185,7 +187,7 @@ pub struct GeometryParams {
     pub rail_max: f64,
 }
 
-/// Which task source drives the inverse kinematics (DESIGN §5).
+/// Which task source drives the inverse kinematics (`docs/MODEL.md` section 4, "Kinematic tasks").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TaskSource {
     /// Fourier series of eq. 2 with the coefficients of `TaskParams::coefficients`.
@@ -197,7 +199,7 @@ pub enum TaskSource {
     Table = 2,
 }
 
-/// Kinematic task parameters (DESIGN §5).
+/// Kinematic task parameters (`docs/MODEL.md` section 4, "Kinematic tasks").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TaskParams {
     /// Task source selector.
@@ -264,7 +266,7 @@ pub struct JointRange {
     pub max: f64,
 }
 
-/// Inverse-kinematics settings (DESIGN §6).
+/// Inverse-kinematics settings (`docs/MODEL.md` section 5, "Inverse kinematics").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IkParams {
     /// Damping λ of the damped pseudo-inverse [-] (relative to the Jacobian's scale, m).
@@ -276,7 +278,7 @@ pub struct IkParams {
     /// A converged joint step beyond this, relative to the warm-start prediction, is counted
     /// as a branch jump (fold) [rad].
     pub jump_threshold: f64,
-    /// Joint ranges of q1..q22 (DESIGN §6 defaults).
+    /// Joint ranges of q1..q22 (defaults of `docs/MODEL.md` section 10).
     pub ranges: [JointRange; N_PADDLER],
     /// Weights w_i of the criterion H = Σ w_i ((q_i − q̄_i)/Δq_i)² for the 14 free upper-body
     /// joints, in `IK_WEIGHT_JOINTS` order (`ik.weight.NAME`; all 1: the paper's criterion) [-].
@@ -383,7 +385,7 @@ pub const N_IK_WEIGHTS: usize = 14;
 pub const IK_WEIGHT_JOINTS: [usize; N_IK_WEIGHTS] =
     [8, 9, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22];
 
-/// Ergometer parameters (DESIGN §7).
+/// Ergometer parameters (`docs/MODEL.md` section 7, "Ergometer").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ErgometerParams {
     /// Bungee eq. 4 coefficient a1 [N/m].
@@ -484,7 +486,7 @@ impl RopeModel {
     }
 }
 
-/// Initial state (DESIGN §7).
+/// Initial state (`docs/MODEL.md` section 7, "Ergometer").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InitialParams {
     /// Trolley position q26 at t = 0 [m].
@@ -498,7 +500,7 @@ pub struct InitialParams {
     pub shaft_speed: f64,
 }
 
-/// Integrator settings (DESIGN §7).
+/// Integrator settings (`docs/MODEL.md` section 8, "Integrator").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
     /// Relative and absolute local error tolerance of the embedded Runge–Kutta method [-].
@@ -572,7 +574,7 @@ impl ContactModel {
     }
 }
 
-/// Contact-force distribution (DESIGN §8): the weights of eq. 19 and the constrained model.
+/// Contact-force distribution (`docs/MODEL.md` section 9, "Inverse dynamics"): the weights of eq. 19 and the constrained model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ContactParams {
     /// Which distribution (`contact.model`).
@@ -670,7 +672,8 @@ pub const DEFAULT_IK_WEIGHTS: [f64; N_IK_WEIGHTS] = [
 /// Default weight of the range barrier `ik.term.rangeBarrier`.
 pub const DEFAULT_RANGE_BARRIER: f64 = 0.2;
 
-/// Default joint ranges of DESIGN §6, q1..q22.
+/// Default joint ranges (`docs/MODEL.md` section 10, "Defaults and the default run"),
+/// q1..q22.
 pub const DEFAULT_RANGES: [JointRange; N_PADDLER] = [
     range_deg(-35.0, 35.0),  // pelvis rotation
     range_deg(40.0, 140.0),  // hip flexion R
@@ -696,7 +699,7 @@ pub const DEFAULT_RANGES: [JointRange; N_PADDLER] = [
     range_deg(-70.0, 80.0),  // wrist flexion L
 ];
 
-/// Default Fourier coefficients (DESIGN §5), rows in `TASK_NAMES` order.
+/// Default Fourier coefficients (`docs/MODEL.md` section 4, "Kinematic tasks"), rows in `TASK_NAMES` order.
 pub const DEFAULT_COEFFICIENTS: [[f64; 5]; 7] = [
     [0.35, 0.0, 0.0, 0.06, 0.0],   // Px
     [0.0, 0.0, 0.08, 0.0, 0.0],    // Py
@@ -848,205 +851,83 @@ impl Default for ContactParams {
     }
 }
 
-fn finite(name: &str, v: f64) -> Result<(), SimError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(SimError::InvalidParameter {
-            name: name.to_string(),
-            reason: format!("must be finite, got {v}"),
-        })
+/// The error of a Real parameter `name` of value `v` that fails `check`.
+pub(crate) fn invalid(name: &str, check: Check, v: f64) -> SimError {
+    let reason = match check {
+        _ if !v.is_finite() => format!("must be finite, got {v}"),
+        Check::Positive => format!("must be > 0, got {v}"),
+        Check::NonNegative => format!("must be >= 0, got {v}"),
+        Check::Finite => format!("must be finite, got {v}"),
+    };
+    SimError::InvalidParameter {
+        name: name.to_string(),
+        reason,
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), SimError> {
-    finite(name, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(SimError::InvalidParameter {
-            name: name.to_string(),
-            reason: format!("must be > 0, got {v}"),
-        })
+/// The error of parameter `name` for `reason`.
+fn refuse(name: impl Into<String>, reason: impl Into<String>) -> SimError {
+    SimError::InvalidParameter {
+        name: name.into(),
+        reason: reason.into(),
     }
 }
 
-fn non_negative(name: &str, v: f64) -> Result<(), SimError> {
-    finite(name, v)?;
-    if v >= 0.0 {
+fn check(name: &str, check: Check, v: f64) -> Result<(), SimError> {
+    let ok = v.is_finite()
+        && match check {
+            Check::Finite => true,
+            Check::Positive => v > 0.0,
+            Check::NonNegative => v >= 0.0,
+        };
+    if ok {
         Ok(())
     } else {
-        Err(SimError::InvalidParameter {
-            name: name.to_string(),
-            reason: format!("must be >= 0, got {v}"),
-        })
+        Err(invalid(name, check, v))
     }
 }
 
 impl Params {
     /// Checks every parameter; the error names the first invalid one by its public name.
+    /// Each Real parameter is checked by the [`Check`] column of its line in the variable
+    /// table ([`crate::variables`]), which spells its name; then the relations between
+    /// parameters.
     pub fn validate(&self) -> Result<(), SimError> {
-        let a = &self.athlete;
-        positive("athlete.mass", a.mass)?;
-        positive("athlete.stature", a.stature)?;
-        for (i, v) in a.lengths.as_array().into_iter().enumerate() {
-            if !(v.is_finite() && v >= 0.0) {
-                non_negative(&format!("athlete.length.{}", SegmentLengths::NAMES[i]), v)?;
-            }
-        }
+        crate::variables::check_parameters(self)?;
+        self.check_relations()?;
+        // the split ergometer's own parameters (not in the monolith's table)
+        check(TOTAL_MASS, Check::NonNegative, self.coupling.total_mass)?;
+        check(MAX_TIP_JUMP, Check::Positive, self.coupling.max_tip_jump)
+    }
+
+    /// The checks that relate parameters (or concern the Integer ones, which the table's
+    /// setters check but a deserialised set may break); names are built only for an error.
+    fn check_relations(&self) -> Result<(), SimError> {
         let g = &self.geometry;
-        positive("geometry.hipHalfWidth", g.hip_half_width)?;
-        positive("geometry.lumbarHeight", g.lumbar_height)?;
-        positive("geometry.shoulderHalfWidth", g.shoulder_half_width)?;
-        positive("geometry.shoulderHeight", g.shoulder_height)?;
-        non_negative("geometry.neckHeight", g.neck_height)?;
-        finite("geometry.seatZ", g.seat_z)?;
-        finite("geometry.footrest.x", g.footrest_x)?;
-        positive("geometry.footrest.halfWidth", g.footrest_half_width)?;
-        finite("geometry.footrest.z", g.footrest_z)?;
-        finite("geometry.heelX", g.heel_x)?;
-        finite("geometry.heelZ", g.heel_z)?;
-        positive("paddle.length", g.paddle_length)?;
-        positive("paddle.gripHalfSpacing", g.grip_half_spacing)?;
         if 2.0 * g.grip_half_spacing >= g.paddle_length {
-            return Err(SimError::InvalidParameter {
-                name: "paddle.gripHalfSpacing".into(),
-                reason: "the grips must lie between the paddle tips".into(),
-            });
+            let name = "paddle.gripHalfSpacing";
+            return Err(refuse(name, "the grips must lie between the paddle tips"));
         }
-        finite("paddle.gripPalmOffset", g.grip_palm_offset)?;
-        positive("paddle.mass", g.paddle_mass)?;
-        finite("rope.guide.x", g.rope_guide_x)?;
-        non_negative("rope.guide.halfWidth", g.rope_guide_half_width)?;
-        finite("rope.guide.z", g.rope_guide_z)?;
-        positive("trolley.mass", g.trolley_mass)?;
-        finite("trolley.railMin", g.rail_min)?;
-        finite("trolley.railMax", g.rail_max)?;
         if g.rail_max <= g.rail_min {
-            return Err(SimError::InvalidParameter {
-                name: "trolley.railMax".into(),
-                reason: "must exceed trolley.railMin".into(),
-            });
+            return Err(refuse("trolley.railMax", "must exceed trolley.railMin"));
         }
-        let t = &self.task;
-        positive("task.strokeRate", t.stroke_rate)?;
-        // names are built only for an error: validation must not allocate when it passes
-        for (i, row) in t.coefficients.iter().enumerate() {
-            for (k, c) in row.iter().enumerate() {
-                if !c.is_finite() {
-                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
-                }
-            }
+        if self.task.harmonics > MAX_HARMONICS {
+            let reason = format!("must be 0..={MAX_HARMONICS}, got {}", self.task.harmonics);
+            return Err(refuse("task.harmonics", reason));
         }
-        if t.harmonics > MAX_HARMONICS {
-            return Err(SimError::InvalidParameter {
-                name: "task.harmonics".into(),
-                reason: format!("must be 0..={MAX_HARMONICS}, got {}", t.harmonics),
-            });
+        if self.ik.max_iterations == 0 {
+            return Err(refuse("ik.maxIterations", "must be at least 1"));
         }
-        for (i, row) in t.higher.iter().enumerate() {
-            for (k, c) in row.iter().enumerate() {
-                if !c.is_finite() {
-                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 6), *c)?;
-                }
-            }
-        }
-        let ik = &self.ik;
-        non_negative("ik.damping", ik.damping)?;
-        positive("ik.tolerance", ik.tolerance)?;
-        if ik.max_iterations == 0 {
-            return Err(SimError::InvalidParameter {
-                name: "ik.maxIterations".into(),
-                reason: "must be at least 1".into(),
-            });
-        }
-        positive("ik.jumpThreshold", ik.jump_threshold)?;
-        for (i, r) in ik.ranges.iter().enumerate() {
-            if !r.min.is_finite() {
-                finite(&format!("joint.{}.min", JOINT_NAMES[i]), r.min)?;
-            }
-            if !r.max.is_finite() {
-                finite(&format!("joint.{}.max", JOINT_NAMES[i]), r.max)?;
-            }
+        for (i, r) in self.ik.ranges.iter().enumerate() {
             if r.max <= r.min {
-                return Err(SimError::InvalidParameter {
-                    name: format!("joint.{}.max", JOINT_NAMES[i]),
-                    reason: format!("must exceed joint.{}.min", JOINT_NAMES[i]),
-                });
+                let reason = format!("must exceed joint.{}.min", JOINT_NAMES[i]);
+                return Err(refuse(format!("joint.{}.max", JOINT_NAMES[i]), reason));
             }
         }
-        for (i, &w) in ik.weights.iter().enumerate() {
-            // the name is formatted only for the error (validation runs at tunable changes,
-            // which must not allocate)
-            if !(w.is_finite() && w > 0.0) {
-                positive(
-                    &format!("ik.weight.{}", JOINT_NAMES[IK_WEIGHT_JOINTS[i] - 1]),
-                    w,
-                )?;
-            }
-        }
-        non_negative("ik.term.rangeBarrier", ik.range_barrier)?;
-        positive("ik.wholeCycle.smoothing", ik.smoothing)?;
-        non_negative("ik.wholeCycle.boundBarrier", ik.bound_barrier)?;
-        let e = &self.ergometer;
-        finite("bungee.a1", e.bungee_a1)?;
-        finite("bungee.a2", e.bungee_a2)?;
-        finite("bungee.a3", e.bungee_a3)?;
-        non_negative("friction.coulomb", e.friction_coulomb)?;
-        non_negative("friction.viscous", e.friction_viscous)?;
-        positive("friction.speed", e.friction_speed)?;
-        finite("cord.k1", e.cord_k1)?;
-        finite("cord.n1", e.cord_n1)?;
-        positive("cord.w1", e.cord_w1)?;
-        finite("cord.k2", e.cord_k2)?;
-        finite("cord.n2", e.cord_n2)?;
-        positive("cord.w2", e.cord_w2)?;
-        finite("cord.initialTurns", e.cord_initial_turns)?;
-        finite("brake.p0", e.brake_p0)?;
-        finite("brake.p1", e.brake_p1)?;
-        finite("brake.p2", e.brake_p2)?;
-        positive("brake.shaft.inertia", e.shaft_inertia)?;
-        positive("brake.pulley.inertia", e.pulley_inertia)?;
-        positive("brake.pulleyRadius", e.pulley_radius)?;
-        positive("rope.stiffness", e.rope_stiffness)?;
-        non_negative("rope.damping", e.rope_damping)?;
-        let i = &self.initial;
-        finite("initial.trolley.position", i.trolley_position)?;
-        finite("initial.trolley.velocity", i.trolley_velocity)?;
-        finite("initial.shaft.angle", i.shaft_angle)?;
-        non_negative("initial.shaft.speed", i.shaft_speed)?;
-        let s = &self.solver;
-        positive("solver.tolerance", s.tolerance)?;
-        positive("solver.eventTolerance", s.event_tolerance)?;
-        positive("solver.maxStep", s.max_step)?;
-        positive("solver.kinematicsStep", s.kinematics_step)?;
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            if !(self.contact.seat[k].is_finite() && self.contact.seat[k] > 0.0) {
-                positive(&format!("contact.seat.weight.{axis}"), self.contact.seat[k])?;
-            }
-            if !(self.contact.foot[k].is_finite() && self.contact.foot[k] > 0.0) {
-                positive(&format!("contact.foot.weight.{axis}"), self.contact.foot[k])?;
-            }
-        }
-        let c = &self.contact;
-        positive("contact.seat.weight.momentX", c.seat_roll_weight)?;
-        non_negative("contact.seat.friction", c.mu_seat)?;
-        non_negative("contact.foot.friction", c.mu_foot)?;
-        non_negative("contact.foot.strapForce", c.strap_force)?;
-        non_negative("contact.seat.yawRadius", c.seat_yaw_radius)?;
-        positive("contact.seat.yawSpeed", c.seat_yaw_speed)?;
-        non_negative("contact.seat.rollArm", c.seat_roll_arm)?;
-        finite("contact.footrest.angle", c.footrest_angle)?;
-        non_negative("athlete.totalMass", self.coupling.total_mass)?;
-        positive("coupling.maxTipJump", self.coupling.max_tip_jump)?;
-        if c.footrest_angle.abs() >= 0.5 * std::f64::consts::PI {
-            return Err(SimError::InvalidParameter {
-                name: "contact.footrest.angle".into(),
-                reason: format!(
-                    "must lie strictly between -pi/2 and pi/2 rad, got {}",
-                    c.footrest_angle
-                ),
-            });
+        let angle = self.contact.footrest_angle;
+        if angle.abs() >= 0.5 * std::f64::consts::PI {
+            let reason = format!("must lie strictly between -pi/2 and pi/2 rad, got {angle}");
+            return Err(refuse("contact.footrest.angle", reason));
         }
         Ok(())
     }

@@ -1,0 +1,1440 @@
+//! The variable tables of the FMUs: names, value references, types, causality,
+//! variability, initial, start values, units, descriptions and the accessors into
+//! [`Params`], [`TaskInputs`], [`CouplingInputs`] and [`Outputs`].
+//!
+//! One builder makes the tables of the three models of the library ([`ModelKind`]): the
+//! monolith KayakErgometer ([`table`]) and the two sides of the split system,
+//! KayakPaddler and AirBrakeErgometer ([`table_of`]). A split table copies the monolith's
+//! entries of its side ([`on_ergometer_side`]: same names, value references, units and
+//! accessors) and adds the coupling signals (inputs from 100, the ergometer's parameters
+//! from 1800, the paddler's outputs from 5900). Each model has its own description, GUID and
+//! documentation page; the functions without `_of` are the monolith's.
+//!
+//! Everything public about the FMU's variables comes from [`table`]:
+//! - the get/set dispatch of the FMI layer ([`crate::fmi2`]) looks value references up here
+//!   and calls the entry's accessor (plain function pointers with an index: no allocation);
+//! - `modelDescription.xml` ([`model_description_xml`]) is written from it with quick-xml,
+//!   including the unit definitions and the ModelStructure;
+//! - the GUID ([`guid`]) is a 128-bit FNV-1a hash of that XML written with an empty GUID;
+//! - the HTML documentation page ([`documentation_html`]);
+//! - the native CSV output of the command-line tools ([`output_names`], [`output_values`]).
+//!
+//! Value references are unique across types and grouped: inputs from 1, parameters from
+//! 1000, outputs from 5000, and within those by topic (athlete 1000, geometry 1100, tasks
+//! 1200, IK and joint ranges 1300, ergometer 1400, initial state 1500, solver 1600, contact
+//! weights 1700, Fourier coefficients c6..c21 of harmonics 3..10 4000; trolley and brake
+//! 5000, forces 5100, tips and centre of mass 5200, landmarks 5300, joints 5400, power 5600,
+//! diagnostics 5700), each group numbered in table
+//! order, so that adding a variable to one group leaves the others' references unchanged. The table is built once per
+//! process on first use (lazily initialised, afterwards immutable, released at unload).
+//!
+//! Public names follow `docs/MODEL.md` section 11, "The FMU"
+//! (`variableNamingConvention="structured"`). Each name is spelled once, in its line
+//! ([`lines`]); [`Params::validate`] checks the Real parameters by the line's [`Check`]
+//! column and reports the line's name, so an error names the FMU variable to fix.
+
+use std::fmt::Write as _;
+use std::io;
+
+use quick_xml::events::{BytesDecl, BytesText, Event};
+use quick_xml::Writer;
+
+use crate::fmi2::unload::Releasable;
+use crate::outputs::Outputs;
+use crate::params::Params;
+use crate::simulation::TaskInputs;
+
+use crate::coupling::CouplingInputs;
+pub use crate::coupling::ModelKind;
+pub use split::{MAX_TIP_JUMP, TOTAL_MASS};
+
+mod lines;
+mod split;
+
+/// The FMU's model identifier (name of the shared library and of the `.fmu`).
+pub const MODEL_IDENTIFIER: &str = "KayakErgometer";
+/// The FMU's model name.
+pub const MODEL_NAME: &str = "KayakErgometer";
+/// Log categories declared in modelDescription.xml, in index order (see [`crate::fmi2`]).
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    (
+        "logEvents",
+        "Air-brake mode switches located inside fmi2DoStep or applied by fmi2NewDiscreteStates (time, modes)",
+    ),
+    (
+        "logStatusWarning",
+        "Warnings: unreachable task, inverse-kinematics branch jump, rope slack, seat lift, rail travel, fallbacks",
+    ),
+    (
+        "logStatusError",
+        "Errors: illegal calls, invalid values, failed steps (always reported)",
+    ),
+    ("logAll", "A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"),
+];
+/// Default experiment: start time [s].
+pub const DEFAULT_START_TIME: f64 = 0.0;
+/// Default experiment: stop time [s].
+pub const DEFAULT_STOP_TIME: f64 = 10.0;
+/// Default experiment: communication step size [s].
+pub const DEFAULT_STEP_SIZE: f64 = 0.001;
+/// Default experiment: tolerance [-].
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// First value reference of the inputs.
+pub const VR_INPUT_BASE: u32 = 1;
+/// First value reference of the parameters.
+pub const VR_PARAMETER_BASE: u32 = 1000;
+/// First value reference of the outputs.
+pub const VR_OUTPUT_BASE: u32 = 5000;
+/// First value reference of the Fourier coefficients c6..c21 (harmonics 3..10).
+pub const VR_HIGHER_HARMONICS_BASE: u32 = 4000;
+/// Index of `task.file` among the String parameters.
+pub const STRING_TASK_FILE: usize = 0;
+/// Start value of `task.file`.
+pub const DEFAULT_TASK_FILE: &str = "";
+
+/// FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    /// fmi2Real (f64).
+    Real,
+    /// fmi2Integer (i32).
+    Integer,
+    /// fmi2Boolean.
+    Boolean,
+    /// fmi2String (held by the FMU instance, not by [`Params`]).
+    String,
+}
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// A parameter (set before initialisation; tunable ones also at communication points).
+    Parameter,
+    /// An input (the seven task signals).
+    Input,
+    /// An output.
+    Output,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialisation.
+    Fixed,
+    /// Changeable at communication points.
+    Tunable,
+    /// Discrete-time (changes only at events or communication points).
+    Discrete,
+    /// Continuous-time.
+    Continuous,
+}
+
+/// FMI `initial` attribute (absent for inputs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is used.
+    Exact,
+    /// Computed by the FMU during initialisation.
+    Calculated,
+}
+
+/// How an entry reads and writes its value. Accessors are plain function pointers called
+/// with the entry's index (an array slot, a task number, a coefficient number…).
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// Task input `index` of [`TaskInputs::value`].
+    Input(usize),
+    /// Coupling input `index` of [`CouplingInputs::value`] (the split FMUs).
+    Signal(usize),
+    /// A Real parameter.
+    ParamReal(fn(&Params, usize) -> f64, fn(&mut Params, usize, f64)),
+    /// An Integer parameter; the setter refuses out-of-range values with a reason.
+    ParamInteger(
+        fn(&Params, usize) -> i32,
+        fn(&mut Params, usize, i32) -> Result<(), &'static str>,
+    ),
+    /// A Boolean parameter.
+    ParamBoolean(fn(&Params, usize) -> bool, fn(&mut Params, usize, bool)),
+    /// A String parameter, held by the caller (the FMU instance): `index` numbers the
+    /// String parameters ([`STRING_TASK_FILE`]).
+    ParamString,
+    /// A Real output.
+    OutReal(fn(&Outputs, usize) -> f64),
+    /// An Integer output.
+    OutInteger(fn(&Outputs, usize) -> i32),
+    /// A Boolean output.
+    OutBoolean(fn(&Outputs, usize) -> bool),
+}
+
+impl std::fmt::Debug for Access {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            Access::Input(_) => "Input",
+            Access::Signal(_) => "Signal",
+            Access::ParamReal(..) => "ParamReal",
+            Access::ParamInteger(..) => "ParamInteger",
+            Access::ParamBoolean(..) => "ParamBoolean",
+            Access::ParamString => "ParamString",
+            Access::OutReal(_) => "OutReal",
+            Access::OutInteger(_) => "OutInteger",
+            Access::OutBoolean(_) => "OutBoolean",
+        };
+        f.write_str(s)
+    }
+}
+
+/// A start value as declared in modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// No start value (outputs with initial="calculated").
+    None,
+    /// A Real start value.
+    Real(f64),
+    /// An Integer start value.
+    Integer(i32),
+    /// A Boolean start value.
+    Boolean(bool),
+    /// A String start value.
+    String(&'static str),
+}
+
+/// One scalar variable of the FMU.
+#[derive(Debug, Clone)]
+pub struct Variable {
+    /// Public (structured) name.
+    pub name: String,
+    /// Value reference (unique across types).
+    pub vr: u32,
+    /// Base type.
+    pub var_type: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial` attribute (None for inputs).
+    pub initial: Option<Initial>,
+    /// Start value.
+    pub start: Start,
+    /// Unit (one of [`UNITS`]) for Reals.
+    pub unit: Option<&'static str>,
+    /// Display unit (`deg` for angles).
+    pub display_unit: Option<&'static str>,
+    /// Smallest allowed value (Integer parameters).
+    pub min: Option<i32>,
+    /// Largest allowed value (Integer parameters).
+    pub max: Option<i32>,
+    /// Human-readable description.
+    pub description: String,
+    /// Accessor.
+    pub access: Access,
+    /// Index passed to the accessor.
+    pub index: usize,
+    /// Value reference of the output holding this output's first time derivative (served by
+    /// fmi2GetRealOutputDerivatives, order 1).
+    pub derivative_vr: Option<u32>,
+    /// Names of the inputs this output depends on directly (at the same instant); empty for
+    /// every output of the monolith and the ergometer side.
+    pub depends_on: &'static [&'static str],
+    /// Model Exchange (the monolith only): the index of this variable in the continuous
+    /// state vector x (see [`crate::simulation::ME_NX`]); its derivative is the output
+    /// `derivative_vr`.
+    pub state: Option<usize>,
+    /// The FMU of the split pair that holds it (the split tables' own signals: theirs).
+    pub side: Side,
+    /// The check of a Real parameter ([`Params::validate`]); None for the others.
+    pub check: Option<Check>,
+    /// What it depends on at the same instant as a KayakPaddler output.
+    pub feedthrough: Feedthrough,
+    /// The FMI 3.0 words of the description when they differ (see [`Variable::description_in`]).
+    fmi3_description: Option<String>,
+}
+
+impl Variable {
+    /// The description in the words of `dialect` (the FMI function names it mentions).
+    pub fn description_in(&self, dialect: Dialect) -> &str {
+        match (dialect, &self.fmi3_description) {
+            (Dialect::Fmi3, Some(d)) => d,
+            _ => &self.description,
+        }
+    }
+
+    /// Whether the variable may be set at a communication point (inputs, tunable parameters).
+    pub fn settable_when_running(&self) -> bool {
+        matches!(self.causality, Causality::Input)
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+/// A unit declared in UnitDefinitions: name, SI base-unit exponents
+/// (kg, m, s, rad) and factor to the base units, and an optional display unit (name, factor).
+pub struct UnitDef {
+    /// Unit name as used in the `unit` attribute.
+    pub name: &'static str,
+    /// Exponent of kg.
+    pub kg: i32,
+    /// Exponent of m.
+    pub m: i32,
+    /// Exponent of s.
+    pub s: i32,
+    /// Exponent of rad.
+    pub rad: i32,
+    /// Factor to the base units (value_in_base = factor · value).
+    pub factor: f64,
+    /// Display unit: name and factor (display = factor · value).
+    pub display: Option<(&'static str, f64)>,
+}
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+/// Every unit used by the table.
+pub const UNITS: [UnitDef; 20] = [
+    unit("s", 0, 0, 1, 0, 1.0, None),
+    unit("1/min", 0, 0, -1, 0, 1.0 / 60.0, None),
+    unit("m", 0, 1, 0, 0, 1.0, None),
+    unit("m/s", 0, 1, -1, 0, 1.0, None),
+    unit("m/s2", 0, 1, -2, 0, 1.0, None),
+    unit("rad", 0, 0, 0, 1, 1.0, Some(("deg", DEG))),
+    unit("rad/s", 0, 0, -1, 1, 1.0, Some(("deg/s", DEG))),
+    unit("rad/s2", 0, 0, -2, 1, 1.0, Some(("deg/s2", DEG))),
+    unit("kg", 1, 0, 0, 0, 1.0, None),
+    unit("kg.m2", 1, 2, 0, 0, 1.0, None),
+    unit("N", 1, 1, -2, 0, 1.0, None),
+    unit("N/m", 1, 0, -2, 0, 1.0, None),
+    unit("N/m2", 1, -1, -2, 0, 1.0, None),
+    unit("N/m3", 1, -2, -2, 0, 1.0, None),
+    unit("N.s/m", 1, 0, -1, 0, 1.0, None),
+    unit("N.m", 1, 2, -2, 0, 1.0, None),
+    unit("N.m.s", 1, 2, -1, 0, 1.0, None),
+    unit("N.m.s2", 1, 2, 0, 0, 1.0, None),
+    unit("W", 1, 2, -3, 0, 1.0, None),
+    unit("rev", 0, 0, 0, 1, 2.0 * std::f64::consts::PI, None),
+];
+
+const fn unit(
+    name: &'static str,
+    kg: i32,
+    m: i32,
+    s: i32,
+    rad: i32,
+    factor: f64,
+    display: Option<(&'static str, f64)>,
+) -> UnitDef {
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        rad,
+        factor,
+        display,
+    }
+}
+
+/// Storage of the variable tables of the three models (index: `ModelKind as usize`): built
+/// on first use, released when the library is unloaded ([`crate::fmi2::unload`]).
+pub(crate) static TABLES: [Releasable<Vec<Variable>>; 3] = [const { Releasable::new() }; 3];
+
+/// The monolith's variable table (built once, then immutable), in modelDescription order.
+pub fn table() -> &'static [Variable] {
+    table_of(ModelKind::Monolith)
+}
+
+/// The variable table of model `kind`.
+pub fn table_of(kind: ModelKind) -> &'static [Variable] {
+    TABLES[kind as usize].get_or_init(|| match kind {
+        ModelKind::Monolith => lines::build_table(),
+        _ => split::build_split_table(kind),
+    })
+}
+
+/// Storage of the dense value-reference indexes (`vr` → 1 + table position, 0: none), built
+/// with the tables and released with them.
+pub(crate) static VR_INDEXES: [Releasable<Vec<u16>>; 3] = [const { Releasable::new() }; 3];
+
+fn vr_index(kind: ModelKind) -> &'static [u16] {
+    VR_INDEXES[kind as usize].get_or_init(|| {
+        let t = table_of(kind);
+        let max = t.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        let mut index = vec![0u16; max + 1];
+        for (i, v) in t.iter().enumerate() {
+            index[v.vr as usize] = u16::try_from(i + 1).expect("fewer than 65535 variables");
+        }
+        index
+    })
+}
+
+/// Position in the monolith's table of the entry with value reference `vr`, in O(1).
+pub fn position(vr: u32) -> Option<usize> {
+    position_of(ModelKind::Monolith, vr)
+}
+
+/// Position in the table of `kind` of the entry with value reference `vr`, in O(1) (a dense
+/// index).
+pub fn position_of(kind: ModelKind, vr: u32) -> Option<usize> {
+    match vr_index(kind).get(vr as usize) {
+        Some(&i) if i > 0 => Some(usize::from(i) - 1),
+        _ => None,
+    }
+}
+
+/// The monolith's entry with value reference `vr`, in O(1).
+pub fn lookup(vr: u32) -> Option<&'static Variable> {
+    lookup_of(ModelKind::Monolith, vr)
+}
+
+/// The entry of model `kind` with value reference `vr`, in O(1).
+pub fn lookup_of(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    position_of(kind, vr).map(|i| &table_of(kind)[i])
+}
+
+/// The monolith's entry named `name`.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    by_name_of(ModelKind::Monolith, name)
+}
+
+/// The entry of model `kind` named `name`.
+pub fn by_name_of(kind: ModelKind, name: &str) -> Option<&'static Variable> {
+    table_of(kind).iter().find(|v| v.name == name)
+}
+
+/// 1-based index of the variable in the ModelVariables list.
+pub fn index_of(vr: u32) -> Option<usize> {
+    position(vr).map(|i| i + 1)
+}
+
+/// The output variables, in table order.
+pub fn outputs() -> impl Iterator<Item = &'static Variable> {
+    table().iter().filter(|v| v.causality == Causality::Output)
+}
+
+/// Names of the outputs in table order: the columns after `time` of the native CSV output.
+pub fn output_names() -> impl Iterator<Item = &'static str> {
+    outputs().map(|v| v.name.as_str())
+}
+
+/// Number of outputs.
+pub fn n_outputs() -> usize {
+    outputs().count()
+}
+
+/// Writes every output value of `o` in table order into `buf` (Integer and Boolean as f64:
+/// true = 1); stops at the shorter of the two.
+pub fn output_values(o: &Outputs, buf: &mut [f64]) {
+    for (slot, v) in buf.iter_mut().zip(outputs()) {
+        *slot = match v.access {
+            Access::OutReal(g) => g(o, v.index),
+            Access::OutInteger(g) => f64::from(g(o, v.index)),
+            Access::OutBoolean(g) => {
+                if g(o, v.index) {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            _ => f64::NAN,
+        };
+    }
+}
+
+/// Start values of the seven task inputs: the default Fourier tasks at t = 0
+/// (c1 + c2 + c4), so that switching `task.source` to External with constant inputs starts
+/// from the same pose.
+pub fn default_inputs() -> TaskInputs {
+    let p = Params::default();
+    let mut inputs = TaskInputs::default();
+    for (i, c) in p.task.coefficients.iter().enumerate() {
+        inputs.value[i] = c[0] + c[1] + c[3];
+    }
+    inputs
+}
+
+/// Start values of the coupling inputs of model `kind` (zeros for the monolith).
+pub fn default_signals(kind: ModelKind) -> CouplingInputs {
+    let mut u = CouplingInputs::default();
+    for v in table_of(kind) {
+        if let (Access::Signal(i), Start::Real(x)) = (v.access, v.start) {
+            u.value[i] = x;
+        }
+    }
+    u
+}
+
+/// The default parameter set of model `kind`: [`Params::default`], with `athlete.totalMass`
+/// the default paddler's mass for the ergometer side.
+pub fn default_params(kind: ModelKind) -> Params {
+    let mut p = Params::default();
+    if kind == ModelKind::Ergometer {
+        p.coupling.total_mass = default_paddler_motion().mass;
+    }
+    p
+}
+
+/// Reads the Real value of `v` from the parameters, inputs or outputs.
+pub fn get_real(v: &Variable, p: &Params, inputs: &TaskInputs, o: Option<&Outputs>) -> Option<f64> {
+    match v.access {
+        Access::Input(i) => Some(inputs.value[i]),
+        Access::ParamReal(g, _) => Some(g(p, v.index)),
+        Access::OutReal(g) => o.map(|o| g(o, v.index)),
+        _ => None,
+    }
+}
+
+fn display_for(unit: Option<&'static str>) -> Option<&'static str> {
+    unit.and_then(|u| UNITS.iter().find(|d| d.name == u))
+        .and_then(|d| d.display.map(|x| x.0))
+}
+
+// ----------------------------------------------------------------------------------------
+// The columns of a line that are not FMI attributes.
+
+/// Which FMU of the split pair holds a monolith variable (a column of its line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// KayakPaddler: tasks, inverse kinematics, inverse dynamics.
+    Paddler,
+    /// AirBrakeErgometer: trolley, bungee, friction, ropes, pulleys, air brake.
+    Ergometer,
+}
+
+/// What a KayakPaddler output depends on at the same instant (a column of an output's line;
+/// the monolith and AirBrakeErgometer have no direct feedthrough).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Feedthrough {
+    /// On no input (the prescribed motion, the joint angles…).
+    None,
+    /// On `trolley.position` only (positions in W).
+    Position,
+    /// On the trolley's motion and the tip forces (the inverse dynamics).
+    Response,
+}
+
+impl Feedthrough {
+    /// The KayakPaddler inputs the output depends on at the same instant.
+    pub fn inputs(self) -> &'static [&'static str] {
+        use crate::inverse_kinematics::motion::TrolleyResponse;
+        const POSITION: [&str; 1] = ["trolley.position"];
+        match self {
+            Feedthrough::None => &[],
+            Feedthrough::Position => &POSITION,
+            Feedthrough::Response => &TrolleyResponse::NAMES,
+        }
+    }
+}
+
+/// The check [`Params::validate`] applies to a Real parameter (a column of its line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Check {
+    /// A finite number.
+    Finite,
+    /// A finite number > 0.
+    Positive,
+    /// A finite number >= 0.
+    NonNegative,
+}
+
+/// The FMI standard a text is written for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dialect {
+    /// FMI 2.0 (`fmi2GetReal`, `Real`, `Integer`).
+    Fmi2,
+    /// FMI 3.0 (`fmi3GetFloat64`, `Float64`, `Int32`).
+    Fmi3,
+}
+
+/// The FMI functions that descriptions and documentation pages name, worded by each
+/// [`Dialect`] (FMI 3.0 Co-Simulation has no input derivatives: its words say so).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Api {
+    /// How the task inputs' derivatives are given, after "External".
+    InputDerivatives,
+    /// The call that sets the tolerance.
+    SetupExperiment,
+    /// The co-simulation step.
+    DoStep,
+    /// The output-derivative getter.
+    GetOutputDerivatives,
+}
+
+impl Api {
+    /// The words of `self` in `dialect`.
+    pub fn words(self, dialect: Dialect) -> &'static str {
+        use Dialect::{Fmi2, Fmi3};
+        match (self, dialect) {
+            (Api::InputDerivatives, Fmi2) => {
+                "; derivatives of order 1 and 2 via fmi2SetRealInputDerivatives"
+            }
+            (Api::InputDerivatives, Fmi3) => {
+                "; FMI 3.0 has no input derivatives: the FMU estimates them from the input history"
+            }
+            (Api::SetupExperiment, Fmi2) => "fmi2SetupExperiment",
+            (Api::SetupExperiment, Fmi3) => "fmi3EnterInitializationMode",
+            (Api::DoStep, Fmi2) => "fmi2DoStep",
+            (Api::DoStep, Fmi3) => "fmi3DoStep",
+            (Api::GetOutputDerivatives, Fmi2) => "fmi2GetRealOutputDerivatives",
+            (Api::GetOutputDerivatives, Fmi3) => "fmi3GetOutputDerivatives",
+        }
+    }
+}
+
+/// The description column of a line: the FMI 2.0 words and, when it names an FMI
+/// function, the FMI 3.0 words.
+pub struct Desc {
+    fmi2: String,
+    fmi3: Option<String>,
+}
+
+impl Desc {
+    /// `before`, the words of `api`, `after`, in each dialect.
+    pub fn mention(before: &str, api: Api, after: &str) -> Desc {
+        Desc {
+            fmi2: format!("{before}{}{after}", api.words(Dialect::Fmi2)),
+            fmi3: Some(format!("{before}{}{after}", api.words(Dialect::Fmi3))),
+        }
+    }
+}
+
+impl From<&str> for Desc {
+    fn from(s: &str) -> Desc {
+        Desc {
+            fmi2: s.to_string(),
+            fmi3: None,
+        }
+    }
+}
+
+impl From<String> for Desc {
+    fn from(fmi2: String) -> Desc {
+        Desc { fmi2, fmi3: None }
+    }
+}
+
+/// First value reference of the coupling inputs of the split FMUs.
+pub const VR_COUPLING_INPUT_BASE: u32 = 100;
+/// First value reference of the coupling parameters (AirBrakeErgometer).
+pub const VR_COUPLING_PARAMETER_BASE: u32 = 1800;
+/// First value reference of the coupling outputs (KayakPaddler).
+pub const VR_COUPLING_OUTPUT_BASE: u32 = 5900;
+
+/// Whether the monolith's parameter or output `name` belongs to the ergometer side
+/// (AirBrakeErgometer, the [`Side`] column of its line); every other one belongs to the
+/// paddler side (KayakPaddler).
+pub fn on_ergometer_side(name: &str) -> bool {
+    by_name(name).is_some_and(|v| v.side == Side::Ergometer)
+}
+
+/// The default paddler's motion at t = 0 (the start values of AirBrakeErgometer's inputs and
+/// of its `athlete.totalMass`): that of a default simulation at its start (the whole-cycle
+/// resolution of the default tasks, as the KayakPaddler FMU computes it).
+pub fn default_paddler_motion() -> crate::inverse_kinematics::motion::PaddlerMotion {
+    let fallback = crate::inverse_kinematics::motion::PaddlerMotion {
+        t: 0.0,
+        tip_pos: [nalgebra::Vector3::zeros(); 2],
+        tip_vel: [nalgebra::Vector3::zeros(); 2],
+        tip_acc: [nalgebra::Vector3::zeros(); 2],
+        mass: 0.0,
+        mass_acc_x: 0.0,
+    };
+    match crate::simulation::Simulation::new(Params::default(), 0.0, None) {
+        Ok(sim) => sim.evaluation().map(|e| e.motion).unwrap_or(fallback),
+        Err(_) => fallback,
+    }
+}
+
+/// Checks every Real parameter of the monolith's table by the [`Check`] column of its line;
+/// the error names the first invalid one (no allocation when every one passes).
+pub(crate) fn check_parameters(p: &Params) -> Result<(), crate::error::SimError> {
+    for v in table() {
+        if let (Access::ParamReal(get, _), Some(check)) = (v.access, v.check) {
+            let x = get(p, v.index);
+            let ok = x.is_finite()
+                && match check {
+                    Check::Finite => true,
+                    Check::Positive => x > 0.0,
+                    Check::NonNegative => x >= 0.0,
+                };
+            if !ok {
+                return Err(crate::params::invalid(&v.name, check, x));
+            }
+        }
+    }
+    Ok(())
+}
+
+// ----------------------------------------------------------------------------------------
+// modelDescription.xml, GUID, documentation.
+
+fn fmt_f64(v: f64) -> String {
+    // Debug gives the shortest representation that round-trips, e.g. "0.35", "1e-12".
+    format!("{v:?}")
+}
+
+fn bool_str(b: bool) -> &'static str {
+    if b {
+        "true"
+    } else {
+        "false"
+    }
+}
+
+/// The monolith's modelDescription.xml text with the given GUID.
+pub fn model_description_with_guid(guid: &str) -> String {
+    model_description_of_with_guid(ModelKind::Monolith, guid)
+}
+
+/// The modelDescription.xml text of model `kind` with the given GUID.
+pub fn model_description_of_with_guid(kind: ModelKind, guid: &str) -> String {
+    write_model_description(kind, guid).expect("writing XML into a Vec cannot fail")
+}
+
+/// Storage of the GUIDs (as [`TABLES`]).
+pub(crate) static GUIDS: [Releasable<String>; 3] = [const { Releasable::new() }; 3];
+
+/// The monolith's GUID.
+pub fn guid() -> &'static str {
+    guid_of(ModelKind::Monolith)
+}
+
+/// The GUID of model `kind`: a 128-bit FNV-1a hash of its modelDescription.xml written with
+/// an empty GUID, formatted `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+pub fn guid_of(kind: ModelKind) -> &'static str {
+    GUIDS[kind as usize].get_or_init(|| {
+        // fmi2Instantiate asks for the GUID first: the value-reference index is built here
+        // too, so that no later call allocates it
+        vr_index(kind);
+        let h = fnv1a_128(model_description_of_with_guid(kind, "").as_bytes());
+        let s = format!("{h:032x}");
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            &s[0..8],
+            &s[8..12],
+            &s[12..16],
+            &s[16..20],
+            &s[20..32]
+        )
+    })
+}
+
+/// The monolith's complete modelDescription.xml (with the GUID).
+pub fn model_description_xml() -> String {
+    model_description_xml_of(ModelKind::Monolith)
+}
+
+/// The complete modelDescription.xml of model `kind` (with its GUID).
+pub fn model_description_xml_of(kind: ModelKind) -> String {
+    model_description_of_with_guid(kind, guid_of(kind))
+}
+
+/// The model whose GUID is `guid`.
+pub fn kind_of_guid(guid: &str) -> Option<ModelKind> {
+    ModelKind::ALL.into_iter().find(|k| guid_of(*k) == guid)
+}
+
+/// The description attribute of model `kind`.
+pub(crate) fn model_text(kind: ModelKind) -> &'static str {
+    match kind {
+        ModelKind::Monolith => "Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon & Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics",
+        ModelKind::Paddler => "The paddler of the kayak ergometer (Begon & Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler's momentum rate",
+        ModelKind::Ergometer => "The air-brake ergometer of the kayak ergometer (Begon & Sardain) as one side of a coupled system: trolley, bungee, rail friction, ropes, freewheel pulleys and air brake with located mode switches, driven by the paddle-tip kinematics relative to the trolley and the paddler's momentum rate given as inputs",
+    }
+}
+
+/// 128-bit FNV-1a.
+pub fn fnv1a_128(data: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for &b in data {
+        h ^= u128::from(b);
+        h = h.wrapping_mul(PRIME);
+    }
+    h
+}
+
+fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let description = model_text(kind);
+    let table = table_of(kind);
+    // Model Exchange (the monolith): the continuous states in state order (table positions)
+    // and, for each, the position of its derivative
+    let mut states: Vec<(usize, usize)> = Vec::new();
+    for k in 0..crate::simulation::ME_NX {
+        let s = table.iter().position(|v| v.state == Some(k));
+        let d = s
+            .and_then(|i| table[i].derivative_vr)
+            .and_then(|vr| table.iter().position(|u| u.vr == vr));
+        if let (Some(s), Some(d)) = (s, d) {
+            states.push((s, d));
+        }
+    }
+    let me = states.len() == crate::simulation::ME_NX;
+    let n_indicators = if me { crate::simulation::ME_NZ } else { 0 }.to_string();
+    // outputs depend on the states (Model Exchange), 1-based positions
+    let state_deps: Vec<String> = states.iter().map(|(s, _)| (s + 1).to_string()).collect();
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", kind.identifier()),
+            ("guid", guid),
+            ("description", description),
+            (
+                "generationTool",
+                concat!("kayak_ergometer ", env!("CARGO_PKG_VERSION")),
+            ),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", n_indicators.as_str()),
+        ])
+        .write_inner_content(|w| {
+            if me {
+                w.create_element("ModelExchange")
+                    .with_attributes([
+                        ("modelIdentifier", kind.identifier()),
+                        ("needsExecutionTool", "false"),
+                        ("completedIntegratorStepNotNeeded", "false"),
+                        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                        ("canNotUseMemoryManagementFunctions", "true"),
+                        ("canGetAndSetFMUstate", "true"),
+                        ("canSerializeFMUstate", "true"),
+                        ("providesDirectionalDerivative", "false"),
+                    ])
+                    .write_empty()?;
+            }
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", kind.identifier()),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "true"),
+                    ("maxOutputDerivativeOrder", "1"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            w.create_element("UnitDefinitions")
+                .write_inner_content(|w| {
+                    for u in UNITS.iter() {
+                        w.create_element("Unit")
+                            .with_attribute(("name", u.name))
+                            .write_inner_content(|w| {
+                                let mut e = w.create_element("BaseUnit");
+                                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
+                                let strs: Vec<(String, String)> = exps
+                                    .iter()
+                                    .filter(|(_, x)| *x != 0)
+                                    .map(|(n, x)| (n.to_string(), x.to_string()))
+                                    .collect();
+                                for (n, x) in &strs {
+                                    e = e.with_attribute((n.as_str(), x.as_str()));
+                                }
+                                let f = fmt_f64(u.factor);
+                                if u.factor != 1.0 {
+                                    e = e.with_attribute(("factor", f.as_str()));
+                                }
+                                e.write_empty()?;
+                                if let Some((dn, df)) = u.display {
+                                    let f = fmt_f64(df);
+                                    w.create_element("DisplayUnit")
+                                        .with_attributes([("name", dn), ("factor", f.as_str())])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for (n, d) in LOG_CATEGORIES {
+                    w.create_element("Category")
+                        .with_attributes([("name", n), ("description", d)])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            let (t0, t1, h, tol) = (
+                fmt_f64(DEFAULT_START_TIME),
+                fmt_f64(DEFAULT_STOP_TIME),
+                fmt_f64(DEFAULT_STEP_SIZE),
+                fmt_f64(DEFAULT_TOLERANCE),
+            );
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", t0.as_str()),
+                    ("stopTime", t1.as_str()),
+                    ("tolerance", tol.as_str()),
+                    ("stepSize", h.as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables")
+                .write_inner_content(|w| {
+                    for (i, v) in table.iter().enumerate() {
+                        w.write_event(Event::Comment(BytesText::new(&format!(
+                            " Index {} ",
+                            i + 1
+                        ))))?;
+                        // a state derivative names its state (1-based position)
+                        let of = states.iter().find(|(_, d)| *d == i).map(|(s, _)| s + 1);
+                        write_variable(w, v, of)?;
+                    }
+                    Ok(())
+                })?;
+            w.create_element("ModelStructure")
+                .write_inner_content(|w| {
+                    // No direct feedthrough: the outputs at a communication point are those
+                    // computed by the last fmi2DoStep (or at initialisation); inputs set at
+                    // that point act only on the coming step. So outputs depend on no input
+                    // at the same instant (dependencies=""), and coupling the task inputs to
+                    // another model fed by these outputs creates no algebraic loop.
+                    // The split KayakPaddler is the exception: its inverse-dynamics outputs
+                    // use the trolley motion and tip forces set at the same instant.
+                    // In Model Exchange (the monolith) every output is a function of the
+                    // time and the continuous states: they are listed (a superset: not every
+                    // output uses the shaft angle).
+                    let outs: Vec<(usize, String)> = table
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.causality == Causality::Output)
+                        .map(|(i, v)| {
+                            let deps: Vec<String> = v
+                                .depends_on
+                                .iter()
+                                .filter_map(|n| table.iter().position(|u| u.name == *n))
+                                .map(|j| (j + 1).to_string())
+                                .chain(state_deps.iter().cloned())
+                                .collect();
+                            (i + 1, deps.join(" "))
+                        })
+                        .collect();
+                    w.create_element("Outputs").write_inner_content(|w| {
+                        for (i, deps) in &outs {
+                            let idx = i.to_string();
+                            w.create_element("Unknown")
+                                .with_attributes([
+                                    ("index", idx.as_str()),
+                                    ("dependencies", deps.as_str()),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    if me {
+                        // each state derivative and the states it depends on
+                        // (`ME_DERIVATIVE_DEPENDENCIES`)
+                        w.create_element("Derivatives").write_inner_content(|w| {
+                            for (k, (_, d)) in states.iter().enumerate() {
+                                let idx = (d + 1).to_string();
+                                let deps: Vec<String> =
+                                    crate::simulation::ME_DERIVATIVE_DEPENDENCIES[k]
+                                        .iter()
+                                        .map(|j| (states[*j].0 + 1).to_string())
+                                        .collect();
+                                let deps = deps.join(" ");
+                                w.create_element("Unknown")
+                                    .with_attributes([
+                                        ("index", idx.as_str()),
+                                        ("dependencies", deps.as_str()),
+                                    ])
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                    }
+                    // Initial values depend on the inputs and on (nearly) every parameter:
+                    // no dependencies attribute = depends on all knowns.
+                    w.create_element("InitialUnknowns")
+                        .write_inner_content(|w| {
+                            for (i, v) in table.iter().enumerate() {
+                                if v.causality == Causality::Output
+                                    && v.initial == Some(Initial::Calculated)
+                                {
+                                    let idx = (i + 1).to_string();
+                                    w.create_element("Unknown")
+                                        .with_attribute(("index", idx.as_str()))
+                                        .write_empty()?;
+                                }
+                            }
+                            Ok(())
+                        })?;
+                    Ok(())
+                })?;
+            Ok(())
+        })?;
+    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    s.push('\n');
+    Ok(s)
+}
+
+/// Writes one ScalarVariable; `derivative_of` is the 1-based position of the state whose
+/// derivative it is (Model Exchange).
+fn write_variable(
+    w: &mut Writer<Vec<u8>>,
+    v: &Variable,
+    derivative_of: Option<usize>,
+) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut attrs: Vec<(&str, &str)> = vec![
+        ("name", v.name.as_str()),
+        ("valueReference", vr.as_str()),
+        ("description", v.description.as_str()),
+        (
+            "causality",
+            match v.causality {
+                Causality::Parameter => "parameter",
+                Causality::Input => "input",
+                Causality::Output => "output",
+            },
+        ),
+        (
+            "variability",
+            match v.variability {
+                Variability::Fixed => "fixed",
+                Variability::Tunable => "tunable",
+                Variability::Discrete => "discrete",
+                Variability::Continuous => "continuous",
+            },
+        ),
+    ];
+    if let Some(i) = v.initial {
+        attrs.push((
+            "initial",
+            match i {
+                Initial::Exact => "exact",
+                Initial::Calculated => "calculated",
+            },
+        ));
+    }
+    let start = match v.start {
+        Start::None => None,
+        Start::Real(x) => Some(fmt_f64(x)),
+        Start::Integer(x) => Some(x.to_string()),
+        Start::Boolean(x) => Some(bool_str(x).to_string()),
+        Start::String(x) => Some(x.to_string()),
+    };
+    let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
+    let derivative = derivative_of.map(|i| i.to_string());
+    w.create_element("ScalarVariable")
+        .with_attributes(attrs)
+        .write_inner_content(|w| {
+            let tag = match v.var_type {
+                VarType::Real => "Real",
+                VarType::Integer => "Integer",
+                VarType::Boolean => "Boolean",
+                VarType::String => "String",
+            };
+            let mut e = w.create_element(tag);
+            if let Some(u) = v.unit {
+                e = e.with_attribute(("unit", u));
+            }
+            if let Some(d) = v.display_unit {
+                e = e.with_attribute(("displayUnit", d));
+            }
+            if let Some(d) = &derivative {
+                e = e.with_attribute(("derivative", d.as_str()));
+            }
+            if let Some(m) = &min {
+                e = e.with_attribute(("min", m.as_str()));
+            }
+            if let Some(m) = &max {
+                e = e.with_attribute(("max", m.as_str()));
+            }
+            if let Some(s) = &start {
+                e = e.with_attribute(("start", s.as_str()));
+            }
+            e.write_empty()?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The monolith's documentation page (documentation/index.html), generated from the table.
+pub fn documentation_html() -> String {
+    documentation_html_of(ModelKind::Monolith)
+}
+
+/// The documentation page of a split FMU, up to its variable table.
+fn split_documentation_head(kind: ModelKind) -> String {
+    let name = kind.identifier();
+    let (title, body) = match kind {
+        ModelKind::Paddler => (
+            "the paddler of the kayak ergometer, one side of a coupled system",
+            r#"<p>The paddler of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
+Ergometer") without the ergometer: the seven kinematic tasks (Fourier series, or inputs when
+<code>task.source</code> = 1) give the joint angles by inverse kinematics; the inverse dynamics
+gives the seat and footrest forces and the joint torques against the trolley motion
+(<code>trolley.position</code>, <code>.velocity</code>, <code>.acceleration</code>, along W x)
+and the rope forces on the paddle tips (<code>force.tipRight/Left.{x,y,z}</code>, in W) given
+as inputs.</p>
+<ul>
+<li>Outputs for the ergometer side: the paddle-tip position, velocity and acceleration
+relative to the trolley frame T (<code>tip.right.relative.*</code>,
+<code>tip.left.relative.*</code>), <code>athlete.momentumRate.x</code> (the sum of
+m<sub>b</sub> a<sub>b,x</sub> of the paddler and paddle relative to T) and
+<code>athlete.totalMass</code>. The motion is prescribed, so none of them depends on an input:
+coupling them to an ergometer creates no algebraic loop.</li>
+<li>The inverse-dynamics outputs (contact forces, joint torques, joint power, contact
+violation, seat lift) use the inputs set at the same communication point (direct feedthrough,
+declared in ModelStructure); the positions in W use <code>trolley.position</code>.</li>
+<li>Derivatives of the trolley and force inputs (fmi2SetRealInputDerivatives) are accepted and
+not used; those of the task inputs are used as in KayakErgometer.</li>
+<li>The per-foot forces and the leg torques depend on the contact model; the paper reports
+that its pseudo-inverse does not reproduce measured forces.</li>
+</ul>"#,
+        ),
+        _ => (
+            "the air-brake ergometer, one side of a coupled system",
+            r#"<p>The ergometer of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
+Ergometer") without the paddler: the trolley on its rail (bungee, optional rail friction), the
+two ropes, the freewheel pulleys with their return cords and the air-brake shaft. Inputs: the
+paddle-tip position, velocity and acceleration relative to the trolley frame T
+(<code>tip.right.relative.*</code>, <code>tip.left.relative.*</code>) and
+<code>athlete.momentumRate.x</code>, the sum of m<sub>b</sub> a<sub>b,x</sub> of the paddler and
+paddle relative to T; parameter <code>athlete.totalMass</code>, the mass the trolley carries.</p>
+<ul>
+<li>Inside a communication step the tip motion is extended from its value, velocity and
+acceleration at the step start (T(t0+s) = p + v s + a s&sup2;/2, plus the derivatives of the
+acceleration inputs when the master gives them), and the momentum rate is held (or extended by
+its derivatives). The error this makes, against the monolith, is the coupling error: first
+order in the communication step.</li>
+<li>The freewheel mode switches (catch and release of each pulley, shaft stop) are events
+located inside fmi2DoStep by root finding, as in KayakErgometer.</li>
+<li>The outputs at the end of a step use the inputs at its start only: no direct
+feedthrough.</li>
+<li>Wiring checks: <code>coupling.paddlerMass</code> (connect it to the paddler's
+<code>athlete.totalMass</code>; 0 = not connected) must equal <code>athlete.totalMass</code>;
+a tip position input farther than <code>coupling.maxTipJump</code> from where the previous
+step's extension put it is refused by fmi2DoStep with an error naming the input.</li>
+</ul>"#,
+        ),
+    };
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{name} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 0.9em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+th {{ background: #eee; }}
+code {{ font-size: 0.95em; }}
+</style>
+</head>
+<body>
+<h1>{name}: {title}</h1>
+<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), one of the two sides of the split
+KayakErgometer system (KayakPaddler + AirBrakeErgometer, packaged together as
+<code>KayakSplit.ssp</code>), whose coupled run equals the monolithic KayakErgometer FMU up to
+a coupling error of first order in the communication step.</p>
+{body}
+<h2>Conventions</h2>
+<ul>
+<li>SI units; angles in rad (display unit deg).</li>
+<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
+trolley frame T is parallel to W and translates along x by <code>trolley.position</code>.</li>
+<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
+except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
+<li>Log categories: {cats}. Variable communication step size; FMU state get/set and
+serialisation; <code>fmi2Reset</code>.</li>
+</ul>
+<h2>Variables</h2>
+<table>
+<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
+"#,
+        guid = guid_of(kind),
+        cats = LOG_CATEGORIES
+            .iter()
+            .map(|c| format!("<code>{}</code>", c.0))
+            .collect::<Vec<_>>()
+            .join(", "),
+    )
+}
+
+/// The documentation page (documentation/index.html) of model `kind`, generated from its
+/// table.
+pub fn documentation_html_of(kind: ModelKind) -> String {
+    if kind != ModelKind::Monolith {
+        let mut h = split_documentation_head(kind);
+        variable_rows(&mut h, kind);
+        h.push_str("</table>\n</body>\n</html>\n");
+        return h;
+    }
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{MODEL_NAME} FMU</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 0.9em; }}
+th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
+th {{ background: #eee; }}
+code {{ font-size: 0.95em; }}
+</style>
+</head>
+<body>
+<h1>{MODEL_NAME}: paddling on a kayak ergometer</h1>
+<p><img src="../model.png" alt="Schematic of the kayak ergometer" style="max-width: 100%"></p>
+<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>) after Begon &amp; Sardain,
+"Simulation of Paddling on Ergometer". A kayaker sits on a trolley (seat + footrest) that slides
+fore-aft on the ergometer's rail, held back by a bungee cord. Two ropes run from the paddle tips
+to two pulleys that drive an air-brake flywheel through freewheels. The paddler's motion is
+prescribed by seven kinematic tasks (paddle middle position, paddle azimuth and elevation,
+pelvis and thorax axial rotation), as the paper's Fourier series (parameter
+<code>task.source</code> = 0, with <code>task.harmonics</code> harmonics), as FMU inputs
+(<code>task.source</code> = 1) or as a periodic table of one cycle read from a file
+(<code>task.source</code> = 2, <code>task.file</code>; <code>scripts/fit-tasks</code> of the
+project writes one from measured task signals). The FMU computes
+the joint angles by inverse kinematics, the trolley and air-brake motion by forward dynamics
+(freewheel mode switches are located as internal events inside <code>fmi2DoStep</code>) and the
+contact forces and joint torques by inverse dynamics.</p>
+<h2>Conventions</h2>
+<ul>
+<li>SI units; angles in rad (display unit deg).</li>
+<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
+kinematic tasks are expressed in the trolley frame T (parallel to W, origin at the seat point).</li>
+<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
+except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
+</ul>
+<h2>Inverse kinematics and contact forces</h2>
+<ul>
+<li>The redundant upper body is resolved over the whole paddling cycle
+(<code>ik.resolution</code> = 1, the default): the periodic motion that minimises the criterion
+H = &Sigma; w<sub>i</sub> ((q<sub>i</sub> &minus; mid<sub>i</sub>)/range<sub>i</sub>)<sup>2</sup>
++ &kappa; &Sigma; ((q<sub>i</sub> &minus; mid<sub>i</sub>)/half-range<sub>i</sub>)<sup>8</sup>
+(<code>ik.weight.*</code>, <code>ik.term.rangeBarrier</code>) summed over 256 phase nodes,
+plus the smoothing term &mu; &Sigma; |D Q''|<sup>2</sup> (<code>ik.wholeCycle.smoothing</code>)
+and a barrier that makes the joint ranges hard bounds (<code>ik.wholeCycle.boundBarrier</code>),
+solved at initialisation by a homotopy from the default technique; at every instant the pose is
+the one of the task manifold closest to that cycle. External tasks follow the whole-cycle motion
+of the parameter tasks (<code>task.*</code>, <code>task.strokeRate</code>). A failure of the
+resolution is logged and the motion then follows the pointwise criterion. The default run:
+centre-of-mass acceleration relative to the trolley 1.8 m/s&sup2; sideways and 2.6 m/s&sup2; in
+all, every joint inside its range, largest joint torque 237 N&middot;m.
+<code>ik.resolution</code> = 0 resolves it instant by instant, the paper's approach: the minimum
+of H at each instant, which folds and jumps between branches away from the tasks its weights
+were tuned for. The paper's criterion (every weight 1, &kappa; = 0, pointwise) is softer still:
+about 0.3 s after each catch its thorax swings sideways and the centre of mass accelerates at
+about 12 m/s&sup2;. <code>diagnostics.ikConditioning</code> is the smallest eigenvalue of the
+criterion's reduced Hessian (of the whole-cycle problem by default), which goes to 0 at a fold.
+The Fourier and Table tasks follow the athlete (<code>task.followAthlete</code>): the mean paddle
+position scales with the arm length.</li>
+<li>Contact forces (<code>contact.model</code>): 1, the default, is a constrained distribution
+of the seat force, a seat roll moment and the two foot forces: the six root equations hold
+exactly, the weighted norm of the forces is least, the seat is unilateral, friction pyramids
+hold at the seat (<code>contact.seat.friction</code>) and the feet
+(<code>contact.foot.friction</code>), each foot pulls at most <code>contact.foot.strapForce</code>
+on its strap, and the seat's roll moment stays within <code>contact.seat.rollArm</code> times its
+vertical force. The seat's yaw moment is its friction torque opposing the pelvis rotation,
+&minus;&mu; r<sub>seat</sub> F<sub>z</sub> tanh(q&#775;<sub>1</sub>/&omega;<sub>s</sub>). When no
+distribution meets every constraint the least-violation one is used and
+<code>diagnostics.contactViolation</code> reports the violation in N. 0 is the paper's weighted
+pseudo-inverse (eq. 19, weights <code>contact.*.weight.*</code>), which the paper reports does
+not reproduce measured forces; with it the per-foot forces and leg torques depend on the
+weights, and <code>diagnostics.contactViolation</code> tells how far it is from the constraints
+of model 1. A negative seat vertical force is reported by <code>diagnostics.seatLift</code>.</li>
+<li>The paper's configuration: every <code>ik.weight.*</code> = 1,
+<code>ik.term.rangeBarrier</code> = 0, <code>ik.resolution</code> = 0,
+<code>task.followAthlete</code> = false, <code>contact.model</code> = 0.</li>
+<li>Ropes (<code>rope.model</code>): 0, the default and the paper's, inextensible; 1 compliant,
+each rope a damped linear spring between its tip and its pulley (after Hiley &amp; Yeadon 2003):
+stretch s = l &minus; l<sub>0</sub> &minus; R (&phi; &minus; &phi;<sub>0</sub>), tension
+k s + c &#7661; while taut and 0 while slack (both switches located as events), the pulley angles
+and speeds become states. <code>rope.stiffness</code> 2e4 N/m and <code>rope.damping</code>
+1000 N&middot;s/m are estimated (a 3 m cord of 4 mm braid; the catch critically damped). The
+catch's force step becomes a rise over about 23 ms, but its height stays: the prescribed tips
+must still accelerate the shaft.</li>
+<li>Half-paddles (<code>paddle.junction</code>): 0, the default and the paper's, the loop cut
+at the paddle middle with no force between the hands; 1 a rigid paddle, the halves exchanging
+the wrench at the middle of least sum of squared arm torques (outputs
+<code>force.paddleJunction.*</code>, <code>moment.paddleJunction.*</code>). It is internal: the
+contacts and every torque outside the arms are unchanged; on the default run it divides the
+mean squared arm torque by 3.</li>
+</ul>
+<h2>Capabilities</h2>
+<ul>
+<li>Variable communication step size; input derivatives of order 1 and 2 through
+<code>fmi2SetRealInputDerivatives</code> (used for the coming step only; without them the FMU
+estimates the derivatives from the input history).</li>
+<li><code>fmi2GetRealOutputDerivatives</code> (order 1) for the outputs whose derivative is
+also an output (marked below).</li>
+<li>FMU state get/set/free and serialisation (versioned, portable byte format);
+<code>fmi2Reset</code>.</li>
+<li>Log categories: {cats}.</li>
+<li>Tunable parameters (settable at communication points): <code>task.strokeRate</code>,
+<code>task.harmonics</code>, the Fourier coefficients, <code>brake.p0..p2</code>,
+<code>bungee.a1..a3</code>.</li>
+<li>Task table (<code>task.source</code> = 2): <code>task.file</code> names a text file, relative
+paths resolved against the FMU's <code>resources</code> directory. Lines starting with
+<code>#</code> are comments; the header is <code>phase</code> and the seven task input names (any
+order); each row holds the phase u (fraction of a cycle; strictly increasing from 0 to 1, the
+last row repeating the first) and the seven values (m, rad). The FMU uses the periodic cubic
+spline through the rows (continuous second derivatives, exact derivatives) at
+u = frac(&beta;/2&pi;), &beta; the cycle phase of <code>task.strokeRate</code> (u = 0 at t = 0).
+The file is read and checked at <code>fmi2ExitInitializationMode</code>: a missing file, wrong
+columns, a cycle that does not close and non-finite values give fmi2Error with a message
+naming the file and the line. The table is part of a saved FMU state.</li>
+<li>Model Exchange (instantiate with fmi2ModelExchange): 4 continuous states
+(<code>trolley.position</code>, <code>trolley.velocity</code>, <code>brake.shaft.angle</code>,
+<code>brake.shaft.speed</code>) whose derivatives are <code>trolley.velocity</code>,
+<code>trolley.acceleration</code>, <code>brake.shaft.speed</code> and
+<code>brake.shaft.acceleration</code>; 3 event indicators, the freewheel switch indicators of
+the current mode (a switch happens where one rises through zero after it has been below
+&minus;10<sup>&minus;6</sup> of its scale in the mode: the arming rule);
+<code>fmi2NewDiscreteStates</code> switches the mode and resets the shaft speed. Rigid ropes
+and the Fourier or Table task sources only (<code>rope.model</code> = 1 and
+<code>task.source</code> = 1 are refused at <code>fmi2ExitInitializationMode</code>);
+parameters are fixed after initialisation. Outputs are evaluated when read, at the time and
+states last set.</li>
+</ul>
+<h2>Variables</h2>
+<table>
+<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
+"#,
+        guid = guid(),
+        cats = LOG_CATEGORIES
+            .iter()
+            .map(|c| format!("<code>{}</code>", c.0))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    variable_rows(&mut h, kind);
+    h.push_str("</table>\n</body>\n</html>\n");
+    h
+}
+
+/// The rows of the variable table of the documentation page.
+fn variable_rows(h: &mut String, kind: ModelKind) {
+    for (i, v) in table_of(kind).iter().enumerate() {
+        let start = match v.start {
+            Start::None => String::new(),
+            Start::Real(x) => fmt_f64(x),
+            Start::Integer(x) => x.to_string(),
+            Start::Boolean(x) => bool_str(x).to_string(),
+            Start::String(x) => format!("\"{}\"", html_escape(x)),
+        };
+        let mut desc = html_escape(&v.description);
+        if let Some(d) = v.derivative_vr.and_then(|vr| lookup_of(kind, vr)) {
+            let _ = write!(
+                desc,
+                " (time derivative: <code>{}</code>, also via fmi2GetRealOutputDerivatives)",
+                html_escape(&d.name)
+            );
+        }
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            i + 1,
+            html_escape(&v.name),
+            v.vr,
+            v.var_type,
+            v.causality,
+            v.variability,
+            start,
+            v.unit.unwrap_or(""),
+            desc
+        );
+    }
+}
+
+/// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";
+/// Integers as whole numbers; Booleans as true/false/1/0, in any case), for the command-line tools. The set
+/// is not validated as a whole here: [`Params::validate`] does that when the simulation is
+/// built, naming the offending parameter.
+pub fn set_parameter_by_name(p: &mut Params, name: &str, value: &str) -> Result<(), String> {
+    let Some(v) = by_name(name) else {
+        let last = name.rsplit('.').next().unwrap_or(name).to_lowercase();
+        let close: Vec<&str> = table()
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .map(|v| v.name.as_str())
+            .filter(|n| n.to_lowercase().contains(&last))
+            .take(8)
+            .collect();
+        return Err(if close.is_empty() {
+            format!("unknown parameter '{name}'")
+        } else {
+            format!(
+                "unknown parameter '{name}'; did you mean {}?",
+                close.join(", ")
+            )
+        });
+    };
+    let bad = |what: &str| format!("{name}: '{value}' is not {what}");
+    match v.access {
+        Access::ParamReal(_, set) => {
+            let x: f64 = value.parse().map_err(|_| bad("a number"))?;
+            if !x.is_finite() {
+                return Err(bad("finite"));
+            }
+            set(p, v.index, x);
+        }
+        Access::ParamInteger(_, set) => {
+            let x: i32 = value.parse().map_err(|_| bad("a whole number"))?;
+            set(p, v.index, x).map_err(|r| format!("{name}: {r}"))?;
+        }
+        Access::ParamBoolean(_, set) => {
+            let x = match value.trim().to_ascii_lowercase().as_str() {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return Err(bad("true or false")),
+            };
+            set(p, v.index, x);
+        }
+        Access::ParamString => {
+            return Err(format!(
+                "'{name}' is a String parameter of the FMU; this command does not take it"
+            ))
+        }
+        _ => return Err(format!("'{name}' is not a parameter")),
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_increase_and_names_are_unique() {
+        let t = table();
+        for w in t.windows(2) {
+            assert!(w[0].vr < w[1].vr, "{} / {}", w[0].name, w[1].name);
+        }
+        let mut names: Vec<&str> = t.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        let n = names.len();
+        names.dedup();
+        assert_eq!(n, names.len());
+    }
+
+    #[test]
+    fn guid_has_the_expected_shape() {
+        let g = guid();
+        assert_eq!(g.len(), 38);
+        assert!(g.starts_with('{') && g.ends_with('}'));
+    }
+
+    #[test]
+    fn fnv1a_128_known_value() {
+        // FNV-1a 128 of the empty string is the offset basis.
+        assert_eq!(fnv1a_128(b""), 0x6c62272e07bb014262b821756295c58d);
+        // FNV-1a 128 of "a" (published test vector).
+        assert_eq!(fnv1a_128(b"a"), 0xd228cb696f1a8caf78912b704e4a8964);
+    }
+}
