@@ -17,6 +17,10 @@
 //!   ever called), `canGetAndSetFMUState` and `canSerializeFMUState` true (the FMI 2 layer's
 //!   complete FMU state, see [`crate::fmi2::state`]).
 //!
+//! The texts (variable descriptions, log categories, the documentation page) are written in
+//! the FMI 3.0 words ([`Dialect::Fmi3`]: `fmi3DoStep`, `fmi3EnterInitializationMode`…), not
+//! made by rewriting the FMI 2.0 ones.
+//!
 //! The instantiation token is the 128-bit FNV-1a hash ([`variables::fnv1a_128`]) of this
 //! description written with an empty token, formatted like a GUID; it differs from the FMI
 //! 2.0 GUID because the descriptions differ.
@@ -28,8 +32,7 @@ use quick_xml::Writer;
 
 use crate::fmi2::unload::Releasable;
 use crate::variables::{
-    self, Causality, Initial, ModelKind, Start, VarType, Variability, Variable, LOG_CATEGORIES,
-    UNITS,
+    self, Causality, Dialect, Initial, ModelKind, Start, VarType, Variability, Variable, UNITS,
 };
 
 /// Value reference of the independent variable `time` [s] of the FMI 3.0 description (not in
@@ -161,10 +164,9 @@ fn write(token: &str) -> io::Result<String> {
                     Ok(())
                 })?;
             w.create_element("LogCategories").write_inner_content(|w| {
-                for (n, d) in LOG_CATEGORIES {
-                    let d = rename(d);
+                for (n, d) in variables::log_categories(Dialect::Fmi3) {
                     w.create_element("Category")
-                        .with_attributes([("name", n), ("description", d.as_str())])
+                        .with_attributes([("name", n), ("description", d)])
                         .write_empty()?;
                 }
                 Ok(())
@@ -242,11 +244,10 @@ fn write(token: &str) -> io::Result<String> {
 
 fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     let vr = v.vr.to_string();
-    let description = rename(&v.description);
     let mut attrs: Vec<(&str, &str)> = vec![
         ("name", v.name.as_str()),
         ("valueReference", vr.as_str()),
-        ("description", description.as_str()),
+        ("description", v.description_in(Dialect::Fmi3)),
         (
             "causality",
             match v.causality {
@@ -316,9 +317,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     Ok(())
 }
 
-/// The FMI 3.0 names of the FMI 2.0 functions and types that the shared texts (variable
-/// descriptions, log categories, the instance's log lines, the documentation page) name:
-/// fmi2 name, fmi3 name. Longer names first where one is a prefix of another.
+/// The FMI 3.0 names of the FMI 2.0 functions and types that the FMI 2 layer's log lines
+/// name: fmi2 name, fmi3 name. Longer names first where one is a prefix of another. Used by
+/// the FMI 3 layer's log lines only: the descriptions and the documentation page are
+/// written in each standard's words ([`Dialect`]), not rewritten.
 pub const RENAMES: &[(&str, &str)] = &[
     // Model Exchange is FMI 2.0 only (this FMU is Co-Simulation)
     (" or applied by fmi2NewDiscreteStates", ""),
@@ -404,80 +406,11 @@ pub fn rename(text: &str) -> String {
     s
 }
 
-/// The documentation page (documentation/index.html) of the FMI 3.0 FMU: the FMI 2.0 page
-/// of the same model ([`variables::documentation_html`], the same table), with the FMI 3.0
-/// names and a section on what differs.
+/// The documentation page (documentation/index.html) of the FMI 3.0 FMU: the page of the
+/// monolith written in the FMI 3.0 words ([`variables::documentation_page`]), with a
+/// section on what differs from the FMI 2.0 FMU.
 pub fn documentation_html() -> String {
-    let guid = variables::guid();
-    let page = variables::documentation_html()
-        .replace(
-            &format!("GUID <code>{guid}</code>"),
-            "instantiation token <code>TOKEN</code>",
-        )
-        .replace("FMI 2.0 Co-Simulation", "FMI 3.0 Co-Simulation")
-        .replace(
-            "<title>KayakErgometer FMU</title>",
-            "<title>KayakErgometer FMI 3.0 FMU</title>",
-        );
-    // the FMI 2.0 page's Model Exchange item: not this FMU's
-    let page = match (
-        page.find("<li>Model Exchange (instantiate with fmi2ModelExchange)"),
-        page.find("<li>Model Exchange (instantiate with fmi2ModelExchange)")
-            .and_then(|i| page[i..].find("</li>").map(|j| i + j + 5)),
-    ) {
-        (Some(a), Some(b)) => format!(
-            "{}<li>Model Exchange: in the FMI 2.0 FMU <code>KayakErgometer.fmu</code> only (this \
-             FMU is Co-Simulation).</li>{}",
-            &page[..a],
-            &page[b..]
-        ),
-        _ => page,
-    };
-    let page = rename(&page).replace("TOKEN", instantiation_token());
-    let section = format!(
-        r#"<h2>FMI 3.0</h2>
-<p>This is the FMI 3.0 Co-Simulation FMU <code>{fmu}</code> (instantiation token
-<code>{token}</code>). It runs the same physics with the same variables, names, value references,
-units and start values as the FMI 2.0 FMU <code>KayakErgometer.fmu</code> (GUID
-<code>{guid}</code>), from the same library; on a 2 s run at the default 1 ms step both give every
-output equal within 1e-9 (measured: identical). What differs:</p>
-<ul>
-<li>Types: Real variables are <code>Float64</code>, Integer ones <code>Int32</code>; Booleans are
-C <code>bool</code>. The independent variable <code>time</code> [s] has value reference 0
-(fmi3GetFloat64 returns the FMU's time; it cannot be set).</li>
-<li><code>fmi3EnterInitializationMode</code> takes the tolerance, start and stop time (in FMI 2.0 a
-separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>,
-<code>terminateSimulation</code> and <code>earlyReturn</code> false and
-<code>lastSuccessfulTime</code> the FMU's time after the step.</li>
-<li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at
-instantiation): the air-brake mode switches are located inside <code>fmi3DoStep</code> as
-internal events, as in the FMI 2.0 Co-Simulation FMU, located to <code>solver.eventTolerance</code>
-and reported under <code>logEvents</code>: no input changes at a switch, so an importer has
-nothing to do there (<code>brake.mode</code> shows it at the next communication point), and
-handing the switches to the importer would only stop every step at each catch and release.
-<code>fmi3EnterEventMode</code>, <code>fmi3EnterStepMode</code> and
-<code>fmi3UpdateDiscreteStates</code> return fmi3Error.</li>
-<li>No intermediate update (<code>providesIntermediateUpdate</code> false), no early return, no
-clocks, no configuration mode, no directional or adjoint derivatives: those functions exist and
-return fmi3Error with a log line.</li>
-<li>Input derivatives: FMI 3.0 Co-Simulation has no fmi3SetInputDerivatives; with External tasks
-(<code>task.source</code> = 1) the FMU estimates the input derivatives from the input history.
-<code>fmi3GetOutputDerivatives</code> gives order 1 of the outputs marked below.</li>
-<li>FMU state: <code>fmi3GetFMUState</code>, <code>fmi3SetFMUState</code>,
-<code>fmi3FreeFMUState</code>, <code>fmi3SerializedFMUStateSize</code>,
-<code>fmi3SerializeFMUState</code>, <code>fmi3DeserializeFMUState</code>; the byte format is the
-FMI 2.0 FMU's, and a restored state continues bit-identically.</li>
-<li><code>resourcePath</code> is a directory path (FMI 2.0: a URI); the default parameter set is
-read from <code>parameters.json</code> there.</li>
-</ul>
-"#,
-        fmu = FMU_FILE,
-        token = instantiation_token(),
-    );
-    match page.find("<h2>") {
-        Some(i) => format!("{}{section}{}", &page[..i], &page[i..]),
-        None => page + &section,
-    }
+    variables::documentation_page(ModelKind::Monolith, Dialect::Fmi3)
 }
 
 /// Whether `vr` is a value reference of the FMI 3.0 FMU (the table's, or `time`).

@@ -33,7 +33,6 @@
 //! ([`lines`]); [`Params::validate`] checks the Real parameters by the line's [`Check`]
 //! column and reports the line's name, so an error names the FMU variable to fix.
 
-use std::fmt::Write as _;
 use std::io;
 
 use quick_xml::events::{BytesDecl, BytesText, Event};
@@ -49,7 +48,10 @@ pub use crate::coupling::ModelKind;
 pub use split::{MAX_TIP_JUMP, TOTAL_MASS};
 
 mod lines;
+mod page;
 mod split;
+
+pub use page::documentation_page;
 
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
 pub const MODEL_IDENTIFIER: &str = "KayakErgometer";
@@ -71,6 +73,22 @@ pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ),
     ("logAll", "A trace of the main FMI calls; naming it in fmi2SetDebugLogging switches every category"),
 ];
+/// The log categories in the words of `dialect` (FMI 3.0 has no Model Exchange, and its
+/// functions are fmi3*), in the order of [`LOG_CATEGORIES`].
+pub fn log_categories(dialect: Dialect) -> [(&'static str, &'static str); 4] {
+    match dialect {
+        Dialect::Fmi2 => LOG_CATEGORIES,
+        Dialect::Fmi3 => [
+            (
+                "logEvents",
+                "Air-brake mode switches located inside fmi3DoStep (time, modes)",
+            ),
+            LOG_CATEGORIES[1],
+            LOG_CATEGORIES[2],
+            ("logAll", "A trace of the main FMI calls; naming it in fmi3SetDebugLogging switches every category"),
+        ],
+    }
+}
 /// Default experiment: start time [s].
 pub const DEFAULT_START_TIME: f64 = 0.0;
 /// Default experiment: stop time [s].
@@ -1051,305 +1069,16 @@ fn write_variable(
     Ok(())
 }
 
-fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// The monolith's documentation page (documentation/index.html), generated from the table.
+/// The monolith's documentation page (documentation/index.html) of the FMI 2.0 FMU,
+/// generated from the table.
 pub fn documentation_html() -> String {
     documentation_html_of(ModelKind::Monolith)
 }
 
-/// The documentation page of a split FMU, up to its variable table.
-fn split_documentation_head(kind: ModelKind) -> String {
-    let name = kind.identifier();
-    let (title, body) = match kind {
-        ModelKind::Paddler => (
-            "the paddler of the kayak ergometer, one side of a coupled system",
-            r#"<p>The paddler of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
-Ergometer") without the ergometer: the seven kinematic tasks (Fourier series, or inputs when
-<code>task.source</code> = 1) give the joint angles by inverse kinematics; the inverse dynamics
-gives the seat and footrest forces and the joint torques against the trolley motion
-(<code>trolley.position</code>, <code>.velocity</code>, <code>.acceleration</code>, along W x)
-and the rope forces on the paddle tips (<code>force.tipRight/Left.{x,y,z}</code>, in W) given
-as inputs.</p>
-<ul>
-<li>Outputs for the ergometer side: the paddle-tip position, velocity and acceleration
-relative to the trolley frame T (<code>tip.right.relative.*</code>,
-<code>tip.left.relative.*</code>), <code>athlete.momentumRate.x</code> (the sum of
-m<sub>b</sub> a<sub>b,x</sub> of the paddler and paddle relative to T) and
-<code>athlete.totalMass</code>. The motion is prescribed, so none of them depends on an input:
-coupling them to an ergometer creates no algebraic loop.</li>
-<li>The inverse-dynamics outputs (contact forces, joint torques, joint power, contact
-violation, seat lift) use the inputs set at the same communication point (direct feedthrough,
-declared in ModelStructure); the positions in W use <code>trolley.position</code>.</li>
-<li>Derivatives of the trolley and force inputs (fmi2SetRealInputDerivatives) are accepted and
-not used; those of the task inputs are used as in KayakErgometer.</li>
-<li>The per-foot forces and the leg torques depend on the contact model; the paper reports
-that its pseudo-inverse does not reproduce measured forces.</li>
-</ul>"#,
-        ),
-        _ => (
-            "the air-brake ergometer, one side of a coupled system",
-            r#"<p>The ergometer of KayakErgometer (Begon &amp; Sardain, "Simulation of Paddling on
-Ergometer") without the paddler: the trolley on its rail (bungee, optional rail friction), the
-two ropes, the freewheel pulleys with their return cords and the air-brake shaft. Inputs: the
-paddle-tip position, velocity and acceleration relative to the trolley frame T
-(<code>tip.right.relative.*</code>, <code>tip.left.relative.*</code>) and
-<code>athlete.momentumRate.x</code>, the sum of m<sub>b</sub> a<sub>b,x</sub> of the paddler and
-paddle relative to T; parameter <code>athlete.totalMass</code>, the mass the trolley carries.</p>
-<ul>
-<li>Inside a communication step the tip motion is extended from its value, velocity and
-acceleration at the step start (T(t0+s) = p + v s + a s&sup2;/2, plus the derivatives of the
-acceleration inputs when the master gives them), and the momentum rate is held (or extended by
-its derivatives). The error this makes, against the monolith, is the coupling error: first
-order in the communication step.</li>
-<li>The freewheel mode switches (catch and release of each pulley, shaft stop) are events
-located inside fmi2DoStep by root finding, as in KayakErgometer.</li>
-<li>The outputs at the end of a step use the inputs at its start only: no direct
-feedthrough.</li>
-<li>Wiring checks: <code>coupling.paddlerMass</code> (connect it to the paddler's
-<code>athlete.totalMass</code>; 0 = not connected) must equal <code>athlete.totalMass</code>;
-a tip position input farther than <code>coupling.maxTipJump</code> from where the previous
-step's extension put it is refused by fmi2DoStep with an error naming the input.</li>
-</ul>"#,
-        ),
-    };
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{name} FMU</title>
-<style>
-body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
-table {{ border-collapse: collapse; font-size: 0.9em; }}
-th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
-th {{ background: #eee; }}
-code {{ font-size: 0.95em; }}
-</style>
-</head>
-<body>
-<h1>{name}: {title}</h1>
-<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>), one of the two sides of the split
-KayakErgometer system (KayakPaddler + AirBrakeErgometer, packaged together as
-<code>KayakSplit.ssp</code>), whose coupled run equals the monolithic KayakErgometer FMU up to
-a coupling error of first order in the communication step.</p>
-{body}
-<h2>Conventions</h2>
-<ul>
-<li>SI units; angles in rad (display unit deg).</li>
-<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
-trolley frame T is parallel to W and translates along x by <code>trolley.position</code>.</li>
-<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
-except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
-<li>Log categories: {cats}. Variable communication step size; FMU state get/set and
-serialisation; <code>fmi2Reset</code>.</li>
-</ul>
-<h2>Variables</h2>
-<table>
-<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
-"#,
-        guid = guid_of(kind),
-        cats = LOG_CATEGORIES
-            .iter()
-            .map(|c| format!("<code>{}</code>", c.0))
-            .collect::<Vec<_>>()
-            .join(", "),
-    )
-}
-
-/// The documentation page (documentation/index.html) of model `kind`, generated from its
-/// table.
+/// The documentation page (documentation/index.html) of the FMI 2.0 FMU of model `kind`,
+/// generated from its table.
 pub fn documentation_html_of(kind: ModelKind) -> String {
-    if kind != ModelKind::Monolith {
-        let mut h = split_documentation_head(kind);
-        variable_rows(&mut h, kind);
-        h.push_str("</table>\n</body>\n</html>\n");
-        return h;
-    }
-    let mut h = String::new();
-    let _ = write!(
-        h,
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{MODEL_NAME} FMU</title>
-<style>
-body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
-table {{ border-collapse: collapse; font-size: 0.9em; }}
-th, td {{ border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }}
-th {{ background: #eee; }}
-code {{ font-size: 0.95em; }}
-</style>
-</head>
-<body>
-<h1>{MODEL_NAME}: paddling on a kayak ergometer</h1>
-<p><img src="../model.png" alt="Schematic of the kayak ergometer" style="max-width: 100%"></p>
-<p>An FMI 2.0 Co-Simulation FMU (GUID <code>{guid}</code>) after Begon &amp; Sardain,
-"Simulation of Paddling on Ergometer". A kayaker sits on a trolley (seat + footrest) that slides
-fore-aft on the ergometer's rail, held back by a bungee cord. Two ropes run from the paddle tips
-to two pulleys that drive an air-brake flywheel through freewheels. The paddler's motion is
-prescribed by seven kinematic tasks (paddle middle position, paddle azimuth and elevation,
-pelvis and thorax axial rotation), as the paper's Fourier series (parameter
-<code>task.source</code> = 0, with <code>task.harmonics</code> harmonics), as FMU inputs
-(<code>task.source</code> = 1) or as a periodic table of one cycle read from a file
-(<code>task.source</code> = 2, <code>task.file</code>; <code>scripts/fit-tasks</code> of the
-project writes one from measured task signals). The FMU computes
-the joint angles by inverse kinematics, the trolley and air-brake motion by forward dynamics
-(freewheel mode switches are located as internal events inside <code>fmi2DoStep</code>) and the
-contact forces and joint torques by inverse dynamics.</p>
-<h2>Conventions</h2>
-<ul>
-<li>SI units; angles in rad (display unit deg).</li>
-<li>World frame W: x forward (towards the air brake), y to the paddler's left, z up. The
-kinematic tasks are expressed in the trolley frame T (parallel to W, origin at the seat point).</li>
-<li>Forces are those acting on the paddler (rope on tip, seat on pelvis, footrest on foot),
-except <code>force.bungee</code> and <code>force.friction</code>, which act on the trolley.</li>
-</ul>
-<h2>Inverse kinematics and contact forces</h2>
-<ul>
-<li>The redundant upper body is resolved over the whole paddling cycle
-(<code>ik.resolution</code> = 1, the default): the periodic motion that minimises the criterion
-H = &Sigma; w<sub>i</sub> ((q<sub>i</sub> &minus; mid<sub>i</sub>)/range<sub>i</sub>)<sup>2</sup>
-+ &kappa; &Sigma; ((q<sub>i</sub> &minus; mid<sub>i</sub>)/half-range<sub>i</sub>)<sup>8</sup>
-(<code>ik.weight.*</code>, <code>ik.term.rangeBarrier</code>) summed over 256 phase nodes,
-plus the smoothing term &mu; &Sigma; |D Q''|<sup>2</sup> (<code>ik.wholeCycle.smoothing</code>)
-and a barrier that makes the joint ranges hard bounds (<code>ik.wholeCycle.boundBarrier</code>),
-solved at initialisation by a homotopy from the default technique; at every instant the pose is
-the one of the task manifold closest to that cycle. External tasks follow the whole-cycle motion
-of the parameter tasks (<code>task.*</code>, <code>task.strokeRate</code>). A failure of the
-resolution is logged and the motion then follows the pointwise criterion. The default run:
-centre-of-mass acceleration relative to the trolley 1.8 m/s&sup2; sideways and 2.6 m/s&sup2; in
-all, every joint inside its range, largest joint torque 237 N&middot;m.
-<code>ik.resolution</code> = 0 resolves it instant by instant, the paper's approach: the minimum
-of H at each instant, which folds and jumps between branches away from the tasks its weights
-were tuned for. The paper's criterion (every weight 1, &kappa; = 0, pointwise) is softer still:
-about 0.3 s after each catch its thorax swings sideways and the centre of mass accelerates at
-about 12 m/s&sup2;. <code>diagnostics.ikConditioning</code> is the smallest eigenvalue of the
-criterion's reduced Hessian (of the whole-cycle problem by default), which goes to 0 at a fold.
-The Fourier and Table tasks follow the athlete (<code>task.followAthlete</code>): the mean paddle
-position scales with the arm length.</li>
-<li>Contact forces (<code>contact.model</code>): 1, the default, is a constrained distribution
-of the seat force, a seat roll moment and the two foot forces: the six root equations hold
-exactly, the weighted norm of the forces is least, the seat is unilateral, friction pyramids
-hold at the seat (<code>contact.seat.friction</code>) and the feet
-(<code>contact.foot.friction</code>), each foot pulls at most <code>contact.foot.strapForce</code>
-on its strap, and the seat's roll moment stays within <code>contact.seat.rollArm</code> times its
-vertical force. The seat's yaw moment is its friction torque opposing the pelvis rotation,
-&minus;&mu; r<sub>seat</sub> F<sub>z</sub> tanh(q&#775;<sub>1</sub>/&omega;<sub>s</sub>). When no
-distribution meets every constraint the least-violation one is used and
-<code>diagnostics.contactViolation</code> reports the violation in N. 0 is the paper's weighted
-pseudo-inverse (eq. 19, weights <code>contact.*.weight.*</code>), which the paper reports does
-not reproduce measured forces; with it the per-foot forces and leg torques depend on the
-weights, and <code>diagnostics.contactViolation</code> tells how far it is from the constraints
-of model 1. A negative seat vertical force is reported by <code>diagnostics.seatLift</code>.</li>
-<li>The paper's configuration: every <code>ik.weight.*</code> = 1,
-<code>ik.term.rangeBarrier</code> = 0, <code>ik.resolution</code> = 0,
-<code>task.followAthlete</code> = false, <code>contact.model</code> = 0.</li>
-<li>Ropes (<code>rope.model</code>): 0, the default and the paper's, inextensible; 1 compliant,
-each rope a damped linear spring between its tip and its pulley (after Hiley &amp; Yeadon 2003):
-stretch s = l &minus; l<sub>0</sub> &minus; R (&phi; &minus; &phi;<sub>0</sub>), tension
-k s + c &#7661; while taut and 0 while slack (both switches located as events), the pulley angles
-and speeds become states. <code>rope.stiffness</code> 2e4 N/m and <code>rope.damping</code>
-1000 N&middot;s/m are estimated (a 3 m cord of 4 mm braid; the catch critically damped). The
-catch's force step becomes a rise over about 23 ms, but its height stays: the prescribed tips
-must still accelerate the shaft.</li>
-<li>Half-paddles (<code>paddle.junction</code>): 0, the default and the paper's, the loop cut
-at the paddle middle with no force between the hands; 1 a rigid paddle, the halves exchanging
-the wrench at the middle of least sum of squared arm torques (outputs
-<code>force.paddleJunction.*</code>, <code>moment.paddleJunction.*</code>). It is internal: the
-contacts and every torque outside the arms are unchanged; on the default run it divides the
-mean squared arm torque by 3.</li>
-</ul>
-<h2>Capabilities</h2>
-<ul>
-<li>Variable communication step size; input derivatives of order 1 and 2 through
-<code>fmi2SetRealInputDerivatives</code> (used for the coming step only; without them the FMU
-estimates the derivatives from the input history).</li>
-<li><code>fmi2GetRealOutputDerivatives</code> (order 1) for the outputs whose derivative is
-also an output (marked below).</li>
-<li>FMU state get/set/free and serialisation (versioned, portable byte format);
-<code>fmi2Reset</code>.</li>
-<li>Log categories: {cats}.</li>
-<li>Tunable parameters (settable at communication points): <code>task.strokeRate</code>,
-<code>task.harmonics</code>, the Fourier coefficients, <code>brake.p0..p2</code>,
-<code>bungee.a1..a3</code>.</li>
-<li>Task table (<code>task.source</code> = 2): <code>task.file</code> names a text file, relative
-paths resolved against the FMU's <code>resources</code> directory. Lines starting with
-<code>#</code> are comments; the header is <code>phase</code> and the seven task input names (any
-order); each row holds the phase u (fraction of a cycle; strictly increasing from 0 to 1, the
-last row repeating the first) and the seven values (m, rad). The FMU uses the periodic cubic
-spline through the rows (continuous second derivatives, exact derivatives) at
-u = frac(&beta;/2&pi;), &beta; the cycle phase of <code>task.strokeRate</code> (u = 0 at t = 0).
-The file is read and checked at <code>fmi2ExitInitializationMode</code>: a missing file, wrong
-columns, a cycle that does not close and non-finite values give fmi2Error with a message
-naming the file and the line. The table is part of a saved FMU state.</li>
-<li>Model Exchange (instantiate with fmi2ModelExchange): 4 continuous states
-(<code>trolley.position</code>, <code>trolley.velocity</code>, <code>brake.shaft.angle</code>,
-<code>brake.shaft.speed</code>) whose derivatives are <code>trolley.velocity</code>,
-<code>trolley.acceleration</code>, <code>brake.shaft.speed</code> and
-<code>brake.shaft.acceleration</code>; 3 event indicators, the freewheel switch indicators of
-the current mode (a switch happens where one rises through zero after it has been below
-&minus;10<sup>&minus;6</sup> of its scale in the mode: the arming rule);
-<code>fmi2NewDiscreteStates</code> switches the mode and resets the shaft speed. Rigid ropes
-and the Fourier or Table task sources only (<code>rope.model</code> = 1 and
-<code>task.source</code> = 1 are refused at <code>fmi2ExitInitializationMode</code>);
-parameters are fixed after initialisation. Outputs are evaluated when read, at the time and
-states last set.</li>
-</ul>
-<h2>Variables</h2>
-<table>
-<tr><th>#</th><th>Name</th><th>VR</th><th>Type</th><th>Causality</th><th>Variability</th><th>Start</th><th>Unit</th><th>Description</th></tr>
-"#,
-        guid = guid(),
-        cats = LOG_CATEGORIES
-            .iter()
-            .map(|c| format!("<code>{}</code>", c.0))
-            .collect::<Vec<_>>()
-            .join(", "),
-    );
-    variable_rows(&mut h, kind);
-    h.push_str("</table>\n</body>\n</html>\n");
-    h
-}
-
-/// The rows of the variable table of the documentation page.
-fn variable_rows(h: &mut String, kind: ModelKind) {
-    for (i, v) in table_of(kind).iter().enumerate() {
-        let start = match v.start {
-            Start::None => String::new(),
-            Start::Real(x) => fmt_f64(x),
-            Start::Integer(x) => x.to_string(),
-            Start::Boolean(x) => bool_str(x).to_string(),
-            Start::String(x) => format!("\"{}\"", html_escape(x)),
-        };
-        let mut desc = html_escape(&v.description);
-        if let Some(d) = v.derivative_vr.and_then(|vr| lookup_of(kind, vr)) {
-            let _ = write!(
-                desc,
-                " (time derivative: <code>{}</code>, also via fmi2GetRealOutputDerivatives)",
-                html_escape(&d.name)
-            );
-        }
-        let _ = writeln!(
-            h,
-            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{:?}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            i + 1,
-            html_escape(&v.name),
-            v.vr,
-            v.var_type,
-            v.causality,
-            v.variability,
-            start,
-            v.unit.unwrap_or(""),
-            desc
-        );
-    }
+    documentation_page(kind, Dialect::Fmi2)
 }
 
 /// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";
