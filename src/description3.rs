@@ -27,13 +27,9 @@
 
 use std::io;
 
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
-
 use crate::fmi2::unload::Releasable;
-use crate::variables::{
-    self, Causality, Dialect, Initial, ModelKind, Start, VarType, Variability, Variable, UNITS,
-};
+use crate::variables::xml::{self, Xml};
+use crate::variables::{self, Causality, Dialect, Initial, ModelKind, Start, VarType, Variable};
 
 /// Value reference of the independent variable `time` [s] of the FMI 3.0 description (not in
 /// the table: FMI 2.0 has no such variable).
@@ -88,15 +84,9 @@ pub fn type_name(t: VarType) -> &'static str {
     }
 }
 
-fn fmt_f64(v: f64) -> String {
-    // Debug gives the shortest representation that round-trips, as the FMI 2 writer
-    format!("{v:?}")
-}
-
 fn write(token: &str) -> io::Result<String> {
     let table = variables::table();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let mut w = xml::new_writer()?;
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "3.0"),
@@ -112,168 +102,111 @@ fn write(token: &str) -> io::Result<String> {
             ("variableNamingConvention", "structured"),
         ])
         .write_inner_content(|w| {
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", variables::MODEL_IDENTIFIER),
-                    ("needsExecutionTool", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canGetAndSetFMUState", "true"),
-                    ("canSerializeFMUState", "true"),
-                    ("providesDirectionalDerivatives", "false"),
-                    ("providesAdjointDerivatives", "false"),
-                    ("providesPerElementDependencies", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("maxOutputDerivativeOrder", "1"),
-                    ("providesIntermediateUpdate", "false"),
-                    ("mightReturnEarlyFromDoStep", "false"),
-                    ("canReturnEarlyAfterIntermediateUpdate", "false"),
-                    ("hasEventMode", "false"),
-                    ("providesEvaluateDiscreteStates", "false"),
-                ])
-                .write_empty()?;
-            w.create_element("UnitDefinitions")
-                .write_inner_content(|w| {
-                    for u in UNITS.iter() {
-                        w.create_element("Unit")
-                            .with_attribute(("name", u.name))
-                            .write_inner_content(|w| {
-                                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-                                let strs: Vec<(&str, String)> = exps
-                                    .iter()
-                                    .filter(|(_, x)| *x != 0)
-                                    .map(|(n, x)| (*n, x.to_string()))
-                                    .collect();
-                                let mut e = w.create_element("BaseUnit");
-                                for (n, x) in &strs {
-                                    e = e.with_attribute((*n, x.as_str()));
-                                }
-                                let f = fmt_f64(u.factor);
-                                if u.factor != 1.0 {
-                                    e = e.with_attribute(("factor", f.as_str()));
-                                }
-                                e.write_empty()?;
-                                if let Some((dn, df)) = u.display {
-                                    let f = fmt_f64(df);
-                                    w.create_element("DisplayUnit")
-                                        .with_attributes([("name", dn), ("factor", f.as_str())])
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (n, d) in variables::log_categories(Dialect::Fmi3) {
-                    w.create_element("Category")
-                        .with_attributes([("name", n), ("description", d)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            let (t0, t1, h, tol) = (
-                fmt_f64(variables::DEFAULT_START_TIME),
-                fmt_f64(variables::DEFAULT_STOP_TIME),
-                fmt_f64(variables::DEFAULT_STEP_SIZE),
-                fmt_f64(variables::DEFAULT_TOLERANCE),
-            );
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", t0.as_str()),
-                    ("stopTime", t1.as_str()),
-                    ("tolerance", tol.as_str()),
-                    ("stepSize", h.as_str()),
-                ])
-                .write_empty()?;
-            w.create_element("ModelVariables")
-                .write_inner_content(|w| {
-                    w.create_element("Float64")
-                        .with_attributes([
-                            ("name", TIME_NAME),
-                            ("valueReference", "0"),
-                            ("description", "Simulation time"),
-                            ("causality", "independent"),
-                            ("variability", "continuous"),
-                            ("unit", "s"),
-                        ])
-                        .write_empty()?;
-                    for v in table {
-                        write_variable(w, v)?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("ModelStructure")
-                .write_inner_content(|w| {
-                    // No direct feedthrough (as in the FMI 2.0 description): the outputs at a
-                    // communication point are those of the last step, so each output depends
-                    // on no input at the same instant (dependencies="").
-                    for v in table.iter().filter(|v| v.causality == Causality::Output) {
-                        let vr = v.vr.to_string();
-                        let deps: Vec<String> = v
-                            .depends_on
-                            .iter()
-                            .filter_map(|n| variables::by_name(n))
-                            .map(|u| u.vr.to_string())
-                            .collect();
-                        let deps = deps.join(" ");
-                        w.create_element("Output")
-                            .with_attributes([
-                                ("valueReference", vr.as_str()),
-                                ("dependencies", deps.as_str()),
-                            ])
-                            .write_empty()?;
-                    }
-                    // initial values depend on the inputs and on (nearly) every parameter:
-                    // no dependencies attribute = depends on all knowns
-                    for v in table.iter().filter(|v| {
-                        v.causality == Causality::Output && v.initial == Some(Initial::Calculated)
-                    }) {
-                        let vr = v.vr.to_string();
-                        w.create_element("InitialUnknown")
-                            .with_attribute(("valueReference", vr.as_str()))
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-            Ok(())
+            write_co_simulation(w)?;
+            xml::write_units(w)?;
+            xml::write_log_categories(w, Dialect::Fmi3)?;
+            xml::write_default_experiment(w)?;
+            write_model_variables(w, table)?;
+            write_model_structure(w, table)
         })?;
-    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    s.push('\n');
-    Ok(s)
+    xml::finish(w)
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+/// The `<CoSimulation>` element: the FMI 3.0 capabilities.
+fn write_co_simulation(w: &mut Xml) -> io::Result<()> {
+    w.create_element("CoSimulation")
+        .with_attributes([
+            ("modelIdentifier", variables::MODEL_IDENTIFIER),
+            ("needsExecutionTool", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canGetAndSetFMUState", "true"),
+            ("canSerializeFMUState", "true"),
+            ("providesDirectionalDerivatives", "false"),
+            ("providesAdjointDerivatives", "false"),
+            ("providesPerElementDependencies", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("maxOutputDerivativeOrder", "1"),
+            ("providesIntermediateUpdate", "false"),
+            ("mightReturnEarlyFromDoStep", "false"),
+            ("canReturnEarlyAfterIntermediateUpdate", "false"),
+            ("hasEventMode", "false"),
+            ("providesEvaluateDiscreteStates", "false"),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+/// `<ModelVariables>`: the independent variable `time`, then the table.
+fn write_model_variables(w: &mut Xml, table: &[Variable]) -> io::Result<()> {
+    w.create_element("ModelVariables")
+        .write_inner_content(|w| {
+            w.create_element("Float64")
+                .with_attributes([
+                    ("name", TIME_NAME),
+                    ("valueReference", "0"),
+                    ("description", "Simulation time"),
+                    ("causality", "independent"),
+                    ("variability", "continuous"),
+                    ("unit", "s"),
+                ])
+                .write_empty()?;
+            for v in table {
+                write_variable(w, v)?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `<ModelStructure>` by value reference. No direct feedthrough (as in the FMI 2.0
+/// description): the outputs at a communication point are those of the last step, so each
+/// output depends on no input at the same instant (dependencies=""); initial values depend
+/// on the inputs and on (nearly) every parameter: no dependencies attribute = depends on all
+/// knowns.
+fn write_model_structure(w: &mut Xml, table: &[Variable]) -> io::Result<()> {
+    w.create_element("ModelStructure")
+        .write_inner_content(|w| {
+            for v in table.iter().filter(|v| v.causality == Causality::Output) {
+                let vr = v.vr.to_string();
+                let deps: Vec<String> = v
+                    .depends_on
+                    .iter()
+                    .filter_map(|n| variables::by_name(n))
+                    .map(|u| u.vr.to_string())
+                    .collect();
+                let deps = deps.join(" ");
+                w.create_element("Output")
+                    .with_attributes([
+                        ("valueReference", vr.as_str()),
+                        ("dependencies", deps.as_str()),
+                    ])
+                    .write_empty()?;
+            }
+            for v in table.iter().filter(|v| {
+                v.causality == Causality::Output && v.initial == Some(Initial::Calculated)
+            }) {
+                let vr = v.vr.to_string();
+                w.create_element("InitialUnknown")
+                    .with_attribute(("valueReference", vr.as_str()))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// One variable: its type element with the attributes; a String's start value is a child.
+fn write_variable(w: &mut Xml, v: &Variable) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut attrs: Vec<(&str, &str)> = vec![
         ("name", v.name.as_str()),
         ("valueReference", vr.as_str()),
         ("description", v.description_in(Dialect::Fmi3)),
-        (
-            "causality",
-            match v.causality {
-                Causality::Parameter => "parameter",
-                Causality::Input => "input",
-                Causality::Output => "output",
-            },
-        ),
-        (
-            "variability",
-            match v.variability {
-                Variability::Fixed => "fixed",
-                Variability::Tunable => "tunable",
-                Variability::Discrete => "discrete",
-                Variability::Continuous => "continuous",
-            },
-        ),
+        ("causality", xml::causality_name(v.causality)),
+        ("variability", xml::variability_name(v.variability)),
     ];
     if let Some(i) = v.initial {
-        attrs.push((
-            "initial",
-            match i {
-                Initial::Exact => "exact",
-                Initial::Calculated => "calculated",
-            },
-        ));
+        attrs.push(("initial", xml::initial_name(i)));
     }
     if let Some(u) = v.unit {
         attrs.push(("unit", u));
@@ -289,10 +222,8 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         attrs.push(("max", m.as_str()));
     }
     let start = match v.start {
-        Start::None | Start::String(_) => None,
-        Start::Real(x) => Some(fmt_f64(x)),
-        Start::Integer(x) => Some(x.to_string()),
-        Start::Boolean(x) => Some(if x { "true" } else { "false" }.to_string()),
+        Start::String(_) => None,
+        _ => xml::start_text(v),
     };
     if let Some(s) = &start {
         attrs.push(("start", s.as_str()));

@@ -33,11 +33,6 @@
 //! ([`lines`]); [`Params::validate`] checks the Real parameters by the line's [`Check`]
 //! column and reports the line's name, so an error names the FMU variable to fix.
 
-use std::io;
-
-use quick_xml::events::{BytesDecl, BytesText, Event};
-use quick_xml::Writer;
-
 use crate::fmi2::unload::Releasable;
 use crate::outputs::Outputs;
 use crate::params::Params;
@@ -50,6 +45,7 @@ pub use split::{MAX_TIP_JUMP, TOTAL_MASS};
 mod lines;
 mod page;
 mod split;
+pub(crate) mod xml;
 
 pub use page::documentation_page;
 
@@ -687,14 +683,6 @@ fn fmt_f64(v: f64) -> String {
     format!("{v:?}")
 }
 
-fn bool_str(b: bool) -> &'static str {
-    if b {
-        "true"
-    } else {
-        "false"
-    }
-}
-
 /// The monolith's modelDescription.xml text with the given GUID.
 pub fn model_description_with_guid(guid: &str) -> String {
     model_description_of_with_guid(ModelKind::Monolith, guid)
@@ -702,7 +690,7 @@ pub fn model_description_with_guid(guid: &str) -> String {
 
 /// The modelDescription.xml text of model `kind` with the given GUID.
 pub fn model_description_of_with_guid(kind: ModelKind, guid: &str) -> String {
-    write_model_description(kind, guid).expect("writing XML into a Vec cannot fail")
+    xml::write_model_description(kind, guid).expect("writing XML into a Vec cannot fail")
 }
 
 /// Storage of the GUIDs (as [`TABLES`]).
@@ -767,306 +755,6 @@ pub fn fnv1a_128(data: &[u8]) -> u128 {
         h = h.wrapping_mul(PRIME);
     }
     h
-}
-
-fn write_model_description(kind: ModelKind, guid: &str) -> io::Result<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let description = model_text(kind);
-    let table = table_of(kind);
-    // Model Exchange (the monolith): the continuous states in state order (table positions)
-    // and, for each, the position of its derivative
-    let mut states: Vec<(usize, usize)> = Vec::new();
-    for k in 0..crate::simulation::ME_NX {
-        let s = table.iter().position(|v| v.state == Some(k));
-        let d = s
-            .and_then(|i| table[i].derivative_vr)
-            .and_then(|vr| table.iter().position(|u| u.vr == vr));
-        if let (Some(s), Some(d)) = (s, d) {
-            states.push((s, d));
-        }
-    }
-    let me = states.len() == crate::simulation::ME_NX;
-    let n_indicators = if me { crate::simulation::ME_NZ } else { 0 }.to_string();
-    // outputs depend on the states (Model Exchange), 1-based positions
-    let state_deps: Vec<String> = states.iter().map(|(s, _)| (s + 1).to_string()).collect();
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", kind.identifier()),
-            ("guid", guid),
-            ("description", description),
-            (
-                "generationTool",
-                concat!("kayak_ergometer ", env!("CARGO_PKG_VERSION")),
-            ),
-            ("version", env!("CARGO_PKG_VERSION")),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", n_indicators.as_str()),
-        ])
-        .write_inner_content(|w| {
-            if me {
-                w.create_element("ModelExchange")
-                    .with_attributes([
-                        ("modelIdentifier", kind.identifier()),
-                        ("needsExecutionTool", "false"),
-                        ("completedIntegratorStepNotNeeded", "false"),
-                        ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                        ("canNotUseMemoryManagementFunctions", "true"),
-                        ("canGetAndSetFMUstate", "true"),
-                        ("canSerializeFMUstate", "true"),
-                        ("providesDirectionalDerivative", "false"),
-                    ])
-                    .write_empty()?;
-            }
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", kind.identifier()),
-                    ("needsExecutionTool", "false"),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", "true"),
-                    ("maxOutputDerivativeOrder", "1"),
-                    ("canRunAsynchronuously", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", "false"),
-                ])
-                .write_empty()?;
-            w.create_element("UnitDefinitions")
-                .write_inner_content(|w| {
-                    for u in UNITS.iter() {
-                        w.create_element("Unit")
-                            .with_attribute(("name", u.name))
-                            .write_inner_content(|w| {
-                                let mut e = w.create_element("BaseUnit");
-                                let exps = [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)];
-                                let strs: Vec<(String, String)> = exps
-                                    .iter()
-                                    .filter(|(_, x)| *x != 0)
-                                    .map(|(n, x)| (n.to_string(), x.to_string()))
-                                    .collect();
-                                for (n, x) in &strs {
-                                    e = e.with_attribute((n.as_str(), x.as_str()));
-                                }
-                                let f = fmt_f64(u.factor);
-                                if u.factor != 1.0 {
-                                    e = e.with_attribute(("factor", f.as_str()));
-                                }
-                                e.write_empty()?;
-                                if let Some((dn, df)) = u.display {
-                                    let f = fmt_f64(df);
-                                    w.create_element("DisplayUnit")
-                                        .with_attributes([("name", dn), ("factor", f.as_str())])
-                                        .write_empty()?;
-                                }
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (n, d) in LOG_CATEGORIES {
-                    w.create_element("Category")
-                        .with_attributes([("name", n), ("description", d)])
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            let (t0, t1, h, tol) = (
-                fmt_f64(DEFAULT_START_TIME),
-                fmt_f64(DEFAULT_STOP_TIME),
-                fmt_f64(DEFAULT_STEP_SIZE),
-                fmt_f64(DEFAULT_TOLERANCE),
-            );
-            w.create_element("DefaultExperiment")
-                .with_attributes([
-                    ("startTime", t0.as_str()),
-                    ("stopTime", t1.as_str()),
-                    ("tolerance", tol.as_str()),
-                    ("stepSize", h.as_str()),
-                ])
-                .write_empty()?;
-            w.create_element("ModelVariables")
-                .write_inner_content(|w| {
-                    for (i, v) in table.iter().enumerate() {
-                        w.write_event(Event::Comment(BytesText::new(&format!(
-                            " Index {} ",
-                            i + 1
-                        ))))?;
-                        // a state derivative names its state (1-based position)
-                        let of = states.iter().find(|(_, d)| *d == i).map(|(s, _)| s + 1);
-                        write_variable(w, v, of)?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("ModelStructure")
-                .write_inner_content(|w| {
-                    // No direct feedthrough: the outputs at a communication point are those
-                    // computed by the last fmi2DoStep (or at initialisation); inputs set at
-                    // that point act only on the coming step. So outputs depend on no input
-                    // at the same instant (dependencies=""), and coupling the task inputs to
-                    // another model fed by these outputs creates no algebraic loop.
-                    // The split KayakPaddler is the exception: its inverse-dynamics outputs
-                    // use the trolley motion and tip forces set at the same instant.
-                    // In Model Exchange (the monolith) every output is a function of the
-                    // time and the continuous states: they are listed (a superset: not every
-                    // output uses the shaft angle).
-                    let outs: Vec<(usize, String)> = table
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, v)| v.causality == Causality::Output)
-                        .map(|(i, v)| {
-                            let deps: Vec<String> = v
-                                .depends_on
-                                .iter()
-                                .filter_map(|n| table.iter().position(|u| u.name == *n))
-                                .map(|j| (j + 1).to_string())
-                                .chain(state_deps.iter().cloned())
-                                .collect();
-                            (i + 1, deps.join(" "))
-                        })
-                        .collect();
-                    w.create_element("Outputs").write_inner_content(|w| {
-                        for (i, deps) in &outs {
-                            let idx = i.to_string();
-                            w.create_element("Unknown")
-                                .with_attributes([
-                                    ("index", idx.as_str()),
-                                    ("dependencies", deps.as_str()),
-                                ])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                    if me {
-                        // each state derivative and the states it depends on
-                        // (`ME_DERIVATIVE_DEPENDENCIES`)
-                        w.create_element("Derivatives").write_inner_content(|w| {
-                            for (k, (_, d)) in states.iter().enumerate() {
-                                let idx = (d + 1).to_string();
-                                let deps: Vec<String> =
-                                    crate::simulation::ME_DERIVATIVE_DEPENDENCIES[k]
-                                        .iter()
-                                        .map(|j| (states[*j].0 + 1).to_string())
-                                        .collect();
-                                let deps = deps.join(" ");
-                                w.create_element("Unknown")
-                                    .with_attributes([
-                                        ("index", idx.as_str()),
-                                        ("dependencies", deps.as_str()),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                    }
-                    // Initial values depend on the inputs and on (nearly) every parameter:
-                    // no dependencies attribute = depends on all knowns.
-                    w.create_element("InitialUnknowns")
-                        .write_inner_content(|w| {
-                            for (i, v) in table.iter().enumerate() {
-                                if v.causality == Causality::Output
-                                    && v.initial == Some(Initial::Calculated)
-                                {
-                                    let idx = (i + 1).to_string();
-                                    w.create_element("Unknown")
-                                        .with_attribute(("index", idx.as_str()))
-                                        .write_empty()?;
-                                }
-                            }
-                            Ok(())
-                        })?;
-                    Ok(())
-                })?;
-            Ok(())
-        })?;
-    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    s.push('\n');
-    Ok(s)
-}
-
-/// Writes one ScalarVariable; `derivative_of` is the 1-based position of the state whose
-/// derivative it is (Model Exchange).
-fn write_variable(
-    w: &mut Writer<Vec<u8>>,
-    v: &Variable,
-    derivative_of: Option<usize>,
-) -> io::Result<()> {
-    let vr = v.vr.to_string();
-    let mut attrs: Vec<(&str, &str)> = vec![
-        ("name", v.name.as_str()),
-        ("valueReference", vr.as_str()),
-        ("description", v.description.as_str()),
-        (
-            "causality",
-            match v.causality {
-                Causality::Parameter => "parameter",
-                Causality::Input => "input",
-                Causality::Output => "output",
-            },
-        ),
-        (
-            "variability",
-            match v.variability {
-                Variability::Fixed => "fixed",
-                Variability::Tunable => "tunable",
-                Variability::Discrete => "discrete",
-                Variability::Continuous => "continuous",
-            },
-        ),
-    ];
-    if let Some(i) = v.initial {
-        attrs.push((
-            "initial",
-            match i {
-                Initial::Exact => "exact",
-                Initial::Calculated => "calculated",
-            },
-        ));
-    }
-    let start = match v.start {
-        Start::None => None,
-        Start::Real(x) => Some(fmt_f64(x)),
-        Start::Integer(x) => Some(x.to_string()),
-        Start::Boolean(x) => Some(bool_str(x).to_string()),
-        Start::String(x) => Some(x.to_string()),
-    };
-    let (min, max) = (v.min.map(|m| m.to_string()), v.max.map(|m| m.to_string()));
-    let derivative = derivative_of.map(|i| i.to_string());
-    w.create_element("ScalarVariable")
-        .with_attributes(attrs)
-        .write_inner_content(|w| {
-            let tag = match v.var_type {
-                VarType::Real => "Real",
-                VarType::Integer => "Integer",
-                VarType::Boolean => "Boolean",
-                VarType::String => "String",
-            };
-            let mut e = w.create_element(tag);
-            if let Some(u) = v.unit {
-                e = e.with_attribute(("unit", u));
-            }
-            if let Some(d) = v.display_unit {
-                e = e.with_attribute(("displayUnit", d));
-            }
-            if let Some(d) = &derivative {
-                e = e.with_attribute(("derivative", d.as_str()));
-            }
-            if let Some(m) = &min {
-                e = e.with_attribute(("min", m.as_str()));
-            }
-            if let Some(m) = &max {
-                e = e.with_attribute(("max", m.as_str()));
-            }
-            if let Some(s) = &start {
-                e = e.with_attribute(("start", s.as_str()));
-            }
-            e.write_empty()?;
-            Ok(())
-        })?;
-    Ok(())
 }
 
 /// The monolith's documentation page (documentation/index.html) of the FMI 2.0 FMU,
