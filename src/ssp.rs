@@ -13,12 +13,11 @@
 
 use std::io;
 
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
-
 use crate::coupling::{ModelKind, ERGOMETER_INPUTS, MASS_SIGNAL};
 use crate::inverse_kinematics::motion::TrolleyResponse;
-use crate::variables::{self, Access, Causality, VarType};
+use crate::params::Params;
+use crate::variables::xml::{self, Xml};
+use crate::variables::{self, Access, Causality, VarType, Variable};
 
 /// Element name of the paddler side in the system.
 pub const PADDLER: &str = "paddler";
@@ -32,12 +31,15 @@ pub const STEP_SIZE: f64 = 0.001;
 /// One connection: (start element, start connector, end element, end connector).
 pub type Connection = (&'static str, &'static str, &'static str, &'static str);
 
-/// The connections of the split system, outputs to inputs.
+/// The connections of the split system, outputs to inputs: each AirBrakeErgometer coupling
+/// input from the KayakPaddler output of the same name (the mass check from
+/// [`variables::TOTAL_MASS`]), each KayakPaddler coupling input from the AirBrakeErgometer
+/// output of the same name.
 pub fn connections() -> Vec<Connection> {
     let mut c = Vec::new();
     for (i, name) in ERGOMETER_INPUTS.iter().enumerate() {
         let from = if i == MASS_SIGNAL {
-            "athlete.totalMass"
+            variables::TOTAL_MASS
         } else {
             name
         };
@@ -63,9 +65,9 @@ fn type_tag(t: VarType) -> &'static str {
     }
 }
 
-fn write_component(w: &mut Writer<Vec<u8>>, name: &str, kind: ModelKind) -> io::Result<()> {
+/// One component: its connectors (every input and output) and its default parameter set.
+fn write_component(w: &mut Xml, name: &str, kind: ModelKind) -> io::Result<()> {
     let table = variables::table_of(kind);
-    let params = variables::default_params(kind);
     let source = fmu_source(kind);
     w.create_element("ssd:Component")
         .with_attributes([
@@ -74,83 +76,82 @@ fn write_component(w: &mut Writer<Vec<u8>>, name: &str, kind: ModelKind) -> io::
             ("source", source.as_str()),
         ])
         .write_inner_content(|w| {
-            w.create_element("ssd:Connectors")
+            write_connectors(w, table)?;
+            write_parameter_bindings(w, table, &variables::default_params(kind))
+        })?;
+    Ok(())
+}
+
+/// `ssd:Connectors`: a connector per input and output, with its type and unit.
+fn write_connectors(w: &mut Xml, table: &[Variable]) -> io::Result<()> {
+    w.create_element("ssd:Connectors")
+        .write_inner_content(|w| {
+            for v in table {
+                let kind = match v.causality {
+                    Causality::Input => "input",
+                    Causality::Output => "output",
+                    Causality::Parameter => continue,
+                };
+                w.create_element("ssd:Connector")
+                    .with_attributes([("name", v.name.as_str()), ("kind", kind)])
+                    .write_inner_content(|w| {
+                        let tag = format!("ssc:{}", type_tag(v.var_type));
+                        let mut e = w.create_element(tag.as_str());
+                        if let Some(u) = v.unit {
+                            e = e.with_attribute(("unit", u));
+                        }
+                        e.write_empty()?;
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `ssd:ParameterBindings` with one parameter set, `default`: every parameter at its value
+/// in `params`.
+fn write_parameter_bindings(w: &mut Xml, table: &[Variable], params: &Params) -> io::Result<()> {
+    w.create_element("ssd:ParameterBindings")
+        .write_inner_content(|w| {
+            w.create_element("ssd:ParameterBinding")
                 .write_inner_content(|w| {
-                    for v in table {
-                        let kind = match v.causality {
-                            Causality::Input => "input",
-                            Causality::Output => "output",
-                            Causality::Parameter => continue,
-                        };
-                        w.create_element("ssd:Connector")
-                            .with_attributes([("name", v.name.as_str()), ("kind", kind)])
-                            .write_inner_content(|w| {
-                                let tag = format!("ssc:{}", type_tag(v.var_type));
-                                let mut e = w.create_element(tag.as_str());
-                                if let Some(u) = v.unit {
-                                    e = e.with_attribute(("unit", u));
-                                }
-                                e.write_empty()?;
-                                Ok(())
-                            })?;
-                    }
-                    Ok(())
-                })?;
-            w.create_element("ssd:ParameterBindings")
-                .write_inner_content(|w| {
-                    w.create_element("ssd:ParameterBinding")
+                    w.create_element("ssd:ParameterValues")
                         .write_inner_content(|w| {
-                            w.create_element("ssd:ParameterValues")
-                                .write_inner_content(|w| {
-                                    w.create_element("ssv:ParameterSet")
-                                        .with_attributes([("version", "1.0"), ("name", "default")])
-                                        .write_inner_content(|w| {
-                                            w.create_element("ssv:Parameters")
-                                                .write_inner_content(|w| {
-                                                    for v in table.iter().filter(|v| {
-                                                        v.causality == Causality::Parameter
-                                                    }) {
-                                                        let value = match v.access {
-                                                            Access::ParamReal(g, _) => {
-                                                                format!("{:?}", g(&params, v.index))
-                                                            }
-                                                            Access::ParamInteger(g, _) => {
-                                                                g(&params, v.index).to_string()
-                                                            }
-                                                            Access::ParamBoolean(g, _) => {
-                                                                g(&params, v.index).to_string()
-                                                            }
-                                                            // String parameters (task.file) keep
-                                                            // the FMU default
-                                                            _ => continue,
-                                                        };
-                                                        let tag =
-                                                            format!("ssv:{}", type_tag(v.var_type));
-                                                        w.create_element("ssv:Parameter")
-                                                            .with_attribute((
-                                                                "name",
-                                                                v.name.as_str(),
-                                                            ))
-                                                            .write_inner_content(|w| {
-                                                                w.create_element(tag.as_str())
-                                                                    .with_attribute((
-                                                                        "value",
-                                                                        value.as_str(),
-                                                                    ))
-                                                                    .write_empty()?;
-                                                                Ok(())
-                                                            })?;
-                                                    }
-                                                    Ok(())
-                                                })?;
-                                            Ok(())
-                                        })?;
-                                    Ok(())
-                                })?;
+                            w.create_element("ssv:ParameterSet")
+                                .with_attributes([("version", "1.0"), ("name", "default")])
+                                .write_inner_content(|w| write_parameters(w, table, params))?;
                             Ok(())
                         })?;
                     Ok(())
                 })?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `ssv:Parameters`: each Real, Integer and Boolean parameter with its value (String
+/// parameters, `task.file`, keep the FMU default).
+fn write_parameters(w: &mut Xml, table: &[Variable], params: &Params) -> io::Result<()> {
+    w.create_element("ssv:Parameters")
+        .write_inner_content(|w| {
+            for v in table.iter().filter(|v| v.causality == Causality::Parameter) {
+                let value = match v.access {
+                    Access::ParamReal(g, _) => format!("{:?}", g(params, v.index)),
+                    Access::ParamInteger(g, _) => g(params, v.index).to_string(),
+                    Access::ParamBoolean(g, _) => g(params, v.index).to_string(),
+                    _ => continue,
+                };
+                let tag = format!("ssv:{}", type_tag(v.var_type));
+                w.create_element("ssv:Parameter")
+                    .with_attribute(("name", v.name.as_str()))
+                    .write_inner_content(|w| {
+                        w.create_element(tag.as_str())
+                            .with_attribute(("value", value.as_str()))
+                            .write_empty()?;
+                        Ok(())
+                    })?;
+            }
             Ok(())
         })?;
     Ok(())
@@ -162,9 +163,7 @@ pub fn system_structure() -> String {
 }
 
 fn write_ssd() -> io::Result<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (stop, step) = (format!("{STOP_TIME:?}"), format!("{STEP_SIZE:?}"));
+    let mut w = xml::new_writer()?;
     w.create_element("ssd:SystemStructureDescription")
         .with_attributes([
             (
@@ -191,63 +190,70 @@ fn write_ssd() -> io::Result<String> {
             ),
         ])
         .write_inner_content(|w| {
-            w.create_element("ssd:System")
-                .with_attributes([
-                    ("name", "KayakSplit"),
-                    (
-                        "description",
-                        "The kayak ergometer split into the paddler (KayakPaddler) and the air-brake ergometer (AirBrakeErgometer); equal to the monolithic KayakErgometer up to a coupling error of first order in the communication step",
-                    ),
-                ])
+            write_system(w)?;
+            write_default_experiment(w)
+        })?;
+    xml::finish(w)
+}
+
+/// `ssd:System`: the two components and their connections.
+fn write_system(w: &mut Xml) -> io::Result<()> {
+    w.create_element("ssd:System")
+        .with_attributes([
+            ("name", "KayakSplit"),
+            (
+                "description",
+                "The kayak ergometer split into the paddler (KayakPaddler) and the air-brake ergometer (AirBrakeErgometer); equal to the monolithic KayakErgometer up to a coupling error of first order in the communication step",
+            ),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("ssd:Elements").write_inner_content(|w| {
+                write_component(w, PADDLER, ModelKind::Paddler)?;
+                write_component(w, ERGOMETER, ModelKind::Ergometer)?;
+                Ok(())
+            })?;
+            w.create_element("ssd:Connections")
                 .write_inner_content(|w| {
-                    w.create_element("ssd:Elements").write_inner_content(|w| {
-                        write_component(w, PADDLER, ModelKind::Paddler)?;
-                        write_component(w, ERGOMETER, ModelKind::Ergometer)?;
-                        Ok(())
-                    })?;
-                    w.create_element("ssd:Connections")
-                        .write_inner_content(|w| {
-                            for (a, ac, b, bc) in connections() {
-                                w.create_element("ssd:Connection")
-                                    .with_attributes([
-                                        ("startElement", a),
-                                        ("startConnector", ac),
-                                        ("endElement", b),
-                                        ("endConnector", bc),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
+                    for (a, ac, b, bc) in connections() {
+                        w.create_element("ssd:Connection")
+                            .with_attributes([
+                                ("startElement", a),
+                                ("startConnector", ac),
+                                ("endElement", b),
+                                ("endConnector", bc),
+                            ])
+                            .write_empty()?;
+                    }
                     Ok(())
                 })?;
-            w.create_element("ssd:DefaultExperiment")
-                .with_attributes([("startTime", "0.0"), ("stopTime", stop.as_str())])
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `ssd:DefaultExperiment`: [`STOP_TIME`] and, for libcosim, the Open Simulation Platform's
+/// fixed step [`STEP_SIZE`].
+fn write_default_experiment(w: &mut Xml) -> io::Result<()> {
+    let (stop, step) = (format!("{STOP_TIME:?}"), format!("{STEP_SIZE:?}"));
+    w.create_element("ssd:DefaultExperiment")
+        .with_attributes([("startTime", "0.0"), ("stopTime", stop.as_str())])
+        .write_inner_content(|w| {
+            w.create_element("ssd:Annotations")
                 .write_inner_content(|w| {
-                    w.create_element("ssd:Annotations")
+                    w.create_element("ssc:Annotation")
+                        .with_attribute(("type", "com.opensimulationplatform"))
                         .write_inner_content(|w| {
-                            w.create_element("ssc:Annotation")
-                                .with_attribute(("type", "com.opensimulationplatform"))
-                                .write_inner_content(|w| {
-                                    w.create_element("osp:Algorithm")
-                                        .write_inner_content(|w| {
-                                            w.create_element("osp:FixedStepAlgorithm")
-                                                .with_attribute((
-                                                    "baseStepSize",
-                                                    step.as_str(),
-                                                ))
-                                                .write_empty()?;
-                                            Ok(())
-                                        })?;
-                                    Ok(())
-                                })?;
+                            w.create_element("osp:Algorithm").write_inner_content(|w| {
+                                w.create_element("osp:FixedStepAlgorithm")
+                                    .with_attribute(("baseStepSize", step.as_str()))
+                                    .write_empty()?;
+                                Ok(())
+                            })?;
                             Ok(())
                         })?;
                     Ok(())
                 })?;
             Ok(())
         })?;
-    let mut s = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    s.push('\n');
-    Ok(s)
+    Ok(())
 }
