@@ -2,10 +2,22 @@
 //! variability, initial, start values, units, descriptions and the accessors into
 //! [`Params`], [`TaskInputs`], [`CouplingInputs`] and [`Outputs`].
 //!
+//! Contents:
+//! - [`lines`]: the table's lines, one declarative line per variable or family (name, type,
+//!   unit, causality, variability, start, range, description, accessor, split side,
+//!   feedthrough, validation check), and why they are method calls;
+//! - [`split`]: the split FMUs' tables, the monolith's lines of each [`Side`] plus the
+//!   coupling signals;
+//! - this module: the table's types, the lookups (value reference, name), the accessors'
+//!   helpers, the per-dialect words ([`Dialect`], [`Api`], [`log_categories`]) and the GUIDs;
+//! - [`xml`]: the FMI 2.0 `modelDescription.xml` and the elements the FMI 3.0 one
+//!   ([`crate::description3`]) shares;
+//! - [`page`]: the documentation pages, in the words of each standard.
+//!
 //! One builder makes the tables of the three models of the library ([`ModelKind`]): the
 //! monolith KayakErgometer ([`table`]) and the two sides of the split system,
 //! KayakPaddler and AirBrakeErgometer ([`table_of`]). A split table copies the monolith's
-//! entries of its side ([`on_ergometer_side`]: same names, value references, units and
+//! entries of its side (the [`Side`] column: same names, value references, units and
 //! accessors) and adds the coupling signals (inputs from 100, the ergometer's parameters
 //! from 1800, the paddler's outputs from 5900). Each model has its own description, GUID and
 //! documentation page; the functions without `_of` are the monolith's.
@@ -16,7 +28,7 @@
 //! - `modelDescription.xml` ([`model_description_xml`]) is written from it with quick-xml,
 //!   including the unit definitions and the ModelStructure;
 //! - the GUID ([`guid`]) is a 128-bit FNV-1a hash of that XML written with an empty GUID;
-//! - the HTML documentation page ([`documentation_html`]);
+//! - the HTML documentation pages ([`documentation_html`], [`documentation_page`]);
 //! - the native CSV output of the command-line tools ([`output_names`], [`output_values`]).
 //!
 //! Value references are unique across types and grouped: inputs from 1, parameters from
@@ -24,9 +36,9 @@
 //! 1200, IK and joint ranges 1300, ergometer 1400, initial state 1500, solver 1600, contact
 //! weights 1700, Fourier coefficients c6..c21 of harmonics 3..10 4000; trolley and brake
 //! 5000, forces 5100, tips and centre of mass 5200, landmarks 5300, joints 5400, power 5600,
-//! diagnostics 5700), each group numbered in table
-//! order, so that adding a variable to one group leaves the others' references unchanged. The table is built once per
-//! process on first use (lazily initialised, afterwards immutable, released at unload).
+//! diagnostics 5700), each group numbered in table order, so that adding a variable to one
+//! group leaves the others' references unchanged. The table is built once per process on
+//! first use (lazily initialised, afterwards immutable, released at unload).
 //!
 //! Public names follow `docs/MODEL.md` section 11, "The FMU"
 //! (`variableNamingConvention="structured"`). Each name is spelled once, in its line

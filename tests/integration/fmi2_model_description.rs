@@ -1,8 +1,8 @@
 //! The variable table is the single source of truth: the checked-in
 //! `modelDescription/modelDescription.xml` must equal the generated one (regenerate with
 //! `cargo run --bin fmu_description`), the GUID is the hash of the description, every field
-//! of `Params` and `Outputs` has exactly one variable, and the public names of DESIGN §9 are
-//! all there.
+//! of `Params` and `Outputs` has exactly one variable, and the public names of
+//! `docs/MODEL.md` section 11 ("The FMU") are all there.
 
 use std::collections::BTreeMap;
 
@@ -226,7 +226,7 @@ fn every_outputs_field_has_exactly_one_output_variable() {
 }
 
 #[test]
-fn the_public_names_of_design_section_9_exist_with_their_types() {
+fn the_public_names_of_model_section_11_exist_with_their_types() {
     let mut names: Vec<(String, VarType, Causality)> = Vec::new();
     let mut add = |n: &str, t: VarType, c: Causality| names.push((n.to_string(), t, c));
     for t in TASK_NAMES {
