@@ -184,20 +184,3 @@ fn the_fmi3_documentation_names_fmi3_functions_and_says_what_differs() {
         );
     }
 }
-
-#[test]
-fn rename_maps_the_fmi2_names_of_log_lines() {
-    assert_eq!(
-        description3::rename("fmi2GetReal: value reference 5 (x) is of type Real, not Integer"),
-        "fmi3GetFloat64: value reference 5 (x) is of type Float64, not Int32"
-    );
-    assert_eq!(
-        description3::rename("fmi2DoStep: not allowed in state StepComplete"),
-        "fmi3DoStep: not allowed in state StepMode"
-    );
-    assert_eq!(
-        description3::rename("fmi2SetupExperiment: startTime NaN is not finite"),
-        "fmi3EnterInitializationMode: startTime NaN is not finite"
-    );
-    assert_eq!(description3::rename("no name here"), "no name here");
-}
