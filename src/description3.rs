@@ -37,7 +37,7 @@ pub const VR_TIME: u32 = 0;
 /// Name of the independent variable.
 pub const TIME_NAME: &str = "time";
 /// File name of the FMI 3.0 FMU.
-pub const FMU_FILE: &str = "KayakErgometer3.fmu";
+pub const FMU_FILE: &str = variables::FMU3_FILE;
 /// The FMI 3.0 platform tuple of the shipped binary.
 pub const PLATFORM_TUPLE: &str = "x86_64-linux";
 
@@ -252,7 +252,7 @@ fn write_variable(w: &mut Xml, v: &Variable) -> io::Result<()> {
 /// monolith written in the FMI 3.0 words ([`variables::documentation_page`]), with a
 /// section on what differs from the FMI 2.0 FMU.
 pub fn documentation_html() -> String {
-    variables::documentation_page(ModelKind::Monolith, Dialect::Fmi3)
+    variables::documentation_page(ModelKind::Monolith, Dialect::Fmi3, instantiation_token())
 }
 
 /// Whether `vr` is a value reference of the FMI 3.0 FMU (the table's, or `time`).

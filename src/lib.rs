@@ -23,6 +23,30 @@
 //! own status codes, and in the boundary module [`ffi`] that both share (the panic guard, the
 //! small-stack runner, the unload registry, the pointer helpers); neither layer imports from
 //! the other.
+//!
+//! **Imports between the top-level modules** (a DAG; `scripts/import-graph` prints it from the
+//! code and fails on a cycle, and a test runs it):
+//!
+//! ```text
+//! coupling -> error, forward_dynamics, inverse_kinematics, outputs, params, simulation
+//! description3 -> ffi, variables
+//! error -> (nothing)
+//! ffi -> (nothing)
+//! fmi2 -> coupling, ffi, fmu_core, params, variables
+//! fmi3 -> coupling, description3, ffi, fmu_core, params, variables
+//! fmu_core -> coupling, error, ffi, inverse_kinematics, outputs, params, simulation, variables
+//! forward_dynamics -> error, inverse_kinematics, params
+//! inverse_dynamics -> multibody, outputs, params
+//! inverse_kinematics -> error, multibody, params
+//! multibody -> error, params
+//! outputs -> params
+//! params -> error
+//! plausibility -> outputs, params
+//! simulation -> error, forward_dynamics, inverse_dynamics, inverse_kinematics, multibody, outputs, params
+//! ssp -> coupling, inverse_kinematics, params, variables
+//! study -> inverse_kinematics, params, plausibility, simulation
+//! variables -> coupling, ffi, inverse_kinematics, outputs, params, simulation
+//! ```
 #![deny(unsafe_code)]
 // Units are written in brackets ([m], [N·m]) in doc comments, not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]

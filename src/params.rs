@@ -9,7 +9,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::SimError;
-use crate::variables::{Check, MAX_TIP_JUMP, TOTAL_MASS};
 
 /// Number of paddler degrees of freedom q1..q22.
 pub const N_PADDLER: usize = 22;
@@ -851,6 +850,23 @@ impl Default for ContactParams {
     }
 }
 
+/// The check [`Params::validate`] applies to a Real parameter (a column of its line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Check {
+    /// A finite number.
+    Finite,
+    /// A finite number > 0.
+    Positive,
+    /// A finite number >= 0.
+    NonNegative,
+}
+
+/// Name of the paddler-and-paddle mass: a parameter of AirBrakeErgometer, an output of
+/// KayakPaddler.
+pub const TOTAL_MASS: &str = "athlete.totalMass";
+/// Name of the ergometer's largest accepted tip jump.
+pub const MAX_TIP_JUMP: &str = "coupling.maxTipJump";
+
 /// The error of a Real parameter `name` of value `v` that fails `check`.
 pub(crate) fn invalid(name: &str, check: Check, v: f64) -> SimError {
     let reason = match check {
@@ -873,6 +889,18 @@ fn refuse(name: impl Into<String>, reason: impl Into<String>) -> SimError {
     }
 }
 
+fn positive(name: &str, v: f64) -> Result<(), SimError> {
+    check(name, Check::Positive, v)
+}
+
+fn non_negative(name: &str, v: f64) -> Result<(), SimError> {
+    check(name, Check::NonNegative, v)
+}
+
+fn finite(name: &str, v: f64) -> Result<(), SimError> {
+    check(name, Check::Finite, v)
+}
+
 fn check(name: &str, check: Check, v: f64) -> Result<(), SimError> {
     let ok = v.is_finite()
         && match check {
@@ -888,16 +916,150 @@ fn check(name: &str, check: Check, v: f64) -> Result<(), SimError> {
 }
 
 impl Params {
-    /// Checks every parameter; the error names the first invalid one by its public name.
-    /// Each Real parameter is checked by the [`Check`] column of its line in the variable
-    /// table ([`crate::variables`]), which spells its name; then the relations between
-    /// parameters.
+    /// Checks every parameter; the error names the first invalid one by its public name (the
+    /// name of its line in the variable table, `crate::variables`: a test sets each Real
+    /// parameter of the table to a value its check column refuses and reads the name back).
     pub fn validate(&self) -> Result<(), SimError> {
-        crate::variables::check_parameters(self)?;
-        self.check_relations()?;
-        // the split ergometer's own parameters (not in the monolith's table)
-        check(TOTAL_MASS, Check::NonNegative, self.coupling.total_mass)?;
-        check(MAX_TIP_JUMP, Check::Positive, self.coupling.max_tip_jump)
+        self.check_body()?;
+        self.check_task_and_ik()?;
+        self.check_ergometer()?;
+        self.check_contacts()?;
+        self.check_relations()
+    }
+
+    /// The athlete and the geometry of the paddler, the paddle and the trolley.
+    fn check_body(&self) -> Result<(), SimError> {
+        let a = &self.athlete;
+        positive("athlete.mass", a.mass)?;
+        positive("athlete.stature", a.stature)?;
+        for (i, v) in a.lengths.as_array().into_iter().enumerate() {
+            if !(v.is_finite() && v >= 0.0) {
+                non_negative(&format!("athlete.length.{}", SegmentLengths::NAMES[i]), v)?;
+            }
+        }
+        let g = &self.geometry;
+        positive("geometry.hipHalfWidth", g.hip_half_width)?;
+        positive("geometry.lumbarHeight", g.lumbar_height)?;
+        positive("geometry.shoulderHalfWidth", g.shoulder_half_width)?;
+        positive("geometry.shoulderHeight", g.shoulder_height)?;
+        non_negative("geometry.neckHeight", g.neck_height)?;
+        finite("geometry.seatZ", g.seat_z)?;
+        finite("geometry.footrest.x", g.footrest_x)?;
+        positive("geometry.footrest.halfWidth", g.footrest_half_width)?;
+        finite("geometry.footrest.z", g.footrest_z)?;
+        finite("geometry.heelX", g.heel_x)?;
+        finite("geometry.heelZ", g.heel_z)?;
+        positive("paddle.length", g.paddle_length)?;
+        positive("paddle.gripHalfSpacing", g.grip_half_spacing)?;
+        finite("paddle.gripPalmOffset", g.grip_palm_offset)?;
+        positive("paddle.mass", g.paddle_mass)?;
+        finite("rope.guide.x", g.rope_guide_x)?;
+        non_negative("rope.guide.halfWidth", g.rope_guide_half_width)?;
+        finite("rope.guide.z", g.rope_guide_z)?;
+        positive("trolley.mass", g.trolley_mass)?;
+        finite("trolley.railMin", g.rail_min)?;
+        finite("trolley.railMax", g.rail_max)
+    }
+
+    /// The tasks and the inverse kinematics (names are built only for an error: validation
+    /// runs at tunable changes, which must not allocate).
+    fn check_task_and_ik(&self) -> Result<(), SimError> {
+        let t = &self.task;
+        positive("task.strokeRate", t.stroke_rate)?;
+        for (i, row) in t.coefficients.iter().enumerate() {
+            for (k, c) in row.iter().enumerate() {
+                if !c.is_finite() {
+                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 1), *c)?;
+                }
+            }
+        }
+        for (i, row) in t.higher.iter().enumerate() {
+            for (k, c) in row.iter().enumerate() {
+                if !c.is_finite() {
+                    finite(&format!("{}.c{}", TASK_NAMES[i], k + 6), *c)?;
+                }
+            }
+        }
+        let ik = &self.ik;
+        non_negative("ik.damping", ik.damping)?;
+        positive("ik.tolerance", ik.tolerance)?;
+        positive("ik.jumpThreshold", ik.jump_threshold)?;
+        for (i, r) in ik.ranges.iter().enumerate() {
+            if !r.min.is_finite() {
+                finite(&format!("joint.{}.min", JOINT_NAMES[i]), r.min)?;
+            }
+            if !r.max.is_finite() {
+                finite(&format!("joint.{}.max", JOINT_NAMES[i]), r.max)?;
+            }
+        }
+        for (i, &w) in ik.weights.iter().enumerate() {
+            if !(w.is_finite() && w > 0.0) {
+                let name = format!("ik.weight.{}", JOINT_NAMES[IK_WEIGHT_JOINTS[i] - 1]);
+                positive(&name, w)?;
+            }
+        }
+        non_negative("ik.term.rangeBarrier", ik.range_barrier)?;
+        positive("ik.wholeCycle.smoothing", ik.smoothing)?;
+        non_negative("ik.wholeCycle.boundBarrier", ik.bound_barrier)
+    }
+
+    /// The ergometer, the initial state, the solver and the split ergometer's own parameters.
+    fn check_ergometer(&self) -> Result<(), SimError> {
+        let e = &self.ergometer;
+        finite("bungee.a1", e.bungee_a1)?;
+        finite("bungee.a2", e.bungee_a2)?;
+        finite("bungee.a3", e.bungee_a3)?;
+        non_negative("friction.coulomb", e.friction_coulomb)?;
+        non_negative("friction.viscous", e.friction_viscous)?;
+        positive("friction.speed", e.friction_speed)?;
+        finite("cord.k1", e.cord_k1)?;
+        finite("cord.n1", e.cord_n1)?;
+        positive("cord.w1", e.cord_w1)?;
+        finite("cord.k2", e.cord_k2)?;
+        finite("cord.n2", e.cord_n2)?;
+        positive("cord.w2", e.cord_w2)?;
+        finite("cord.initialTurns", e.cord_initial_turns)?;
+        finite("brake.p0", e.brake_p0)?;
+        finite("brake.p1", e.brake_p1)?;
+        finite("brake.p2", e.brake_p2)?;
+        positive("brake.shaft.inertia", e.shaft_inertia)?;
+        positive("brake.pulley.inertia", e.pulley_inertia)?;
+        positive("brake.pulleyRadius", e.pulley_radius)?;
+        positive("rope.stiffness", e.rope_stiffness)?;
+        non_negative("rope.damping", e.rope_damping)?;
+        let i = &self.initial;
+        finite("initial.trolley.position", i.trolley_position)?;
+        finite("initial.trolley.velocity", i.trolley_velocity)?;
+        finite("initial.shaft.angle", i.shaft_angle)?;
+        non_negative("initial.shaft.speed", i.shaft_speed)?;
+        let s = &self.solver;
+        positive("solver.tolerance", s.tolerance)?;
+        positive("solver.eventTolerance", s.event_tolerance)?;
+        positive("solver.maxStep", s.max_step)?;
+        positive("solver.kinematicsStep", s.kinematics_step)?;
+        non_negative(TOTAL_MASS, self.coupling.total_mass)?;
+        positive(MAX_TIP_JUMP, self.coupling.max_tip_jump)
+    }
+
+    /// The contact distribution.
+    fn check_contacts(&self) -> Result<(), SimError> {
+        let c = &self.contact;
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            if !(c.seat[k].is_finite() && c.seat[k] > 0.0) {
+                positive(&format!("contact.seat.weight.{axis}"), c.seat[k])?;
+            }
+            if !(c.foot[k].is_finite() && c.foot[k] > 0.0) {
+                positive(&format!("contact.foot.weight.{axis}"), c.foot[k])?;
+            }
+        }
+        positive("contact.seat.weight.momentX", c.seat_roll_weight)?;
+        non_negative("contact.seat.friction", c.mu_seat)?;
+        non_negative("contact.foot.friction", c.mu_foot)?;
+        non_negative("contact.foot.strapForce", c.strap_force)?;
+        non_negative("contact.seat.yawRadius", c.seat_yaw_radius)?;
+        positive("contact.seat.yawSpeed", c.seat_yaw_speed)?;
+        non_negative("contact.seat.rollArm", c.seat_roll_arm)?;
+        finite("contact.footrest.angle", c.footrest_angle)
     }
 
     /// The checks that relate parameters (or concern the Integer ones, which the table's

@@ -3,16 +3,16 @@
 //! [`Params`], [`TaskInputs`], [`CouplingInputs`] and [`Outputs`].
 //!
 //! Contents:
-//! - [`lines`]: the table's lines, one declarative line per variable or family (name, type,
+//! - `lines`: the table's lines, one declarative line per variable or family (name, type,
 //!   unit, causality, variability, start, range, description, accessor, split side,
 //!   feedthrough, validation check), and why they are method calls;
-//! - [`split`]: the split FMUs' tables, the monolith's lines of each [`Side`] plus the
+//! - `split`: the split FMUs' tables, the monolith's lines of each [`Side`] plus the
 //!   coupling signals;
 //! - this module: the table's types, the lookups (value reference, name), the accessors'
 //!   helpers, the per-dialect words ([`Dialect`], [`Api`], [`log_categories`]) and the GUIDs;
-//! - [`xml`]: the FMI 2.0 `modelDescription.xml` and the elements the FMI 3.0 one
+//! - `xml`: the FMI 2.0 `modelDescription.xml` and the elements the FMI 3.0 one
 //!   ([`crate::description3`]) shares;
-//! - [`page`]: the documentation pages, in the words of each standard.
+//! - `page`: the documentation pages, in the words of each standard.
 //!
 //! One builder makes the tables of the three models of the library ([`ModelKind`]): the
 //! monolith KayakErgometer ([`table`]) and the two sides of the split system,
@@ -42,8 +42,11 @@
 //!
 //! Public names follow `docs/MODEL.md` section 11, "The FMU"
 //! (`variableNamingConvention="structured"`). Each name is spelled once, in its line
-//! ([`lines`]); [`Params::validate`] checks the Real parameters by the line's [`Check`]
-//! column and reports the line's name, so an error names the FMU variable to fix.
+//! (`lines`), except the names that [`Params::validate`] reports: the physics validates its
+//! own parameters and must not import this table (the imports form a DAG, see the crate
+//! docs), so `params` names them too, and a test holds the two together (every Real
+//! parameter of the table, set to a value its [`Check`] column refuses, is refused under the
+//! line's name).
 
 use crate::ffi::unload::Releasable;
 use crate::outputs::Outputs;
@@ -60,6 +63,9 @@ mod split;
 pub(crate) mod xml;
 
 pub use page::documentation_page;
+
+/// File name of the FMI 3.0 FMU (its description is written by [`crate::description3`]).
+pub const FMU3_FILE: &str = "KayakErgometer3.fmu";
 
 /// The FMU's model identifier (name of the shared library and of the `.fmu`).
 pub const MODEL_IDENTIFIER: &str = "KayakErgometer";
@@ -548,16 +554,7 @@ impl Feedthrough {
     }
 }
 
-/// The check [`Params::validate`] applies to a Real parameter (a column of its line).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Check {
-    /// A finite number.
-    Finite,
-    /// A finite number > 0.
-    Positive,
-    /// A finite number >= 0.
-    NonNegative,
-}
+pub use crate::params::Check;
 
 /// The FMI standard a text is written for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -667,26 +664,6 @@ pub fn default_paddler_motion() -> crate::inverse_kinematics::motion::PaddlerMot
     }
 }
 
-/// Checks every Real parameter of the monolith's table by the [`Check`] column of its line;
-/// the error names the first invalid one (no allocation when every one passes).
-pub(crate) fn check_parameters(p: &Params) -> Result<(), crate::error::SimError> {
-    for v in table() {
-        if let (Access::ParamReal(get, _), Some(check)) = (v.access, v.check) {
-            let x = get(p, v.index);
-            let ok = x.is_finite()
-                && match check {
-                    Check::Finite => true,
-                    Check::Positive => x > 0.0,
-                    Check::NonNegative => x >= 0.0,
-                };
-            if !ok {
-                return Err(crate::params::invalid(&v.name, check, x));
-            }
-        }
-    }
-    Ok(())
-}
-
 // ----------------------------------------------------------------------------------------
 // modelDescription.xml, GUID, documentation.
 
@@ -778,7 +755,7 @@ pub fn documentation_html() -> String {
 /// The documentation page (documentation/index.html) of the FMI 2.0 FMU of model `kind`,
 /// generated from its table.
 pub fn documentation_html_of(kind: ModelKind) -> String {
-    documentation_page(kind, Dialect::Fmi2)
+    documentation_page(kind, Dialect::Fmi2, "")
 }
 
 /// Sets the parameter `name` (its FMU variable name) from its text `value` ("0.5", "-3e-3";

@@ -9,7 +9,6 @@ use super::{
     fmt_f64, guid, guid_of, log_categories, lookup_of, table_of, Api, Dialect, ModelKind, Start,
     MODEL_NAME,
 };
-use crate::description3;
 
 pub(super) fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -36,10 +35,12 @@ fn category_list(dialect: Dialect) -> String {
 }
 
 /// The documentation page of model `kind` in the words of `dialect` (the split FMUs exist
-/// in FMI 2.0 only: their page is the same in both).
-pub fn documentation_page(kind: ModelKind, dialect: Dialect) -> String {
+/// in FMI 2.0 only: their page is the same in both). `token` is the FMI 3.0 FMU's
+/// instantiation token, which its page names (given by [`crate::description3`], which
+/// computes it; unused in FMI 2.0, whose pages name the GUID).
+pub fn documentation_page(kind: ModelKind, dialect: Dialect, token: &str) -> String {
     let mut h = match kind {
-        ModelKind::Monolith => monolith_head(dialect),
+        ModelKind::Monolith => monolith_head(dialect, token),
         _ => split_documentation_head(kind),
     };
     variable_rows(&mut h, kind, dialect);
@@ -48,10 +49,10 @@ pub fn documentation_page(kind: ModelKind, dialect: Dialect) -> String {
 }
 
 /// The monolith's page up to its variable table.
-fn monolith_head(dialect: Dialect) -> String {
-    let mut h = intro(dialect);
+fn monolith_head(dialect: Dialect, token: &str) -> String {
+    let mut h = intro(dialect, token);
     if dialect == Dialect::Fmi3 {
-        h.push_str(&fmi3_section());
+        h.push_str(&fmi3_section(token));
     }
     h.push_str(CONVENTIONS_AND_METHODS);
     h.push_str(&capabilities(dialect));
@@ -60,7 +61,7 @@ fn monolith_head(dialect: Dialect) -> String {
 }
 
 /// The page's head, title and introduction.
-fn intro(dialect: Dialect) -> String {
+fn intro(dialect: Dialect, token: &str) -> String {
     let (title, identity) = match dialect {
         Dialect::Fmi2 => (
             format!("{MODEL_NAME} FMU"),
@@ -70,7 +71,7 @@ fn intro(dialect: Dialect) -> String {
             format!("{MODEL_NAME} FMI 3.0 FMU"),
             format!(
                 "FMI 3.0 Co-Simulation FMU (instantiation token <code>{}</code>)",
-                description3::instantiation_token()
+                token
             ),
         ),
     };
@@ -248,7 +249,7 @@ parameters are fixed after initialisation. Outputs are evaluated when read, at t
 states last set.</li>"#;
 
 /// The FMI 3.0 page's section on what differs from the FMI 2.0 FMU.
-fn fmi3_section() -> String {
+fn fmi3_section(token: &str) -> String {
     format!(
         r#"<h2>FMI 3.0</h2>
 <p>This is the FMI 3.0 Co-Simulation FMU <code>{fmu}</code> (instantiation token
@@ -286,8 +287,7 @@ FMI 2.0 FMU's, and a restored state continues bit-identically.</li>
 read from <code>parameters.json</code> there.</li>
 </ul>
 "#,
-        fmu = description3::FMU_FILE,
-        token = description3::instantiation_token(),
+        fmu = super::FMU3_FILE,
         guid = guid(),
     )
 }

@@ -13,11 +13,7 @@ use crate::inverse_kinematics::motion::TrolleyResponse;
 use crate::outputs::Outputs;
 use crate::params::Params;
 
-/// Name of the paddler-and-paddle mass: a parameter of AirBrakeErgometer, an output of
-/// KayakPaddler.
-pub const TOTAL_MASS: &str = "athlete.totalMass";
-/// Name of the ergometer's largest accepted tip jump.
-pub const MAX_TIP_JUMP: &str = "coupling.maxTipJump";
+pub use crate::params::{MAX_TIP_JUMP, TOTAL_MASS};
 
 /// A start value rounded to 1e-9 of its unit (start values are a default, and the rounding
 /// keeps the description independent of the last bits of the inverse kinematics).

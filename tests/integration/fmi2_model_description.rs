@@ -158,16 +158,40 @@ fn every_parameter_name_is_the_one_validate_reports() {
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
     {
-        if let variables::Access::ParamReal(_, s) = v.access {
-            let mut p = d;
-            s(&mut p, v.index, f64::NAN);
-            let e = p.validate().expect_err(&v.name).to_string();
-            assert!(
-                e.contains(&format!("parameter {}:", v.name))
-                    || e.contains(&format!("parameter {} ", v.name)),
-                "{}: {e}",
-                v.name
-            );
+        if let variables::Access::ParamReal(get, s) = v.access {
+            // NaN, and the first value the line's check column refuses: Params::validate
+            // (which names the parameters itself, the physics not importing the table)
+            // refuses it under the line's name, and accepts the first value it allows
+            let refused = match v.check {
+                Some(variables::Check::Positive) => vec![f64::NAN, 0.0],
+                Some(variables::Check::NonNegative) => vec![f64::NAN, -1e-300],
+                _ => vec![f64::NAN, f64::INFINITY],
+            };
+            for x in refused {
+                let mut p = d;
+                s(&mut p, v.index, x);
+                let e = p
+                    .validate()
+                    .expect_err(&format!("{} = {x}", v.name))
+                    .to_string();
+                assert!(
+                    e.contains(&format!("parameter {}:", v.name))
+                        || e.contains(&format!("parameter {} ", v.name)),
+                    "{} = {x}: {e}",
+                    v.name
+                );
+            }
+            if v.check == Some(variables::Check::NonNegative) && get(&d, v.index) > 0.0 {
+                let mut p = d;
+                s(&mut p, v.index, 0.0);
+                // 0 is allowed (a cross-check may still refuse it under another name)
+                if let Err(e) = p.validate() {
+                    assert!(
+                        !e.to_string().contains(&format!("parameter {}:", v.name)),
+                        "{e}"
+                    );
+                }
+            }
         }
     }
 }
