@@ -88,7 +88,7 @@ def output_names(md):
 
 
 def fourier(coefficients, rate, t):
-    """Values, first and second derivatives of the seven Fourier tasks (DESIGN §5, eq. 2)."""
+    """Values, first and second derivatives of the seven Fourier tasks (the paper's eq. 2; docs/MODEL.md section 4)."""
     w = 2.0 * math.pi / (120.0 / rate)
     b = w * t
     x, d1, d2 = [], [], []

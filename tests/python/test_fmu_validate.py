@@ -1,4 +1,4 @@
-"""The packaged FMU is valid (fmpy.validate_fmu), contains what DESIGN §9 lists, and its
+"""The packaged FMU is valid (fmpy.validate_fmu), contains what docs/MODEL.md section 11 lists, and its
 modelDescription.xml is the checked-in one."""
 import zipfile
 
