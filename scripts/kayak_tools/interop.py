@@ -90,7 +90,7 @@ def find_tool(env: str, names: list[str], cache: list[str]) -> str | None:
 def read_csv(path: pathlib.Path, position: str, events: str) -> Trace:
     """A result CSV: the column whose name ends with `position` and the one ending with
     `events` (tools prefix the names with the instance or model name and may quote them)."""
-    with open(path, newline="") as f:
+    with open(path, newline="", encoding="utf-8", errors="replace") as f:
         rows = list(csv.reader(f))
     head = [h.strip().strip('"') for h in rows[0]]
 

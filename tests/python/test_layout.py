@@ -20,6 +20,6 @@ def test_the_imports_between_top_level_modules_form_a_dag():
 
 def test_the_crate_docs_give_the_graph_as_the_code_has_it():
     edges = [ln for ln in graph().stdout.splitlines() if "->" in ln]
-    docs = [ln[4:] for ln in (ROOT / "src" / "lib.rs").read_text().splitlines()
+    docs = [ln[4:] for ln in (ROOT / "src" / "lib.rs").read_text(encoding="utf-8").splitlines()
             if ln.startswith("//! ") and "->" in ln]
     assert docs == edges, "src/lib.rs's graph drifted: copy scripts/import-graph's output"
