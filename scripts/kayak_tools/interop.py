@@ -217,6 +217,19 @@ def tool_version(args) -> str:
         return "?"
 
 
+def tool_row(row: Row, args: list, res: pathlib.Path, work: pathlib.Path, ref: Trace | None,
+             failed=lambda p: p.returncode != 0) -> Row:
+    """Runs one command line that writes the result CSV `res` and fills `row` from it (or
+    with the first error line when the run failed or the file is missing or unreadable)."""
+    p, dt = run_cli(args, work)
+    if failed(p) or not res.is_file():
+        return fill(row, None, None, dt, first_error(p))
+    try:
+        return fill(row, read_csv(res, "trolley.position", "brake.eventCount"), ref, dt, None)
+    except Exception as e:  # noqa: BLE001
+        return fill(row, None, None, dt, f"{e}; {first_error(p)}")
+
+
 def fmucheck_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
     exe = find_tool("FMUCHECK", ["fmuCheck.linux64", "fmuCheck"], ["fmuchk-install/fmuCheck.linux64"])
     if exe is None:
@@ -231,15 +244,9 @@ def fmucheck_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
     for path, kind, interface in ((CS2, "cs", "FMI 2.0 CS"), (CS2, "me", "FMI 2.0 ME")):
         row = Row("fmuCheck", version, path.name, interface, "defaults (-k %s)" % kind)
         res = work / f"fmucheck-{path.stem}-{kind}.csv"
-        p, dt = run_cli([exe, "-k", kind, "-o", str(res), str(path)], work)
         # its exit status is 0 even with errors: read the file and the log
-        if not res.is_file() or "FATAL" in p.stdout + p.stderr:
-            out.append(fill(row, None, None, dt, first_error(p)))
-            continue
-        try:
-            out.append(fill(row, read_csv(res, "trolley.position", "brake.eventCount"), ref, dt, None))
-        except Exception as e:  # noqa: BLE001
-            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+        out.append(tool_row(row, [exe, "-k", kind, "-o", str(res), str(path)], res, work, ref,
+                            failed=lambda p: "FATAL" in p.stdout + p.stderr))
     return out
 
 
@@ -249,21 +256,12 @@ def omsimulator_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
         return [Row("OMSimulator", "-", "-", "-", "-", result=HINTS["OMSimulator"])]
     version = tool_version([exe, "--version"])
     out = []
-    for path, interface, pos in ((CS2, "FMI 2.0 CS", "trolley.position"),
-                                 (CS2, "FMI 2.0 ME", "trolley.position"),
-                                 (SSP, "SSP 1.0", "trolley.position")):
+    for path, interface in ((CS2, "FMI 2.0 CS"), (CS2, "FMI 2.0 ME"), (SSP, "SSP 1.0")):
         mode = ["--mode=me"] if interface.endswith("ME") else []
         row = Row("OMSimulator", version, path.name, interface,
                   "defaults" + (" (--mode=me)" if mode else ""))
         res = work / f"oms-{path.stem}-{interface[-2:].lower()}.csv"
-        p, dt = run_cli([exe, *mode, f"--resultFile={res}", str(path)], work)
-        if p.returncode != 0 or not res.is_file():
-            out.append(fill(row, None, None, dt, first_error(p)))
-            continue
-        try:
-            out.append(fill(row, read_csv(res, pos, "brake.eventCount"), ref, dt, None))
-        except Exception as e:  # noqa: BLE001
-            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+        out.append(tool_row(row, [exe, *mode, f"--resultFile={res}", str(path)], res, work, ref))
     return out
 
 
@@ -281,14 +279,8 @@ def fmusim_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
         row = Row("fmusim", version, path.name, interface,
                   "defaults" + (f" (--solver {solver})" if solver else ""))
         res = work / f"fmusim-{path.stem}-{itype}-{solver or 'cs'}.csv"
-        p, dt = run_cli([exe, *args, "--output-file", str(res), str(path)], work)
-        if p.returncode != 0 or not res.is_file():
-            out.append(fill(row, None, None, dt, first_error(p)))
-            continue
-        try:
-            out.append(fill(row, read_csv(res, "trolley.position", "brake.eventCount"), ref, dt, None))
-        except Exception as e:  # noqa: BLE001
-            out.append(fill(row, None, None, dt, f"{e}; {first_error(p)}"))
+        out.append(tool_row(row, [exe, *args, "--output-file", str(res), str(path)], res, work,
+                            ref))
     return out
 
 
