@@ -9,7 +9,14 @@
 //! - one parameter set per component, `default`, with every parameter at its default value
 //!   (`athlete.totalMass` of the ergometer equal to the default paddler's mass);
 //! - a default experiment of 10 s with a fixed step of 1 ms (SSP's DefaultExperiment plus the
-//!   Open Simulation Platform's FixedStepAlgorithm annotation, which libcosim reads).
+//!   Open Simulation Platform's FixedStepAlgorithm annotation, which libcosim reads);
+//! - the system's master algorithm for OMSimulator: an `org.openmodelica` annotation of the
+//!   system with `oms:SimulationInformation` / `oms:FixedStepMaster` (1 ms). OMSimulator reads
+//!   the kind of system (weakly coupled, one master for Co-Simulation FMUs) only from there and
+//!   refuses a system without it ("[NewSystem] internal error").
+//!
+//! Both annotations are vendor annotations (`ssc:Annotation`, any content), so the package
+//! stays valid against the SSP 1.0 schemas; a tool ignores the annotation of another vendor.
 
 use std::io;
 
@@ -182,6 +189,7 @@ fn write_ssd() -> io::Result<String> {
                 "xmlns:osp",
                 "http://opensimulationplatform.com/SSP/OSPAnnotations",
             ),
+            ("xmlns:oms", OMS_NAMESPACE),
             ("version", "1.0"),
             ("name", "KayakSplit"),
             (
@@ -224,6 +232,41 @@ fn write_system(w: &mut Xml) -> io::Result<()> {
                             ])
                             .write_empty()?;
                     }
+                    Ok(())
+                })?;
+            write_openmodelica_master(w)
+        })?;
+    Ok(())
+}
+
+/// Namespace of OMSimulator's annotations (the one OMSimulator writes itself).
+pub const OMS_NAMESPACE: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+
+/// The system's `ssd:Annotations` for OMSimulator: a weakly coupled system whose master takes
+/// fixed communication steps of [`STEP_SIZE`] (`oms:FixedStepMaster`, the master called
+/// `oms-ma`). It is the last child of `ssd:System`, where SSP 1.0 puts a system's annotations.
+fn write_openmodelica_master(w: &mut Xml) -> io::Result<()> {
+    let step = format!("{STEP_SIZE:?}");
+    w.create_element("ssd:Annotations")
+        .write_inner_content(|w| {
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", "org.openmodelica"))
+                .write_inner_content(|w| {
+                    w.create_element("oms:Annotations")
+                        .write_inner_content(|w| {
+                            w.create_element("oms:SimulationInformation")
+                                .write_inner_content(|w| {
+                                    w.create_element("oms:FixedStepMaster")
+                                        .with_attributes([
+                                            ("description", "oms-ma"),
+                                            ("stepSize", step.as_str()),
+                                        ])
+                                        .write_empty()?;
+                                    Ok(())
+                                })?;
+                            Ok(())
+                        })?;
                     Ok(())
                 })?;
             Ok(())

@@ -70,6 +70,7 @@ class Trace:
     time: np.ndarray
     position: np.ndarray
     events: int
+    counts: np.ndarray | None = None  # brake.eventCount at each output point
 
 
 def find_tool(env: str, names: list[str], cache: list[str]) -> str | None:
@@ -102,7 +103,7 @@ def read_csv(path: pathlib.Path, position: str, events: str) -> Trace:
 
     it, ip, ie = 0, col(position), col(events)
     data = np.array([[float(r[it]), float(r[ip]), float(r[ie])] for r in rows[1:] if r])
-    return Trace(data[:, 0], data[:, 1], int(round(data[-1, 2])))
+    return Trace(data[:, 0], data[:, 1], int(round(data[-1, 2])), data[:, 2])
 
 
 def compare(trace: Trace, ref: Trace) -> float:
@@ -123,6 +124,10 @@ def fill(row: Row, trace: Trace | None, ref: Trace | None, seconds: float, error
         row.result = "failed: " + error.strip().splitlines()[0][:120] if error.strip() else "failed"
         return row
     row.events = str(trace.events)
+    if ref is not None and ref.counts is not None and trace.time[-1] < ref.time[-1] - 1e-9:
+        # a run that stops early is compared with the reference's switches by its end
+        by_then = int(round(ref.counts[np.searchsorted(ref.time, trace.time[-1] + 1e-9) - 1]))
+        row.events += f" (stops at {trace.time[-1]:g} s; fmpy CS: {by_then} by then)"
     if ref is not None:
         d = compare(trace, ref)
         row.difference = f"{d:.1e} m"
@@ -143,7 +148,8 @@ def fmpy_rows(ref_holder: dict, everything=True) -> list[Row]:
 
     def run(path, **kw):
         r = simulate_fmu(str(path), output=["trolley.position", "brake.eventCount"], **kw)
-        return Trace(r["time"], r["trolley.position"], int(r["brake.eventCount"][-1]))
+        return Trace(r["time"], r["trolley.position"], int(r["brake.eventCount"][-1]),
+                     np.asarray(r["brake.eventCount"], dtype=float))
 
     cases = [
         (CS2, "FMI 2.0 CS", "defaults (DefaultExperiment: 1 ms, 10 s)", {"fmi_type": "CoSimulation"}),
@@ -256,12 +262,17 @@ def omsimulator_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
         return [Row("OMSimulator", "-", "-", "-", "-", result=HINTS["OMSimulator"])]
     version = tool_version([exe, "--version"])
     out = []
-    for path, interface in ((CS2, "FMI 2.0 CS"), (CS2, "FMI 2.0 ME"), (SSP, "SSP 1.0")):
-        mode = ["--mode=me"] if interface.endswith("ME") else []
-        row = Row("OMSimulator", version, path.name, interface,
-                  "defaults" + (" (--mode=me)" if mode else ""))
-        res = work / f"oms-{path.stem}-{interface[-2:].lower()}.csv"
-        out.append(tool_row(row, [exe, *mode, f"--resultFile={res}", str(path)], res, work, ref))
+    # for an .ssp its command line sets the stop time to its own --stopTime (default 1 s)
+    # whatever the package's DefaultExperiment says: the second SSP row gives the 10 s
+    for path, interface, flags in ((CS2, "FMI 2.0 CS", []), (CS2, "FMI 2.0 ME", ["--mode=me"]),
+                                   (SSP, "SSP 1.0", []), (SSP, "SSP 1.0", ["--stopTime=10"])):
+        settings = "defaults" + (f" ({' '.join(flags)})" if flags else "")
+        if path == SSP and not flags:
+            settings += " (its --stopTime 1 s replaces the package's 10 s)"
+        row = Row("OMSimulator", version, path.name, interface, settings)
+        res = work / f"oms-{path.stem}-{interface[-2:].lower()}-{len(out)}.csv"
+        out.append(tool_row(row, [exe, *flags, f"--resultFile={res}", str(path)], res, work,
+                            ref))
     return out
 
 

@@ -69,3 +69,31 @@ def test_the_script_prints_the_table_and_says_how_to_get_missing_tools(fmu_path,
     for tool in ("fmuCheck", "OMSimulator", "fmusim"):
         line = next(ln for ln in out.splitlines() if ln.startswith(f"| {tool} "))
         assert "not installed" in line and "PATH" in line, line
+
+
+EXTERNAL = {"fmuCheck": ("FMUCHECK", ["fmuCheck.linux64", "fmuCheck"],
+                         ["fmuchk-install/fmuCheck.linux64"]),
+            "OMSimulator": ("OMSIMULATOR", ["OMSimulator"], ["oms-install/bin/OMSimulator"]),
+            "fmusim": ("FMUSIM", ["fmusim"], ["fmusim/fmusim"])}
+
+
+@pytest.mark.parametrize("tool", sorted(EXTERNAL))
+def test_an_installed_importer_runs_every_fmu_and_the_ssp_at_its_defaults(tool, fmu_path):
+    """Where fmuCheck, OMSimulator or fmusim is installed (a developer's machine; CI has
+    none), every row of it runs: the full 10 s with the 31 switches of fmpy's run (or, when the
+    tool stops early, the switches fmpy made by then), within 1 mm of fmpy's Co-Simulation
+    (the Euler rows: within the first-order error of the tool's own step, 2 cm)."""
+    if interop.find_tool(*EXTERNAL[tool]) is None:
+        pytest.skip(f"{tool} is not installed on this machine")
+    rows = interop.run(["fmpy", tool])
+    mine = [r for r in rows if r.tool == tool]
+    assert mine
+    for r in mine:
+        assert r.result == "ok", r
+        if "stops at" in r.events:
+            n, rest = r.events.split(" ", 1)
+            assert f"fmpy CS: {n} by then" in rest, r
+        else:
+            assert int(r.events) == 31, r
+        euler = "euler" in r.settings.lower() or (tool == "fmuCheck" and r.interface.endswith("ME"))
+        assert metres(r) < (2e-2 if euler else 1e-3), r

@@ -132,6 +132,27 @@ def test_the_package_has_both_fmus_the_connections_and_one_parameter_set(built):
     assert float(algo.get("baseStepSize")) == 0.001
 
 
+def test_the_package_validates_against_the_ssp_1_0_schemas_and_names_omsimulators_master(built):
+    # fmpy ships the SSP 1.0 schemas and validates SystemStructure.ssd against them (lxml)
+    from fmpy.ssp.ssd import read_ssd
+    ssd = read_ssd(str(split.DEFAULT_SSP), validate=True)
+    assert ssd.system.name == "KayakSplit"
+    with zipfile.ZipFile(split.DEFAULT_SSP) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+          "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+    system = root.find("ssd:System", ns)
+    # OMSimulator reads the kind of system only from its vendor annotation, the system's last
+    # child: a weakly coupled system with a fixed-step master of the package's step
+    assert system[-1].tag == "{%s}Annotations" % ns["ssd"]
+    notes = system.findall("ssd:Annotations/ssc:Annotation", ns)
+    assert [a.get("type") for a in notes] == ["org.openmodelica"]
+    master = notes[0].find("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", ns)
+    assert master is not None and master.get("description") == "oms-ma"
+    assert float(master.get("stepSize")) == 0.001
+
+
 @needs_libcosim
 def test_libcosim_runs_the_package_within_the_bounds_of_the_monolith(monolith, libcosim):
     err = split.compare(libcosim, monolith, jacobi=True)
