@@ -18,6 +18,8 @@ use std::cell::{Cell, RefCell};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Mutex, Once};
 
+use super::stack;
+
 thread_local! {
     /// True while an FMU function body runs on this thread.
     static INSIDE: Cell<bool> = const { Cell::new(false) };
@@ -73,8 +75,21 @@ pub fn payload_message(payload: &(dyn Any + Send)) -> String {
 }
 
 /// Runs `f` behind `catch_unwind`; a panic becomes `Err(message)` (with the source location
-/// when the quiet hook saw it), and nothing is printed.
+/// when the quiet hook saw it), and nothing is printed. `f` gets at least [`stack::CALL`]
+/// bytes of stack: on a host thread with less left it runs on the helper thread.
 pub fn guard<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+    guard_with(stack::CALL, f)
+}
+
+/// [`guard`] for a body that needs `need` bytes of stack as a whole (the instantiation
+/// functions, whose refusals build the model descriptions to name the models they know).
+pub fn guard_with<R>(need: usize, f: impl FnOnce() -> R) -> Result<R, String> {
+    catch(|| stack::with_stack_here(need, f))
+}
+
+/// The panic boundary itself, on the calling thread whatever its stack (the helper thread's
+/// body runs behind it).
+pub(super) fn catch<R>(f: impl FnOnce() -> R) -> Result<R, String> {
     install_hook();
     let was_inside = INSIDE.with(|i| i.replace(true));
     let result = catch_unwind(AssertUnwindSafe(f));

@@ -7,6 +7,10 @@
 //! `Simulation::restore` (about 135 KB, because it contains an inlined `Simulation::new`). A
 //! step needs 88 KB in the cdylib and up to 256 KB in other builds (see [`STEP`]).
 //!
+//! Instantiation needs [`BUILD`] as a whole: its refusals (a wrong GUID or token) build the
+//! model descriptions of every model to name their GUIDs. Every other exported function asks
+//! for [`CALL`] before it starts (through the panic boundary).
+//!
 //! [`with_stack`] runs such a call inline when the calling thread has enough stack left, and
 //! otherwise on a helper thread with a large stack that it waits for (so the call stays
 //! synchronous, as the standard requires). On an ordinary thread (8 MiB main thread, 2 MiB
@@ -29,6 +33,12 @@ pub const BUILD: usize = 1024 * 1024;
 /// for 2 000 steps, 220 KiB for a `Simulation::new` with its homotopy) in a release binary.
 /// A thread with less stack left runs the step on the helper.
 pub const STEP: usize = 384 * 1024;
+/// Stack that any exported function may use before it reaches one of the calls above (copying
+/// arguments, checking the state machine, formatting a log line, reading and writing values).
+/// Every function body of the two C layers runs behind [`boundary::guard`], which asks for this
+/// much; a host thread with less stack left than that (a 64 KiB thread, or a 128 KiB one deep
+/// in the host's own frames) runs the whole call on the helper.
+pub const CALL: usize = 48 * 1024;
 /// Stack of the helper thread.
 const HELPER: usize = 4 * 1024 * 1024;
 
@@ -94,7 +104,7 @@ extern "C" fn run_job<F: FnOnce() -> R, R>(job: *mut libc::c_void) -> *mut libc:
     // before it touches the job again.
     let job = unsafe { &mut *(job as *mut Job<F, R>) };
     if let Some(f) = job.f.take() {
-        job.result = Some(boundary::guard(f));
+        job.result = Some(boundary::catch(f));
     }
     std::ptr::null_mut()
 }
@@ -154,6 +164,31 @@ pub fn with_stack<R: Send>(need: usize, f: impl FnOnce() -> R + Send) -> R {
             "the helper thread did not run its job",
         ))),
     }
+}
+
+/// A value moved to the helper thread and back although its type is not `Send` (raw
+/// pointers of the C arguments, the host's callbacks).
+struct Carried<T>(T);
+
+// SAFETY: a `Carried` value is only moved between the calling thread and the helper of one
+// `with_stack` call. The calling thread is blocked in pthread_join for the whole time the helper
+// holds it (pthread_create and pthread_join order every access), so the value is never used
+// by two threads at once; nothing in it is bound to the identity of a thread (no lock guard,
+// no thread-local reference).
+unsafe impl<T> Send for Carried<T> {}
+
+impl<T> Carried<T> {
+    fn into_inner(self) -> T {
+        self.0
+    }
+}
+
+/// [`with_stack`] for a call whose closure or result is not `Send`: the C layers' function
+/// bodies, which hold the host's raw pointers and callbacks. See [`Carried`] for why moving
+/// them to the helper and back is sound.
+pub fn with_stack_here<R>(need: usize, f: impl FnOnce() -> R) -> R {
+    let f = Carried(f);
+    with_stack(need, move || Carried(f.into_inner()())).into_inner()
 }
 
 #[cfg(test)]

@@ -296,7 +296,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     if functions.is_null() || !functions.is_aligned() {
         return ptr::null_mut();
     }
-    let r = boundary::guard(|| {
+    let r = boundary::guard_with(stack::BUILD, || {
         // SAFETY: checked non-NULL and aligned; the struct is copied.
         let callbacks = unsafe { *functions };
         let name = if instanceName.is_null() {

@@ -337,7 +337,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateCoSimulation";
-    let r = boundary::guard(|| {
+    let r = boundary::guard_with(stack::BUILD, || {
         let name = if instanceName.is_null() {
             None
         } else {

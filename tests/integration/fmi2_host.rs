@@ -353,6 +353,120 @@ fn three_load_run_unload_cycles_leave_nothing_allocated() {
     );
 }
 
+/// Runs only as the child process of `refusals_of_a_fresh_library_run_on_a_128_kib_stack`:
+/// the cdylib is loaded fresh, so its GUIDs and model descriptions are built by the refusal
+/// itself, on the small stack.
+#[test]
+fn small_stack_refusal_child() {
+    if std::env::var_os("KAYAK_SMALL_STACK_CHILD").is_none() {
+        return;
+    }
+    let lib = cdylib();
+    let (_dir, uri) = resources();
+    let out = std::thread::Builder::new()
+        .stack_size(128 * 1024)
+        .spawn(move || {
+            let l = Lib::open(&lib);
+            let api = l.api();
+            let log = Log::default();
+            let cb = callbacks(&log);
+            let name = CString::new("small").unwrap();
+            let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+            let uri = CString::new(uri).unwrap();
+            let c = unsafe {
+                (api.instantiate)(
+                    name.as_ptr(),
+                    fmi2CoSimulation,
+                    wrong.as_ptr(),
+                    uri.as_ptr(),
+                    &*cb,
+                    fmi2False,
+                    fmi2True,
+                )
+            };
+            assert!(c.is_null(), "a wrong GUID is refused");
+            type Instantiate3 = unsafe extern "C" fn(
+                *const std::ffi::c_char,
+                *const std::ffi::c_char,
+                *const std::ffi::c_char,
+                bool,
+                bool,
+                bool,
+                bool,
+                *const u32,
+                usize,
+                *mut c_void,
+                Option<
+                    unsafe extern "C" fn(
+                        *mut c_void,
+                        i32,
+                        *const std::ffi::c_char,
+                        *const std::ffi::c_char,
+                    ),
+                >,
+                *mut c_void,
+            ) -> *mut c_void;
+            let inst3: Instantiate3 = l.sym("fmi3InstantiateCoSimulation");
+            let c3 = unsafe {
+                inst3(
+                    name.as_ptr(),
+                    wrong.as_ptr(),
+                    ptr::null(),
+                    false,
+                    false,
+                    false,
+                    false,
+                    ptr::null(),
+                    0,
+                    ptr::null_mut(),
+                    None,
+                    ptr::null_mut(),
+                )
+            };
+            assert!(c3.is_null(), "a wrong instantiation token is refused");
+            log.take()
+                .into_iter()
+                .map(|l| l.message)
+                .collect::<Vec<_>>()
+        })
+        .unwrap()
+        .join()
+        .expect("the refusals on a 128 KiB stack");
+    println!("SMALL-STACK-LOG {}", out.join(" | "));
+}
+
+#[test]
+fn refusals_of_a_fresh_library_run_on_a_128_kib_stack() {
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "fmi2_host::small_stack_refusal_child",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env("KAYAK_SMALL_STACK_CHILD", "1")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // a stack overflow ends the child with SIGSEGV (no exit status)
+    assert!(out.status.success(), "{:?}\n{stdout}\n{stderr}", out.status);
+    let log = stdout
+        .lines()
+        .find_map(|l| l.split_once("SMALL-STACK-LOG ").map(|(_, rest)| rest))
+        .unwrap_or_else(|| panic!("no log: {stdout}\n{stderr}"));
+    assert!(
+        log.contains("fmi2Instantiate: GUID {00000000-0000-0000-0000-000000000000} does not match"),
+        "{log}"
+    );
+    for k in [
+        variables::guid_of(kayak_ergometer::coupling::ModelKind::Monolith),
+        variables::guid_of(kayak_ergometer::coupling::ModelKind::Paddler),
+    ] {
+        assert!(log.contains(k), "the refusal names the known GUIDs: {log}");
+    }
+}
+
 // ------------------------------------------------------------------- foreign pointers
 
 /// `n` bytes at the very end of a readable page followed by an inaccessible page: reading

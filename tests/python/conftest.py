@@ -4,6 +4,7 @@ FMU (fmu3_path, unzipdir3, md3), built by the same run."""
 import os
 import pathlib
 import subprocess
+import threading
 
 import pytest
 from fmpy import extract, read_model_description
@@ -71,3 +72,32 @@ def pytest_sessionfinish(session, exitstatus):
         for n, r in bad:
             print(f"\nskip not allowed in CI: {n}: {r}")
         session.exitstatus = 1
+
+
+# With KAYAK_STACK_KIB set, every test body runs on a new thread with that much stack (the
+# fixtures stay on the main thread): tests/python/test_small_stack.py reruns the FMI API
+# harness this way, as a host with small threads (musl's 128 KiB) calls the FMU.
+@pytest.hookimpl(tryfirst=True)
+def pytest_pyfunc_call(pyfuncitem):
+    kib = os.environ.get("KAYAK_STACK_KIB")
+    if not kib:
+        return None
+    args = {a: pyfuncitem.funcargs[a] for a in pyfuncitem._fixtureinfo.argnames}
+    failure = []
+
+    def body():
+        try:
+            pyfuncitem.obj(**args)
+        except BaseException as e:  # noqa: BLE001 - re-raised on the main thread
+            failure.append(e)
+
+    previous = threading.stack_size(int(kib) * 1024)
+    try:
+        t = threading.Thread(target=body, name=f"stack-{kib}KiB")
+        t.start()
+    finally:
+        threading.stack_size(previous)
+    t.join()
+    if failure:
+        raise failure[0]
+    return True
