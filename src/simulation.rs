@@ -127,6 +127,26 @@ pub struct ModeSwitch {
     pub state: [f64; ME_NX],
 }
 
+/// Bound on the work of one communication step: at most this many kinematic nodes (one
+/// inverse-kinematics solution each, every `solver.kinematicsStep`). At the default 2 ms it is
+/// 500 s of paddling, about 4.5 s of CPU at the measured 18 µs per node (9 ms per simulated
+/// second). A longer step is refused before any work ([`Simulation::max_step`]).
+pub const MAX_NODES_PER_STEP: u64 = 250_000;
+
+/// Bound on the integrator's internal steps (accepted and rejected) in one communication
+/// step, about 3 s of CPU at the measured 3 µs per step. At the defaults a node takes one
+/// or two, so a step within [`MAX_NODES_PER_STEP`] stays within this too; a step that needs
+/// more (a tiny `solver.maxStep`, a motion the trolley cannot follow) ends early at the last
+/// node reached ([`StepInfo::ended_early`]): the state there is consistent and the caller
+/// can go on from it.
+pub const MAX_INTEGRATOR_STEPS_PER_STEP: u64 = 1_000_000;
+
+/// The longest communication step [s] for kinematic nodes every `kinematics_step` [s]:
+/// [`MAX_NODES_PER_STEP`] of them.
+pub fn max_step_for(kinematics_step: f64) -> f64 {
+    MAX_NODES_PER_STEP as f64 * kinematics_step
+}
+
 /// What happened during one `step`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StepInfo {
@@ -138,6 +158,9 @@ pub struct StepInfo {
     pub switches_dropped: usize,
     /// Warning bits (`WARN_*`) of excursions that started in this step.
     pub warnings: u32,
+    /// The step ended before its end time, at a kinematic node, because its integrator steps
+    /// passed [`MAX_INTEGRATOR_STEPS_PER_STEP`]; the simulation's time is where it ended.
+    pub ended_early: bool,
 }
 
 impl StepInfo {
@@ -902,7 +925,16 @@ impl Simulation {
         };
     }
 
-    /// Advances by one communication step `h` [s] > 0.
+    /// The longest communication step [s] that [`Simulation::step`] takes
+    /// ([`MAX_NODES_PER_STEP`] kinematic nodes).
+    pub fn max_step(&self) -> f64 {
+        max_step_for(self.params.solver.kinematics_step)
+    }
+
+    /// Advances by one communication step `h` [s] > 0, at most [`Simulation::max_step`]
+    /// (a longer one is refused and nothing changes). The step ends early, at a kinematic
+    /// node, when its integrator steps pass [`MAX_INTEGRATOR_STEPS_PER_STEP`]
+    /// ([`StepInfo::ended_early`]).
     pub fn step(&mut self, h: f64) -> Result<StepInfo, SimError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::Integration {
@@ -910,11 +942,22 @@ impl Simulation {
                 reason: format!("communication step must be finite and > 0, got {h}"),
             });
         }
+        let max = self.max_step();
+        if h > max {
+            return Err(SimError::Integration {
+                time: self.state.t,
+                reason: format!(
+                    "a communication step of {h} s is longer than the {max} s of one step \
+                     ({MAX_NODES_PER_STEP} kinematic nodes of solver.kinematicsStep)"
+                ),
+            });
+        }
         let t = self.state.t;
         self.prepare_provider(t);
         let before = self.stats;
         let t_end = t + h;
         let n_sub = (h / self.params.solver.kinematics_step).ceil().max(1.0) as usize;
+        let mut work = 0u64;
         let mut info = StepInfo {
             warnings: std::mem::take(&mut self.pending_warnings),
             ..Default::default()
@@ -944,6 +987,11 @@ impl Simulation {
             self.node = source.b;
             info.record_switches(&report);
             last = Some((k, m));
+            work += report.steps + report.rejected;
+            if work > MAX_INTEGRATOR_STEPS_PER_STEP && i < n_sub {
+                info.ended_early = true;
+                break;
+            }
         }
         let (k, m) = last.expect("at least one kinematic node per step");
         if self.stats.jumps > before.jumps {

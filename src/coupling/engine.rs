@@ -122,6 +122,15 @@ impl Engine {
         self.kind() == ModelKind::Paddler
     }
 
+    /// The longest communication step [s] either side takes:
+    /// [`crate::simulation::MAX_NODES_PER_STEP`] times `solver.kinematicsStep`.
+    pub fn max_step(&self) -> f64 {
+        match self {
+            Engine::Kayak(s) => s.max_step(),
+            Engine::Ergometer(e) => e.max_step(),
+        }
+    }
+
     /// Advances by one communication step `h` [s].
     pub fn step(&mut self, h: f64) -> Result<StepInfo, SimError> {
         match self {

@@ -320,13 +320,29 @@ impl ErgometerSimulation {
         Ok(())
     }
 
-    /// Advances by one communication step `h` [s] > 0 with the inputs in force (checked
-    /// first: nothing changes when they do not fit).
+    /// The longest communication step [s]: the monolith's bound
+    /// ([`crate::simulation::max_step_for`] of `solver.kinematicsStep`), so that both sides of
+    /// the split system take the same steps.
+    pub fn max_step(&self) -> f64 {
+        crate::simulation::max_step_for(self.params.solver.kinematics_step)
+    }
+
+    /// Advances by one communication step `h` [s] > 0, at most [`Self::max_step`], with the
+    /// inputs in force (checked first: nothing changes when they do not fit).
     pub fn step(&mut self, h: f64) -> Result<StepInfo, SimError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(SimError::Integration {
                 time: self.state.t,
                 reason: format!("communication step must be finite and > 0, got {h}"),
+            });
+        }
+        let max = self.max_step();
+        if h > max {
+            return Err(SimError::Integration {
+                time: self.state.t,
+                reason: format!(
+                    "a communication step of {h} s is longer than the {max} s of one step"
+                ),
             });
         }
         self.check_inputs(&self.inputs)?;

@@ -805,7 +805,10 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 
 /// fmi2DoStep: advances from `currentCommunicationPoint` (which must be the FMU's time) by
 /// `communicationStepSize` > 0 (variable sizes allowed), locating the air-brake mode switches
-/// inside the step.
+/// inside the step. A step longer than the bound on one step's cost is refused (fmi2Error,
+/// nothing computed, the instance goes on); a step whose integrator steps reach their bound
+/// ends at a kinematic node before its end with fmi2Discard (state StepFailed), and
+/// `fmi2GetRealStatus(fmi2LastSuccessfulTime)` gives the time reached.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,

@@ -329,7 +329,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _visible: fmi3Boolean,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
-    _earlyReturnAllowed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
     _requiredIntermediateVariables: *const fmi3ValueReference,
     _nRequiredIntermediateVariables: usize,
     instanceEnvironment: fmi3InstanceEnvironment,
@@ -382,12 +382,10 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         }
         let dir = unsafe { c_str(resourcePath) }.map(resource_dir);
         let defaults = load_defaults(&logger, dir.as_deref());
-        Box::into_raw(Box::new(Instance::of_kind(
-            logger,
-            defaults,
-            ModelKind::Monolith,
-            dir,
-        ))) as fmi3Instance
+        Box::into_raw(Box::new(
+            Instance::of_kind(logger, defaults, ModelKind::Monolith, dir)
+                .with_early_return(earlyReturnAllowed != 0),
+        )) as fmi3Instance
     });
     r.unwrap_or(ptr::null_mut())
 }
@@ -1163,8 +1161,12 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
 
 /// fmi3DoStep: advances from `currentCommunicationPoint` (which must be the FMU's time) by
 /// `communicationStepSize` > 0 [s] (variable sizes allowed), locating the air-brake mode
-/// switches inside the step; `eventHandlingNeeded`, `terminateSimulation` and `earlyReturn`
-/// are false, `lastSuccessfulTime` [s] the FMU's time after the call.
+/// switches inside the step; `eventHandlingNeeded` and `terminateSimulation` are false,
+/// `lastSuccessfulTime` [s] the FMU's time after the call. A step longer than the bound on
+/// one step's cost is refused (fmi3Error, nothing computed); a step whose integrator steps
+/// reach their bound ends at a kinematic node before its end: `earlyReturn` true with
+/// fmi3OK when the instance was created with `earlyReturnAllowed`, fmi3Discard otherwise,
+/// `lastSuccessfulTime` the time reached in both cases.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3DoStep(
     instance: fmi3Instance,
@@ -1195,7 +1197,11 @@ pub unsafe extern "C" fn fmi3DoStep(
         unsafe {
             *eventHandlingNeeded = fmi3False;
             *terminateSimulation = fmi3False;
-            *earlyReturn = fmi3False;
+            *earlyReturn = if inst.returned_early() {
+                fmi3True
+            } else {
+                fmi3False
+            };
             *lastSuccessfulTime = inst.time();
         }
         s

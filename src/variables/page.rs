@@ -185,12 +185,16 @@ const VARIABLES_HEAD: &str = r#"<h2>Variables</h2>
 
 /// The capabilities, in the function names of `dialect`.
 fn capabilities(dialect: Dialect) -> String {
-    let (set_input_derivatives, reset, exit_initialization, error, model_exchange) = match dialect {
+    let (set_input_derivatives, reset, exit_initialization, error, early, model_exchange) =
+        match dialect {
         Dialect::Fmi2 => (
             "fmi2SetRealInputDerivatives",
             "fmi2Reset",
             "fmi2ExitInitializationMode",
             "fmi2Error",
+            "<code>fmi2Discard</code> (state StepFailed: outputs, status and \
+             <code>fmi2Terminate</code>), with <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> \
+             the time reached",
             MODEL_EXCHANGE,
         ),
         Dialect::Fmi3 => (
@@ -198,6 +202,10 @@ fn capabilities(dialect: Dialect) -> String {
             "fmi3Reset",
             "fmi3ExitInitializationMode",
             "fmi3Error",
+            "<code>earlyReturn</code> true with fmi3OK and <code>lastSuccessfulTime</code> the \
+             time reached, from which the importer goes on, when it instantiated with \
+             <code>earlyReturnAllowed</code>; fmi3Discard with that <code>lastSuccessfulTime</code> \
+             otherwise",
             "<li>Model Exchange: in the FMI 2.0 FMU <code>KayakErgometer.fmu</code> only (this \
              FMU is Co-Simulation).</li>",
         ),
@@ -226,6 +234,11 @@ u = frac(&beta;/2&pi;), &beta; the cycle phase of <code>task.strokeRate</code> (
 The file is read and checked at <code>{exit_initialization}</code>: a missing file, wrong
 columns, a cycle that does not close and non-finite values give {error} with a message
 naming the file and the line. The table is part of a saved FMU state.</li>
+<li>Bounded steps: one communication step covers at most 250 000 kinematic nodes (500 s at the
+default <code>solver.kinematicsStep</code> of 2 ms, about 4.5 s of CPU). A longer step is
+refused before any work with {error} and a log line; the instance stays at its time and goes
+on. A step whose integrator takes more than 10<sup>6</sup> internal steps (a tiny
+<code>solver.maxStep</code>) ends early at the last kinematic node reached: {early}.</li>
 {model_exchange}
 </ul>
 "#,
@@ -262,9 +275,10 @@ output equal within 1e-9 (measured: identical). What differs:</p>
 C <code>bool</code>. The independent variable <code>time</code> [s] has value reference 0
 (fmi3GetFloat64 returns the FMU's time; it cannot be set).</li>
 <li><code>fmi3EnterInitializationMode</code> takes the tolerance, start and stop time (in FMI 2.0 a
-separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code>,
-<code>terminateSimulation</code> and <code>earlyReturn</code> false and
-<code>lastSuccessfulTime</code> the FMU's time after the step.</li>
+separate call). <code>fmi3DoStep</code> returns <code>eventHandlingNeeded</code> and
+<code>terminateSimulation</code> false and <code>lastSuccessfulTime</code> the FMU's time after
+the step; <code>earlyReturn</code> is true only after a step that reached the bound on its work
+(see Bounded steps) when the importer allowed early returns.</li>
 <li>No event mode (<code>hasEventMode</code> false; <code>eventModeUsed</code> = true is refused at
 instantiation): the air-brake mode switches are located inside <code>fmi3DoStep</code> as
 internal events, as in the FMI 2.0 Co-Simulation FMU, located to <code>solver.eventTolerance</code>
@@ -273,7 +287,7 @@ nothing to do there (<code>brake.mode</code> shows it at the next communication 
 handing the switches to the importer would only stop every step at each catch and release.
 <code>fmi3EnterEventMode</code>, <code>fmi3EnterStepMode</code> and
 <code>fmi3UpdateDiscreteStates</code> return fmi3Error.</li>
-<li>No intermediate update (<code>providesIntermediateUpdate</code> false), no early return, no
+<li>No intermediate update (<code>providesIntermediateUpdate</code> false), no
 clocks, no configuration mode, no directional or adjoint derivatives: those functions exist and
 return fmi3Error with a log line.</li>
 <li>Input derivatives: FMI 3.0 Co-Simulation has no fmi3SetInputDerivatives; with External tasks

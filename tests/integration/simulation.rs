@@ -375,3 +375,52 @@ fn a_run_starts_at_its_start_time_and_initial_shaft_angle() {
     // one millisecond of shaft rotation, not 2.5 s of it
     assert!((s1.q29 - 1.3).abs() < 0.1, "{}", s1.q29);
 }
+
+#[test]
+fn a_step_longer_than_the_bound_is_refused_before_any_work() {
+    use kayak_ergometer::simulation::MAX_NODES_PER_STEP;
+    let p = Params::default();
+    let mut a = Simulation::new(p, 0.0, None).unwrap();
+    let mut b = Simulation::new(p, 0.0, None).unwrap();
+    let max = a.max_step();
+    assert_eq!(max, MAX_NODES_PER_STEP as f64 * p.solver.kinematics_step);
+    for h in [1e15, max * (1.0 + 1e-12), f64::MAX] {
+        let e = a.step(h).unwrap_err().to_string();
+        assert!(
+            e.contains("longer than") && e.contains("kinematic nodes"),
+            "{e}"
+        );
+        assert_eq!(a.time(), 0.0, "nothing changed");
+    }
+    // the refused steps left nothing behind: the run goes on as a fresh one
+    let x = run(&mut a, 50, 1e-3);
+    let y = run(&mut b, 50, 1e-3);
+    assert_eq!(x, y);
+}
+
+#[test]
+fn a_step_whose_integrator_work_passes_the_bound_ends_early_at_a_node() {
+    use kayak_ergometer::simulation::MAX_INTEGRATOR_STEPS_PER_STEP;
+    let mut p = Params::default();
+    // an internal step of at most 1 µs: 2 000 integrator steps per 2 ms node, so the bound
+    // of 10⁶ is reached after 500 nodes (1 s) of a 4 s step
+    p.solver.max_step = 1e-6;
+    let h = p.solver.kinematics_step;
+    let mut a = Simulation::new(p, 0.0, None).unwrap();
+    let info = a.step(4.0).unwrap();
+    assert!(info.ended_early);
+    let t = a.time();
+    let nodes = t / h;
+    assert!((nodes - nodes.round()).abs() < 1e-6, "ended at a node: {t}");
+    let per_node = h / 1e-6;
+    let expected = MAX_INTEGRATOR_STEPS_PER_STEP as f64 / per_node * h;
+    assert!(
+        t > 0.0 && t < 4.0 && (t - expected).abs() < 0.05 * expected,
+        "{t} vs {expected}"
+    );
+    // the state there is consistent: a step on from it is an ordinary step
+    let next = a.step(1e-3).unwrap();
+    assert!(!next.ended_early);
+    assert!((a.time() - (t + 1e-3)).abs() < 1e-12);
+    assert!(a.outputs().trolley_position.is_finite());
+}

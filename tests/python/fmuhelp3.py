@@ -9,7 +9,8 @@ class Slave3:
     """An FMU3Slave instance whose log lines are kept in `self.log` as
     (status, category, message) tuples."""
 
-    def __init__(self, md, unzipdir, name="test3", token=None, logging=True, event_mode=False):
+    def __init__(self, md, unzipdir, name="test3", token=None, logging=True, event_mode=False,
+                 early_return=False):
         self.md = md
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.var = {v.name: v for v in md.modelVariables}
@@ -27,7 +28,8 @@ class Slave3:
             modelIdentifier=md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.fmu.instantiate(loggingOn=logging, eventModeUsed=event_mode, logMessage=log_message)
+        self.fmu.instantiate(loggingOn=logging, eventModeUsed=event_mode,
+                             earlyReturnAllowed=early_return, logMessage=log_message)
 
     def init(self, start=0.0, stop=None, tolerance=None, before_exit=None):
         self.fmu.enterInitializationMode(tolerance=tolerance, startTime=start, stopTime=stop)

@@ -133,6 +133,11 @@ pub struct Instance {
     flat: FlatOutputs,
     /// Instantiated for Model Exchange (fmi2ModelExchange) rather than Co-Simulation.
     model_exchange: bool,
+    /// The importer lets a step return early (FMI 3.0's earlyReturnAllowed): a step that
+    /// reaches the bound on its work returns Ok at the time it reached instead of Discard.
+    early_return_allowed: bool,
+    /// The last step returned early (FMI 3.0's earlyReturn).
+    returned_early: bool,
     /// Model Exchange: the outputs do not belong to the current (t, x, mode) (a time, state
     /// or mode changed since they were evaluated).
     me_stale: bool,
@@ -302,8 +307,23 @@ impl Instance {
             provisional: None,
             flat: FlatOutputs::new(kind),
             model_exchange: false,
+            early_return_allowed: false,
+            returned_early: false,
             me_stale: false,
         }
+    }
+
+    /// Lets a step that reaches the bound on its work return early with Ok (FMI 3.0's
+    /// earlyReturnAllowed) rather than with Discard.
+    pub fn with_early_return(mut self, allowed: bool) -> Self {
+        self.early_return_allowed = allowed;
+        self
+    }
+
+    /// Whether the last step returned early, before its end time (FMI 3.0's earlyReturn);
+    /// [`Instance::time`] is where it ended.
+    pub fn returned_early(&self) -> bool {
+        self.returned_early
     }
 
     /// The instance for Model Exchange (`true`) or Co-Simulation (`false`, the default).

@@ -10,8 +10,13 @@ impl Instance {
         self.signals.clear_derivatives();
     }
 
-    /// fmi2DoStep.
+    /// fmi2DoStep / fmi3DoStep. The cost of a step is bounded (README, "Bounded steps"): a
+    /// step longer than the simulation's `max_step` is refused with Error before any work
+    /// (nothing changes); a step whose integrator steps reach their bound ends early at a
+    /// kinematic node: Ok with [`Instance::returned_early`] when the importer allows early
+    /// returns, otherwise Discard (state StepFailed) with the last successful time there.
     pub fn do_step(&mut self, func: &str, t: f64, h: f64) -> Status {
+        self.returned_early = false;
         let r = (|| {
             self.check_interface(func, false)?;
             self.check(func, allowed::DO_STEP)?;
@@ -44,6 +49,16 @@ impl Instance {
             let Some(sim) = self.sim.as_mut() else {
                 return self.fail(func, format_args!("no simulation"));
             };
+            let max = sim.max_step();
+            if h > max {
+                return self.fail(
+                    func,
+                    format_args!(
+                        "communicationStepSize {h} s is refused: one step covers at most {max} s ({} kinematic nodes of solver.kinematicsStep, a bound on the cost of a step); nothing was computed, the instance is still at t = {t} s: take steps of at most {max} s (is the step given in the right unit?)",
+                        crate::simulation::MAX_NODES_PER_STEP
+                    ),
+                );
+            }
             let (inputs, signals) = (self.inputs, self.signals);
             match with_stack(stack::STEP, || sim.set_inputs(&inputs, &signals)) {
                 Ok(info) => {
@@ -90,6 +105,9 @@ impl Instance {
                         self.log_warnings(info.warnings);
                     }
                     self.clear_input_derivatives();
+                    if info.ended_early {
+                        return self.end_early(func, t + h);
+                    }
                     Ok(())
                 }
                 Err(e) => {
@@ -100,6 +118,32 @@ impl Instance {
             }
         })();
         status_of(r)
+    }
+
+    /// The step ended before `t_end` at the bound on its integrator steps (the simulation's
+    /// time is where it ended): an early return, or Discard.
+    fn end_early(&mut self, func: &str, t_end: f64) -> Res<()> {
+        let why = format!(
+            "the step ended at t = {} s, before {t_end} s: its integrator steps reached the bound of {} per communication step",
+            self.time,
+            crate::simulation::MAX_INTEGRATOR_STEPS_PER_STEP
+        );
+        if self.early_return_allowed {
+            self.returned_early = true;
+            self.logger.log(
+                Status::Ok,
+                Category::All,
+                format_args!("{func}: {why} (early return: go on from there)"),
+            );
+            return Ok(());
+        }
+        self.last_step_status = Status::Discard;
+        self.state = State::StepFailed;
+        self.logger.warning(format_args!(
+            "{func}: {why}; Discard: the last successful time is {} s",
+            self.time
+        ));
+        Err(Status::Discard)
     }
 
     pub(super) fn log_warnings(&self, bits: u32) {
