@@ -596,3 +596,173 @@ fn the_solver_path_allocates_nothing() {
     });
     assert_eq!(n, 0);
 }
+
+/// The indicators' documented meaning (docs/MODEL.md sections 7 and 11), from the outputs:
+/// per mode the values g_k of the speed indicators, and the band b_k = ME_ARM_FRACTION · s
+/// of each (s = 1 + |φ̇_R| + |φ̇_L| + |ω|).
+fn speed_indicators(mode: i32, r: f64, l: f64, w: f64) -> [Option<(f64, f64)>; ME_NZ] {
+    use kayak_ergometer::simulation::ME_ARM_FRACTION;
+    let b = ME_ARM_FRACTION * (1.0 + r.abs() + l.abs() + w.abs());
+    match mode {
+        0 => [Some((r - w, b)), Some((l - w, b)), Some((-w, b))],
+        1 => [None, Some((-r, b)), Some((l - r, b))],
+        2 => [None, Some((-l, b)), Some((r - l, b))],
+        3 => [Some((r, b)), Some((l, b)), None],
+        m => panic!("mode {m}"),
+    }
+}
+
+#[test]
+fn each_indicator_has_its_documented_sign_and_arms_only_below_its_band() {
+    // An independent check through the C API of what `model_exchange.rs` checks on the
+    // physics: a midpoint master over 1.5 s (the switches of the run above), and at every
+    // accepted point the indicators against their definitions from the outputs.
+    let f = running();
+    let (vm, vr_, vl, vw) = (
+        vr("brake.mode"),
+        vr("brake.pulleyRight.speed"),
+        vr("brake.pulleyLeft.speed"),
+        vr("brake.shaft.speed"),
+    );
+    let h = 1e-4;
+    let mut t = 0.0;
+    let mut z0 = indicators(&f).unwrap();
+    // per indicator: Some(true) armed (z = g), Some(false) not armed (z = g − b)
+    let mut armed: [Option<bool>; ME_NZ] = [None; ME_NZ];
+    let (mut events, mut armings, mut checked) = (0, 0, 0);
+    let observe = |t: f64, armed: &mut [Option<bool>; ME_NZ], after_event: bool| -> usize {
+        let z = indicators(&f).unwrap();
+        let mode = f.get_integer(&[vm]).unwrap()[0];
+        let o = f.get_real(&[vr_, vl, vw]).unwrap();
+        let x = states(&f).unwrap();
+        if mode == 0 {
+            assert_eq!(o[2], x[3], "free: the output shaft speed is the state");
+        }
+        let mut newly = 0;
+        for (k, want) in speed_indicators(mode, o[0], o[1], o[2])
+            .into_iter()
+            .enumerate()
+        {
+            let Some((g, b)) = want else {
+                if mode == 3 {
+                    assert!(
+                        z[k] <= -1.0 + 1e-12,
+                        "stopped: the third indicator is -1: {z:?}"
+                    );
+                } else {
+                    // the clutch indicator −(I29 φ̈_i − τ29): negative while the pulley drives
+                    assert!(z[k] < 0.0, "t = {t}: clutch indicator {z:?}");
+                }
+                armed[k] = None;
+                continue;
+            };
+            let tol = 1e-9 * (1.0 + o[0].abs() + o[1].abs() + o[2].abs());
+            let is_armed = if (z[k] - g).abs() <= tol {
+                true
+            } else if (z[k] - (g - b)).abs() <= tol {
+                false
+            } else {
+                panic!(
+                    "t = {t}, mode {mode}: indicator {k} = {} is neither g = {g} nor g - b = {}",
+                    z[k],
+                    g - b
+                )
+            };
+            if after_event {
+                // restart away from zero: every indicator at least half a band below it
+                assert!(
+                    z[k] <= -0.5 * b,
+                    "t = {t}: indicator {k} = {} after the event",
+                    z[k]
+                );
+            } else if g < -b - tol {
+                // a value below the band seen on the trajectory arms the indicator
+                assert!(
+                    is_armed,
+                    "t = {t}: indicator {k} at g = {g} < -b = {} not armed",
+                    -b
+                );
+                if armed[k] == Some(false) {
+                    newly += 1;
+                }
+            } else if let Some(prev) = armed[k] {
+                // between events an indicator only ever arms, and only below −b
+                assert!(
+                    !(prev && !is_armed),
+                    "t = {t}: indicator {k} disarmed without an event"
+                );
+                if !prev && is_armed {
+                    assert!(
+                        g < -b,
+                        "t = {t}: indicator {k} armed at g = {g} > -b = {}",
+                        -b
+                    );
+                    newly += 1;
+                }
+            }
+            armed[k] = Some(is_armed);
+        }
+        newly
+    };
+    observe(t, &mut armed, true);
+    while t < 1.5 - 1e-12 {
+        let x = states(&f).unwrap();
+        let step = |h: f64| {
+            assert_eq!(unsafe { fmi2SetTime(f.c, t) }, fmi2OK);
+            assert_eq!(set_states(&f, &x), fmi2OK);
+            let d = derivatives(&f).unwrap();
+            let xm: [f64; ME_NX] = std::array::from_fn(|k| x[k] + 0.5 * h * d[k]);
+            assert_eq!(unsafe { fmi2SetTime(f.c, t + 0.5 * h) }, fmi2OK);
+            assert_eq!(set_states(&f, &xm), fmi2OK);
+            let dm = derivatives(&f).unwrap();
+            let x1: [f64; ME_NX] = std::array::from_fn(|k| x[k] + h * dm[k]);
+            assert_eq!(unsafe { fmi2SetTime(f.c, t + h) }, fmi2OK);
+            assert_eq!(set_states(&f, &x1), fmi2OK);
+        };
+        step(h);
+        let z1 = indicators(&f).unwrap();
+        let crossed = (0..ME_NZ).any(|k| (z0[k] < 0.0) != (z1[k] < 0.0));
+        let mut t1 = t + h;
+        if crossed {
+            let (mut a, mut b) = (0.0, h);
+            while b - a > 1e-10 {
+                let m = 0.5 * (a + b);
+                step(m);
+                let z = indicators(&f).unwrap();
+                if (0..ME_NZ).any(|k| (z0[k] < 0.0) != (z[k] < 0.0)) {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            step(b);
+            t1 = t + b;
+        }
+        assert_eq!(completed(&f), fmi2OK);
+        t = t1;
+        if crossed {
+            assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, fmi2OK);
+            let info = new_discrete_states(&f).unwrap();
+            if info.valuesOfContinuousStatesChanged == fmi2True {
+                events += 1;
+            }
+            assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
+            observe(t, &mut armed, true);
+            // a second event update at the same point switches nothing (nothing is armed
+            // that sits at zero)
+            assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, fmi2OK);
+            let again = new_discrete_states(&f).unwrap();
+            assert_eq!(again.valuesOfContinuousStatesChanged, fmi2False, "t = {t}");
+            assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
+        } else {
+            armings += observe(t, &mut armed, false);
+        }
+        checked += 1;
+        z0 = indicators(&f).unwrap();
+    }
+    assert!(events >= 4, "{events} switches");
+    // indicators that restarted unarmed did arm later in the run
+    assert!(armings >= 1, "{armings} armings for {events} switches");
+    println!("{events} switches, {armings} armings seen, {checked} points checked");
+    assert!(checked > 10_000);
+}

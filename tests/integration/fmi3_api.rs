@@ -867,3 +867,67 @@ fn stepping_and_reading_every_output_allocates_no_more_than_the_fmi2_layer() {
     });
     assert_eq!(in_get, 0);
 }
+
+#[test]
+fn the_time_is_kept_exactly_through_steps_refusals_states_and_reset() {
+    // FMI 3.0's time bookkeeping, independently of the test above: `time` (value reference
+    // 0) and lastSuccessfulTime agree after every call and advance by exactly t + h
+    let f = Fmu3::new();
+    let now = |f: &Fmu3| f.get_f64(&[0]).unwrap()[0];
+    assert_eq!(f.enter_init(None, 2.5, None), fmi3OK);
+    assert_eq!(now(&f), 2.5);
+    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3OK);
+    assert_eq!(now(&f), 2.5);
+    let mut t = 2.5;
+    for h in [1e-3, 3.7e-3, 5e-4, 1e-2, 2e-3, 1e-3 / 3.0] {
+        let out = f.step_out(t, h);
+        assert_eq!(out.status, fmi3OK);
+        assert!(!out.early_return);
+        assert_eq!(out.last_successful_time.to_bits(), (t + h).to_bits());
+        t += h;
+        assert_eq!(now(&f).to_bits(), t.to_bits());
+    }
+    // refusals change nothing and report the time as it is
+    for (from, h, why) in [
+        (t + 1e-3, 1e-3, "does not match the FMU time"),
+        (t, -1e-3, "must be finite and > 0"),
+        (t, f64::NAN, "must be finite and > 0"),
+        (t, 1e15, "is refused: one step covers at most"),
+    ] {
+        let out = f.step_out(from, h);
+        assert_eq!(out.status, fmi3Error, "{why}");
+        assert_eq!(out.last_successful_time.to_bits(), t.to_bits(), "{why}");
+        assert_eq!(now(&f).to_bits(), t.to_bits(), "{why}");
+        assert!(f.log.contains(why), "{why}: {}", f.log.text());
+    }
+    // a saved state carries its time; the master goes on from there
+    let saved = f.get_state();
+    let t_saved = t;
+    let out = f.step_out(t, 0.05);
+    assert_eq!(
+        out.last_successful_time.to_bits(),
+        (t_saved + 0.05).to_bits()
+    );
+    assert_eq!(unsafe { fmi3SetFMUState(f.c, saved) }, fmi3OK);
+    assert_eq!(now(&f).to_bits(), t_saved.to_bits());
+    let late = f.step_out(t_saved + 0.05, 1e-3);
+    assert_eq!(
+        late.status, fmi3Error,
+        "the restored instance is at the saved time"
+    );
+    let out = f.step_out(t_saved, 1e-3);
+    assert_eq!(out.status, fmi3OK);
+    assert_eq!(
+        out.last_successful_time.to_bits(),
+        (t_saved + 1e-3).to_bits()
+    );
+    f.free_state(saved);
+    // reset: back to instantiated, and a new start time
+    assert_eq!(unsafe { fmi3Reset(f.c) }, fmi3OK);
+    assert_eq!(f.enter_init(None, 0.0, Some(1.0)), fmi3OK);
+    assert_eq!(now(&f), 0.0);
+    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3OK);
+    let out = f.step_out(0.0, 0.25);
+    assert_eq!(out.last_successful_time, 0.25);
+    assert_eq!(now(&f), 0.25);
+}
