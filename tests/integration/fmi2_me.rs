@@ -688,7 +688,7 @@ fn each_indicator_has_its_documented_sign_and_arms_only_below_its_band() {
             } else if let Some(prev) = armed[k] {
                 // between events an indicator only ever arms, and only below −b
                 assert!(
-                    !(prev && !is_armed),
+                    !prev || is_armed,
                     "t = {t}: indicator {k} disarmed without an event"
                 );
                 if !prev && is_armed {
