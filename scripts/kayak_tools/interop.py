@@ -6,12 +6,15 @@ Rows (a tool that is not installed gets one line saying how to build it):
   (CVode, then Euler), KayakErgometer3.fmu as FMI 3.0 Co-Simulation;
 - libcosim (libcosimpy): KayakSplit.ssp (the two FMI 2.0 Co-Simulation sides);
 - fmuCheck (the FMU Compliance Checker), OMSimulator and the Reference-FMUs' fmusim, where
-  installed: on PATH, under ~/.cache/fmu-tools (where ../shared/importers/build, or any build
-  of them, puts them) or named by FMUCHECK, OMSIMULATOR, FMUSIM.
+  installed: on PATH, under ~/.cache/fmu-tools (fmuchk-install/, oms-install/bin/, fmusim/)
+  or named by FMUCHECK, OMSIMULATOR, FMUSIM.
 
 "Defaults" means no tolerance, step or stop time is given: each tool reads the FMU's
 DefaultExperiment (0-10 s, tolerance 1e-6, step 1 ms) or uses its own defaults. The result of
-each run is the number of air-brake mode switches (brake.eventCount at its end) and the largest
+each run is the number of air-brake mode switches (brake.eventCount at its end), the largest
+difference of the switch times from those of fmpy's Co-Simulation run (taken from the FMU's
+logEvents lines in fmpy's runs, from the first output point with the new brake.eventCount in
+the other tools', so there the difference includes up to one output interval), and the largest
 difference of trolley.position from fmpy's Co-Simulation run, interpolated at the run's output
 times (the SSP's is the ergometer side's). A run that fails shows the first error line.
 
@@ -60,6 +63,7 @@ class Row:
     interface: str
     settings: str
     events: str = ""
+    switch_difference: str = ""
     difference: str = ""
     seconds: str = ""
     result: str = ""
@@ -71,6 +75,21 @@ class Trace:
     position: np.ndarray
     events: int
     counts: np.ndarray | None = None  # brake.eventCount at each output point
+    switch_times: list | None = None  # exact switch times [s] (from the FMU's log), if known
+
+    def switches(self) -> list:
+        """The switch times [s]: exact when known, else the first output time with each new
+        brake.eventCount (one time per switch, several at once repeated)."""
+        if self.switch_times is not None:
+            return list(self.switch_times)
+        if self.counts is None:
+            return []
+        out, prev = [], self.counts[0]
+        for t, c in zip(self.time, self.counts):
+            n = int(round(c - prev))
+            out += [float(t)] * max(n, 0)
+            prev = c
+        return out
 
 
 def find_tool(env: str, names: list[str], cache: list[str]) -> str | None:
@@ -129,6 +148,12 @@ def fill(row: Row, trace: Trace | None, ref: Trace | None, seconds: float, error
         by_then = int(round(ref.counts[np.searchsorted(ref.time, trace.time[-1] + 1e-9) - 1]))
         row.events += f" (stops at {trace.time[-1]:g} s; fmpy CS: {by_then} by then)"
     if ref is not None:
+        mine, theirs = trace.switches(), ref.switches()
+        theirs = [t for t in theirs if t <= trace.time[-1] + 1e-9]
+        if len(mine) == len(theirs) and mine:
+            row.switch_difference = f"{max(abs(a - b) for a, b in zip(mine, theirs)):.1e} s"
+        elif mine or theirs:
+            row.switch_difference = f"{len(mine)} vs {len(theirs)}"
         d = compare(trace, ref)
         row.difference = f"{d:.1e} m"
     row.result = "ok"
@@ -147,16 +172,31 @@ def fmpy_rows(ref_holder: dict, everything=True) -> list[Row]:
     out = []
 
     def run(path, **kw):
-        r = simulate_fmu(str(path), output=["trolley.position", "brake.eventCount"], **kw)
+        lines = []
+
+        def logger(*args):  # FMI 2.0 and 3.0 loggers differ; the message is the last argument
+            m = args[-1]
+            lines.append(m.decode(errors="replace") if isinstance(m, bytes) else str(m))
+
+        r = simulate_fmu(str(path), output=["trolley.position", "brake.eventCount"],
+                         debug_logging=True, logger=logger, **kw)
+        times = [float(m.split()[2]) for m in lines
+                 if m.startswith("t = ") and "air-brake mode" in m]
         return Trace(r["time"], r["trolley.position"], int(r["brake.eventCount"][-1]),
-                     np.asarray(r["brake.eventCount"], dtype=float))
+                     np.asarray(r["brake.eventCount"], dtype=float), times)
 
     cases = [
         (CS2, "FMI 2.0 CS", "defaults (DefaultExperiment: 1 ms, 10 s)", {"fmi_type": "CoSimulation"}),
         (CS2, "FMI 2.0 ME", "CVode at its defaults (rtol from DefaultExperiment 1e-6)",
          {"fmi_type": "ModelExchange"}),
-        (CS2, "FMI 2.0 ME", "Euler at its defaults (fmpy's step)",
+        (CS2, "FMI 2.0 ME", "Euler at its defaults (fmpy's step, 10 ms for 10 s)",
          {"fmi_type": "ModelExchange", "solver": "Euler"}),
+        # not defaults: forward Euler's first-order convergence (its error is the solver's)
+        (CS2, "FMI 2.0 ME", "Euler, step_size 1 ms (the DefaultExperiment's)",
+         {"fmi_type": "ModelExchange", "solver": "Euler", "step_size": 1e-3}),
+        (CS2, "FMI 2.0 ME", "Euler, step_size 0.1 ms",
+         {"fmi_type": "ModelExchange", "solver": "Euler", "step_size": 1e-4,
+          "output_interval": 1e-3}),
         (CS3, "FMI 3.0 CS", "defaults (DefaultExperiment: 1 ms, 10 s)", {}),
     ]
     for path, interface, settings, kw in (cases if everything else cases[:1]):
@@ -194,7 +234,7 @@ def libcosim_rows(ref: Trace | None) -> list[Row]:
     try:
         run, dt = timed(lambda: split.run_libcosim(SSP))
         trace = Trace(run.col("time"), run.col("trolley.position"),
-                      int(run.col("brake.eventCount")[-1]))
+                      int(run.col("brake.eventCount")[-1]), run.col("brake.eventCount"))
         return [fill(row, trace, ref, dt, None)]
     except Exception as e:  # noqa: BLE001
         return [fill(row, None, None, 0.0, str(e))]
@@ -282,14 +322,19 @@ def fmusim_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
         return [Row("fmusim", "-", "-", "-", "-", result=HINTS["fmusim"])]
     version = "Reference-FMUs " + (tool_version([exe, "--version"]) or "?")
     out = []
-    for path, itype, solver, interface in ((CS2, "cs", None, "FMI 2.0 CS"),
-                                           (CS2, "me", "cvode", "FMI 2.0 ME"),
-                                           (CS2, "me", "euler", "FMI 2.0 ME"),
-                                           (CS3, "cs", None, "FMI 3.0 CS")):
-        args = ["--interface-type", itype] + (["--solver", solver] if solver else [])
-        row = Row("fmusim", version, path.name, interface,
-                  "defaults" + (f" (--solver {solver})" if solver else ""))
-        res = work / f"fmusim-{path.stem}-{itype}-{solver or 'cs'}.csv"
+    # its CVode takes rtol 1e-4 whatever the DefaultExperiment says: the last row gives it the
+    # DefaultExperiment's 1e-6
+    for path, itype, solver, interface, extra in (
+            (CS2, "cs", None, "FMI 2.0 CS", []),
+            (CS2, "me", "cvode", "FMI 2.0 ME", []),
+            (CS2, "me", "euler", "FMI 2.0 ME", []),
+            (CS3, "cs", None, "FMI 3.0 CS", []),
+            (CS2, "me", "cvode", "FMI 2.0 ME", ["--tolerance", "1e-6"])):
+        args = ["--interface-type", itype] + (["--solver", solver] if solver else []) + extra
+        flags = " ".join((["--solver", solver] if solver else []) + extra)
+        settings = ("defaults" if not extra else "not defaults") + (f" ({flags})" if flags else "")
+        row = Row("fmusim", version, path.name, interface, settings)
+        res = work / f"fmusim-{path.stem}-{itype}-{solver or 'cs'}-{len(out)}.csv"
         out.append(tool_row(row, [exe, *args, "--output-file", str(res), str(path)], res, work,
                             ref))
     return out
@@ -297,14 +342,15 @@ def fmusim_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
 
 TOOLS = ["fmpy", "libcosim", "fmuCheck", "OMSimulator", "fmusim"]
 HEADER = ["tool", "version", "FMU", "interface", "settings", "switches",
+          "largest switch-time difference to fmpy CS",
           "largest difference of trolley.position to fmpy CS", "wall s", "result"]
 
 
 def table(rows: list[Row]) -> str:
     lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
     for r in rows:
-        cells = [r.tool, r.version, r.fmu, r.interface, r.settings, r.events, r.difference,
-                 r.seconds, r.result]
+        cells = [r.tool, r.version, r.fmu, r.interface, r.settings, r.events,
+                 r.switch_difference, r.difference, r.seconds, r.result]
         lines.append("| " + " | ".join(c.replace("|", "/") for c in cells) + " |")
     return "\n".join(lines)
 
