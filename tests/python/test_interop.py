@@ -32,6 +32,10 @@ def metres(r):
     return float(r.difference.split()[0])
 
 
+def seconds(r):
+    return float(r.switch_difference.split()[0])
+
+
 def test_fmpy_runs_every_fmu_at_its_defaults(rows):
     ref = row(rows, "fmpy", "FMI 2.0 CS")
     assert ref.result == "ok" and ref.difference == "(reference)"
@@ -43,10 +47,17 @@ def test_fmpy_runs_every_fmu_at_its_defaults(rows):
             assert r.events == ref.events, r
     # FMI 3.0 is the same library: bit-identical outputs
     assert metres(row(rows, "fmpy", "FMI 3.0 CS")) == 0.0
-    # CVode at fmpy's defaults (rtol 1e-6 from the DefaultExperiment): measured 6.3e-5 m
-    assert metres(row(rows, "fmpy", "FMI 2.0 ME", "CVode")) < 1e-4
-    # forward Euler at fmpy's default step (10 ms for 10 s): first order, measured 1.6 cm
-    assert metres(row(rows, "fmpy", "FMI 2.0 ME", "Euler")) < 0.05
+    assert seconds(row(rows, "fmpy", "FMI 3.0 CS")) == 0.0
+    # CVode at fmpy's defaults (rtol 1e-6 from the DefaultExperiment): measured 6.3e-5 m and
+    # 1.5e-6 s (its switch times from the FMU's logEvents lines, as the reference's)
+    cvode = row(rows, "fmpy", "FMI 2.0 ME", "CVode")
+    assert metres(cvode) < 1e-4 and seconds(cvode) < 1e-4
+    # forward Euler at fmpy's default step (10 ms for 10 s): first order, measured 1.6 cm;
+    # at 0.1 ms, 1.7 mm: the error is the solver's and falls with its step
+    coarse = row(rows, "fmpy", "FMI 2.0 ME", "Euler at its defaults")
+    fine = row(rows, "fmpy", "FMI 2.0 ME", "step_size 0.1 ms")
+    assert metres(coarse) < 0.05
+    assert metres(fine) < 0.2 * metres(coarse) and metres(fine) < 5e-3
 
 
 @needs_libcosim
