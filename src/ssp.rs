@@ -248,30 +248,13 @@ pub const OMS_NAMESPACE: &str =
 /// `oms-ma`). It is the last child of `ssd:System`, where SSP 1.0 puts a system's annotations.
 fn write_openmodelica_master(w: &mut Xml) -> io::Result<()> {
     let step = format!("{STEP_SIZE:?}");
-    w.create_element("ssd:Annotations")
-        .write_inner_content(|w| {
-            w.create_element("ssc:Annotation")
-                .with_attribute(("type", "org.openmodelica"))
-                .write_inner_content(|w| {
-                    w.create_element("oms:Annotations")
-                        .write_inner_content(|w| {
-                            w.create_element("oms:SimulationInformation")
-                                .write_inner_content(|w| {
-                                    w.create_element("oms:FixedStepMaster")
-                                        .with_attributes([
-                                            ("description", "oms-ma"),
-                                            ("stepSize", step.as_str()),
-                                        ])
-                                        .write_empty()?;
-                                    Ok(())
-                                })?;
-                            Ok(())
-                        })?;
-                    Ok(())
-                })?;
-            Ok(())
-        })?;
-    Ok(())
+    write_vendor_annotation(
+        w,
+        "org.openmodelica",
+        &["oms:Annotations", "oms:SimulationInformation"],
+        "oms:FixedStepMaster",
+        &[("description", "oms-ma"), ("stepSize", step.as_str())],
+    )
 }
 
 /// `ssd:DefaultExperiment`: [`STOP_TIME`] and, for libcosim, the Open Simulation Platform's
@@ -281,21 +264,46 @@ fn write_default_experiment(w: &mut Xml) -> io::Result<()> {
     w.create_element("ssd:DefaultExperiment")
         .with_attributes([("startTime", "0.0"), ("stopTime", stop.as_str())])
         .write_inner_content(|w| {
-            w.create_element("ssd:Annotations")
-                .write_inner_content(|w| {
-                    w.create_element("ssc:Annotation")
-                        .with_attribute(("type", "com.opensimulationplatform"))
-                        .write_inner_content(|w| {
-                            w.create_element("osp:Algorithm").write_inner_content(|w| {
-                                w.create_element("osp:FixedStepAlgorithm")
-                                    .with_attribute(("baseStepSize", step.as_str()))
-                                    .write_empty()?;
-                                Ok(())
-                            })?;
-                            Ok(())
-                        })?;
-                    Ok(())
-                })?;
+            write_vendor_annotation(
+                w,
+                "com.opensimulationplatform",
+                &["osp:Algorithm"],
+                "osp:FixedStepAlgorithm",
+                &[("baseStepSize", step.as_str())],
+            )
+        })?;
+    Ok(())
+}
+
+/// `ssd:Annotations` holding one vendor annotation (`ssc:Annotation` of `vendor`, whose
+/// content SSP 1.0 leaves to the vendor): the elements `path`, each inside the one before,
+/// around the empty element `leaf` with `attributes`.
+fn write_vendor_annotation(
+    w: &mut Xml,
+    vendor: &str,
+    path: &[&str],
+    leaf: &str,
+    attributes: &[(&str, &str)],
+) -> io::Result<()> {
+    fn nest(w: &mut Xml, path: &[&str], leaf: &str, attributes: &[(&str, &str)]) -> io::Result<()> {
+        match path.split_first() {
+            Some((outer, rest)) => {
+                w.create_element(*outer)
+                    .write_inner_content(|w| nest(w, rest, leaf, attributes))?;
+            }
+            None => {
+                w.create_element(leaf)
+                    .with_attributes(attributes.iter().copied())
+                    .write_empty()?;
+            }
+        }
+        Ok(())
+    }
+    w.create_element("ssd:Annotations")
+        .write_inner_content(|w| {
+            w.create_element("ssc:Annotation")
+                .with_attribute(("type", vendor))
+                .write_inner_content(|w| nest(w, path, leaf, attributes))?;
             Ok(())
         })?;
     Ok(())

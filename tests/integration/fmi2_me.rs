@@ -401,6 +401,17 @@ fn outputs_follow_the_time_and_states_set() {
 /// A small master: explicit midpoint steps of `h`, event handling on a sign change of an
 /// indicator (located by bisection to 1e-10 s). Returns the switch times.
 pub(crate) fn midpoint_run(f: &Fmu, t_end: f64, h: f64) -> Vec<f64> {
+    midpoint_run_observed(f, t_end, h, |_, _| {})
+}
+
+/// [`midpoint_run`], calling `observe(t, after_event)` at every accepted point (after the
+/// event update and the return to continuous-time mode when there was an event).
+pub(crate) fn midpoint_run_observed(
+    f: &Fmu,
+    t_end: f64,
+    h: f64,
+    mut observe: impl FnMut(f64, bool),
+) -> Vec<f64> {
     let mut t = 0.0;
     let mut switches = Vec::new();
     let mut z0 = indicators(f).unwrap();
@@ -448,8 +459,9 @@ pub(crate) fn midpoint_run(f: &Fmu, t_end: f64, h: f64) -> Vec<f64> {
             assert_eq!(info.newDiscreteStatesNeeded, fmi2False);
             assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
         }
-        z0 = indicators(f).unwrap();
         t = t1;
+        observe(t, crossed);
+        z0 = indicators(f).unwrap();
     }
     switches
 }
@@ -624,12 +636,9 @@ fn each_indicator_has_its_documented_sign_and_arms_only_below_its_band() {
         vr("brake.pulleyLeft.speed"),
         vr("brake.shaft.speed"),
     );
-    let h = 1e-4;
-    let mut t = 0.0;
-    let mut z0 = indicators(&f).unwrap();
     // per indicator: Some(true) armed (z = g), Some(false) not armed (z = g − b)
     let mut armed: [Option<bool>; ME_NZ] = [None; ME_NZ];
-    let (mut events, mut armings, mut checked) = (0, 0, 0);
+    let (mut armings, mut checked) = (0, 0);
     let observe = |t: f64, armed: &mut [Option<bool>; ME_NZ], after_event: bool| -> usize {
         let z = indicators(&f).unwrap();
         let mode = f.get_integer(&[vm]).unwrap()[0];
@@ -704,49 +713,9 @@ fn each_indicator_has_its_documented_sign_and_arms_only_below_its_band() {
         }
         newly
     };
-    observe(t, &mut armed, true);
-    while t < 1.5 - 1e-12 {
-        let x = states(&f).unwrap();
-        let step = |h: f64| {
-            assert_eq!(unsafe { fmi2SetTime(f.c, t) }, fmi2OK);
-            assert_eq!(set_states(&f, &x), fmi2OK);
-            let d = derivatives(&f).unwrap();
-            let xm: [f64; ME_NX] = std::array::from_fn(|k| x[k] + 0.5 * h * d[k]);
-            assert_eq!(unsafe { fmi2SetTime(f.c, t + 0.5 * h) }, fmi2OK);
-            assert_eq!(set_states(&f, &xm), fmi2OK);
-            let dm = derivatives(&f).unwrap();
-            let x1: [f64; ME_NX] = std::array::from_fn(|k| x[k] + h * dm[k]);
-            assert_eq!(unsafe { fmi2SetTime(f.c, t + h) }, fmi2OK);
-            assert_eq!(set_states(&f, &x1), fmi2OK);
-        };
-        step(h);
-        let z1 = indicators(&f).unwrap();
-        let crossed = (0..ME_NZ).any(|k| (z0[k] < 0.0) != (z1[k] < 0.0));
-        let mut t1 = t + h;
-        if crossed {
-            let (mut a, mut b) = (0.0, h);
-            while b - a > 1e-10 {
-                let m = 0.5 * (a + b);
-                step(m);
-                let z = indicators(&f).unwrap();
-                if (0..ME_NZ).any(|k| (z0[k] < 0.0) != (z[k] < 0.0)) {
-                    b = m;
-                } else {
-                    a = m;
-                }
-            }
-            step(b);
-            t1 = t + b;
-        }
-        assert_eq!(completed(&f), fmi2OK);
-        t = t1;
-        if crossed {
-            assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, fmi2OK);
-            let info = new_discrete_states(&f).unwrap();
-            if info.valuesOfContinuousStatesChanged == fmi2True {
-                events += 1;
-            }
-            assert_eq!(unsafe { fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
+    observe(0.0, &mut armed, true);
+    let switches = midpoint_run_observed(&f, 1.5, 1e-4, |t, after_event| {
+        if after_event {
             observe(t, &mut armed, true);
             // a second event update at the same point switches nothing (nothing is armed
             // that sits at zero)
@@ -758,8 +727,8 @@ fn each_indicator_has_its_documented_sign_and_arms_only_below_its_band() {
             armings += observe(t, &mut armed, false);
         }
         checked += 1;
-        z0 = indicators(&f).unwrap();
-    }
+    });
+    let events = switches.len();
     assert!(events >= 4, "{events} switches");
     // indicators that restarted unarmed did arm later in the run
     assert!(armings >= 1, "{armings} armings for {events} switches");
