@@ -19,7 +19,8 @@ missing sample, missing rows are gaps. Writes
 
 Method (the equations are in docs/MODEL.md, section "Tasks from measured data"):
 1. cycles: the downward crossings of the paddle elevation through its mean (with hysteresis),
-   one per cycle (the right blade going down); the median interval is the first period;
+   one per cycle (the right blade going down); the first period is the median of the
+   one-period intervals, and an interval across a gap counts as its whole number of periods;
 2. period and Fourier fit: all samples of all signals at once, x_j(t) = c_j1 +
    sum_k c_j,2k cos(k 2 pi t/T) + c_j,2k+1 sin(k 2 pi t/T), weighted by each signal's noise
    level, by Gauss-Newton on T and the coefficients (exact for noise-free Fourier data); the
@@ -153,10 +154,19 @@ def first_period(t, x, path):
         raise FitError(f"{path}: found {len(cross)} cycles (downward crossings of "
                        "task.paddle.elevation through its mean): at least 3 are needed")
     d = np.diff(cross)
-    T0 = float(np.median(d))
-    # intervals across a gap are multiples of the period
+    # an interval across a gap (its crossings dropped) spans several periods: the first
+    # estimate is the median of the intervals of one period (within 1.5 times the shortest:
+    # the hysteresis of find_cycles leaves no spurious short ones), whatever the share of
+    # the long ones; then each interval is divided by its whole number of periods
+    T0 = float(np.median(d[d < 1.5 * np.min(d)]))
     n = np.maximum(1, np.round(d / T0))
     return float(np.median(d / n)), cross
+
+
+def cycles_spanned(cross, T):
+    """Whole cycles from the first detected cycle start to the last, the cycles whose starts
+    fell in a gap included."""
+    return int(round((cross[-1] - cross[0]) / T)) if len(cross) >= 2 else 0
 
 
 # ------------------------------------------------------------------------------ Fourier fit
@@ -441,8 +451,8 @@ def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
         rms["fourier"][n] = float(np.sqrt(np.mean(
             (x[ok, j] - fourier_eval(fourier["coef"][j], u[ok])) ** 2)))
         rms["phases"][n] = float(np.sqrt(np.mean((x[ok, j] - spline(u[ok])[:, j]) ** 2)))
-    return {"t": t, "x": x, "T": T, "cycles": cycles, "fourier": fourier, "spline": spline,
-            "bounds": bounds, "rms": rms}
+    return {"t": t, "x": x, "T": T, "cycles": cycles, "n_cycles": cycles_spanned(cycles, T),
+            "fourier": fourier, "spline": spline, "bounds": bounds, "rms": rms}
 
 
 def fourier_parameters(res):
@@ -515,7 +525,7 @@ def main(argv=None) -> int:
         "data": str(a.data), "fit_written": a.fit,
         "period": T, "stroke_rate": rate,
         "stroke_rate_standard_error": 120.0 / T ** 2 * fo["se_T"],
-        "cycles_found": len(res["cycles"]),
+        "cycles_found": res["n_cycles"],
         "cycle_starts": [float(v) for v in res["cycles"]],
         "phase_boundaries": dict(zip(PHASE_NAMES, res["bounds"])),
         "noise_estimate": dict(zip(TASK_NAMES, map(float, fo["sigma"]))),
@@ -531,7 +541,8 @@ def main(argv=None) -> int:
     (out / "fit.json").write_text(json.dumps(summary, indent=2))
     figure(out / "fit.png", res["t"], res["x"], T, fo, res["spline"], res["bounds"], a.fit,
            res["rms"])
-    print(f"stroke rate {rate:.3f} strokes/min (period {T:.5f} s), {len(res['cycles'])} cycles")
+    print(f"stroke rate {rate:.3f} strokes/min (period {T:.5f} s), {res['n_cycles']} cycles "
+          f"({len(res['cycles'])} cycle starts found, the others in gaps)")
     print(f"{'signal':24s} {'RMS Fourier':>12s} {'RMS phases':>12s}")
     for n in TASK_NAMES:
         print(f"{n:24s} {res['rms']['fourier'][n]:12.4g} {res['rms']['phases'][n]:12.4g}")

@@ -267,3 +267,29 @@ def test_set_file_lines(tmp_path, md):
     f.write_text("task.strokeRate\n")
     with pytest.raises(fmu_run.ParameterError, match="p.set, line 1"):
         fmu_run.read_set_file(f)
+
+
+@pytest.mark.parametrize("gaps", [
+    [(5.0, 6.9)],                               # one gap of 1.4 cycles
+    [(3.0, 5.9), (8.0, 11.5), (13.2, 16.0)],    # gaps of 2, 2.5 and 2 cycles
+])
+def test_a_gap_longer_than_a_cycle_gives_the_right_period_and_cycle_count(tmp_path, gaps):
+    """The crossings in a gap are lost, so an interval across it spans several periods: the
+    period and the count of cycles must not depend on how many such intervals there are
+    (with three long gaps in the second case, the long intervals would be a third of all and
+    move their median; the period of each is its whole number of cycles)."""
+    c = sample_data.coefficients()
+    rate = 86.0
+    T = 120.0 / rate
+    t, x = sample_data.make(c, rate, 20.0, 100.0, [0.0] * 7, gaps, 0.0, 1)
+    path = write_csv(tmp_path / "gaps.csv", t, x)
+    T0, cross = ft.first_period(t, x, path)
+    assert abs(T0 - T) < 1e-3 * T, (T0, T)
+    res = ft.fit(path, harmonics=sample_data.HARMONICS)
+    assert abs(res["T"] - T) <= 1e-9 * T
+    # the cycles from the first detected start to the last, those in the gaps included: the
+    # known motion starts a cycle every T from the first start on, the last one detected
+    # within a cycle of the data's end (its crossing needs the samples after it)
+    whole = int(np.floor((t[-1] - cross[0]) / T))
+    assert res["n_cycles"] in (whole, whole - 1), (res["n_cycles"], whole)
+    assert res["n_cycles"] > len(cross) - 1, "the starts lost in the gaps are counted"
