@@ -2,7 +2,7 @@
 rate, averages the cycles, and fits either a Fourier series with N harmonics or a phase-wise
 periodic cubic spline (catch, drive, exit, recovery of each stroke), C^2 everywhere.
 
-    python -m kayak_tools.fit_tasks DATA.csv --output DIR [--fit phases|fourier]
+    python -m kayak_tools.fit_tasks DATA.csv --output DIR [--fit auto|phases|fourier]
         [--harmonics N] [--knots-per-phase K] [--stroke-rate R] [--phases u1,...,u8]
 
 DATA.csv: '#' comment lines, a header with `time` [s] and the seven task columns named as the
@@ -31,7 +31,9 @@ Method (the equations are in docs/MODEL.md, section "Tasks from measured data"):
    0.25 to 0.75, drive while D > 0.75, exit while D falls from 0.75 to 0.25, recovery until the
    other side's catch;
 5. phase-wise fit: the least-squares periodic cubic spline with knots at the 8 phase
-   boundaries and K equally spaced knots inside each phase.
+   boundaries and K equally spaced knots inside each phase;
+6. complexity: N and K by leave-one-cycle-out cross-validation with the one-standard-error
+   rule, and the form with the lower cross-validated error (docs/MODEL.md).
 """
 from __future__ import annotations
 
@@ -330,6 +332,96 @@ def fit_phases(t, x, T, bounds, K):
     return PeriodicSpline(knots, values)
 
 
+# ------------------------------------------------------------------------------ complexity
+
+#: knots per phase the selection tries for the phase-wise fit
+MAX_KNOTS_PER_PHASE = 6
+
+
+def cycle_folds(t, T, start):
+    """The cross-validation fold of each sample: the whole cycles since the first detected
+    cycle start (partial cycles at the ends are folds of their own)."""
+    return np.floor((t - start) / T + 1e-9).astype(int)
+
+
+def cv_scores(t, x, folds, design, sigma):
+    """Leave-one-cycle-out cross-validation of a linear fit whose design matrix at the
+    samples is `design` (n, p): for each fold, every signal fitted on the other cycles and
+    predicted on the held-out one. Returns (mean, standard error over the folds) of the
+    held-out squared error summed over the signals, each in units of its noise level
+    `sigma`, per held-out sample. The fits on the other cycles come from the normal
+    equations of all samples minus those of the held-out cycle."""
+    fold_ids = np.unique(folds)
+    err = np.zeros(len(fold_ids))
+    count = np.zeros(len(fold_ids))
+    for j in range(7):
+        ok = np.isfinite(x[:, j])
+        A, y, fj = design[ok], x[ok, j], folds[ok]
+        G, b = A.T @ A, A.T @ y
+        for i, f in enumerate(fold_ids):
+            m = fj == f
+            if not m.any():
+                continue
+            Am, ym = A[m], y[m]
+            Gt, bt = G - Am.T @ Am, b - Am.T @ ym
+            try:
+                c = np.linalg.solve(Gt, bt)
+            except np.linalg.LinAlgError:
+                c = np.linalg.lstsq(Gt, bt, rcond=None)[0]
+            err[i] += float(np.sum((ym - Am @ c) ** 2)) / sigma[j] ** 2
+            count[i] += m.sum()
+    keep = count > 0
+    e = err[keep] / count[keep] * 7
+    return float(e.mean()), float(e.std(ddof=1) / np.sqrt(len(e))) if len(e) > 1 else 0.0
+
+
+def one_se_choice(levels, scores):
+    """The smallest complexity whose score is within one standard error of the best one
+    (the one-standard-error rule)."""
+    means = np.array([m for m, _ in scores])
+    best = int(np.argmin(means))
+    limit = means[best] + scores[best][1]
+    for lvl, (m, _) in zip(levels, scores):
+        if m <= limit:
+            return lvl
+    return levels[best]
+
+
+def select_complexity(t, x, T, start, bounds):
+    """The number of harmonics and of knots per phase from the data (docs/MODEL.md, "Tasks
+    from measured data"): leave-one-cycle-out cross-validation of each with the period fixed
+    at the full fit's, the one-standard-error rule within each form, and the form with the
+    lower cross-validated error."""
+    folds = cycle_folds(t, T, start)
+    if len(np.unique(folds)) < 3:
+        raise FitError("the complexity selection needs at least 3 cycles")
+    # noise levels from the residuals of the richest Fourier fit (a common scale for both)
+    A = fourier_design(t, T, MAX_HARMONICS)
+    sigma = np.zeros(7)
+    for j in range(7):
+        ok = np.isfinite(x[:, j])
+        c = np.linalg.lstsq(A[ok], x[ok, j], rcond=None)[0]
+        sigma[j] = max(float(np.sqrt(np.mean((x[ok, j] - A[ok] @ c) ** 2))),
+                       1e-12 * max(1.0, float(np.max(np.abs(x[ok, j])))))
+    harmonics = list(range(1, MAX_HARMONICS + 1))
+    f_scores = [cv_scores(t, x, folds, A[:, :2 * N + 1], sigma) for N in harmonics]
+    knots = list(range(0, MAX_KNOTS_PER_PHASE + 1))
+    u = np.mod(t / T, 1.0)
+    p_scores = [cv_scores(t, x, folds, basis(phase_knots(bounds, K), u), sigma) for K in knots]
+    N, K = one_se_choice(harmonics, f_scores), one_se_choice(knots, p_scores)
+    fN, pK = f_scores[harmonics.index(N)][0], p_scores[knots.index(K)][0]
+    return {
+        "criterion": "leave-one-cycle-out cross-validation, one-standard-error rule",
+        "folds": int(len(np.unique(folds))),
+        "harmonics": N, "knots_per_phase": K,
+        "form": "fourier" if fN <= pK else "phases",
+        "fourier_cv": {str(n): m for n, (m, _) in zip(harmonics, f_scores)},
+        "fourier_cv_se": {str(n): e for n, (_, e) in zip(harmonics, f_scores)},
+        "phases_cv": {str(k): m for k, (m, _) in zip(knots, p_scores)},
+        "phases_cv_se": {str(k): e for k, (_, e) in zip(knots, p_scores)},
+    }
+
+
 # ------------------------------------------------------------------------------ outputs
 
 def average_cycle(t, x, T, bins=100):
@@ -422,11 +514,16 @@ def figure(path, t, x, T, fourier, spline, bounds, chosen, rms):
 
 # ------------------------------------------------------------------------------ main
 
-def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
-    """Everything but the files: dict with the period, both fits, the phases and the
-    residual RMS per signal."""
+#: harmonics of the first fit, which gives the period and the phases for the selection
+FIRST_HARMONICS = 4
+
+
+def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=None):
+    """Everything but the files: dict with the period, both fits, the phases, the residual
+    RMS per signal and the complexity selection (`harmonics` / `knots_per_phase` None: chosen
+    from the data; given: used as they are)."""
     t, x = read_data(path)
-    if not 1 <= harmonics <= MAX_HARMONICS:
+    if harmonics is not None and not 1 <= harmonics <= MAX_HARMONICS:
         raise FitError(f"--harmonics must be 1..{MAX_HARMONICS}, got {harmonics}")
     if stroke_rate is not None:
         T0, cycles = 120.0 / stroke_rate, find_cycles(t, x[:, 4])
@@ -435,7 +532,8 @@ def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
     if t[-1] - t[0] < 2 * T0:
         raise FitError(f"{path}: {t[-1] - t[0]:.3g} s of data, less than two cycles "
                        f"({T0:.3g} s each)")
-    fourier = fit_fourier(t, x, harmonics, T0, fixed_period=stroke_rate is not None)
+    fixed = stroke_rate is not None
+    fourier = fit_fourier(t, x, harmonics or FIRST_HARMONICS, T0, fixed_period=fixed)
     T = fourier["T"]
     if phases is not None:
         bounds = sorted(float(v) % 1.0 for v in phases)
@@ -443,6 +541,15 @@ def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
             raise FitError("--phases needs 8 phase boundaries")
     else:
         bounds = find_phases(fourier["coef"][4])
+    selection = select_complexity(t, x, T, cycles[0], bounds)
+    if harmonics is None:
+        harmonics = selection["harmonics"]
+        if harmonics != FIRST_HARMONICS:
+            fourier = fit_fourier(t, x, harmonics, T, fixed_period=fixed)
+            T = fourier["T"]
+    if knots_per_phase is None:
+        knots_per_phase = selection["knots_per_phase"]
+    selection["used"] = {"harmonics": harmonics, "knots_per_phase": knots_per_phase}
     spline = fit_phases(t, x, T, bounds, knots_per_phase)
     u = np.mod(t / T, 1.0)
     rms = {"fourier": {}, "phases": {}}
@@ -452,7 +559,8 @@ def fit(path, harmonics=4, knots_per_phase=3, stroke_rate=None, phases=None):
             (x[ok, j] - fourier_eval(fourier["coef"][j], u[ok])) ** 2)))
         rms["phases"][n] = float(np.sqrt(np.mean((x[ok, j] - spline(u[ok])[:, j]) ** 2)))
     return {"t": t, "x": x, "T": T, "cycles": cycles, "n_cycles": cycles_spanned(cycles, T),
-            "fourier": fourier, "spline": spline, "bounds": bounds, "rms": rms}
+            "fourier": fourier, "spline": spline, "bounds": bounds, "rms": rms,
+            "selection": selection}
 
 
 def fourier_parameters(res):
@@ -469,20 +577,23 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="scripts/fit-tasks", description=__doc__.split("\n\n")[0])
     ap.add_argument("data", help="CSV of measured task signals (time + the seven task columns)")
     ap.add_argument("--output", required=True, help="output folder")
-    ap.add_argument("--fit", choices=["phases", "fourier"], default="phases",
+    ap.add_argument("--fit", choices=["auto", "phases", "fourier"], default="auto",
                     help="which fit tasks.ssv and tasks.set select (phases: task.source = 2 "
-                         "with tasks-table.csv; fourier: task.source = 0); both are computed")
-    ap.add_argument("--harmonics", type=int, default=4,
-                    help=f"harmonics N of the Fourier fit (1..{MAX_HARMONICS}, 4)")
-    ap.add_argument("--knots-per-phase", type=int, default=3,
-                    help="spline knots inside each of the 8 phases (3)")
+                         "with tasks-table.csv; fourier: task.source = 0; auto, the default: "
+                         "the one with the lower cross-validated error); both are computed")
+    ap.add_argument("--harmonics", type=int, default=None,
+                    help=f"harmonics N of the Fourier fit (1..{MAX_HARMONICS}; default: "
+                         "chosen by leave-one-cycle-out cross-validation)")
+    ap.add_argument("--knots-per-phase", type=int, default=None,
+                    help="spline knots inside each of the 8 phases (default: chosen by "
+                         "leave-one-cycle-out cross-validation)")
     ap.add_argument("--stroke-rate", type=float, default=None,
                     help="known stroke rate [strokes/min] instead of the detected one")
     ap.add_argument("--phases", default=None,
                     help="8 phase boundaries u1,...,u8 (fractions of the cycle) instead of "
                          "the detected ones")
     a = ap.parse_args(argv)
-    if a.knots_per_phase < 0:
+    if a.knots_per_phase is not None and a.knots_per_phase < 0:
         ap.error("--knots-per-phase must be >= 0")
     if a.stroke_rate is not None and not a.stroke_rate > 0:
         ap.error("--stroke-rate must be > 0")
@@ -494,6 +605,8 @@ def main(argv=None) -> int:
             ap.error("--phases: 8 comma-separated numbers")
     try:
         res = fit(a.data, a.harmonics, a.knots_per_phase, a.stroke_rate, phases)
+        if a.fit == "auto":
+            a.fit = res["selection"]["form"]
     except FitError as e:
         print(f"scripts/fit-tasks: {e}", file=sys.stderr)
         return 2
@@ -530,12 +643,14 @@ def main(argv=None) -> int:
         "phase_boundaries": dict(zip(PHASE_NAMES, res["bounds"])),
         "noise_estimate": dict(zip(TASK_NAMES, map(float, fo["sigma"]))),
         "samples": dict(zip(TASK_NAMES, fo["n"])),
-        "fourier": {"harmonics": a.harmonics,
+        "selection": res["selection"],
+        "fourier": {"harmonics": res["selection"]["used"]["harmonics"],
                     "coefficients": {n: [float(v) for v in fo["coef"][j]]
                                      for j, n in enumerate(TASK_NAMES)},
                     "standard_errors": {n: [float(v) for v in fo["se_coef"][j]]
                                         for j, n in enumerate(TASK_NAMES)}},
-        "phases": {"knots": [float(v) for v in res["spline"].knots], "table": str(table)},
+        "phases": {"knots_per_phase": res["selection"]["used"]["knots_per_phase"],
+                   "knots": [float(v) for v in res["spline"].knots], "table": str(table)},
         "residual_rms": res["rms"],
     }
     (out / "fit.json").write_text(json.dumps(summary, indent=2))
@@ -543,6 +658,11 @@ def main(argv=None) -> int:
            res["rms"])
     print(f"stroke rate {rate:.3f} strokes/min (period {T:.5f} s), {res['n_cycles']} cycles "
           f"({len(res['cycles'])} cycle starts found, the others in gaps)")
+    sel = res["selection"]
+    print(f"complexity ({sel['criterion']}, {sel['folds']} folds): "
+          f"{sel['harmonics']} harmonics, {sel['knots_per_phase']} knots per phase; "
+          f"lower error: {sel['form']}; used: {sel['used']['harmonics']} harmonics, "
+          f"{sel['used']['knots_per_phase']} knots per phase, the {a.fit} fit written")
     print(f"{'signal':24s} {'RMS Fourier':>12s} {'RMS phases':>12s}")
     for n in TASK_NAMES:
         print(f"{n:24s} {res['rms']['fourier'][n]:12.4g} {res['rms']['phases'][n]:12.4g}")

@@ -149,7 +149,10 @@ def test_a_missing_file_is_named(tmp_path):
 @pytest.fixture(scope="module")
 def cli(tmp_path_factory):
     out = tmp_path_factory.mktemp("fit") / "out"
-    r = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out)],
+    # the phase-wise fit written (the choice on the sample is the Fourier form: see
+    # test_the_complexity_is_reported_and_the_options_override_it), so that the table path
+    # of the parameter files is exercised
+    r = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--fit", "phases"],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
     return out, r.stdout
@@ -251,8 +254,8 @@ def test_the_shipped_sample_is_synthetic_and_its_table_is_its_fit():
     np.testing.assert_allclose(t2, t, atol=5e-4)
     assert np.array_equal(np.isnan(x2), np.isnan(x))
     np.testing.assert_allclose(x2[~np.isnan(x)], x[~np.isnan(x)], atol=5.1e-7)
-    # the shipped table is the phase-wise fit of the sample
-    res = ft.fit(SAMPLE)
+    # the shipped table is the phase-wise fit of the sample with 3 knots per phase
+    res = ft.fit(SAMPLE, knots_per_phase=3)
     phases, values = tasktable.table_rows(res["spline"])
     p, v = tasktable.read_table(SAMPLE.parent / "tasks-table.csv")
     np.testing.assert_allclose(p, phases, rtol=0, atol=1e-12)
@@ -293,3 +296,65 @@ def test_a_gap_longer_than_a_cycle_gives_the_right_period_and_cycle_count(tmp_pa
     whole = int(np.floor((t[-1] - cross[0]) / T))
     assert res["n_cycles"] in (whole, whole - 1), (res["n_cycles"], whole)
     assert res["n_cycles"] > len(cross) - 1, "the starts lost in the gaps are counted"
+
+
+def decaying_motion():
+    """The sample's motion plus harmonics 5 to 10 that decay geometrically (ratio 0.55, from
+    2 cm and 0.06 rad): the harmonics a fit can resolve depend on the noise and the cycles."""
+    c4 = sample_data.coefficients()
+    c = np.zeros((7, 2 * ft.MAX_HARMONICS + 1))
+    c[:, :c4.shape[1]] = c4
+    rng = np.random.default_rng(5)
+    for j in range(7):
+        amp0 = 0.02 if j < 3 else 0.06
+        for k in range(5, ft.MAX_HARMONICS + 1):
+            a, ph = amp0 * 0.55 ** (k - 4), rng.uniform(0.0, 2.0 * np.pi)
+            c[j, 2 * k - 1], c[j, 2 * k] = a * np.cos(ph), a * np.sin(ph)
+    return c
+
+
+def test_the_chosen_complexity_grows_with_the_cycles_and_falls_with_the_noise(tmp_path):
+    c = decaying_motion()
+    rate = 86.0
+    T = 120.0 / rate
+    noise = np.array(sample_data.NOISE)
+
+    def chosen(cycles, scale):
+        t, x = sample_data.make(c, rate, cycles * T + 0.3, 100.0, noise * scale, [], 0.0, 3)
+        s = ft.fit(write_csv(tmp_path / f"c{cycles}-{scale}.csv", t, x))["selection"]
+        assert s["used"] == {"harmonics": s["harmonics"], "knots_per_phase": s["knots_per_phase"]}
+        return s["harmonics"], s["knots_per_phase"]
+
+    # more noise, fewer harmonics and knots (20 cycles); measured N 10, 10, 8 and K 4, 3, 2
+    by_noise = [chosen(20, s) for s in (0.3, 1.0, 3.0)]
+    assert by_noise[0][0] >= by_noise[1][0] >= by_noise[2][0] and by_noise[0][0] > by_noise[2][0]
+    assert by_noise[0][1] >= by_noise[1][1] >= by_noise[2][1] and by_noise[0][1] > by_noise[2][1]
+    # more cycles, more harmonics (3 times the sample's noise); measured N 7, 8, 8
+    by_cycles = [chosen(n, 3.0)[0] for n in (5, 20, 60)]
+    assert by_cycles[0] <= by_cycles[1] <= by_cycles[2] and by_cycles[0] < by_cycles[2]
+
+
+def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
+    out = tmp_path / "fit"
+    p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out)], capture_output=True,
+                       text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "fit.json").read_text())
+    sel = s["selection"]
+    assert sel["criterion"].startswith("leave-one-cycle-out cross-validation")
+    assert set(sel["fourier_cv"]) == {str(n) for n in range(1, ft.MAX_HARMONICS + 1)}
+    # the known motion has 4 harmonics: the criterion finds them (CV falls to the noise
+    # level, 7, at N = 4 and no further) and writes the form with the lower score
+    assert sel["harmonics"] == 4 and s["fourier"]["harmonics"] == 4
+    assert sel["fourier_cv"]["3"] > 1.5 * sel["fourier_cv"]["4"]
+    assert 6.5 < sel["fourier_cv"]["4"] < 7.5
+    best = {"fourier": sel["fourier_cv"][str(sel["harmonics"])],
+            "phases": sel["phases_cv"][str(sel["knots_per_phase"])]}
+    assert s["fit_written"] == min(best, key=best.get) == sel["form"]
+    p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--harmonics", "6",
+                        "--knots-per-phase", "2", "--fit", "phases"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "fit.json").read_text())
+    assert s["fourier"]["harmonics"] == 6 and s["phases"]["knots_per_phase"] == 2
+    assert s["fit_written"] == "phases" and s["selection"]["used"]["harmonics"] == 6
