@@ -358,3 +358,18 @@ def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
     s = json.loads((out / "fit.json").read_text())
     assert s["fourier"]["harmonics"] == 6 and s["phases"]["knots_per_phase"] == 2
     assert s["fit_written"] == "phases" and s["selection"]["used"]["harmonics"] == 6
+
+
+def test_forces_from_the_chosen_fit_match_the_known_motion(fmu_path, tmp_path):
+    """scripts/fit-accuracy's case at 90 strokes/min, the sample's Fourier motion with 5
+    cycles of noisy data: the fit the criterion chooses gives the peak rope tension within 5 %
+    and the mean rope power within 3 % of the known motion's (measured -1.1 % and +0.1 %), the
+    stroke rate within 0.2 /min. (The old default, the spline with 3 knots per phase, misses:
+    +12.7 % on the peak.)"""
+    from kayak_tools import fit_accuracy as fa
+    r = fa.case("fourier", 90.0, 2, str(fmu_path), tmp_path)
+    d = r["fits"][r["chosen_form"]]
+    assert r["harmonics"] == 4, r
+    assert abs(d["peak_tension"]) <= fa.TARGETS["peak_tension"], d
+    assert abs(d["mean_power"]) <= fa.TARGETS["mean_power"], d
+    assert abs(d["stroke_rate"]) <= fa.TARGETS["stroke_rate"], d
