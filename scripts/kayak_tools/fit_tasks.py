@@ -563,6 +563,57 @@ def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=Non
             "selection": selection}
 
 
+def bootstrap(res, n, seed=1):
+    """N resampled fits (docs/MODEL.md, "Tasks from measured data"): each draws as many whole
+    cycles as the data have (the cycle folds of the complexity selection, partial ones at the
+    ends included) with replacement, keeps their samples at their own times, and refits the
+    period, the Fourier series and the phase-wise spline with the complexity and the phases
+    of the full fit. Whole cycles, not residuals: a cycle's errors are correlated (the noise
+    of a sensor drifts, a paddler's cycles differ), and resampling residuals would take the
+    fit for the truth and the errors for white noise. Returns a list of dicts (T, fourier,
+    spline)."""
+    t, x, T = res["t"], res["x"], res["T"]
+    folds = cycle_folds(t, T, res["cycles"][0])
+    ids = np.unique(folds)
+    members = [np.nonzero(folds == f)[0] for f in ids]
+    rng = np.random.default_rng(seed)
+    N = res["selection"]["used"]["harmonics"]
+    K = res["selection"]["used"]["knots_per_phase"]
+    out = []
+    for _ in range(n):
+        pick = rng.integers(0, len(ids), len(ids))
+        idx = np.concatenate([members[i] for i in pick])
+        idx.sort(kind="stable")
+        tb, xb = t[idx], x[idx]
+        fo = fit_fourier(tb, xb, N, T)
+        out.append({"T": fo["T"], "fourier": fo,
+                    "spline": fit_phases(tb, xb, fo["T"], res["bounds"], K)})
+    return out
+
+
+def write_bootstrap(folder, fits, form, data):
+    """DIR/bootstrap/NNN/tasks.set (and tasks-table.csv for the phase-wise form), one folder a
+    resampled fit; an existing bootstrap folder is replaced."""
+    import shutil
+
+    if folder.exists():
+        shutil.rmtree(folder)
+    for i, b in enumerate(fits, 1):
+        d = folder / f"{i:03d}"
+        d.mkdir(parents=True)
+        rate = 120.0 / b["T"]
+        if form == "phases":
+            table = (d / "tasks-table.csv").resolve()
+            ph, vals = table_rows(b["spline"])
+            write_table(table, ph, vals, comment=f"bootstrap fit {i} of {data}")
+            params = {"task.source": 2, "task.strokeRate": rate, "task.file": str(table)}
+        else:
+            params = fourier_parameters(b)
+        (d / "tasks.set").write_text(set_text(params, (
+            f"bootstrap fit {i} of {data} ({form} fit, whole cycles resampled); use with\n"
+            f"scripts/simulate --ensemble {folder}")))
+
+
 def fourier_parameters(res):
     c = res["fourier"]["coef"]
     N = (c.shape[1] - 1) // 2
@@ -589,6 +640,10 @@ def main(argv=None) -> int:
                          "leave-one-cycle-out cross-validation)")
     ap.add_argument("--stroke-rate", type=float, default=None,
                     help="known stroke rate [strokes/min] instead of the detected one")
+    ap.add_argument("--bootstrap", type=int, default=0, metavar="N",
+                    help="also write N resampled task sets (whole cycles drawn with "
+                         "replacement) to DIR/bootstrap/NNN/, for scripts/simulate --ensemble")
+    ap.add_argument("--seed", type=int, default=1, help="seed of the bootstrap (1)")
     ap.add_argument("--phases", default=None,
                     help="8 phase boundaries u1,...,u8 (fractions of the cycle) instead of "
                          "the detected ones")
@@ -628,6 +683,11 @@ def main(argv=None) -> int:
     (out / "tasks.set").write_text(set_text(params, (
         f"written by scripts/fit-tasks from {a.data} ({a.fit} fit); use with\n"
         f"scripts/simulate --set-file {out / 'tasks.set'}")))
+    if a.bootstrap < 0:
+        print("scripts/fit-tasks: --bootstrap must be >= 0", file=sys.stderr)
+        return 2
+    if a.bootstrap:
+        write_bootstrap(out / "bootstrap", bootstrap(res, a.bootstrap, a.seed), a.fit, a.data)
     uc, mean, std = average_cycle(res["t"], res["x"], T)
     with open(out / "average-cycle.csv", "w") as f:
         f.write(",".join(["phase"] + TASK_NAMES + [n + ".std" for n in TASK_NAMES]) + "\n")
@@ -644,6 +704,9 @@ def main(argv=None) -> int:
         "noise_estimate": dict(zip(TASK_NAMES, map(float, fo["sigma"]))),
         "samples": dict(zip(TASK_NAMES, fo["n"])),
         "selection": res["selection"],
+        "bootstrap": ({"sets": a.bootstrap, "seed": a.seed, "folder": str(out / "bootstrap"),
+                       "resampling": "whole cycles with replacement, refitted with the chosen "
+                                     "complexity and phases"} if a.bootstrap else None),
         "fourier": {"harmonics": res["selection"]["used"]["harmonics"],
                     "coefficients": {n: [float(v) for v in fo["coef"][j]]
                                      for j, n in enumerate(TASK_NAMES)},

@@ -43,6 +43,10 @@ def parse_args(argv=None):
     p.add_argument("--window", type=float, default=5.0,
                    help="analysis window [s]: whole cycles ending at the end of the run (5)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--ensemble", default=None, metavar="DIR",
+                   help="also run every DIR/*/tasks.set (scripts/fit-tasks --bootstrap) and "
+                        "give the 5-95 %% interval of the summary figures in summary.json "
+                        "and ensemble.png")
     p.add_argument("--split", action="store_true",
                    help="run the split system fmu/KayakSplit.ssp through libcosim and compare "
                         "it with the monolith")
@@ -133,6 +137,87 @@ def split_table(c) -> str:
     if c["missed"]:
         lines.append("  outside the bounds: " + "; ".join(c["missed"]))
     return "\n".join(lines)
+
+
+#: the summary figures given with an interval by --ensemble
+ENSEMBLE_METRICS = ["peak_rope_force_right", "peak_rope_force_left", "mean_rope_power",
+                    "torque_max", "joint_work_positive", "legs_share", "trunk_share",
+                    "arms_share", "trolley_surge_range"]
+
+
+def run_ensemble(a, md, base_specs, cols, summary, out):
+    """Runs every DIR/*/tasks.set of `a.ensemble` with the run's other settings (each
+    member's task parameters replace the run's; --set still applies last) and returns the
+    5, 50 and 95 % points of ENSEMBLE_METRICS over the members."""
+    import numpy as np
+
+    folder = pathlib.Path(a.ensemble)
+    files = sorted(folder.glob("*/tasks.set"))
+    if not files:
+        raise fmu_run.ParameterError(f"no */tasks.set in {folder} (scripts/fit-tasks "
+                                     "--bootstrap N writes them)")
+    values = {k: [] for k in ENSEMBLE_METRICS}
+    failed = []
+    for i, f in enumerate(files, 1):
+        sets = fmu_run.parse_sets(md, base_specs + fmu_run.read_set_file(f) + a.set)
+        print(f"scripts/simulate: ensemble member {i}/{len(files)} ({f.parent.name})",
+              file=sys.stderr)
+        try:
+            names, data = fmu_run.run(pathlib.Path(a.fmu), a.duration, a.step, sets)
+        except fmu_run.FMUError as e:
+            failed.append({"member": f.parent.name, "error": str(e)})
+            continue
+        m = report.summarize(fmu_run.columns(names, data), sets["task.strokeRate"], a.window,
+                             default_scenario=False)["metrics"]
+        for k in ENSEMBLE_METRICS:
+            values[k].append(float(m[k]))
+    intervals = {}
+    for k, v in values.items():
+        if v:
+            p05, p50, p95 = (float(x) for x in np.percentile(v, [5, 50, 95]))
+            intervals[k] = {"p05": p05, "p50": p50, "p95": p95,
+                            "run": float(summary["metrics"][k])}
+    ens = {"folder": str(folder), "members": len(files), "failed": failed,
+           "interval": "5-95 % of the members (percentiles, linear interpolation)",
+           "metrics": intervals}
+    ensemble_figure(values, summary["metrics"], out / "ensemble.png", len(files))
+    return ens
+
+
+def ensemble_table(ens) -> str:
+    lines = [f"\nensemble of {ens['members']} task sets ({ens['folder']}), "
+             f"{len(ens['failed'])} failed:",
+             f"{'figure':24s} {'this run':>10s} {'5 %':>10s} {'50 %':>10s} {'95 %':>10s}"]
+    for k, v in ens["metrics"].items():
+        lines.append(f"{k:24s} {v['run']:10.4g} {v['p05']:10.4g} {v['p50']:10.4g} "
+                     f"{v['p95']:10.4g}")
+    return "\n".join(lines)
+
+
+def ensemble_figure(values, run_metrics, path, n):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    keys = [k for k in ENSEMBLE_METRICS if values[k]]
+    fig, axes = plt.subplots(1, len(keys), figsize=(2.0 * len(keys), 3.6))
+    for ax, k in zip(np.atleast_1d(axes), keys):
+        v = np.array(values[k])
+        lo, hi = np.percentile(v, [5, 95])
+        ax.axhspan(lo, hi, color="tab:blue", alpha=0.2, label="5-95 %")
+        ax.plot(np.zeros(len(v)) + np.linspace(-0.2, 0.2, len(v)), v, ".", color="tab:blue",
+                ms=3)
+        ax.plot([0], [run_metrics[k]], "kD", ms=5, label="this run")
+        ax.set_xticks([])
+        ax.set_title(k.replace("_", " "), fontsize=7)
+        ax.tick_params(labelsize=7)
+    np.atleast_1d(axes)[0].legend(fontsize=6)
+    fig.suptitle(f"Summary figures over {n} bootstrap task sets", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def main(argv=None) -> int:
@@ -249,13 +334,22 @@ def main(argv=None) -> int:
                             points=points, cycle_period=summary["window"]["cycle_period"])
         summary["run"]["animation_frames"] = n
 
+    if a.ensemble:
+        try:
+            summary["ensemble"] = run_ensemble(a, md, preset + file_specs, cols, summary, out)
+        except fmu_run.ParameterError as e:
+            print(f"scripts/simulate: --ensemble: {e}", file=sys.stderr)
+            return 2
     with open(out / "summary.json", "w") as f:
         json.dump(summary, f, indent=2)
     print(report.table(summary))
+    if a.ensemble:
+        print(ensemble_table(summary["ensemble"]))
     if coupling is not None:
         print(split_table(coupling["summary"]))
     files = ["default.csv", "default.png"] + ([] if a.no_animation else ["paddler.gif"]) + [
-        "kayak.bioMod", "q_trajectory.csv", "summary.json"]
+        "kayak.bioMod", "q_trajectory.csv", "summary.json"] + (["ensemble.png"] if a.ensemble
+                                                               else [])
     print(f"\nwrote {', '.join(str(out / f) for f in files if (out / f).exists())}")
     print(f"simulation {t_sim:.1f} s wall time for {a.duration:g} s simulated")
     return 0

@@ -373,3 +373,52 @@ def test_forces_from_the_chosen_fit_match_the_known_motion(fmu_path, tmp_path):
     assert abs(d["peak_tension"]) <= fa.TARGETS["peak_tension"], d
     assert abs(d["mean_power"]) <= fa.TARGETS["mean_power"], d
     assert abs(d["stroke_rate"]) <= fa.TARGETS["stroke_rate"], d
+
+
+def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, fmu_path):
+    """Whole cycles resampled from exact data refit to the same motion: every bootstrap
+    Fourier set equals the fit (to rounding), and the ensemble run gives intervals of zero
+    width around the run's own figures. (The phase-wise spline only approximates a Fourier
+    motion, so its resampled least-squares fits move within that approximation error.) Noisy
+    data give intervals of nonzero width."""
+    c = sample_data.coefficients()
+    rate = 86.0
+    T = 120.0 / rate
+    t, x = sample_data.make(c, rate, 6 * T + 0.3, 100.0, [0.0] * 7, [(4.0, 4.4)], 0.0, 1)
+    data = write_csv(tmp_path / "exact.csv", t, x)
+    res = ft.fit(data, harmonics=4, knots_per_phase=1)
+    boot = ft.bootstrap(res, 4, seed=3)
+    for b in boot:
+        assert abs(b["T"] - res["T"]) <= 1e-11 * T
+        assert np.max(np.abs(b["fourier"]["coef"] - res["fourier"]["coef"])) <= 1e-10
+        u = np.linspace(0.0, 1.0, 200)
+        approx = max(res["rms"]["phases"].values())
+        assert 0.0 < approx and np.max(np.abs(b["spline"](u) - res["spline"](u))) <= 3 * approx
+    # noisy data: the resampled fits differ
+    noisy = ft.fit(write_csv(tmp_path / "noisy.csv", *sample_data.make(
+        c, rate, 6 * T + 0.3, 100.0, sample_data.NOISE, [], 0.0, 2)), harmonics=4,
+        knots_per_phase=1)
+    spread = np.std([b["fourier"]["coef"] for b in ft.bootstrap(noisy, 8, seed=3)], axis=0)
+    assert np.all(spread[:, :3] > 0.0)
+    # end to end: fit-tasks --bootstrap, then simulate --ensemble
+    out = tmp_path / "fit"
+    p = subprocess.run([str(SCRIPT), str(data), "--output", str(out), "--bootstrap", "3",
+                        "--harmonics", "4", "--fit", "fourier"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert sorted(d.name for d in (out / "bootstrap").iterdir()) == ["001", "002", "003"]
+    assert json.loads((out / "fit.json").read_text())["bootstrap"]["sets"] == 3
+    sim = tmp_path / "sim"
+    p = subprocess.run([str(ROOT / "scripts" / "simulate"), "--set-file", str(out / "tasks.set"),
+                        "--ensemble", str(out / "bootstrap"), "--output", str(sim),
+                        "--duration", "4", "--no-animation", "--no-progress"],
+                       capture_output=True, text=True, timeout=900,
+                       env={**__import__("os").environ, "KAYAK_NO_BUILD": "1"})
+    assert p.returncode == 0, p.stderr
+    ens = json.loads((sim / "summary.json").read_text())["ensemble"]
+    assert ens["members"] == 3 and ens["failed"] == []
+    assert (sim / "ensemble.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    for k, v in ens["metrics"].items():
+        scale = max(abs(v["run"]), 1e-9)
+        assert v["p95"] - v["p05"] <= 1e-6 * scale, (k, v)
+        assert abs(v["p50"] - v["run"]) <= 1e-6 * scale, (k, v)
