@@ -12,6 +12,7 @@ larger side), the mean rope power, every joint angle (the largest difference), a
 stroke rate. Targets: 5 %, 3 %, 0.01 rad and 0.2 strokes/min.
 
     scripts/fit-accuracy [--rates 80,90,100] [--seed 1] [--json FILE]
+    scripts/fit-accuracy --coverage N [--members M] [--rates R]   (the bootstrap's coverage)
 """
 from __future__ import annotations
 
@@ -120,6 +121,42 @@ def case(kind, rate, seed, fmu, work):
     return out
 
 
+def _member_figures(args):
+    """(peak tension, mean power) of one task set (a worker of the coverage study)."""
+    sets, fmu = args
+    r = run(sets, fmu)
+    return r["peak"], r["power"]
+
+
+def coverage(n_sets, members, rate, fmu, work, kind="fourier", jobs=2):
+    """The coverage of the bootstrap's 90 % intervals: `n_sets` seeded data sets of the known
+    motion, each fitted (complexity chosen) and bootstrapped with `members` sets run through
+    the FMU; the share of data sets whose 5-95 % interval of the peak rope tension and of the
+    mean rope power contains the known motion's value."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    coef = sample_data.coefficients()
+    known = run(known_sets(kind, coef, rate, work), fmu)
+    hits = {"peak_tension": 0, "mean_power": 0}
+    widths = {"peak_tension": [], "mean_power": []}
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        for s in range(1, n_sets + 1):
+            t, x = make_data(kind, coef, rate, 1000 + s)
+            res = ft.fit(write_csv(work / f"cov-{s}.csv", t, x))
+            boot = ft.bootstrap(res, members, seed=s)
+            sets = [ft.fourier_parameters(b) for b in boot]
+            figs = np.array(list(pool.map(_member_figures, [(q, fmu) for q in sets])))
+            for k, col, ref in (("peak_tension", 0, known["peak"]),
+                                ("mean_power", 1, known["power"])):
+                lo, hi = np.percentile(figs[:, col], [5, 95])
+                hits[k] += int(lo <= ref <= hi)
+                widths[k].append((hi - lo) / ref)
+            print(f"coverage: data set {s}/{n_sets}: {hits}", file=sys.stderr)
+    return {"data_sets": n_sets, "members": members, "rate": rate, "motion": kind,
+            "coverage": {k: v / n_sets for k, v in hits.items()},
+            "median_relative_width": {k: float(np.median(v)) for k, v in widths.items()}}
+
+
 def markdown(rows):
     head = ("| motion | rate | chosen (N, K, form) | fit | peak tension | mean rope power | "
             "largest joint-angle difference | stroke rate | targets |")
@@ -142,7 +179,19 @@ def main(argv=None) -> int:
     ap.add_argument("--motions", default="fourier,phases")
     ap.add_argument("--json", type=pathlib.Path, default=None)
     ap.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU))
+    ap.add_argument("--coverage", type=int, default=0, metavar="N",
+                    help="instead: the coverage of the bootstrap's 90 %% intervals over N "
+                         "seeded data sets (Fourier motion, the first rate)")
+    ap.add_argument("--members", type=int, default=19, help="bootstrap sets per data set")
     a = ap.parse_args(argv)
+    if a.coverage:
+        with tempfile.TemporaryDirectory(prefix="kayak-fit-coverage-") as tmp:
+            c = coverage(a.coverage, a.members, float(a.rates.split(",")[0]), a.fmu,
+                         pathlib.Path(tmp))
+        print(json.dumps(c, indent=2))
+        if a.json:
+            a.json.write_text(json.dumps(c, indent=2))
+        return 0
     rates = [float(v) for v in a.rates.split(",")]
     rows = []
     with tempfile.TemporaryDirectory(prefix="kayak-fit-accuracy-") as tmp:
