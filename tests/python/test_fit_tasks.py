@@ -337,7 +337,7 @@ def test_the_chosen_complexity_grows_with_the_cycles_and_falls_with_the_noise(tm
 def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
     out = tmp_path / "fit"
     p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out)], capture_output=True,
-                       text=True, timeout=600)
+                       text=True, encoding="utf-8", timeout=600)
     assert p.returncode == 0, p.stderr
     s = json.loads((out / "fit.json").read_text())
     sel = s["selection"]
@@ -353,7 +353,7 @@ def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
     assert s["fit_written"] == min(best, key=best.get) == sel["form"]
     p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--harmonics", "6",
                         "--knots-per-phase", "2", "--fit", "phases"],
-                       capture_output=True, text=True, timeout=600)
+                       capture_output=True, text=True, encoding="utf-8", timeout=600)
     assert p.returncode == 0, p.stderr
     s = json.loads((out / "fit.json").read_text())
     assert s["fourier"]["harmonics"] == 6 and s["phases"]["knots_per_phase"] == 2
@@ -404,7 +404,7 @@ def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, 
     out = tmp_path / "fit"
     p = subprocess.run([str(SCRIPT), str(data), "--output", str(out), "--bootstrap", "3",
                         "--harmonics", "4", "--fit", "fourier"],
-                       capture_output=True, text=True, timeout=600)
+                       capture_output=True, text=True, encoding="utf-8", timeout=600)
     assert p.returncode == 0, p.stderr
     assert sorted(d.name for d in (out / "bootstrap").iterdir()) == ["001", "002", "003"]
     assert json.loads((out / "fit.json").read_text())["bootstrap"]["sets"] == 3
@@ -412,7 +412,7 @@ def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, 
     p = subprocess.run([str(ROOT / "scripts" / "simulate"), "--set-file", str(out / "tasks.set"),
                         "--ensemble", str(out / "bootstrap"), "--output", str(sim),
                         "--duration", "4", "--no-animation", "--no-progress"],
-                       capture_output=True, text=True, timeout=900,
+                       capture_output=True, text=True, encoding="utf-8", timeout=900,
                        env={**__import__("os").environ, "KAYAK_NO_BUILD": "1"})
     assert p.returncode == 0, p.stderr
     ens = json.loads((sim / "summary.json").read_text())["ensemble"]

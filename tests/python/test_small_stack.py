@@ -21,7 +21,7 @@ HARNESS = ["test_fmu_errors.py", "test_fmu3_errors.py", "test_fmu_me.py", "test_
 def sweep(fmu_path, unzipdir, fmu3_path, unzipdir3, *extra):
     p = subprocess.run([sys.executable, str(HERE / "small_stack_sweep.py"), str(fmu_path),
                         unzipdir, str(fmu3_path), unzipdir3, *extra],
-                       capture_output=True, text=True, timeout=600)
+                       capture_output=True, text=True, encoding="utf-8", timeout=600)
     assert p.returncode == 0, f"exit status {p.returncode} (a negative one is a signal)\n{p.stderr[-3000:]}"
     report = json.loads(p.stdout)
     assert report["failure"] == [], report["failure"]
@@ -92,7 +92,8 @@ def test_the_fmi_api_harness_passes_on_128_kib_threads(fmu_path, tmp_path):
     env.pop("KAYAK_ALLOWED_SKIPS", None)
     p = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
                         f"--basetemp={tmp_path / 'pytest'}", *[str(HERE / h) for h in HARNESS]],
-                       capture_output=True, text=True, env=env, cwd=ROOT, timeout=1200)
+                       capture_output=True, text=True, encoding="utf-8", env=env, cwd=ROOT,
+                       timeout=1200)
     tail = p.stdout[-3000:] + p.stderr[-2000:]
     assert p.returncode == 0, tail
     m = re.search(r"(\d+) passed", p.stdout)
