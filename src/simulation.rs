@@ -129,13 +129,14 @@ pub struct ModeSwitch {
 
 /// Bound on the work of one communication step: at most this many kinematic nodes (one
 /// inverse-kinematics solution each, every `solver.kinematicsStep`). At the default 2 ms it is
-/// 500 s of paddling, about 4.5 s of CPU at the measured 18 µs per node (9 ms per simulated
-/// second). A longer step is refused before any work ([`Simulation::max_step`]).
+/// 500 s of paddling, about 8 s of CPU at the 32 µs per node measured in a release build
+/// (16 ms per simulated second in 1 ms communication steps). A longer step is refused before any work ([`Simulation::max_step`]).
 pub const MAX_NODES_PER_STEP: u64 = 250_000;
 
 /// Bound on the integrator's internal steps (accepted and rejected) in one communication
-/// step, about 3 s of CPU at the measured 3 µs per step. At the defaults a node takes one
-/// or two, so a step within [`MAX_NODES_PER_STEP`] stays within this too; a step that needs
+/// step, about 3 s of CPU (measured: 3.2 s for 10⁶ steps of at most 1 µs). A step within
+/// [`MAX_NODES_PER_STEP`] reaches it only if its nodes average more than 4 integrator steps
+/// (the default `solver.maxStep` is 5 nodes long); a step that needs
 /// more (a tiny `solver.maxStep`, a motion the trolley cannot follow) ends early at the last
 /// node reached ([`StepInfo::ended_early`]): the state there is consistent and the caller
 /// can go on from it.

@@ -235,7 +235,7 @@ The file is read and checked at <code>{exit_initialization}</code>: a missing fi
 columns, a cycle that does not close and non-finite values give {error} with a message
 naming the file and the line. The table is part of a saved FMU state.</li>
 <li>Bounded steps: one communication step covers at most 250 000 kinematic nodes (500 s at the
-default <code>solver.kinematicsStep</code> of 2 ms, about 4.5 s of CPU). A longer step is
+default <code>solver.kinematicsStep</code> of 2 ms, about 8 s of CPU). A longer step is
 refused before any work with {error} and a log line; the instance stays at its time and goes
 on. A step whose integrator takes more than 10<sup>6</sup> internal steps (a tiny
 <code>solver.maxStep</code>) ends early at the last kinematic node reached: {early}.</li>

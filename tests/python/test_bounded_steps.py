@@ -96,10 +96,18 @@ def test_fmi2_a_step_past_the_work_bound_ends_early_with_discard(md, unzipdir):
     assert s.fmu.getStatus(fmi2DoStepStatus) == fmi2Discard
     assert "before 4 s: its integrator steps reached the bound of 1000000" in s.messages()
     assert "Discard: the last successful time is" in s.messages()
-    # the outputs are those at the last successful time; doStep is not allowed after Discard
-    assert s.fmu.getReal([s.vr["trolley.position"]])[0] == s.fmu.getReal([s.vr["trolley.position"]])[0]
+    # doStep is not allowed after Discard
     assert status_of(lambda: s.fmu.doStep(last, 1e-3)) == fmi2Error
     assert "not allowed in state StepFailed" in s.messages()
+    # the outputs are those at the last successful time: the same as a run stopped there
+    # (a second instance last: fmpy's logger proxy sends later lines to the newest one)
+    x = s.vr["trolley.position"]
+    ref = Slave(md, unzipdir)
+    tiny_internal_steps(ref, ref.fmu.setReal)
+    ref.init()
+    ref.fmu.doStep(0.0, last)
+    assert s.fmu.getReal([x])[0] == ref.fmu.getReal([x])[0]
+    ref.free()
     s.fmu.terminate()
     s.free()
 
