@@ -12,7 +12,8 @@ larger side), the mean rope power, every joint angle (the largest difference), a
 stroke rate. Targets: 5 %, 3 %, 0.01 rad and 0.2 strokes/min.
 
     scripts/fit-accuracy [--rates 80,90,100] [--seed 1] [--json FILE]
-    scripts/fit-accuracy --coverage N [--members M] [--rates R]   (the bootstrap's coverage)
+    scripts/fit-accuracy --coverage N [--members M] [--rates R] [--motions M]
+                                            (the coverage of the bootstrap's 90 % intervals)
 """
 from __future__ import annotations
 
@@ -47,14 +48,14 @@ def known_values(kind, coef, u):
     return np.column_stack([ft.fourier_eval(coef[j], w) for j in range(7)])
 
 
-def make_data(kind, coef, rate, seed):
+def make_data(kind, coef, rate, seed, cycles=CYCLES, noise_scale=1.0):
     rng = np.random.default_rng(seed)
     T = 120.0 / rate
-    t = np.arange(int(round((CYCLES * T + 0.2) * RATE_HZ)) + 1) / RATE_HZ
+    t = np.arange(int(round((cycles * T + 0.2) * RATE_HZ)) + 1) / RATE_HZ
     gap0 = 0.5 * t[-1]
     t = t[(t < gap0) | (t >= gap0 + 0.3)]
     x = known_values(kind, coef, np.mod(t / T, 1.0))
-    x = x + rng.normal(0.0, 1.0, x.shape) * np.array(NOISE)
+    x = x + rng.normal(0.0, 1.0, x.shape) * np.array(NOISE) * noise_scale
     x[rng.random(x.shape) < 0.01] = np.nan
     return t, x
 
@@ -100,15 +101,17 @@ def compare(fit, ref):
             "joint_angle": float(np.max(np.abs(fit["angles"] - ref["angles"])))}
 
 
-def case(kind, rate, seed, fmu, work):
+def case(kind, rate, seed, fmu, work, cycles=CYCLES, noise_scale=1.0):
     coef = sample_data.coefficients()
-    t, x = make_data(kind, coef, rate, seed)
+    t, x = make_data(kind, coef, rate, seed, cycles, noise_scale)
     res = ft.fit(write_csv(work / f"data-{kind}-{rate}.csv", t, x))
     fitted_rate = 120.0 / res["T"]
     ref = run(known_sets(kind, coef, rate, work), fmu)
     sel = res["selection"]
-    out = {"motion": kind, "rate": rate, "fitted_rate": fitted_rate,
+    out = {"motion": kind, "rate": rate, "fitted_rate": fitted_rate, "cycles": cycles,
+           "noise_scale": noise_scale,
            "harmonics": sel["harmonics"], "knots_per_phase": sel["knots_per_phase"],
+           "harmonics_kept": sum(len(v) for v in sel["used"]["harmonics_kept"].values()),
            "chosen_form": sel["form"], "fits": {}}
     fourier = ft.fourier_parameters(res)
     ph, vals = tasktable.table_rows(res["spline"])
@@ -137,35 +140,44 @@ def coverage(n_sets, members, rate, fmu, work, kind="fourier", jobs=2):
 
     coef = sample_data.coefficients()
     known = run(known_sets(kind, coef, rate, work), fmu)
-    hits = {"peak_tension": 0, "mean_power": 0}
-    widths = {"peak_tension": [], "mean_power": []}
+    kinds = ("expanded", "percentile")
+    hits = {i: {"peak_tension": 0, "mean_power": 0} for i in kinds}
+    widths = {i: {"peak_tension": [], "mean_power": []} for i in kinds}
+    folds = []
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         for s in range(1, n_sets + 1):
             t, x = make_data(kind, coef, rate, 1000 + s)
             res = ft.fit(write_csv(work / f"cov-{s}.csv", t, x))
             boot = ft.bootstrap(res, members, seed=s)
+            folds.append(boot[0]["folds"])
             sets = [ft.fourier_parameters(b) for b in boot]
             figs = np.array(list(pool.map(_member_figures, [(q, fmu) for q in sets])))
             for k, col, ref in (("peak_tension", 0, known["peak"]),
                                 ("mean_power", 1, known["power"])):
-                lo, hi = np.percentile(figs[:, col], [5, 95])
-                hits[k] += int(lo <= ref <= hi)
-                widths[k].append((hi - lo) / ref)
+                lo, _, hi = ft.expanded_interval(figs[:, col], folds[-1])
+                plo, phi = np.percentile(figs[:, col], [5, 95])
+                for i, (a, b) in zip(kinds, ((lo, hi), (plo, phi))):
+                    hits[i][k] += int(a <= ref <= b)
+                    widths[i][k].append((b - a) / ref)
             print(f"coverage: data set {s}/{n_sets}: {hits}", file=sys.stderr)
     return {"data_sets": n_sets, "members": members, "rate": rate, "motion": kind,
-            "coverage": {k: v / n_sets for k, v in hits.items()},
-            "median_relative_width": {k: float(np.median(v)) for k, v in widths.items()}}
+            "cycles_resampled": sorted(set(folds)),
+            "coverage": {i: {k: v / n_sets for k, v in hits[i].items()} for i in kinds},
+            "median_relative_width": {i: {k: float(np.median(v)) for k, v in widths[i].items()}
+                                      for i in kinds}}
 
 
 def markdown(rows):
-    head = ("| motion | rate | chosen (N, K, form) | fit | peak tension | mean rope power | "
+    head = ("| motion | rate | chosen N (harmonics kept of 7 N), K, form | fit | peak tension | "
+            "mean rope power | "
             "largest joint-angle difference | stroke rate | targets |")
     lines = [head, "|" + "---|" * 9]
     for r in rows:
         for form, d in r["fits"].items():
             mark = " (chosen)" if form == r["chosen_form"] else ""
             lines.append(
-                f"| {r['motion']} | {r['rate']:g} | {r['harmonics']}, {r['knots_per_phase']}, "
+                f"| {r['motion']} | {r['rate']:g} | {r['harmonics']} ({r['harmonics_kept']} of "
+                f"{7 * r['harmonics']}), {r['knots_per_phase']}, "
                 f"{r['chosen_form']} | {form}{mark} | {100 * d['peak_tension']:+.1f} % | "
                 f"{100 * d['mean_power']:+.1f} % | {d['joint_angle']:.4f} rad | "
                 f"{d['stroke_rate']:+.3f} /min | {'met' if d['ok'] else 'missed'} |")
@@ -177,17 +189,20 @@ def main(argv=None) -> int:
     ap.add_argument("--rates", default="80,90,100")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--motions", default="fourier,phases")
+    ap.add_argument("--cycles", type=int, default=CYCLES, help=f"cycles of data ({CYCLES})")
+    ap.add_argument("--noise-scale", type=float, default=1.0,
+                    help="the noise levels times this (1: 2 mm and 0.01 rad)")
     ap.add_argument("--json", type=pathlib.Path, default=None)
     ap.add_argument("--fmu", default=str(fmu_run.DEFAULT_FMU))
     ap.add_argument("--coverage", type=int, default=0, metavar="N",
                     help="instead: the coverage of the bootstrap's 90 %% intervals over N "
-                         "seeded data sets (Fourier motion, the first rate)")
+                         "seeded data sets (the first motion, the first rate)")
     ap.add_argument("--members", type=int, default=19, help="bootstrap sets per data set")
     a = ap.parse_args(argv)
     if a.coverage:
         with tempfile.TemporaryDirectory(prefix="kayak-fit-coverage-") as tmp:
             c = coverage(a.coverage, a.members, float(a.rates.split(",")[0]), a.fmu,
-                         pathlib.Path(tmp))
+                         pathlib.Path(tmp), kind=a.motions.split(",")[0])
         print(json.dumps(c, indent=2))
         if a.json:
             a.json.write_text(json.dumps(c, indent=2))
@@ -197,7 +212,8 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="kayak-fit-accuracy-") as tmp:
         for kind in a.motions.split(","):
             for i, rate in enumerate(rates):
-                rows.append(case(kind, rate, a.seed + i, a.fmu, pathlib.Path(tmp)))
+                rows.append(case(kind, rate, a.seed + i, a.fmu, pathlib.Path(tmp), a.cycles,
+                                 a.noise_scale))
                 print(markdown(rows[-1:]).splitlines()[-2], file=sys.stderr)
     print(markdown(rows))
     if a.json:

@@ -33,7 +33,12 @@ Method (the equations are in docs/MODEL.md, section "Tasks from measured data"):
 5. phase-wise fit: the least-squares periodic cubic spline with knots at the 8 phase
    boundaries and K equally spaced knots inside each phase;
 6. complexity: N and K by leave-one-cycle-out cross-validation with the one-standard-error
-   rule, and the form with the lower cross-validated error (docs/MODEL.md).
+   rule; within N, each signal keeps the harmonics whose Wald statistic exceeds
+   2 ln(N / 0.05) (seen at the 5 % level, corrected for the N tried); the form with the
+   lower cross-validated error (docs/MODEL.md);
+7. bootstrap (--bootstrap N): whole cycles resampled; DIR/bootstrap/bootstrap.json names
+   the cycles resampled, from which scripts/simulate --ensemble widens the members' spread
+   to the expanded percentile interval.
 """
 from __future__ import annotations
 
@@ -200,10 +205,21 @@ def fourier_eval(c, u, der=0):
     return out
 
 
-def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30):
+def coefficient_columns(keep):
+    """Per signal, the columns of the (2N+1) Fourier coefficients a fit uses: the mean and the
+    cosine and sine of every harmonic k with keep[j, k-1] (`keep` (7, N) bool)."""
+    return [np.array([0] + [c for k in range(1, keep.shape[1] + 1) if keep[j, k - 1]
+                            for c in (2 * k - 1, 2 * k)]) for j in range(7)]
+
+
+def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30, keep=None):
     """Joint weighted least squares of the period and the 7 x (2N+1) coefficients
-    (Gauss-Newton, variable projection start). Returns dict(T, coef (7, 2N+1), sigma (7,),
-    se_coef, se_T)."""
+    (Gauss-Newton, variable projection start); `keep` (7, N) bool: the harmonics each signal
+    uses (None: all N), the others' coefficients are zero. Returns dict(T, coef (7, 2N+1),
+    sigma (7,), se_coef (zero where not fitted), se_T, keep)."""
+    if keep is None:
+        keep = np.ones((7, N), bool)
+    cols = coefficient_columns(keep)
     valid = [np.isfinite(x[:, j]) for j in range(7)]
     # rounding-level floor of the noise level (noise-free data)
     floor = [1e-15 * max(1.0, float(np.max(np.abs(x[valid[j], j])))) for j in range(7)]
@@ -212,8 +228,8 @@ def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30):
     def linear(T, w):
         coef = np.zeros((7, 2 * N + 1))
         for j in range(7):
-            A = fourier_design(t[valid[j]], T, N)
-            coef[j] = np.linalg.lstsq(A, x[valid[j], j], rcond=None)[0]
+            A = fourier_design(t[valid[j]], T, N)[:, cols[j]]
+            coef[j, cols[j]] = np.linalg.lstsq(A, x[valid[j], j], rcond=None)[0]
         return coef
 
     def residuals(T, coef):
@@ -230,12 +246,13 @@ def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30):
         for _ in range(iterations):
             # normal equations of the weighted Gauss-Newton step, assembled per signal (the
             # Jacobian is block diagonal in the coefficients plus the column of T)
-            p = 2 * N + 1
-            JtJ = np.zeros((7 * p + 1, 7 * p + 1))
-            Jtr = np.zeros(7 * p + 1)
+            offs = np.concatenate([[0], np.cumsum([len(c) for c in cols])])
+            P = int(offs[-1])
+            JtJ = np.zeros((P + 1, P + 1))
+            Jtr = np.zeros(P + 1)
             for j in range(7):
                 tj = t[valid[j]]
-                A = fourier_design(tj, T, N)
+                A = fourier_design(tj, T, N)[:, cols[j]]
                 # d model / d T = sum_k k (-c_2k sin + c_2k+1 cos) * d beta/dT, d beta/dT = -beta/T
                 b = 2.0 * np.pi * tj / T
                 dm = np.zeros_like(tj)
@@ -243,34 +260,35 @@ def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30):
                     dm += k * (-coef[j, 2 * k - 1] * np.sin(k * b) + coef[j, 2 * k] * np.cos(k * b))
                 dT = dm * (-b / T)
                 w = 1.0 / sigma[j] ** 2
-                r = x[valid[j], j] - A @ coef[j]
-                sl = slice(j * p, (j + 1) * p)
+                r = x[valid[j], j] - A @ coef[j, cols[j]]
+                sl = slice(offs[j], offs[j + 1])
                 JtJ[sl, sl] = w * (A.T @ A)
                 JtJ[sl, -1] = JtJ[-1, sl] = w * (A.T @ dT)
                 JtJ[-1, -1] += w * (dT @ dT)
                 Jtr[sl] = w * (A.T @ r)
                 Jtr[-1] += w * (dT @ r)
             step = np.linalg.solve(JtJ, Jtr)
-            coef = coef + step[:-1].reshape(7, p)
+            for j in range(7):
+                coef[j, cols[j]] += step[offs[j]:offs[j + 1]]
             T = T + step[-1]
             if abs(step[-1]) <= 1e-14 * T:
                 break
         r = residuals(T, coef)
         sigma = np.array([max(np.sqrt(np.mean(ri ** 2)), floor[j]) for j, ri in enumerate(r)])
     # standard errors: sigma_hat^2 (J'WJ)^-1 at the solution (J from the last iteration)
-    p = 2 * N + 1
+    se = np.zeros((7, 2 * N + 1))
     if fixed_period:
-        se = np.zeros((7, p))
         for j in range(7):
-            A = fourier_design(t[valid[j]], T, N)
-            se[j] = sigma[j] * np.sqrt(np.diag(np.linalg.inv(A.T @ A)))
+            A = fourier_design(t[valid[j]], T, N)[:, cols[j]]
+            se[j, cols[j]] = sigma[j] * np.sqrt(np.diag(np.linalg.inv(A.T @ A)))
         se_T = 0.0
     else:
-        cov = np.linalg.inv(JtJ)
-        d = np.sqrt(np.diag(cov))
-        se, se_T = d[:-1].reshape(7, p), float(d[-1])
+        d = np.sqrt(np.diag(np.linalg.inv(JtJ)))
+        for j in range(7):
+            se[j, cols[j]] = d[offs[j]:offs[j + 1]]
+        se_T = float(d[-1])
     return {"T": float(T), "coef": coef, "sigma": sigma, "se_coef": se, "se_T": se_T,
-            "n": [int(v.sum()) for v in valid]}
+            "n": [int(v.sum()) for v in valid], "keep": keep}
 
 
 # ------------------------------------------------------------------------------ phases
@@ -344,10 +362,10 @@ def cycle_folds(t, T, start):
     return np.floor((t - start) / T + 1e-9).astype(int)
 
 
-def cv_scores(t, x, folds, design, sigma):
+def cv_scores(t, x, folds, design, sigma, cols=None):
     """Leave-one-cycle-out cross-validation of a linear fit whose design matrix at the
-    samples is `design` (n, p): for each fold, every signal fitted on the other cycles and
-    predicted on the held-out one. Returns (mean, standard error over the folds) of the
+    samples is `design` (n, p) (signal j uses its columns cols[j], all if None): for each
+    fold, every signal fitted on the other cycles and predicted on the held-out one. Returns (mean, standard error over the folds) of the
     held-out squared error summed over the signals, each in units of its noise level
     `sigma`, per held-out sample. The fits on the other cycles come from the normal
     equations of all samples minus those of the held-out cycle."""
@@ -356,7 +374,7 @@ def cv_scores(t, x, folds, design, sigma):
     count = np.zeros(len(fold_ids))
     for j in range(7):
         ok = np.isfinite(x[:, j])
-        A, y, fj = design[ok], x[ok, j], folds[ok]
+        A, y, fj = design[ok] if cols is None else design[ok][:, cols[j]], x[ok, j], folds[ok]
         G, b = A.T @ A, A.T @ y
         for i, f in enumerate(fold_ids):
             m = fj == f
@@ -387,6 +405,30 @@ def one_se_choice(levels, scores):
     return levels[best]
 
 
+#: family-wise level at which a harmonic of a signal must be seen in the data to be kept
+HARMONIC_LEVEL = 0.05
+
+
+def significant_harmonics(x, design, N, sigma):
+    """(7, N) bool: the harmonics each signal keeps. In the fit of signal j with N harmonics
+    (design (n, 2N+1) at the samples, period fixed), harmonic k is kept when its Wald
+    statistic W = (a_k / s_a)^2 + (b_k / s_b)^2 (s the standard errors from the noise level
+    sigma_j) exceeds the chi-square(2) point of level HARMONIC_LEVEL / N, i.e.
+    W > 2 ln(N / HARMONIC_LEVEL): the data show it at that level, corrected for the N
+    harmonics tried (docs/MODEL.md, "Tasks from measured data")."""
+    threshold = 2.0 * math.log(N / HARMONIC_LEVEL)
+    keep = np.zeros((7, N), bool)
+    for j in range(7):
+        ok = np.isfinite(x[:, j])
+        A = design[ok]
+        c = np.linalg.lstsq(A, x[ok, j], rcond=None)[0]
+        se = sigma[j] * np.sqrt(np.diag(np.linalg.inv(A.T @ A)))
+        for k in range(1, N + 1):
+            w = (c[2 * k - 1] / se[2 * k - 1]) ** 2 + (c[2 * k] / se[2 * k]) ** 2
+            keep[j, k - 1] = w > threshold
+    return keep
+
+
 def select_complexity(t, x, T, start, bounds):
     """The number of harmonics and of knots per phase from the data (docs/MODEL.md, "Tasks
     from measured data"): leave-one-cycle-out cross-validation of each with the period fixed
@@ -409,11 +451,21 @@ def select_complexity(t, x, T, start, bounds):
     u = np.mod(t / T, 1.0)
     p_scores = [cv_scores(t, x, folds, basis(phase_knots(bounds, K), u), sigma) for K in knots]
     N, K = one_se_choice(harmonics, f_scores), one_se_choice(knots, p_scores)
-    fN, pK = f_scores[harmonics.index(N)][0], p_scores[knots.index(K)][0]
+    keep = significant_harmonics(x, A[:, :2 * N + 1], N, sigma)
+    pruned = cv_scores(t, x, folds, A[:, :2 * N + 1], sigma, coefficient_columns(keep))
+    fN, pK = pruned[0], p_scores[knots.index(K)][0]
     return {
-        "criterion": "leave-one-cycle-out cross-validation, one-standard-error rule",
+        "criterion": "leave-one-cycle-out cross-validation, one-standard-error rule; "
+                     f"harmonics kept per signal at the {100 * HARMONIC_LEVEL:g} % level",
         "folds": int(len(np.unique(folds))),
         "harmonics": N, "knots_per_phase": K,
+        # the undersmoothed complexity of the bootstrap: the lowest score of each form
+        "harmonics_cv_min": harmonics[int(np.argmin([m for m, _ in f_scores]))],
+        "knots_per_phase_cv_min": knots[int(np.argmin([m for m, _ in p_scores]))],
+        "harmonics_kept": {n: [k + 1 for k in range(N) if keep[j, k]]
+                           for j, n in enumerate(TASK_NAMES)},
+        "keep": keep,
+        "fourier_kept_cv": pruned[0], "fourier_kept_cv_se": pruned[1],
         "form": "fourier" if fN <= pK else "phases",
         "fourier_cv": {str(n): m for n, (m, _) in zip(harmonics, f_scores)},
         "fourier_cv_se": {str(n): e for n, (_, e) in zip(harmonics, f_scores)},
@@ -542,14 +594,24 @@ def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=Non
     else:
         bounds = find_phases(fourier["coef"][4])
     selection = select_complexity(t, x, T, cycles[0], bounds)
+    keep = selection.pop("keep")
+    auto = harmonics is None, knots_per_phase is None
     if harmonics is None:
         harmonics = selection["harmonics"]
-        if harmonics != FIRST_HARMONICS:
-            fourier = fit_fourier(t, x, harmonics, T, fixed_period=fixed)
-            T = fourier["T"]
+        fourier = fit_fourier(t, x, harmonics, T, fixed_period=fixed, keep=keep)
+        T = fourier["T"]
     if knots_per_phase is None:
         knots_per_phase = selection["knots_per_phase"]
-    selection["used"] = {"harmonics": harmonics, "knots_per_phase": knots_per_phase}
+    selection["used"] = {"harmonics": harmonics, "knots_per_phase": knots_per_phase,
+                         "harmonics_kept": {n: [k + 1 for k in range(harmonics)
+                                                if fourier["keep"][j, k]]
+                                            for j, n in enumerate(TASK_NAMES)},
+                         # the bootstrap's: undersmoothed where chosen, as given otherwise
+                         "bootstrap_harmonics": max(selection["harmonics_cv_min"], harmonics)
+                         if auto[0] else harmonics,
+                         "bootstrap_knots_per_phase":
+                         max(selection["knots_per_phase_cv_min"], knots_per_phase)
+                         if auto[1] else knots_per_phase}
     spline = fit_phases(t, x, T, bounds, knots_per_phase)
     u = np.mod(t / T, 1.0)
     rms = {"fourier": {}, "phases": {}}
@@ -567,8 +629,12 @@ def bootstrap(res, n, seed=1):
     """N resampled fits (docs/MODEL.md, "Tasks from measured data"): each draws as many whole
     cycles as the data have (the cycle folds of the complexity selection, partial ones at the
     ends included) with replacement, keeps their samples at their own times, and refits the
-    period, the Fourier series and the phase-wise spline with the complexity and the phases
-    of the full fit. Whole cycles, not residuals: a cycle's errors are correlated (the noise
+    period, the Fourier series (every harmonic up to N) and the phase-wise spline with the
+    phases of the full fit and the undersmoothed complexity (where it was chosen from the
+    data: the N and K of the lowest cross-validated error, not the simpler ones of the
+    one-standard-error rule and the kept harmonics, whose bias, small against the noise of
+    the positions, is not small against the spread of a peak force; given ones are used as
+    they are). Whole cycles, not residuals: a cycle's errors are correlated (the noise
     of a sensor drifts, a paddler's cycles differ), and resampling residuals would take the
     fit for the truth and the errors for white noise. Returns a list of dicts (T, fourier,
     spline)."""
@@ -577,8 +643,8 @@ def bootstrap(res, n, seed=1):
     ids = np.unique(folds)
     members = [np.nonzero(folds == f)[0] for f in ids]
     rng = np.random.default_rng(seed)
-    N = res["selection"]["used"]["harmonics"]
-    K = res["selection"]["used"]["knots_per_phase"]
+    N = res["selection"]["used"]["bootstrap_harmonics"]
+    K = res["selection"]["used"]["bootstrap_knots_per_phase"]
     out = []
     for _ in range(n):
         pick = rng.integers(0, len(ids), len(ids))
@@ -586,9 +652,59 @@ def bootstrap(res, n, seed=1):
         idx.sort(kind="stable")
         tb, xb = t[idx], x[idx]
         fo = fit_fourier(tb, xb, N, T)
-        out.append({"T": fo["T"], "fourier": fo,
+        out.append({"T": fo["T"], "fourier": fo, "folds": len(ids),
                     "spline": fit_phases(tb, xb, fo["T"], res["bounds"], K)})
     return out
+
+
+def t_quantile(p, df):
+    """The p-quantile (p in (0.5, 1)) of Student's t distribution with df >= 1 degrees of
+    freedom: bisection on its CDF, 1/2 + the integral of the density from 0 (Simpson's rule
+    on 2000 panels of the substitution t = tan(phi), exact to 1e-9 here)."""
+    c = math.exp(math.lgamma((df + 1) / 2) - math.lgamma(df / 2)) / math.sqrt(df * math.pi)
+
+    def cdf(x):
+        phi = np.linspace(0.0, math.atan(x), 2001)
+        tt = np.tan(phi)
+        f = c * (1.0 + tt * tt / df) ** (-(df + 1) / 2) / np.cos(phi) ** 2
+        h = phi[1] - phi[0]
+        return 0.5 + h / 3 * (f[0] + f[-1] + 4 * f[1:-1:2].sum() + 2 * f[2:-1:2].sum())
+
+    lo, hi = 0.0, 1.0
+    while cdf(hi) < p:
+        hi *= 2.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if cdf(mid) < p else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def expansion_factor(folds, level=0.90):
+    """The factor by which the expanded percentile interval (Hesterberg 2015, "What teachers
+    should know about the bootstrap") widens the bootstrap's central `level` spread when F =
+    `folds` whole cycles are resampled: f = sqrt(F / (F - 1)) t_{F-1} / z, with t_{F-1} and z
+    the (1 + level)/2 points of Student's t with F - 1 degrees of freedom and of the normal
+    distribution. sqrt(F/(F-1)) restores the variance that resampling F cycles loses (the
+    bootstrap's variance is (F - 1)/F of the sample's), and t/z the spread of a mean of F
+    cycles whose variance is itself estimated from F cycles (docs/MODEL.md)."""
+    if folds < 2:
+        raise ValueError(f"the expanded interval needs at least 2 resampled cycles, got {folds}")
+    from statistics import NormalDist
+
+    q = 0.5 * (1.0 + level)
+    return math.sqrt(folds / (folds - 1)) * t_quantile(q, folds - 1) / NormalDist().inv_cdf(q)
+
+
+def expanded_interval(values, folds, level=0.90):
+    """(low, median, high): the expanded percentile interval of the bootstrap figures
+    `values`, their central `level` spread scaled about the median by expansion_factor(folds)
+    (the tail points of the expanded level itself are beyond what a few tens of members
+    resolve; scaling the spread is the same interval for a normal spread)."""
+    v = np.asarray(values, float)
+    q = 50.0 * (1.0 - level)
+    lo, med, hi = np.percentile(v, [q, 50.0, 100.0 - q])
+    f = expansion_factor(folds, level)
+    return float(med - f * (med - lo)), float(med), float(med + f * (hi - med))
 
 
 def write_bootstrap(folder, fits, form, data):
@@ -598,6 +714,14 @@ def write_bootstrap(folder, fits, form, data):
 
     if folder.exists():
         shutil.rmtree(folder)
+    folder.mkdir(parents=True)
+    (folder / "bootstrap.json").write_text(json.dumps({
+        "data": str(data), "sets": len(fits), "form": form,
+        "cycles_resampled": fits[0]["folds"] if fits else 0,
+        "resampling": "whole cycles with replacement, refitted with the phases of the fit "
+                      "and the undersmoothed complexity (docs/MODEL.md)",
+        "interval": "expanded percentile interval (docs/MODEL.md): the 5-95 % spread of the "
+                    "members about their median times sqrt(F/(F-1)) t_{F-1}/z"}, indent=2))
     for i, b in enumerate(fits, 1):
         d = folder / f"{i:03d}"
         d.mkdir(parents=True)
@@ -705,8 +829,11 @@ def main(argv=None) -> int:
         "samples": dict(zip(TASK_NAMES, fo["n"])),
         "selection": res["selection"],
         "bootstrap": ({"sets": a.bootstrap, "seed": a.seed, "folder": str(out / "bootstrap"),
-                       "resampling": "whole cycles with replacement, refitted with the chosen "
-                                     "complexity and phases"} if a.bootstrap else None),
+                       "resampling": "whole cycles with replacement, refitted with the "
+                                     "phases of the fit and the undersmoothed complexity",
+                       "harmonics": res["selection"]["used"]["bootstrap_harmonics"],
+                       "knots_per_phase": res["selection"]["used"]["bootstrap_knots_per_phase"]}
+                      if a.bootstrap else None),
         "fourier": {"harmonics": res["selection"]["used"]["harmonics"],
                     "coefficients": {n: [float(v) for v in fo["coef"][j]]
                                      for j, n in enumerate(TASK_NAMES)},
@@ -726,6 +853,9 @@ def main(argv=None) -> int:
           f"{sel['harmonics']} harmonics, {sel['knots_per_phase']} knots per phase; "
           f"lower error: {sel['form']}; used: {sel['used']['harmonics']} harmonics, "
           f"{sel['used']['knots_per_phase']} knots per phase, the {a.fit} fit written")
+    print("harmonics kept: " + "; ".join(
+        f"{n.removeprefix('task.')} {','.join(map(str, v)) or 'none'}"
+        for n, v in sel["used"]["harmonics_kept"].items()))
     print(f"{'signal':24s} {'RMS Fourier':>12s} {'RMS phases':>12s}")
     for n in TASK_NAMES:
         print(f"{n:24s} {res['rms']['fourier'][n]:12.4g} {res['rms']['phases'][n]:12.4g}")

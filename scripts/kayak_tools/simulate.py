@@ -18,7 +18,7 @@ import pathlib
 import sys
 import time
 
-from . import fmu_run, report
+from . import fit_tasks, fmu_run, report
 
 
 def parse_args(argv=None):
@@ -171,30 +171,64 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
                              default_scenario=False)["metrics"]
         for k in ENSEMBLE_METRICS:
             values[k].append(float(m[k]))
+    cycles = ensemble_cycles(folder)
     intervals = {}
     for k, v in values.items():
         if v:
             p05, p50, p95 = (float(x) for x in np.percentile(v, [5, 50, 95]))
             intervals[k] = {"p05": p05, "p50": p50, "p95": p95,
                             "run": float(summary["metrics"][k])}
+            if cycles:
+                lo, _, hi = fit_tasks.expanded_interval(v, cycles)
+                intervals[k].update(low=lo, high=hi)
     ens = {"folder": str(folder), "members": len(files), "failed": failed,
-           "interval": "5-95 % of the members (percentiles, linear interpolation)",
+           "percentiles": "p05, p50, p95: 5, 50 and 95 % of the members (linear "
+                          "interpolation)",
+           "interval": ("low, high: the 90 % expanded percentile interval (docs/MODEL.md), "
+                        f"the members' 5-95 % spread about p50 widened by "
+                        f"{fit_tasks.expansion_factor(cycles):.4f} for {cycles} resampled "
+                        "cycles") if cycles else
+                       ("none: the folder has no bootstrap.json naming the cycles resampled; "
+                        "p05-p95 is the members' spread only"),
+           "cycles_resampled": cycles,
            "metrics": intervals}
-    ensemble_figure(values, summary["metrics"], out / "ensemble.png", len(files))
+    ensemble_figure(values, intervals, out / "ensemble.png", len(files))
     return ens
+
+
+def ensemble_cycles(folder):
+    """The number of whole cycles a bootstrap folder's sets resampled (its bootstrap.json, by
+    scripts/fit-tasks --bootstrap), or None for a folder of other task sets."""
+    import json
+
+    f = folder / "bootstrap.json"
+    if not f.exists():
+        return None
+    try:
+        n = int(json.loads(f.read_text())["cycles_resampled"])
+    except (ValueError, KeyError, TypeError) as e:
+        raise fmu_run.ParameterError(f"{f}: no valid cycles_resampled ({e})") from None
+    if n < 2:
+        raise fmu_run.ParameterError(f"{f}: cycles_resampled = {n}: at least 2 are needed")
+    return n
 
 
 def ensemble_table(ens) -> str:
     lines = [f"\nensemble of {ens['members']} task sets ({ens['folder']}), "
-             f"{len(ens['failed'])} failed:",
-             f"{'figure':24s} {'this run':>10s} {'5 %':>10s} {'50 %':>10s} {'95 %':>10s}"]
+             f"{len(ens['failed'])} failed; 90 % interval: "
+             + (f"expanded percentile, {ens['cycles_resampled']} cycles resampled"
+                if ens["cycles_resampled"] else "none (no bootstrap.json)") + ":",
+             f"{'figure':24s} {'this run':>10s} {'90 % low':>10s} {'5 %':>10s} {'50 %':>10s} "
+             f"{'95 %':>10s} {'90 % high':>10s}"]
     for k, v in ens["metrics"].items():
-        lines.append(f"{k:24s} {v['run']:10.4g} {v['p05']:10.4g} {v['p50']:10.4g} "
-                     f"{v['p95']:10.4g}")
+        lo = f"{v['low']:10.4g}" if "low" in v else f"{'-':>10s}"
+        hi = f"{v['high']:10.4g}" if "high" in v else f"{'-':>10s}"
+        lines.append(f"{k:24s} {v['run']:10.4g} {lo} {v['p05']:10.4g} {v['p50']:10.4g} "
+                     f"{v['p95']:10.4g} {hi}")
     return "\n".join(lines)
 
 
-def ensemble_figure(values, run_metrics, path, n):
+def ensemble_figure(values, intervals, path, n):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -204,12 +238,14 @@ def ensemble_figure(values, run_metrics, path, n):
     keys = [k for k in ENSEMBLE_METRICS if values[k]]
     fig, axes = plt.subplots(1, len(keys), figsize=(2.0 * len(keys), 3.6))
     for ax, k in zip(np.atleast_1d(axes), keys):
-        v = np.array(values[k])
-        lo, hi = np.percentile(v, [5, 95])
-        ax.axhspan(lo, hi, color="tab:blue", alpha=0.2, label="5-95 %")
+        v, iv = np.array(values[k]), intervals[k]
+        if "low" in iv:
+            ax.axhspan(iv["low"], iv["high"], color="tab:orange", alpha=0.15,
+                       label="90 % interval")
+        ax.axhspan(iv["p05"], iv["p95"], color="tab:blue", alpha=0.2, label="members 5-95 %")
         ax.plot(np.zeros(len(v)) + np.linspace(-0.2, 0.2, len(v)), v, ".", color="tab:blue",
                 ms=3)
-        ax.plot([0], [run_metrics[k]], "kD", ms=5, label="this run")
+        ax.plot([0], [iv["run"]], "kD", ms=5, label="this run")
         ax.set_xticks([])
         ax.set_title(k.replace("_", " "), fontsize=7)
         ax.tick_params(labelsize=7)

@@ -322,8 +322,9 @@ def test_the_chosen_complexity_grows_with_the_cycles_and_falls_with_the_noise(tm
     def chosen(cycles, scale):
         t, x = sample_data.make(c, rate, cycles * T + 0.3, 100.0, noise * scale, [], 0.0, 3)
         s = ft.fit(write_csv(tmp_path / f"c{cycles}-{scale}.csv", t, x))["selection"]
-        assert s["used"] == {"harmonics": s["harmonics"], "knots_per_phase": s["knots_per_phase"]}
-        return s["harmonics"], s["knots_per_phase"]
+        assert (s["used"]["harmonics"], s["used"]["knots_per_phase"]) == \
+            (s["harmonics"], s["knots_per_phase"])
+        return s["harmonics"], s["knots_per_phase"], sum(map(len, s["harmonics_kept"].values()))
 
     # more noise, fewer harmonics and knots (20 cycles); measured N 10, 10, 8 and K 4, 3, 2
     by_noise = [chosen(20, s) for s in (0.3, 1.0, 3.0)]
@@ -332,6 +333,80 @@ def test_the_chosen_complexity_grows_with_the_cycles_and_falls_with_the_noise(tm
     # more cycles, more harmonics (3 times the sample's noise); measured N 7, 8, 8
     by_cycles = [chosen(n, 3.0)[0] for n in (5, 20, 60)]
     assert by_cycles[0] <= by_cycles[1] <= by_cycles[2] and by_cycles[0] < by_cycles[2]
+    # and so do the harmonics kept over the seven signals
+    assert by_noise[0][2] >= by_noise[1][2] >= by_noise[2][2] and by_noise[0][2] > by_noise[2][2]
+    kept = [chosen(n, 3.0)[2] for n in (5, 20, 60)]
+    assert kept[0] <= kept[1] <= kept[2] and kept[0] < kept[2], kept
+
+
+def test_each_signal_keeps_the_harmonics_its_data_show_and_drops_the_others(tmp_path):
+    """The sample's motion (10 data sets of 20 cycles, its noise): within the cut-off N = 4
+    every signal keeps every harmonic its known motion has (paddle x: 2 and 4; y: 1; ...),
+    and a harmonic it does not have in at most 10 % of the 70 signal fits (the rule's level is
+    5 % per signal; measured 4 of 70); the dropped coefficients are zero in the fit, its
+    standard errors and the FMU parameters; the bootstrap refits every harmonic up to the N
+    of the lowest CV score (undersmoothed); --harmonics N keeps all N."""
+    c = sample_data.coefficients()
+    rate = 86.0
+    truth = {n: [k for k in range(1, 5) if np.any(c[j, 2 * k - 1:2 * k + 1] != 0.0)]
+             for j, n in enumerate(tasktable.TASK_NAMES)}
+    assert truth["task.paddle.x"] == [2, 4] and truth["task.paddle.y"] == [1]
+    false_kept = 0
+    for seed in range(4, 14):
+        t, x = sample_data.make(c, rate, 20 * 120.0 / rate + 0.3, 100.0, sample_data.NOISE, [],
+                                0.01, seed)
+        data = write_csv(tmp_path / f"kept-{seed}.csv", t, x)
+        r = ft.fit(data)
+        assert r["selection"]["harmonics"] == 4, seed
+        for n, kept in r["selection"]["used"]["harmonics_kept"].items():
+            assert set(truth[n]) <= set(kept), (seed, n, kept)
+            false_kept += int(set(kept) != set(truth[n]))
+        if seed == 4:
+            res = r
+    print(f"harmonics kept that the motion does not have: {false_kept} of 70 signal fits")
+    assert false_kept <= 7, false_kept
+    truth = res["selection"]["used"]["harmonics_kept"]
+    coef = res["fourier"]["coef"]
+    for j, n in enumerate(tasktable.TASK_NAMES):
+        for k in range(1, 5):
+            dropped = k not in truth[n]
+            assert (coef[j, 2 * k - 1] == 0.0 and coef[j, 2 * k] == 0.0) == dropped, (n, k)
+            assert (res["fourier"]["se_coef"][j, 2 * k - 1] == 0.0) == dropped, (n, k)
+    p = ft.fourier_parameters(res)
+    assert p["task.harmonics"] == 4
+    for n in tasktable.TASK_NAMES:
+        for k in range(1, 5):
+            zero = p[f"{n}.c{2 * k}"] == 0.0 and p[f"{n}.c{2 * k + 1}"] == 0.0
+            assert zero == (k not in truth[n]), (n, k)
+    # the bootstrap refits undersmoothed: every harmonic up to the lowest CV score's N
+    used = res["selection"]["used"]
+    assert used["bootstrap_harmonics"] == max(4, res["selection"]["harmonics_cv_min"])
+    for b in ft.bootstrap(res, 2, seed=1):
+        assert b["fourier"]["coef"].shape == (7, 2 * used["bootstrap_harmonics"] + 1)
+        assert np.all(b["fourier"]["coef"] != 0.0)
+    full = ft.fit(tmp_path / "kept-4.csv", harmonics=4)
+    assert all(v == [1, 2, 3, 4] for v in full["selection"]["used"]["harmonics_kept"].values())
+    assert np.all(full["fourier"]["coef"] != 0.0)
+
+
+def test_the_expansion_of_the_interval_follows_students_t():
+    """The expanded percentile interval's factor sqrt(F/(F-1)) t_{F-1}(0.95)/z(0.95): the t
+    points against tabulated values (t_4 = 2.1318, t_9 = 1.8331, t_29 = 1.6991), the factor
+    falls to 1 as 1/F for many cycles, and the interval scales the 5-95 % spread about the median."""
+    for df, tab in ((4, 2.1318), (9, 1.8331), (29, 1.6991)):
+        assert abs(ft.t_quantile(0.95, df) - tab) < 1e-4, df
+    assert abs(ft.expansion_factor(5) - math.sqrt(5 / 4) * 2.1318 / 1.6449) < 2e-4
+    f = [ft.expansion_factor(n) for n in (3, 5, 10, 100, 10000)]
+    # for many cycles f -> 1 + (1/2 + (z^2 + 1)/4)/F (sqrt(F/(F-1)) and the first term of
+    # t's Cornish-Fisher expansion)
+    z = 1.6448536269514722
+    assert all(a > b for a, b in zip(f, f[1:]))
+    assert abs(f[-1] - (1.0 + (0.5 + (z * z + 1.0) / 4.0) / 10000)) < 2e-6, f[-1]
+    v = np.arange(101.0)
+    lo, med, hi = ft.expanded_interval(v, 5)
+    assert med == 50.0 and abs((hi - med) - f[1] * 45.0) < 1e-9 and abs((med - lo) - (hi - med)) < 1e-9
+    with pytest.raises(ValueError, match="at least 2"):
+        ft.expansion_factor(1)
 
 
 def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
@@ -375,6 +450,25 @@ def test_forces_from_the_chosen_fit_match_the_known_motion(fmu_path, tmp_path):
     assert abs(d["stroke_rate"]) <= fa.TARGETS["stroke_rate"], d
 
 
+def test_a_sharp_catch_is_recovered_by_the_phase_wise_fit(fmu_path, tmp_path):
+    """scripts/fit-accuracy's phase-wise motion (the sample's motion at the warped phase
+    u + 0.06 sin 2 pi u: a sharp half cycle no short Fourier series holds) at 80 strokes/min,
+    5 cycles: the phase-wise fit (its K chosen from the data) gives the peak rope tension,
+    the mean rope power and the stroke rate within the targets at the full noise (2 mm,
+    0.01 rad; measured +1.6 %, +0.6 %, -0.005 /min); with a quarter of it every joint angle
+    is within 0.01 rad too (measured 0.007 rad; at the full noise the angles carry the
+    noise, 0.04 rad, as the Fourier fit's do: docs/MODEL.md), and from noise-free data the
+    fit is the motion (angles within 1e-3 rad, forces within 0.5 %)."""
+    from kayak_tools import fit_accuracy as fa
+    for scale, keys in ((1.0, ("peak_tension", "mean_power", "stroke_rate")),
+                        (0.25, tuple(fa.TARGETS))):
+        d = fa.case("phases", 80.0, 1, str(fmu_path), tmp_path, noise_scale=scale)["fits"]["phases"]
+        for k in keys:
+            assert abs(d[k]) <= fa.TARGETS[k], (scale, k, d)
+    d = fa.case("phases", 80.0, 1, str(fmu_path), tmp_path, noise_scale=0.0)["fits"]["phases"]
+    assert d["joint_angle"] <= 1e-3 and abs(d["peak_tension"]) <= 5e-3, d
+
+
 def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, fmu_path):
     """Whole cycles resampled from exact data refit to the same motion: every bootstrap
     Fourier set equals the fit (to rounding), and the ensemble run gives intervals of zero
@@ -406,7 +500,8 @@ def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, 
                         "--harmonics", "4", "--fit", "fourier"],
                        capture_output=True, text=True, encoding="utf-8", timeout=600)
     assert p.returncode == 0, p.stderr
-    assert sorted(d.name for d in (out / "bootstrap").iterdir()) == ["001", "002", "003"]
+    assert sorted(d.name for d in (out / "bootstrap").iterdir()) == ["001", "002", "003",
+                                                                    "bootstrap.json"]
     assert json.loads((out / "fit.json").read_text())["bootstrap"]["sets"] == 3
     sim = tmp_path / "sim"
     p = subprocess.run([str(ROOT / "scripts" / "simulate"), "--set-file", str(out / "tasks.set"),
@@ -417,6 +512,12 @@ def test_the_bootstrap_of_noise_free_data_has_intervals_of_zero_width(tmp_path, 
     assert p.returncode == 0, p.stderr
     ens = json.loads((sim / "summary.json").read_text())["ensemble"]
     assert ens["members"] == 3 and ens["failed"] == []
+    boot = json.loads((out / "bootstrap" / "bootstrap.json").read_text())
+    assert ens["cycles_resampled"] == boot["cycles_resampled"] >= 6
+    for k, v in ens["metrics"].items():
+        # exact data: the expanded interval, the members' spread widened, has zero width too
+        assert v["low"] <= v["p05"] <= v["p95"] <= v["high"], (k, v)
+        assert v["high"] - v["low"] <= 2e-6 * max(abs(v["run"]), 1e-9), (k, v)
     assert (sim / "ensemble.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for k, v in ens["metrics"].items():
         scale = max(abs(v["run"]), 1e-9)
