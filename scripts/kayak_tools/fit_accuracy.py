@@ -197,7 +197,7 @@ def main(argv=None) -> int:
     ap.add_argument("--coverage", type=int, default=0, metavar="N",
                     help="instead: the coverage of the bootstrap's 90 %% intervals over N "
                          "seeded data sets (the first motion, the first rate)")
-    ap.add_argument("--members", type=int, default=19, help="bootstrap sets per data set")
+    ap.add_argument("--members", type=int, default=29, help="bootstrap sets per data set (29)")
     a = ap.parse_args(argv)
     if a.coverage:
         with tempfile.TemporaryDirectory(prefix="kayak-fit-coverage-") as tmp:
