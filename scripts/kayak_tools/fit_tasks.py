@@ -219,6 +219,8 @@ def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30, keep=None):
     sigma (7,), se_coef (zero where not fitted), se_T, keep)."""
     if keep is None:
         keep = np.ones((7, N), bool)
+    if not keep.any():
+        fixed_period = True  # constant signals do not determine a period
     cols = coefficient_columns(keep)
     valid = [np.isfinite(x[:, j]) for j in range(7)]
     # rounding-level floor of the noise level (noise-free data)
@@ -412,8 +414,8 @@ HARMONIC_LEVEL = 0.05
 def significant_harmonics(x, design, N, sigma):
     """(7, N) bool: the harmonics each signal keeps. In the fit of signal j with N harmonics
     (design (n, 2N+1) at the samples, period fixed), harmonic k is kept when its Wald
-    statistic W = (a_k / s_a)^2 + (b_k / s_b)^2 (s the standard errors from the noise level
-    sigma_j) exceeds the chi-square(2) point of level HARMONIC_LEVEL / N, i.e.
+    statistic W = c_k' C_k^-1 c_k (c_k = (a_k, b_k), C_k their 2 x 2 covariance from the
+    noise level sigma_j) exceeds the chi-square(2) point of level HARMONIC_LEVEL / N, i.e.
     W > 2 ln(N / HARMONIC_LEVEL): the data show it at that level, corrected for the N
     harmonics tried (docs/MODEL.md, "Tasks from measured data")."""
     threshold = 2.0 * math.log(N / HARMONIC_LEVEL)
@@ -422,9 +424,10 @@ def significant_harmonics(x, design, N, sigma):
         ok = np.isfinite(x[:, j])
         A = design[ok]
         c = np.linalg.lstsq(A, x[ok, j], rcond=None)[0]
-        se = sigma[j] * np.sqrt(np.diag(np.linalg.inv(A.T @ A)))
+        cov = sigma[j] ** 2 * np.linalg.inv(A.T @ A)
         for k in range(1, N + 1):
-            w = (c[2 * k - 1] / se[2 * k - 1]) ** 2 + (c[2 * k] / se[2 * k]) ** 2
+            pair = slice(2 * k - 1, 2 * k + 1)
+            w = float(c[pair] @ np.linalg.solve(cov[pair, pair], c[pair]))
             keep[j, k - 1] = w > threshold
     return keep
 
@@ -620,7 +623,8 @@ def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=Non
         rms["fourier"][n] = float(np.sqrt(np.mean(
             (x[ok, j] - fourier_eval(fourier["coef"][j], u[ok])) ** 2)))
         rms["phases"][n] = float(np.sqrt(np.mean((x[ok, j] - spline(u[ok])[:, j]) ** 2)))
-    return {"t": t, "x": x, "T": T, "cycles": cycles, "n_cycles": cycles_spanned(cycles, T),
+    return {"t": t, "x": x, "T": T, "fixed_period": fixed, "cycles": cycles,
+            "n_cycles": cycles_spanned(cycles, T),
             "fourier": fourier, "spline": spline, "bounds": bounds, "rms": rms,
             "selection": selection}
 
@@ -629,7 +633,8 @@ def bootstrap(res, n, seed=1):
     """N resampled fits (docs/MODEL.md, "Tasks from measured data"): each draws as many whole
     cycles as the data have (the cycle folds of the complexity selection, partial ones at the
     ends included) with replacement, keeps their samples at their own times, and refits the
-    period, the Fourier series (every harmonic up to N) and the phase-wise spline with the
+    period (kept at the given one with --stroke-rate), the Fourier series (every harmonic up
+    to N) and the phase-wise spline with the
     phases of the full fit and the undersmoothed complexity (where it was chosen from the
     data: the N and K of the lowest cross-validated error, not the simpler ones of the
     one-standard-error rule and the kept harmonics, whose bias, small against the noise of
@@ -651,7 +656,7 @@ def bootstrap(res, n, seed=1):
         idx = np.concatenate([members[i] for i in pick])
         idx.sort(kind="stable")
         tb, xb = t[idx], x[idx]
-        fo = fit_fourier(tb, xb, N, T)
+        fo = fit_fourier(tb, xb, N, T, fixed_period=res.get("fixed_period", False))
         out.append({"T": fo["T"], "fourier": fo, "folds": len(ids),
                     "spline": fit_phases(tb, xb, fo["T"], res["bounds"], K)})
     return out

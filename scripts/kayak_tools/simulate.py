@@ -156,6 +156,7 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
     if not files:
         raise fmu_run.ParameterError(f"no */tasks.set in {folder} (scripts/fit-tasks "
                                      "--bootstrap N writes them)")
+    cycles = ensemble_cycles(folder)  # before the runs: a bad file costs nothing
     values = {k: [] for k in ENSEMBLE_METRICS}
     failed = []
     for i, f in enumerate(files, 1):
@@ -171,7 +172,6 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
                              default_scenario=False)["metrics"]
         for k in ENSEMBLE_METRICS:
             values[k].append(float(m[k]))
-    cycles = ensemble_cycles(folder)
     intervals = {}
     for k, v in values.items():
         if v:
@@ -197,19 +197,19 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
 
 
 def ensemble_cycles(folder):
-    """The number of whole cycles a bootstrap folder's sets resampled (its bootstrap.json, by
-    scripts/fit-tasks --bootstrap), or None for a folder of other task sets."""
-    import json
-
+    """The number F of cycle folds (the whole cycles and the partial ones at the ends) a
+    bootstrap folder's sets resampled (its bootstrap.json, by scripts/fit-tasks --bootstrap),
+    or None for a folder of other task sets."""
     f = folder / "bootstrap.json"
     if not f.exists():
         return None
     try:
-        n = int(json.loads(f.read_text())["cycles_resampled"])
-    except (ValueError, KeyError, TypeError) as e:
+        n = json.loads(f.read_text())["cycles_resampled"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
         raise fmu_run.ParameterError(f"{f}: no valid cycles_resampled ({e})") from None
-    if n < 2:
-        raise fmu_run.ParameterError(f"{f}: cycles_resampled = {n}: at least 2 are needed")
+    if not isinstance(n, int) or isinstance(n, bool) or n < 2:
+        raise fmu_run.ParameterError(f"{f}: cycles_resampled = {n!r}: a whole number of at "
+                                     "least 2 is needed")
     return n
 
 

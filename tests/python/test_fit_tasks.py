@@ -331,11 +331,12 @@ def test_the_chosen_complexity_grows_with_the_cycles_and_falls_with_the_noise(tm
     assert by_noise[0][0] >= by_noise[1][0] >= by_noise[2][0] and by_noise[0][0] > by_noise[2][0]
     assert by_noise[0][1] >= by_noise[1][1] >= by_noise[2][1] and by_noise[0][1] > by_noise[2][1]
     # more cycles, more harmonics (3 times the sample's noise); measured N 7, 8, 8
-    by_cycles = [chosen(n, 3.0)[0] for n in (5, 20, 60)]
+    fits = [chosen(n, 3.0) for n in (5, 20, 60)]
+    by_cycles = [f[0] for f in fits]
     assert by_cycles[0] <= by_cycles[1] <= by_cycles[2] and by_cycles[0] < by_cycles[2]
     # and so do the harmonics kept over the seven signals
     assert by_noise[0][2] >= by_noise[1][2] >= by_noise[2][2] and by_noise[0][2] > by_noise[2][2]
-    kept = [chosen(n, 3.0)[2] for n in (5, 20, 60)]
+    kept = [f[2] for f in fits]
     assert kept[0] <= kept[1] <= kept[2] and kept[0] < kept[2], kept
 
 
@@ -371,7 +372,8 @@ def test_each_signal_keeps_the_harmonics_its_data_show_and_drops_the_others(tmp_
         for k in range(1, 5):
             dropped = k not in truth[n]
             assert (coef[j, 2 * k - 1] == 0.0 and coef[j, 2 * k] == 0.0) == dropped, (n, k)
-            assert (res["fourier"]["se_coef"][j, 2 * k - 1] == 0.0) == dropped, (n, k)
+            se = res["fourier"]["se_coef"][j, 2 * k - 1:2 * k + 1]
+            assert (se[0] == 0.0 and se[1] == 0.0) == dropped, (n, k)
     p = ft.fourier_parameters(res)
     assert p["task.harmonics"] == 4
     for n in tasktable.TASK_NAMES:
@@ -448,6 +450,41 @@ def test_forces_from_the_chosen_fit_match_the_known_motion(fmu_path, tmp_path):
     assert abs(d["peak_tension"]) <= fa.TARGETS["peak_tension"], d
     assert abs(d["mean_power"]) <= fa.TARGETS["mean_power"], d
     assert abs(d["stroke_rate"]) <= fa.TARGETS["stroke_rate"], d
+
+
+def test_a_given_stroke_rate_holds_in_every_bootstrap_set(tmp_path):
+    """--stroke-rate fixes the period of the fit and of every resampled fit."""
+    c = sample_data.coefficients()
+    t, x = sample_data.make(c, 86.0, 8 * 120.0 / 86.0, 100.0, sample_data.NOISE, [], 0.0, 6)
+    res = ft.fit(write_csv(tmp_path / "rate.csv", t, x), stroke_rate=86.0)
+    assert res["T"] == 120.0 / 86.0
+    assert all(b["T"] == 120.0 / 86.0 for b in ft.bootstrap(res, 3, seed=2))
+
+
+@pytest.mark.parametrize("content, needle", [
+    ('{"cycles_resampled": 5.9}', "a whole number"),
+    ('{"cycles_resampled": 1e400}', "a whole number"),
+    ('{"cycles_resampled": "6"}', "a whole number"),
+    ('{"cycles_resampled": true}', "a whole number"),
+    ('{"cycles_resampled": 1}', "at least 2"),
+    ('{"sets": 3}', "no valid cycles_resampled"),
+    ("not json", "no valid cycles_resampled"),
+    (None, "no valid cycles_resampled"),  # a folder named bootstrap.json
+])
+def test_a_bad_bootstrap_description_is_refused_with_its_name(tmp_path, content, needle):
+    from kayak_tools import simulate
+    f = tmp_path / "bootstrap.json"
+    if content is None:
+        f.mkdir()
+    else:
+        f.write_text(content)
+    with pytest.raises(fmu_run.ParameterError, match=needle) as e:
+        simulate.ensemble_cycles(tmp_path)
+    assert "bootstrap.json" in str(e.value)
+    f.unlink() if content is not None else f.rmdir()
+    assert simulate.ensemble_cycles(tmp_path) is None
+    f.write_text('{"cycles_resampled": 6}')
+    assert simulate.ensemble_cycles(tmp_path) == 6
 
 
 def test_a_sharp_catch_is_recovered_by_the_phase_wise_fit(fmu_path, tmp_path):
