@@ -154,14 +154,53 @@ def _trapz(y, t):
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(t)))
 
 
+#: constraint slack [N or N m] below which a contact limit counts as active (the contact
+#: solver meets an active limit to rounding; an inactive one is far from it)
+ACTIVE_SLACK = 1e-3
+
+#: the constrained contact model's parameters and their defaults (docs/MODEL.md, section 9)
+CONTACT_DEFAULTS = {"contact.seat.friction": 0.5, "contact.seat.rollArm": 0.10,
+                    "contact.foot.strapForce": 300.0, "contact.foot.friction": 0.8,
+                    "contact.footrest.angle": 0.6}
+
+
+def contact_limit_slacks(w, params):
+    """name -> slack samples (>= 0 inside the limit, 0 on it, < 0 beyond it) of every limit of
+    the constrained contact model (docs/MODEL.md, section 9), from the outputs `w(name)` in
+    N and N m: the unilateral seat F_Sz >= 0, the seat friction pyramid
+    |F_Sx|, |F_Sy| <= mu_seat F_Sz, the seat roll capacity |M_Sx| <= d F_Sz, and per foot
+    the strap n.f >= -F_strap and the friction pyramid |t_k.f| <= mu_foot (n.f + F_strap),
+    with n = (-cos a, 0, sin a), t1 = (0, 1, 0), t2 = (sin a, 0, cos a)."""
+    c = {**CONTACT_DEFAULTS, **{k: float(v) for k, v in params.items() if k in CONTACT_DEFAULTS}}
+    mu_s, d = c["contact.seat.friction"], c["contact.seat.rollArm"]
+    strap, mu_f, a = (c["contact.foot.strapForce"], c["contact.foot.friction"],
+                      c["contact.footrest.angle"])
+    fz = w("force.seat.z")
+    out = {"seat_unilateral": fz,
+           "seat_friction_x": mu_s * fz - np.abs(w("force.seat.x")),
+           "seat_friction_y": mu_s * fz - np.abs(w("force.seat.y")),
+           "seat_roll": d * fz - np.abs(w("force.seat.momentX"))}
+    for side in ("Right", "Left"):
+        fx, fy, fzf = (w(f"force.foot{side}.{k}") for k in "xyz")
+        normal = -math.cos(a) * fx + math.sin(a) * fzf + strap
+        out[f"strap_{side.lower()}"] = normal
+        out[f"foot_friction_{side.lower()}_lateral"] = mu_f * normal - np.abs(fy)
+        out[f"foot_friction_{side.lower()}_along"] = (
+            mu_f * normal - np.abs(math.sin(a) * fx + math.cos(a) * fzf))
+    return out
+
+
 def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
-              footrest_angle=0.6):
+              footrest_angle=0.6, params=None):
     """The summary numbers of a run. cols: name -> array of the CSV columns (time + outputs).
     warnings: the FMU's warnings, a count or the list of fmu_run.dedup_warnings;
     default_scenario: whether the scenario checks apply (a run of the default scenario);
-    footrest_angle: contact.footrest.angle [rad], for the footrest-normal force.
+    footrest_angle: contact.footrest.angle [rad], for the footrest-normal force;
+    params: the run's parameter values (the contact limits' parameters are read from it,
+    their defaults where it has none); without it there are no contact limits.
     Returns {"window": {...}, "metrics": {...}, "events": {...}, "warnings": [...],
-    "default_scenario": bool, "notes": [...]}."""
+    "default_scenario": bool, "notes": [...], "joint_work": {...}, "contact_limits": {...}
+    (the constrained contact model's limits; None with contact.model = 0 or no params)}."""
     warning_list = list(warnings) if not isinstance(warnings, (int, np.integer)) else []
     n_warnings = (sum(w["count"] for w in warning_list) if warning_list
                   else (warnings if isinstance(warnings, (int, np.integer)) else 0))
@@ -198,14 +237,19 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
     mt["shaft_speed_max"] = float(np.max(w("brake.shaft.speed")))
     mt["rope_work"] = mt["mean_rope_power"] * T
     total_pos = total_net = 0.0
+    joint_work = {"unit": "J per cycle", "joints": {}, "groups": {}}
     for region, joints in REGIONS.items():
         pos = net = 0.0
         for j in joints:
             p = w(f"joint.{j}.torque") * w(f"joint.{j}.velocity")
-            pos += mean(np.maximum(p, 0.0)) * T
+            jp, jn = mean(np.maximum(p, 0.0)) * T, mean(np.minimum(p, 0.0)) * T
+            joint_work["joints"][j] = {"positive": jp, "negative": jn, "net": jp + jn,
+                                       "group": region}
+            pos += jp
             net += mean(p) * T
         mt[f"{region}_work_positive"] = pos
         mt[f"{region}_work_net"] = net
+        joint_work["groups"][region] = {"positive": pos, "negative": net - pos, "net": net}
         total_pos += pos
         total_net += net
     mt["joint_work_positive"] = total_pos
@@ -252,6 +296,16 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
         "task_residual_max": float(np.max(cols["diagnostics.taskResidual"])),
         "warnings": int(n_warnings),
     }
+    limits = None
+    if (params is not None and int(round(params.get("contact.model", 1))) == 1
+            and "force.seat.momentX" in cols):
+        limits = {"active_slack": ACTIVE_SLACK, "limits": {}}
+        given = {"contact.footrest.angle": footrest_angle, **(params or {})}
+        for name, slack in contact_limit_slacks(w, given).items():
+            limits["limits"][name] = {
+                "active_share": mean((slack <= ACTIVE_SLACK).astype(float)),
+                "largest_excess": float(max(0.0, -np.min(slack))),
+                "smallest_slack": float(np.min(slack))}
     win = {"cycle_period": T, "cycles": n_cycles, "t_start": t_start, "t_end": t_end,
            "t_first_sample": float(tw[0]), "samples": int(m.sum()), "window_request": window,
            "definition": __doc__.split("Analysis window")[1].strip()}
@@ -264,7 +318,8 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
             f"{wanted} cycle(s) in the last {window:g} s; run at least {2 * window:g} s "
             f"(e.g. --duration 10)")
     return {"window": win, "metrics": mt, "events": events, "warnings": warning_list,
-            "default_scenario": bool(default_scenario), "notes": notes}
+            "default_scenario": bool(default_scenario), "notes": notes,
+            "joint_work": joint_work, "contact_limits": limits}
 
 
 def targets_json(summary=None):
@@ -347,6 +402,20 @@ def table(summary) -> str:
     lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}"
         f", rope slack {_fmt(ev['rope_slack_any'])}, seat lift {_fmt(ev['seat_lift_any'])}"
         f", max task residual {ev['task_residual_max']:.2e} m, FMU warnings {ev['warnings']}")
+    lim = summary.get("contact_limits")
+    if lim:
+        lines.append("contact limits active (share of the window; largest excess): " + ", ".join(
+            f"{k.replace('_', ' ')} {100 * v['active_share']:.0f} %"
+            + (f" (beyond it by up to {v['largest_excess']:.3g})"
+               if v["largest_excess"] > ACTIVE_SLACK else "")
+            for k, v in lim["limits"].items()))
+    jw = summary.get("joint_work")
+    if jw:
+        lines.append("joint work per cycle, positive / negative: " + ", ".join(
+            f"{g} {v['positive']:.1f} / {v['negative']:.1f} J" for g, v in jw["groups"].items()))
+        top = sorted(jw["joints"].items(), key=lambda kv: -kv[1]["positive"])[:5]
+        lines.append("  largest positive work: " + ", ".join(
+            f"{j} {v['positive']:.1f} J" for j, v in top))
     for w in summary.get("warnings", []):
         when = f", first at t = {w['first_time']:.3f} s" if w.get("first_time") is not None else ""
         lines.append(f"  FMU warning x{w['count']}{when}: {w['message']}")
@@ -387,6 +456,44 @@ def run_title(sets: dict, paper: bool = False) -> str:
     return "KayakErgometer, " + ", ".join(parts)
 
 
+def _work_panel(ax, jw):
+    """Positive and negative work per cycle of every joint (summary's joint_work), bars."""
+    if not jw:
+        ax.set_axis_off()
+        return
+    names = list(jw["joints"])
+    x = np.arange(len(names))
+    ax.bar(x, [jw["joints"][n]["positive"] for n in names], color="tab:orange", label="positive")
+    ax.bar(x, [jw["joints"][n]["negative"] for n in names], color="tab:blue", label="negative")
+    ax.set_xticks(x, names, rotation=90, fontsize=6)
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_ylabel("work per cycle [J]")
+    g = jw["groups"]
+    ax.set_title("Joint work per cycle; positive / negative: " + ", ".join(
+        f"{k} {v['positive']:.0f} / {v['negative']:.0f} J" for k, v in g.items()), fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
+    ax.grid(alpha=0.3, axis="y")
+
+
+def _limits_panel(ax, lim):
+    """Share of the window each contact limit is active (summary's contact_limits), bars."""
+    if not lim:
+        ax.text(0.5, 0.5, "contact limits: none (contact.model = 0)", ha="center",
+                va="center", transform=ax.transAxes)
+        ax.set_axis_off()
+        return
+    names = list(lim["limits"])
+    y = np.arange(len(names))
+    ax.barh(y, [100.0 * lim["limits"][n]["active_share"] for n in names], color="0.4")
+    ax.set_yticks(y, [n.replace("_", " ") for n in names], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlim(0.0, 100.0)
+    ax.set_xlabel("share of the window the limit is active [%]")
+    ax.set_title("Contact limits: where the contacts, not the motion, set the forces",
+                 fontsize=9)
+    ax.grid(alpha=0.3, axis="x")
+
+
 def figure(cols, summary, path, title="KayakErgometer, default scenario", diff=None):
     """The multi-panel figure of the analysis window, saved to `path` (PNG). With `diff` (a
     dict of columns: time, trolley.position, force.ropeRight.tension,
@@ -405,13 +512,14 @@ def figure(cols, summary, path, title="KayakErgometer, default scenario", diff=N
     def c(n):
         return cols[n][m]
 
-    if diff is None:
-        fig, axs = plt.subplots(4, 2, figsize=(14, 14), sharex=True)
-        axs = axs.ravel()
-    else:
-        fig = plt.figure(figsize=(14, 17))
-        grid = fig.add_gridspec(5, 2)
-        axs = [fig.add_subplot(grid[i // 2, i % 2]) for i in range(8)]
+    # 8 time panels (4 rows), the summary's joint work and contact limits (a row), and the
+    # split-minus-monolith difference across the page (a row, with `diff`)
+    rows = 5 + (diff is not None)
+    fig = plt.figure(figsize=(14, 17.5 + 3.0 * (diff is not None)))
+    grid = fig.add_gridspec(rows, 2)
+    axs = [fig.add_subplot(grid[i // 2, i % 2]) for i in range(8)]
+    for ax in axs[:6]:
+        ax.sharex(axs[7])
 
     ax = axs[0]
     ax.plot(t, c("trolley.position"), "k")
@@ -490,8 +598,10 @@ def figure(cols, summary, path, title="KayakErgometer, default scenario", diff=N
     for ax in axs:
         ax.grid(alpha=0.3)
         ax.set_xlim(t[0], t[-1])
+    _work_panel(fig.add_subplot(grid[4, 0]), summary.get("joint_work"))
+    _limits_panel(fig.add_subplot(grid[4, 1]), summary.get("contact_limits"))
     if diff is not None:
-        ax = fig.add_subplot(grid[4, :])
+        ax = fig.add_subplot(grid[5, :])
         td = diff["time"]
         ax.plot(td, 1e3 * diff["trolley.position"], "k", label="trolley position [mm]")
         ax.set_ylabel("trolley position difference [mm]")

@@ -317,7 +317,8 @@ def main(argv=None) -> int:
     scenario = {k: v for k, v in scenario.items() if k not in preset_names}
     summary = report.summarize(cols, params["task.strokeRate"], a.window, warnings,
                                default_scenario=not scenario,
-                               footrest_angle=params.get("contact.footrest.angle", 0.6))
+                               footrest_angle=params.get("contact.footrest.angle", 0.6),
+                               params=params)
     summary["run"] = {"paper_configuration": a.paper}
     if coupling is not None:
         summary["coupling"] = coupling["summary"]

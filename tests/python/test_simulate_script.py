@@ -185,6 +185,66 @@ def test_the_summary_equals_the_numbers_recomputed_from_the_csv(run):
     assert set(s["targets"]) <= set(m)
 
 
+def test_the_contact_limits_and_the_joint_work_equal_those_recomputed_from_the_csv(run):
+    """summary.json's contact_limits (share of the window each limit of the constrained
+    contact model is active, within 1e-3 N or N m, and its largest excess) and joint_work
+    (positive, negative and net work per joint and per group per cycle), recomputed from the
+    CSV with the constraints as docs/MODEL.md section 9 writes them and the default contact
+    parameters; the groups sum their joints and agree with the metrics; the text shows
+    them."""
+    out, stdout, _ = run
+    header, data = _read(out / "default.csv")
+    c = {n: data[:, i] for i, n in enumerate(header)}
+    s = json.loads((out / "summary.json").read_text())
+    t = c["time"]
+    T = 120.0 / 92.0
+    sel = t >= t[-1] - s["window"]["cycles"] * T - 1e-9
+    tw, dt = t[sel], np.diff(t[sel])
+
+    def share(active):
+        y = active[sel].astype(float)
+        return float(np.dot(dt, (y[1:] + y[:-1]) / 2)) / (tw[-1] - tw[0])
+
+    mu_s, d, strap, mu_f, a = 0.5, 0.10, 300.0, 0.8, 0.6
+    fs = [c[f"force.seat.{k}"] for k in "xyz"]
+    slack = {"seat_unilateral": fs[2], "seat_friction_x": mu_s * fs[2] - abs(fs[0]),
+             "seat_friction_y": mu_s * fs[2] - abs(fs[1]),
+             "seat_roll": d * fs[2] - abs(c["force.seat.momentX"])}
+    n, t1, t2 = (-math.cos(a), 0.0, math.sin(a)), (0.0, 1.0, 0.0), (math.sin(a), 0.0, math.cos(a))
+    for side in ("Right", "Left"):
+        f = [c[f"force.foot{side}.{k}"] for k in "xyz"]
+        dot = lambda v: v[0] * f[0] + v[1] * f[1] + v[2] * f[2]  # noqa: E731
+        slack[f"strap_{side.lower()}"] = dot(n) + strap
+        slack[f"foot_friction_{side.lower()}_lateral"] = mu_f * (dot(n) + strap) - abs(dot(t1))
+        slack[f"foot_friction_{side.lower()}_along"] = mu_f * (dot(n) + strap) - abs(dot(t2))
+    lim = s["contact_limits"]["limits"]
+    assert set(lim) == set(slack)
+    for k, v in slack.items():
+        assert math.isclose(lim[k]["active_share"], share(v <= 1e-3), abs_tol=1e-12), k
+        assert math.isclose(lim[k]["largest_excess"], max(0.0, -v[sel].min()), abs_tol=1e-12), k
+        # the solver keeps to its limits: nothing beyond them but rounding
+        assert lim[k]["largest_excess"] < 1e-6, (k, lim[k])
+    # the straps and the foot friction bound the default motion part of the cycle; the seat
+    # neither lifts nor slides
+    assert lim["strap_right"]["active_share"] > 0 and lim["strap_left"]["active_share"] > 0
+    assert lim["seat_unilateral"]["active_share"] == 0 == lim["seat_friction_x"]["active_share"]
+    jw = s["joint_work"]
+    for g, v in jw["groups"].items():
+        joints = {j: w for j, w in jw["joints"].items() if w["group"] == g}
+        for key in ("positive", "negative", "net"):
+            assert math.isclose(v[key], sum(w[key] for w in joints.values()), rel_tol=1e-9,
+                                abs_tol=1e-9), (g, key)
+        assert math.isclose(v["positive"], s["metrics"][f"{g}_work_positive"], rel_tol=1e-12)
+        assert math.isclose(v["net"], s["metrics"][f"{g}_work_net"], rel_tol=1e-9, abs_tol=1e-9)
+    for j, w in jw["joints"].items():
+        pw = (c[f"joint.{j}.torque"] * c[f"joint.{j}.velocity"])[sel]
+        neg = float(np.dot(dt, (np.minimum(pw, 0)[1:] + np.minimum(pw, 0)[:-1]) / 2)) \
+            / (tw[-1] - tw[0]) * T
+        assert math.isclose(w["negative"], neg, rel_tol=1e-9, abs_tol=1e-9), j
+        assert w["positive"] >= 0.0 >= w["negative"]
+    assert "contact limits active" in stdout and "joint work per cycle" in stdout
+
+
 def test_the_q_trajectory_is_in_biomod_order(run):
     out, _, _ = run
     header, q = _read(out / "q_trajectory.csv")
