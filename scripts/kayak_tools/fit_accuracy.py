@@ -109,7 +109,7 @@ def case(kind, rate, seed, fmu, work, cycles=CYCLES, noise_scale=1.0):
     ref = run(known_sets(kind, coef, rate, work), fmu)
     sel = res["selection"]
     out = {"motion": kind, "rate": rate, "fitted_rate": fitted_rate, "cycles": cycles,
-           "noise_scale": noise_scale,
+           "noise_scale": noise_scale, "written_form": ft.DEFAULT_FORM,
            "harmonics": sel["harmonics"], "knots_per_phase": sel["knots_per_phase"],
            "harmonics_kept": sum(len(v) for v in sel["used"]["harmonics_kept"].values()),
            "chosen_form": sel["form"], "fits": {}}
@@ -168,13 +168,13 @@ def coverage(n_sets, members, rate, fmu, work, kind="fourier", jobs=2):
 
 
 def markdown(rows):
-    head = ("| motion | rate | chosen N (harmonics kept of 7 N), K, form | fit | peak tension | "
-            "mean rope power | "
+    head = ("| motion | rate | chosen N (harmonics kept of 7 N), K, lower CV | fit | "
+            "peak tension | mean rope power | "
             "largest joint-angle difference | stroke rate | targets |")
     lines = [head, "|" + "---|" * 9]
     for r in rows:
         for form, d in r["fits"].items():
-            mark = " (chosen)" if form == r["chosen_form"] else ""
+            mark = " (written)" if form == r["written_form"] else ""
             lines.append(
                 f"| {r['motion']} | {r['rate']:g} | {r['harmonics']} ({r['harmonics_kept']} of "
                 f"{7 * r['harmonics']}), {r['knots_per_phase']}, "
@@ -218,7 +218,7 @@ def main(argv=None) -> int:
     print(markdown(rows))
     if a.json:
         a.json.write_text(json.dumps(rows, indent=2))
-    return 0 if all(r["fits"][r["chosen_form"]]["ok"] for r in rows) else 1
+    return 0 if all(r["fits"][r["written_form"]]["ok"] for r in rows) else 1
 
 
 if __name__ == "__main__":

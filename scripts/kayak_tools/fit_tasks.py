@@ -2,7 +2,7 @@
 rate, averages the cycles, and fits either a Fourier series with N harmonics or a phase-wise
 periodic cubic spline (catch, drive, exit, recovery of each stroke), C^2 everywhere.
 
-    python -m kayak_tools.fit_tasks DATA.csv --output DIR [--fit auto|phases|fourier]
+    python -m kayak_tools.fit_tasks DATA.csv --output DIR [--fit fourier|phases|auto]
         [--harmonics N] [--knots-per-phase K] [--stroke-rate R] [--phases u1,...,u8]
 
 DATA.csv: '#' comment lines, a header with `time` [s] and the seven task columns named as the
@@ -35,7 +35,8 @@ Method (the equations are in docs/MODEL.md, section "Tasks from measured data"):
 6. complexity: N and K by leave-one-cycle-out cross-validation with the one-standard-error
    rule; within N, each signal keeps the harmonics whose Wald statistic exceeds
    2 ln(N / 0.05) (seen at the 5 % level, corrected for the N tried); the form with the
-   lower cross-validated error (docs/MODEL.md);
+   lower cross-validated error is reported (written with --fit auto; the Fourier form is
+   written by default, docs/MODEL.md);
 7. bootstrap (--bootstrap N): whole cycles resampled; DIR/bootstrap/bootstrap.json names
    the cycles resampled, from which scripts/simulate --ensemble widens the members' spread
    to the expanded percentile interval.
@@ -569,6 +570,11 @@ def figure(path, t, x, T, fourier, spline, bounds, chosen, rms):
 
 # ------------------------------------------------------------------------------ main
 
+#: the form written by default: the Fourier series meets the force targets on Fourier and
+#: phase-wise motions alike (scripts/fit-accuracy over 5 seeds), the spline chosen by its
+#: lower position error did not always (docs/MODEL.md, "Tasks from measured data")
+DEFAULT_FORM = "fourier"
+
 #: harmonics of the first fit, which gives the period and the phases for the selection
 FIRST_HARMONICS = 4
 
@@ -757,10 +763,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="scripts/fit-tasks", description=__doc__.split("\n\n")[0])
     ap.add_argument("data", help="CSV of measured task signals (time + the seven task columns)")
     ap.add_argument("--output", required=True, help="output folder")
-    ap.add_argument("--fit", choices=["auto", "phases", "fourier"], default="auto",
-                    help="which fit tasks.ssv and tasks.set select (phases: task.source = 2 "
-                         "with tasks-table.csv; fourier: task.source = 0; auto, the default: "
-                         "the one with the lower cross-validated error); both are computed")
+    ap.add_argument("--fit", choices=["auto", "phases", "fourier"], default=DEFAULT_FORM,
+                    help="which fit tasks.ssv and tasks.set select (fourier, the default: "
+                         "task.source = 0, the form that meets the force targets on both kinds "
+                         "of motion, docs/MODEL.md; phases: task.source = 2 with "
+                         "tasks-table.csv; auto: the one with the lower cross-validated "
+                         "error); both are computed")
     ap.add_argument("--harmonics", type=int, default=None,
                     help=f"harmonics N of the Fourier fit (1..{MAX_HARMONICS}; default: "
                          "chosen by leave-one-cycle-out cross-validation)")

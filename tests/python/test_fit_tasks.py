@@ -427,7 +427,12 @@ def test_the_complexity_is_reported_and_the_options_override_it(tmp_path):
     assert 6.5 < sel["fourier_cv"]["4"] < 7.5
     best = {"fourier": sel["fourier_cv"][str(sel["harmonics"])],
             "phases": sel["phases_cv"][str(sel["knots_per_phase"])]}
-    assert s["fit_written"] == min(best, key=best.get) == sel["form"]
+    # the Fourier form is written by default; --fit auto writes the lower CV score's form
+    assert s["fit_written"] == "fourier" and min(best, key=best.get) == sel["form"]
+    p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--fit", "auto"],
+                       capture_output=True, text=True, encoding="utf-8", timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert json.loads((out / "fit.json").read_text())["fit_written"] == sel["form"]
     p = subprocess.run([str(SCRIPT), str(SAMPLE), "--output", str(out), "--harmonics", "6",
                         "--knots-per-phase", "2", "--fit", "phases"],
                        capture_output=True, text=True, encoding="utf-8", timeout=600)
@@ -445,7 +450,8 @@ def test_forces_from_the_chosen_fit_match_the_known_motion(fmu_path, tmp_path):
     +12.7 % on the peak.)"""
     from kayak_tools import fit_accuracy as fa
     r = fa.case("fourier", 90.0, 2, str(fmu_path), tmp_path)
-    d = r["fits"][r["chosen_form"]]
+    assert r["written_form"] == r["chosen_form"] == "fourier"
+    d = r["fits"][r["written_form"]]
     assert r["harmonics"] == 4, r
     assert abs(d["peak_tension"]) <= fa.TARGETS["peak_tension"], d
     assert abs(d["mean_power"]) <= fa.TARGETS["mean_power"], d
