@@ -149,7 +149,7 @@ def coverage(n_sets, members, rate, fmu, work, kind="fourier", jobs=2):
             t, x = make_data(kind, coef, rate, 1000 + s)
             res = ft.fit(write_csv(work / f"cov-{s}.csv", t, x))
             boot = ft.bootstrap(res, members, seed=s)
-            folds.append(boot[0]["folds"])
+            folds.append(ft.resampled_cycles(res))
             sets = [ft.fourier_parameters(b) for b in boot]
             figs = np.array(list(pool.map(_member_figures, [(q, fmu) for q in sets])))
             for k, col, ref in (("peak_tension", 0, known["peak"]),

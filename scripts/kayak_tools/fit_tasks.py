@@ -213,6 +213,12 @@ def coefficient_columns(keep):
                             for c in (2 * k - 1, 2 * k)]) for j in range(7)]
 
 
+def kept_harmonics(keep):
+    """signal name -> the harmonics (1-based) `keep` (7, N) bool keeps."""
+    return {n: [k + 1 for k in range(keep.shape[1]) if keep[j, k]]
+            for j, n in enumerate(TASK_NAMES)}
+
+
 def fit_fourier(t, x, N, T0, fixed_period=False, iterations=30, keep=None):
     """Joint weighted least squares of the period and the 7 x (2N+1) coefficients
     (Gauss-Newton, variable projection start); `keep` (7, N) bool: the harmonics each signal
@@ -368,8 +374,8 @@ def cycle_folds(t, T, start):
 def cv_scores(t, x, folds, design, sigma, cols=None):
     """Leave-one-cycle-out cross-validation of a linear fit whose design matrix at the
     samples is `design` (n, p) (signal j uses its columns cols[j], all if None): for each
-    fold, every signal fitted on the other cycles and predicted on the held-out one. Returns (mean, standard error over the folds) of the
-    held-out squared error summed over the signals, each in units of its noise level
+    fold, every signal fitted on the other cycles and predicted on the held-out one. Returns
+    (mean, standard error over the folds) of the held-out squared error summed over the signals, each in units of its noise level
     `sigma`, per held-out sample. The fits on the other cycles come from the normal
     equations of all samples minus those of the held-out cycle."""
     fold_ids = np.unique(folds)
@@ -436,8 +442,9 @@ def significant_harmonics(x, design, N, sigma):
 def select_complexity(t, x, T, start, bounds):
     """The number of harmonics and of knots per phase from the data (docs/MODEL.md, "Tasks
     from measured data"): leave-one-cycle-out cross-validation of each with the period fixed
-    at the full fit's, the one-standard-error rule within each form, and the form with the
-    lower cross-validated error."""
+    at the full fit's, the one-standard-error rule within each form, the harmonics each signal
+    keeps, and the form with the lower cross-validated error. Returns (keep (7, N) bool, the
+    report that fit.json gives under "selection")."""
     folds = cycle_folds(t, T, start)
     if len(np.unique(folds)) < 3:
         raise FitError("the complexity selection needs at least 3 cycles")
@@ -458,7 +465,7 @@ def select_complexity(t, x, T, start, bounds):
     keep = significant_harmonics(x, A[:, :2 * N + 1], N, sigma)
     pruned = cv_scores(t, x, folds, A[:, :2 * N + 1], sigma, coefficient_columns(keep))
     fN, pK = pruned[0], p_scores[knots.index(K)][0]
-    return {
+    return keep, {
         "criterion": "leave-one-cycle-out cross-validation, one-standard-error rule; "
                      f"harmonics kept per signal at the {100 * HARMONIC_LEVEL:g} % level",
         "folds": int(len(np.unique(folds))),
@@ -466,9 +473,7 @@ def select_complexity(t, x, T, start, bounds):
         # the undersmoothed complexity of the bootstrap: the lowest score of each form
         "harmonics_cv_min": harmonics[int(np.argmin([m for m, _ in f_scores]))],
         "knots_per_phase_cv_min": knots[int(np.argmin([m for m, _ in p_scores]))],
-        "harmonics_kept": {n: [k + 1 for k in range(N) if keep[j, k]]
-                           for j, n in enumerate(TASK_NAMES)},
-        "keep": keep,
+        "harmonics_kept": kept_harmonics(keep),
         "fourier_kept_cv": pruned[0], "fourier_kept_cv_se": pruned[1],
         "form": "fourier" if fN <= pK else "phases",
         "fourier_cv": {str(n): m for n, (m, _) in zip(harmonics, f_scores)},
@@ -602,8 +607,7 @@ def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=Non
             raise FitError("--phases needs 8 phase boundaries")
     else:
         bounds = find_phases(fourier["coef"][4])
-    selection = select_complexity(t, x, T, cycles[0], bounds)
-    keep = selection.pop("keep")
+    keep, selection = select_complexity(t, x, T, cycles[0], bounds)
     auto = harmonics is None, knots_per_phase is None
     if harmonics is None:
         harmonics = selection["harmonics"]
@@ -612,9 +616,7 @@ def fit(path, harmonics=None, knots_per_phase=None, stroke_rate=None, phases=Non
     if knots_per_phase is None:
         knots_per_phase = selection["knots_per_phase"]
     selection["used"] = {"harmonics": harmonics, "knots_per_phase": knots_per_phase,
-                         "harmonics_kept": {n: [k + 1 for k in range(harmonics)
-                                                if fourier["keep"][j, k]]
-                                            for j, n in enumerate(TASK_NAMES)},
+                         "harmonics_kept": kept_harmonics(fourier["keep"]),
                          # the bootstrap's: undersmoothed where chosen, as given otherwise
                          "bootstrap_harmonics": max(selection["harmonics_cv_min"], harmonics)
                          if auto[0] else harmonics,
@@ -640,8 +642,8 @@ def bootstrap(res, n, seed=1):
     cycles as the data have (the cycle folds of the complexity selection, partial ones at the
     ends included) with replacement, keeps their samples at their own times, and refits the
     period (kept at the given one with --stroke-rate), the Fourier series (every harmonic up
-    to N) and the phase-wise spline with the
-    phases of the full fit and the undersmoothed complexity (where it was chosen from the
+    to N) and the phase-wise spline with the phases of the full fit and the undersmoothed
+    complexity (where it was chosen from the
     data: the N and K of the lowest cross-validated error, not the simpler ones of the
     one-standard-error rule and the kept harmonics, whose bias, small against the noise of
     the positions, is not small against the spread of a peak force; given ones are used as
@@ -651,7 +653,7 @@ def bootstrap(res, n, seed=1):
     spline)."""
     t, x, T = res["t"], res["x"], res["T"]
     folds = cycle_folds(t, T, res["cycles"][0])
-    ids = np.unique(folds)
+    ids = np.unique(folds)  # as many as resampled_cycles(res)
     members = [np.nonzero(folds == f)[0] for f in ids]
     rng = np.random.default_rng(seed)
     N = res["selection"]["used"]["bootstrap_harmonics"]
@@ -662,10 +664,16 @@ def bootstrap(res, n, seed=1):
         idx = np.concatenate([members[i] for i in pick])
         idx.sort(kind="stable")
         tb, xb = t[idx], x[idx]
-        fo = fit_fourier(tb, xb, N, T, fixed_period=res.get("fixed_period", False))
-        out.append({"T": fo["T"], "fourier": fo, "folds": len(ids),
+        fo = fit_fourier(tb, xb, N, T, fixed_period=res["fixed_period"])
+        out.append({"T": fo["T"], "fourier": fo,
                     "spline": fit_phases(tb, xb, fo["T"], res["bounds"], K)})
     return out
+
+
+def resampled_cycles(res):
+    """F, the cycle folds the bootstrap of the fit `res` resamples: the whole cycles from the
+    first detected start and the partial ones at the ends."""
+    return int(len(np.unique(cycle_folds(res["t"], res["T"], res["cycles"][0]))))
 
 
 def t_quantile(p, df):
@@ -711,14 +719,17 @@ def expanded_interval(values, folds, level=0.90):
     `values`, their central `level` spread scaled about the median by expansion_factor(folds)
     (the tail points of the expanded level itself are beyond what a few tens of members
     resolve; scaling the spread is the same interval for a normal spread)."""
-    v = np.asarray(values, float)
     q = 50.0 * (1.0 - level)
-    lo, med, hi = np.percentile(v, [q, 50.0, 100.0 - q])
-    f = expansion_factor(folds, level)
-    return float(med - f * (med - lo)), float(med), float(med + f * (hi - med))
+    lo, med, hi = np.percentile(np.asarray(values, float), [q, 50.0, 100.0 - q])
+    return widen(lo, med, hi, expansion_factor(folds, level))
 
 
-def write_bootstrap(folder, fits, form, data):
+def widen(lo, med, hi, factor):
+    """(low, median, high): the spread lo..hi scaled about the median by `factor`."""
+    return float(med - factor * (med - lo)), float(med), float(med + factor * (hi - med))
+
+
+def write_bootstrap(folder, fits, form, data, cycles):
     """DIR/bootstrap/NNN/tasks.set (and tasks-table.csv for the phase-wise form), one folder a
     resampled fit; an existing bootstrap folder is replaced."""
     import shutil
@@ -728,7 +739,7 @@ def write_bootstrap(folder, fits, form, data):
     folder.mkdir(parents=True)
     (folder / "bootstrap.json").write_text(json.dumps({
         "data": str(data), "sets": len(fits), "form": form,
-        "cycles_resampled": fits[0]["folds"] if fits else 0,
+        "cycles_resampled": cycles,
         "resampling": "whole cycles with replacement, refitted with the phases of the fit "
                       "and the undersmoothed complexity (docs/MODEL.md)",
         "interval": "expanded percentile interval (docs/MODEL.md): the 5-95 % spread of the "
@@ -824,7 +835,8 @@ def main(argv=None) -> int:
         print("scripts/fit-tasks: --bootstrap must be >= 0", file=sys.stderr)
         return 2
     if a.bootstrap:
-        write_bootstrap(out / "bootstrap", bootstrap(res, a.bootstrap, a.seed), a.fit, a.data)
+        write_bootstrap(out / "bootstrap", bootstrap(res, a.bootstrap, a.seed), a.fit, a.data,
+                        resampled_cycles(res))
     uc, mean, std = average_cycle(res["t"], res["x"], T)
     with open(out / "average-cycle.csv", "w") as f:
         f.write(",".join(["phase"] + TASK_NAMES + [n + ".std" for n in TASK_NAMES]) + "\n")

@@ -158,10 +158,14 @@ def _trapz(y, t):
 #: solver meets an active limit to rounding; an inactive one is far from it)
 ACTIVE_SLACK = 1e-3
 
-#: the constrained contact model's parameters and their defaults (docs/MODEL.md, section 9)
-CONTACT_DEFAULTS = {"contact.seat.friction": 0.5, "contact.seat.rollArm": 0.10,
-                    "contact.foot.strapForce": 300.0, "contact.foot.friction": 0.8,
-                    "contact.footrest.angle": 0.6}
+#: contact.footrest.angle [rad] of a run whose parameters are not given (the model's default)
+FOOTREST_ANGLE = 0.6
+
+
+def footrest_normal(w, side, alpha):
+    """n.f [N]: the footrest force on the foot `side` ("Right", "Left") along the footrest
+    normal n = (-cos alpha, 0, sin alpha) (docs/MODEL.md, section 9)."""
+    return -math.cos(alpha) * w(f"force.foot{side}.x") + math.sin(alpha) * w(f"force.foot{side}.z")
 
 
 def contact_limit_slacks(w, params):
@@ -170,11 +174,12 @@ def contact_limit_slacks(w, params):
     N and N m: the unilateral seat F_Sz >= 0, the seat friction pyramid
     |F_Sx|, |F_Sy| <= mu_seat F_Sz, the seat roll capacity |M_Sx| <= d F_Sz, and per foot
     the strap n.f >= -F_strap and the friction pyramid |t_k.f| <= mu_foot (n.f + F_strap),
-    with n = (-cos a, 0, sin a), t1 = (0, 1, 0), t2 = (sin a, 0, cos a)."""
-    c = {**CONTACT_DEFAULTS, **{k: float(v) for k, v in params.items() if k in CONTACT_DEFAULTS}}
-    mu_s, d = c["contact.seat.friction"], c["contact.seat.rollArm"]
-    strap, mu_f, a = (c["contact.foot.strapForce"], c["contact.foot.friction"],
-                      c["contact.footrest.angle"])
+    with n = (-cos a, 0, sin a), t1 = (0, 1, 0), t2 = (sin a, 0, cos a); the parameters
+    from `params` (every contact.* value of the run)."""
+    mu_s, d = float(params["contact.seat.friction"]), float(params["contact.seat.rollArm"])
+    strap, mu_f, a = (float(params["contact.foot.strapForce"]),
+                      float(params["contact.foot.friction"]),
+                      float(params["contact.footrest.angle"]))
     fz = w("force.seat.z")
     out = {"seat_unilateral": fz,
            "seat_friction_x": mu_s * fz - np.abs(w("force.seat.x")),
@@ -182,7 +187,7 @@ def contact_limit_slacks(w, params):
            "seat_roll": d * fz - np.abs(w("force.seat.momentX"))}
     for side in ("Right", "Left"):
         fx, fy, fzf = (w(f"force.foot{side}.{k}") for k in "xyz")
-        normal = -math.cos(a) * fx + math.sin(a) * fzf + strap
+        normal = footrest_normal(w, side, a) + strap
         out[f"strap_{side.lower()}"] = normal
         out[f"foot_friction_{side.lower()}_lateral"] = mu_f * normal - np.abs(fy)
         out[f"foot_friction_{side.lower()}_along"] = (
@@ -190,14 +195,13 @@ def contact_limit_slacks(w, params):
     return out
 
 
-def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
-              footrest_angle=0.6, params=None):
+def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True, params=None):
     """The summary numbers of a run. cols: name -> array of the CSV columns (time + outputs).
     warnings: the FMU's warnings, a count or the list of fmu_run.dedup_warnings;
     default_scenario: whether the scenario checks apply (a run of the default scenario);
-    footrest_angle: contact.footrest.angle [rad], for the footrest-normal force;
-    params: the run's parameter values (the contact limits' parameters are read from it,
-    their defaults where it has none); without it there are no contact limits.
+    params: the run's parameter values (name -> value, every parameter): the footrest angle
+    of the footrest-normal force and the contact limits' parameters come from it; without
+    it the footrest angle is the default one and there are no contact limits.
     Returns {"window": {...}, "metrics": {...}, "events": {...}, "warnings": [...],
     "default_scenario": bool, "notes": [...], "joint_work": {...}, "contact_limits": {...}
     (the constrained contact model's limits; None with contact.model = 0 or no params)}."""
@@ -272,9 +276,8 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
     mt["com_acc_total"] = float(np.max(np.sqrt(acc[0] ** 2 + acc[1] ** 2 + acc[2] ** 2)))
     feet = [w(f"force.foot{side}.{a}") for side in ("Right", "Left") for a in "xyz"]
     mt["foot_force_max"] = float(max(np.max(np.abs(f)) for f in feet))
-    alpha = float(footrest_angle)
-    normal = [-math.cos(alpha) * w(f"force.foot{side}.x") + math.sin(alpha) * w(f"force.foot{side}.z")
-              for side in ("Right", "Left")]
+    alpha = float(params["contact.footrest.angle"]) if params else FOOTREST_ANGLE
+    normal = [footrest_normal(w, side, alpha) for side in ("Right", "Left")]
     mt["foot_normal_min"] = float(min(np.min(n) for n in normal))
     mt["foot_normal_max"] = float(max(np.max(n) for n in normal))
     mt["seat_force_z_min_ok"] = mt["seat_force_z_min"]
@@ -297,11 +300,9 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True,
         "warnings": int(n_warnings),
     }
     limits = None
-    if (params is not None and int(round(params.get("contact.model", 1))) == 1
-            and "force.seat.momentX" in cols):
+    if params is not None and int(round(params["contact.model"])) == 1:
         limits = {"active_slack": ACTIVE_SLACK, "limits": {}}
-        given = {"contact.footrest.angle": footrest_angle, **(params or {})}
-        for name, slack in contact_limit_slacks(w, given).items():
+        for name, slack in contact_limit_slacks(w, params).items():
             limits["limits"][name] = {
                 "active_share": mean((slack <= ACTIVE_SLACK).astype(float)),
                 "largest_excess": float(max(0.0, -np.min(slack))),

@@ -157,6 +157,7 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
         raise fmu_run.ParameterError(f"no */tasks.set in {folder} (scripts/fit-tasks "
                                      "--bootstrap N writes them)")
     cycles = ensemble_cycles(folder)  # before the runs: a bad file costs nothing
+    factor = fit_tasks.expansion_factor(cycles) if cycles else None
     values = {k: [] for k in ENSEMBLE_METRICS}
     failed = []
     for i, f in enumerate(files, 1):
@@ -179,14 +180,14 @@ def run_ensemble(a, md, base_specs, cols, summary, out):
             intervals[k] = {"p05": p05, "p50": p50, "p95": p95,
                             "run": float(summary["metrics"][k])}
             if cycles:
-                lo, _, hi = fit_tasks.expanded_interval(v, cycles)
+                lo, _, hi = fit_tasks.widen(p05, p50, p95, factor)
                 intervals[k].update(low=lo, high=hi)
     ens = {"folder": str(folder), "members": len(files), "failed": failed,
            "percentiles": "p05, p50, p95: 5, 50 and 95 % of the members (linear "
                           "interpolation)",
            "interval": ("low, high: the 90 % expanded percentile interval (docs/MODEL.md), "
                         f"the members' 5-95 % spread about p50 widened by "
-                        f"{fit_tasks.expansion_factor(cycles):.4f} for {cycles} resampled "
+                        f"{factor:.4f} for {cycles} resampled "
                         "cycles") if cycles else
                        ("none: the folder has no bootstrap.json naming the cycles resampled; "
                         "p05-p95 is the members' spread only"),
@@ -317,7 +318,6 @@ def main(argv=None) -> int:
     scenario = {k: v for k, v in scenario.items() if k not in preset_names}
     summary = report.summarize(cols, params["task.strokeRate"], a.window, warnings,
                                default_scenario=not scenario,
-                               footrest_angle=params.get("contact.footrest.angle", 0.6),
                                params=params)
     summary["run"] = {"paper_configuration": a.paper}
     if coupling is not None:
