@@ -14,7 +14,11 @@
 //! [`with_stack`] runs such a call inline when the calling thread has enough stack left, and
 //! otherwise on a helper thread with a large stack that it waits for (so the call stays
 //! synchronous, as the standard requires). On an ordinary thread (8 MiB main thread, 2 MiB
-//! Rust threads) nothing changes and nothing is allocated.
+//! Rust threads, 1 MiB Windows threads) nothing changes and nothing is allocated.
+//!
+//! The stack left is known on Linux (glibc's `pthread_getattr_np`), macOS
+//! (`pthread_get_stackaddr_np`) and Windows (`GetCurrentThreadStackLimits`); the helper is a
+//! POSIX thread on Linux and macOS and a std thread on Windows.
 
 use std::cell::Cell;
 use std::panic::resume_unwind;
@@ -50,7 +54,9 @@ thread_local! {
     static STACK_LOW: Cell<usize> = const { Cell::new(0) };
 }
 
-/// The lowest usable stack address of the calling thread (above its guard page).
+/// The lowest usable stack address of the calling thread (above its guard page): glibc's
+/// `pthread_getattr_np` on Linux.
+#[cfg(target_os = "linux")]
 fn query_stack_low() -> Option<usize> {
     // SAFETY: pthread_getattr_np fills `attr` for the calling thread; the attribute object
     // is destroyed after use, and only plain integers are read from it.
@@ -69,6 +75,42 @@ fn query_stack_low() -> Option<usize> {
         // for threads that glibc created)
         ok.then_some(addr as usize + guard)
     }
+}
+
+/// The lowest usable stack address of the calling thread: on macOS the thread's stack top
+/// (`pthread_get_stackaddr_np`, the highest address) less its size, above one guard page.
+#[cfg(target_vendor = "apple")]
+fn query_stack_low() -> Option<usize> {
+    // SAFETY: both functions only read the calling thread's own descriptor.
+    let (top, size) = unsafe {
+        let me = libc::pthread_self();
+        (
+            libc::pthread_get_stackaddr_np(me) as usize,
+            libc::pthread_get_stacksize_np(me),
+        )
+    };
+    (top > size && size > 0).then(|| top - size + 16 * 1024)
+}
+
+/// The lowest usable stack address of the calling thread: on Windows the reserved stack's
+/// low limit (`GetCurrentThreadStackLimits`, Windows 8 and later) above the guard pages
+/// and the stack guarantee of the overflow handler (16 KiB kept free).
+#[cfg(windows)]
+fn query_stack_low() -> Option<usize> {
+    #[link(name = "kernel32")]
+    extern "system" {
+        fn GetCurrentThreadStackLimits(low: *mut usize, high: *mut usize);
+    }
+    let (mut low, mut high) = (0usize, 0usize);
+    // SAFETY: the function writes the calling thread's two stack limits into the pointers.
+    unsafe { GetCurrentThreadStackLimits(&mut low, &mut high) };
+    (high > low && low > 0).then_some(low + 16 * 1024)
+}
+
+/// Other platforms: not known (every call runs inline).
+#[cfg(not(any(target_os = "linux", target_vendor = "apple", windows)))]
+fn query_stack_low() -> Option<usize> {
+    None
 }
 
 /// Bytes of stack left below the caller's frame on this thread, when the platform tells.
@@ -99,6 +141,7 @@ struct Job<F, R> {
 
 /// Body of the helper thread: runs the job inside the panic boundary (nothing unwinds out
 /// of this C-ABI function; a panic comes back as its message).
+#[cfg(unix)]
 extern "C" fn run_job<F: FnOnce() -> R, R>(job: *mut libc::c_void) -> *mut libc::c_void {
     // SAFETY: `job` is the `Job<F, R>` of `with_stack`, which waits for this thread to end
     // before it touches the job again.
@@ -111,6 +154,7 @@ extern "C" fn run_job<F: FnOnce() -> R, R>(job: *mut libc::c_void) -> *mut libc:
 
 /// Runs the job on a new POSIX thread with a HELPER-sized stack and waits for it; false if
 /// no thread could be started (the job is then untouched).
+#[cfg(unix)]
 fn run_on_helper<F: FnOnce() -> R, R>(job: &mut Job<F, R>) -> bool {
     // Plain pthreads, not std::thread: std would register a thread-local destructor on the
     // calling (host) thread, which keeps glibc from unloading the library at dlclose.
@@ -138,6 +182,24 @@ fn run_on_helper<F: FnOnce() -> R, R>(job: &mut Job<F, R>) -> bool {
         }
         ok
     }
+}
+
+/// Runs the job on a scoped std thread with a HELPER-sized stack and waits for it; false if
+/// no thread could be started (the job is then untouched). Windows unloads a DLL whatever
+/// thread-local destructors are registered, so std's threads serve there.
+#[cfg(not(unix))]
+fn run_on_helper<F: FnOnce() -> R + Send, R: Send>(job: &mut Job<F, R>) -> bool {
+    std::thread::scope(|s| {
+        let started = std::thread::Builder::new()
+            .stack_size(HELPER)
+            .spawn_scoped(s, || {
+                if let Some(f) = job.f.take() {
+                    job.result = Some(boundary::catch(f));
+                }
+            });
+        // the body catches every panic, so join returns Ok
+        started.map(|h| h.join().is_ok()).unwrap_or(false)
+    })
 }
 
 /// Runs `f`, which needs up to `need` bytes of stack: inline if the thread has that much

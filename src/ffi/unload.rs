@@ -1,9 +1,21 @@
 //! Nothing stays allocated after the library is unloaded. A master that loads and unloads
-//! the FMU between runs (dlopen/dlclose) must not leak: the process-wide items of the FMU
-//! (the variable table and the GUID) are built lazily on first use and released by a
-//! destructor in `.fini_array`, which the dynamic loader runs at dlclose (and the C runtime
-//! at exit, when the crate is linked into an executable). The quiet panic hook of
-//! [`super::boundary`] allocates nothing.
+//! the FMU between runs (dlopen/dlclose, LoadLibrary/FreeLibrary) must not leak: the
+//! process-wide items of the FMU (the variable table and the GUID) are built lazily on first
+//! use and released by a destructor that the platform's loader runs at unload:
+//!
+//! - Linux: a function in `.fini_array`, run at dlclose (and by the C runtime at exit, when
+//!   the crate is linked into an executable);
+//! - Windows: a TLS callback (a function in `.CRT$XLB`, which the loader calls with the same
+//!   notifications as `DllMain`, without the DLL exporting anything), released on
+//!   `DLL_PROCESS_DETACH` at `FreeLibrary`; at process exit (the reserved argument not NULL)
+//!   nothing is released, as Microsoft's DllMain guidance asks;
+//! - macOS: an initialiser in `__DATA,__mod_init_func` registers the destructor with
+//!   `__cxa_atexit` for this image (`__dso_handle`), as C++ static destructors are, which
+//!   dyld runs at dlclose of the image and libSystem at exit.
+//!
+//! The release takes the registry's lock with `try_lock`: a thread that died holding it (at
+//! process exit) leaves the items to the operating system instead of a deadlock. The quiet
+//! panic hook of [`super::boundary`] allocates nothing.
 //!
 //! [`Releasable`] is the storage of such an item: lazily initialised, lock-free, and
 //! releasable once no code of the library runs any more. Each item registers itself in a
@@ -110,7 +122,13 @@ impl<T> Release for Releasable<T> {
 extern "C" fn release_at_unload() {
     // nothing may unwind out of a destructor called by the C runtime
     let _ = std::panic::catch_unwind(|| {
-        let items = std::mem::take(&mut *REGISTRY.lock().unwrap_or_else(|e| e.into_inner()));
+        let mut registry = match REGISTRY.try_lock() {
+            Ok(r) => r,
+            Err(std::sync::TryLockError::Poisoned(e)) => e.into_inner(),
+            Err(std::sync::TryLockError::WouldBlock) => return,
+        };
+        let items = std::mem::take(&mut *registry);
+        drop(registry);
         for item in items.iter().rev() {
             // SAFETY: the loader runs this when the library is unloaded (or at exit): no FMU
             // function runs any more, so no reference into an item is in use.
@@ -124,3 +142,60 @@ extern "C" fn release_at_unload() {
 #[used]
 #[link_section = ".fini_array"]
 static RELEASE_AT_UNLOAD: extern "C" fn() = release_at_unload;
+
+/// The TLS callback of the DLL: `reason` 0 is `DLL_PROCESS_DETACH`, and `reserved` is NULL
+/// when the DLL is unloaded by `FreeLibrary` (not NULL at process exit).
+#[cfg(windows)]
+unsafe extern "system" fn on_dll_notification(
+    _module: *mut std::ffi::c_void,
+    reason: u32,
+    reserved: *mut std::ffi::c_void,
+) {
+    const DLL_PROCESS_DETACH: u32 = 0;
+    if reason == DLL_PROCESS_DETACH && reserved.is_null() {
+        release_at_unload();
+    }
+}
+
+#[cfg(windows)]
+#[used]
+#[link_section = ".CRT$XLB"]
+static RELEASE_AT_UNLOAD: unsafe extern "system" fn(
+    *mut std::ffi::c_void,
+    u32,
+    *mut std::ffi::c_void,
+) = on_dll_notification;
+
+#[cfg(target_vendor = "apple")]
+mod apple {
+    extern "C" {
+        /// The Mach-O header of this image, defined by the linker.
+        static __dso_handle: u8;
+        fn __cxa_atexit(
+            f: extern "C" fn(*mut std::ffi::c_void),
+            arg: *mut std::ffi::c_void,
+            dso: *const u8,
+        ) -> i32;
+    }
+
+    extern "C" fn release(_: *mut std::ffi::c_void) {
+        super::release_at_unload();
+    }
+
+    /// Run by dyld when the image is loaded: registers the release for this image.
+    extern "C" fn register_release() {
+        // SAFETY: `__dso_handle` is this image's header; `release` is a function of the
+        // image, which dyld calls at dlclose before it unmaps the image.
+        unsafe {
+            __cxa_atexit(
+                release,
+                std::ptr::null_mut(),
+                std::ptr::addr_of!(__dso_handle),
+            );
+        }
+    }
+
+    #[used]
+    #[link_section = "__DATA,__mod_init_func"]
+    static REGISTER_RELEASE: extern "C" fn() = register_release;
+}
