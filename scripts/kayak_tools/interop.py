@@ -7,7 +7,13 @@ Rows (a tool that is not installed gets one line saying how to build it):
 - libcosim (libcosimpy): KayakSplit.ssp (the two FMI 2.0 Co-Simulation sides);
 - fmuCheck (the FMU Compliance Checker), OMSimulator and the Reference-FMUs' fmusim, where
   installed: on PATH, under ~/.cache/fmu-tools (fmuchk-install/, oms-install/bin/, fmusim/)
-  or named by FMUCHECK, OMSIMULATOR, FMUSIM.
+  or named by FMUCHECK, OMSIMULATOR, FMUSIM;
+- fmu_host: the project's C host (tests/host/fmu_host.c --trace, FMI 2.0 Co-Simulation at the
+  DefaultExperiment) with the linux64 library, natively: the row the next two compare with;
+- Wine and qemu-aarch64: the FMU's Windows DLL and aarch64 Linux library run by the project's
+  C host in the toolchain root of scripts/platforms, where the FMU carries
+  them (scripts/build-fmu --platforms all) and the user is root (the root is entered with
+  chroot).
 
 "Defaults" means no tolerance, step or stop time is given: each tool reads the FMU's
 DefaultExperiment (0-10 s, tolerance 1e-6, step 1 ms) or uses its own defaults. The result of
@@ -33,6 +39,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import zipfile
 
 import numpy as np
 
@@ -49,6 +56,12 @@ HINTS = {
     "OMSimulator": "not installed: install OpenModelica's OMSimulator 3.0 (or build "
                    "github.com/OpenModelica/OMSimulator with its 3rdParty submodule) and put "
                    "OMSimulator on PATH or in OMSIMULATOR",
+    "Wine": "not available: needs root and the FMU's win64 binary (build it with "
+            "scripts/build-fmu --platforms all, as root; Wine comes with scripts/platforms' "
+            "toolchain root)",
+    "qemu-aarch64": "not available: needs root and the FMU's aarch64-linux binary (build it with "
+                    "scripts/build-fmu --platforms all, as root; qemu-user comes with "
+                    "scripts/platforms' toolchain root)",
     "fmusim": "not installed: build fmusim from github.com/modelica/Reference-FMUs at commit "
               "31d7d40 (the last with fmusim; cmake, with sundials, libxml2 and zlib) and put "
               "it on PATH or in FMUSIM",
@@ -340,7 +353,80 @@ def fmusim_rows(ref: Trace | None, work: pathlib.Path) -> list[Row]:
     return out
 
 
-TOOLS = ["fmpy", "libcosim", "fmuCheck", "OMSimulator", "fmusim"]
+def platform_rows(ref: Trace | None, work: pathlib.Path, tools: list[str]) -> list[Row]:
+    """The Windows DLL under Wine and the aarch64 library under qemu-aarch64, each run by the
+    C host tests/host/fmu_host.c (compiled for it) in scripts/platforms' toolchain root."""
+    platforms = ROOT / "scripts" / "platforms"
+    with zipfile.ZipFile(CS2) as z:
+        names = set(z.namelist())
+        md = z.read("modelDescription.xml").decode()
+    guid = md.split('guid="', 1)[1].split('"', 1)[0]
+
+    def vr(name):
+        return md.split(f'name="{name}" valueReference="', 1)[1].split('"', 1)[0]
+    pos, count = vr("trolley.position"), vr("brake.eventCount")
+    # the DefaultExperiment's stop time, step and tolerance, as an importer at its defaults
+    experiment = md.split("<DefaultExperiment", 1)[1].split("/>", 1)[0]
+
+    def attr(name):
+        return experiment.split(f'{name}="', 1)[1].split('"', 1)[0]
+    stop, step, tol = attr("stopTime"), attr("stepSize"), attr("tolerance")
+    wanted = [(t, f) for t, f in (("fmu_host", "linux64/KayakErgometer.so"),
+                                  ("Wine", "win64/KayakErgometer.dll"),
+                                  ("qemu-aarch64", "aarch64-linux/KayakErgometer.so")) if t in tools]
+    ready = os.geteuid() == 0 and subprocess.run(
+        [str(platforms), "versions"], capture_output=True).returncode == 0
+    out = []
+    for tool, binary in wanted:
+        if tool != "fmu_host" and (not ready or f"binaries/{binary}" not in names):
+            out.append(Row(tool, "-", "-", "-", "-", result=HINTS[tool]))
+            continue
+        d = work / f"platform-{tool}"
+        shutil.rmtree(d, ignore_errors=True)
+        d.mkdir(parents=True)
+        with zipfile.ZipFile(CS2) as z:
+            z.extractall(d / "fmu")
+        shutil.copy(ROOT / "tests" / "host" / "fmu_host.c", d / "fmu_host.c")
+        res = d / "trace.csv"
+        resources = d / "fmu" / "resources"
+
+        def in_root(*args):
+            return [str(platforms), "exec", "--bind", str(d), "--", *args]
+        if tool == "Wine":
+            build = in_root("x86_64-w64-mingw32-gcc", "-O1", "-o", str(d / "host.exe"),
+                            str(d / "fmu_host.c"))
+            win = lambda p: "Z:" + str(p).replace("/", "\\")  # noqa: E731 - Wine's drive Z: is /
+            run = in_root("wine", str(d / "host.exe"), "--trace", win(d / "fmu" / "binaries" / binary),
+                          "file:///Z:" + resources.as_posix(), guid, stop, step, tol, win(res),
+                          pos, count)
+            version = subprocess.run(in_root("wine", "--version"), capture_output=True,
+                                     text=True).stdout.strip()
+        elif tool == "fmu_host":  # the same host, natively: the rows to compare the others with
+            build = ["cc", "-O1", "-o", str(d / "host"), str(d / "fmu_host.c"), "-ldl", "-lpthread"]
+            run = [str(d / "host"), "--trace", str(d / "fmu" / "binaries" / binary),
+                   resources.as_uri(), guid, stop, step, tol, str(res), pos, count]
+            version = "tests/host/fmu_host.c, " + tool_version(["cc", "--version"])
+        else:
+            zig = ROOT / ".tools" / "zig-bin" / "zig"
+            build = [str(zig), "cc", "-target", "aarch64-linux-gnu.2.36", "-O1", "-o",
+                     str(d / "host"), str(d / "fmu_host.c")]
+            run = in_root("qemu-aarch64", str(d / "host"), "--trace", str(d / "fmu" / "binaries" / binary),
+                          resources.as_uri(), guid, stop, step, tol, str(res), pos, count)
+            version = subprocess.run(in_root("qemu-aarch64", "--version"), capture_output=True,
+                                     text=True).stdout.split("\n")[0].replace("qemu-aarch64 version ", "")
+        row = Row(tool, version or "?", f"{CS2.name} ({binary.split('/')[0]})", "FMI 2.0 CS",
+                  f"fmu_host --trace at the DefaultExperiment ({float(step) * 1e3:g} ms, "
+                  f"{float(stop):g} s, tolerance {float(tol):g})")
+        b = subprocess.run(build, capture_output=True, text=True)
+        if b.returncode != 0:
+            out.append(fill(row, None, None, 0.0, "the host does not compile: " + first_error(b)))
+            continue
+        out.append(tool_row(row, run, res, work, ref))
+    return out
+
+
+TOOLS = ["fmpy", "libcosim", "fmuCheck", "OMSimulator", "fmusim", "fmu_host", "Wine",
+         "qemu-aarch64"]
 HEADER = ["tool", "version", "FMU", "interface", "settings", "switches",
           "largest switch-time difference to fmpy CS",
           "largest difference of trolley.position to fmpy CS", "wall s", "result"]
@@ -375,6 +461,8 @@ def run(only: list[str] | None = None, out_dir: pathlib.Path | None = None) -> l
             rows += omsimulator_rows(ref, work)
         if "fmusim" in only:
             rows += fmusim_rows(ref, work)
+        if {"fmu_host", "Wine", "qemu-aarch64"} & set(only):
+            rows += platform_rows(ref, work, only)
     return rows
 
 

@@ -108,3 +108,27 @@ def test_an_installed_importer_runs_every_fmu_and_the_ssp_at_its_defaults(tool, 
             assert int(r.events) == 31, r
         euler = "euler" in r.settings.lower() or (tool == "fmuCheck" and r.interface.endswith("ME"))
         assert metres(r) < (2e-2 if euler else 1e-3), r
+
+
+def test_the_windows_and_aarch64_rows_agree_with_the_native_host(fmu_path, tmp_path):
+    """The Wine and qemu-aarch64 rows (the C host with the FMU's win64 and aarch64-linux
+    binaries, scripts/platforms' toolchain root) run the 10 s with the 31 switches, and their
+    trolley.position is that of the same host with the linux64 library: the aarch64 CSV
+    bit for bit, the Windows one within tests/python/test_platforms.py's libm tolerance."""
+    import zipfile
+    with zipfile.ZipFile(fmu_path) as z:
+        if "binaries/win64/KayakErgometer.dll" not in z.namelist():
+            pytest.skip("the FMU carries linux64 alone (scripts/build-fmu --platforms all, as root)")
+    rows = interop.run(["fmpy", "fmu_host", "Wine", "qemu-aarch64"], tmp_path)
+    mine = {r.tool: r for r in rows if r.tool in ("fmu_host", "Wine", "qemu-aarch64")}
+    assert set(mine) == {"fmu_host", "Wine", "qemu-aarch64"}, rows
+    for r in mine.values():
+        assert r.result == "ok", r
+        assert int(r.events) == 31, r
+    native = (tmp_path / "platform-fmu_host" / "trace.csv").read_text()
+    assert (tmp_path / "platform-qemu-aarch64" / "trace.csv").read_text() == native
+    a = interop.read_csv(tmp_path / "platform-fmu_host" / "trace.csv", "trolley.position", "brake.eventCount")
+    w = interop.read_csv(tmp_path / "platform-Wine" / "trace.csv", "trolley.position", "brake.eventCount")
+    assert list(a.counts) == list(w.counts)
+    scale = float(a.position.max() - a.position.min())
+    assert float(abs(w.position - a.position).max()) <= 1e-6 * scale
