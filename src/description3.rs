@@ -38,7 +38,8 @@ pub const VR_TIME: u32 = 0;
 pub const TIME_NAME: &str = "time";
 /// File name of the FMI 3.0 FMU.
 pub const FMU_FILE: &str = variables::FMU3_FILE;
-/// The FMI 3.0 platform tuple of the shipped binary.
+/// The FMI 3.0 platform tuple of the binary built on the build machine (the other platforms'
+/// binaries, built by `scripts/platforms`, go under their own tuples).
 pub const PLATFORM_TUPLE: &str = "x86_64-linux";
 
 /// Storage of the instantiation token (built on first use, released at unload).

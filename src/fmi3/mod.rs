@@ -5,7 +5,8 @@
 //! Co-Simulation, and those of Model Exchange and Scheduled Execution, which the standard
 //! requires to be present) is exported unmangled with its exact C signature from the same
 //! cdylib as the fmi2* functions; the FMI 3.0 FMU ships that library under
-//! `binaries/x86_64-linux/KayakErgometer.so`.
+//! `binaries/x86_64-linux/KayakErgometer.so` (and, built by `scripts/platforms`, under
+//! `aarch64-linux`, `x86_64-windows`, `x86_64-darwin` and `aarch64-darwin`).
 //!
 //! A thin adapter: an FMI 3.0 instance is the core's [`crate::fmu_core::Instance`] (state
 //! machine, get/set, stepping, FMU state, in Rust types), with a logger that calls the FMI 3.0
