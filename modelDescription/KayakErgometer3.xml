@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="KayakErgometer" instantiationToken="{1bd18d98-3fb4-e760-aece-9542cde137cb}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.6.0" version="0.6.0" license="MIT (documentation/licenses/license.txt)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="KayakErgometer" instantiationToken="{ee70a530-3abb-146c-3e64-0a5d340b87d9}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.6.0" version="0.6.0" license="MIT (documentation/licenses/license.txt)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -596,6 +596,7 @@
     <Boolean name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="diagnostics.contactSingular" valueReference="5704" description="True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
@@ -814,6 +815,7 @@
     <Output valueReference="5702" dependencies=""/>
     <Output valueReference="5703" dependencies=""/>
     <Output valueReference="5704" dependencies=""/>
+    <Output valueReference="5705" dependencies=""/>
     <Output valueReference="5800" dependencies=""/>
     <Output valueReference="5801" dependencies=""/>
     <Output valueReference="5802" dependencies=""/>
@@ -1030,6 +1032,7 @@
     <InitialUnknown valueReference="5702"/>
     <InitialUnknown valueReference="5703"/>
     <InitialUnknown valueReference="5704"/>
+    <InitialUnknown valueReference="5705"/>
     <InitialUnknown valueReference="5800"/>
     <InitialUnknown valueReference="5801"/>
     <InitialUnknown valueReference="5802"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{f43ec616-6e4d-d8bf-431d-2dc9bd52352f}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{fd5b0bfc-0de7-0588-0a69-8b8b06089ed7}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1903,110 +1903,114 @@
       <Boolean/>
     </ScalarVariable>
     <!-- Index 458 -->
+    <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 459 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 459 -->
+    <!-- Index 460 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 460 -->
+    <!-- Index 461 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 461 -->
+    <!-- Index 462 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 462 -->
+    <!-- Index 463 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 463 -->
+    <!-- Index 464 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold): of the whole-cycle problem, the same at every instant (ik.resolution = 1), or of the pointwise criterion at this instant (ik.resolution = 0)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 464 -->
+    <!-- Index 465 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 465 -->
+    <!-- Index 466 -->
     <ScalarVariable name="tip.right.relative.x" valueReference="5900" description="Right paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 466 -->
+    <!-- Index 467 -->
     <ScalarVariable name="tip.right.relative.velocity.x" valueReference="5901" description="Right paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 467 -->
+    <!-- Index 468 -->
     <ScalarVariable name="tip.right.relative.acceleration.x" valueReference="5902" description="Right paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 468 -->
+    <!-- Index 469 -->
     <ScalarVariable name="tip.right.relative.y" valueReference="5903" description="Right paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 469 -->
+    <!-- Index 470 -->
     <ScalarVariable name="tip.right.relative.velocity.y" valueReference="5904" description="Right paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 470 -->
+    <!-- Index 471 -->
     <ScalarVariable name="tip.right.relative.acceleration.y" valueReference="5905" description="Right paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 471 -->
+    <!-- Index 472 -->
     <ScalarVariable name="tip.right.relative.z" valueReference="5906" description="Right paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 472 -->
+    <!-- Index 473 -->
     <ScalarVariable name="tip.right.relative.velocity.z" valueReference="5907" description="Right paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 473 -->
+    <!-- Index 474 -->
     <ScalarVariable name="tip.right.relative.acceleration.z" valueReference="5908" description="Right paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 474 -->
+    <!-- Index 475 -->
     <ScalarVariable name="tip.left.relative.x" valueReference="5909" description="Left paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 475 -->
+    <!-- Index 476 -->
     <ScalarVariable name="tip.left.relative.velocity.x" valueReference="5910" description="Left paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 476 -->
+    <!-- Index 477 -->
     <ScalarVariable name="tip.left.relative.acceleration.x" valueReference="5911" description="Left paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 477 -->
+    <!-- Index 478 -->
     <ScalarVariable name="tip.left.relative.y" valueReference="5912" description="Left paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 478 -->
+    <!-- Index 479 -->
     <ScalarVariable name="tip.left.relative.velocity.y" valueReference="5913" description="Left paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 479 -->
+    <!-- Index 480 -->
     <ScalarVariable name="tip.left.relative.acceleration.y" valueReference="5914" description="Left paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 480 -->
+    <!-- Index 481 -->
     <ScalarVariable name="tip.left.relative.z" valueReference="5915" description="Left paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 481 -->
+    <!-- Index 482 -->
     <ScalarVariable name="tip.left.relative.velocity.z" valueReference="5916" description="Left paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 482 -->
+    <!-- Index 483 -->
     <ScalarVariable name="tip.left.relative.acceleration.z" valueReference="5917" description="Left paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 483 -->
+    <!-- Index 484 -->
     <ScalarVariable name="athlete.momentumRate.x" valueReference="5918" description="Sum of m_b a_b,x of the paddler and paddle relative to T: the root row of the tree&apos;s inverse dynamics, the paddler&apos;s term of the trolley equation (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 484 -->
+    <!-- Index 485 -->
     <ScalarVariable name="athlete.totalMass" valueReference="5919" description="Mass of the paddler and paddle (from the anthropometry and paddle.mass; the ergometer side&apos;s parameter athlete.totalMass must equal it)" causality="output" variability="discrete" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
@@ -2192,11 +2196,11 @@
       <Unknown index="458" dependencies=""/>
       <Unknown index="459" dependencies=""/>
       <Unknown index="460" dependencies=""/>
-      <Unknown index="461" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="461" dependencies=""/>
       <Unknown index="462" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="463" dependencies=""/>
-      <Unknown index="464" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="465" dependencies=""/>
+      <Unknown index="463" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="466" dependencies=""/>
       <Unknown index="467" dependencies=""/>
       <Unknown index="468" dependencies=""/>
@@ -2216,6 +2220,7 @@
       <Unknown index="482" dependencies=""/>
       <Unknown index="483" dependencies=""/>
       <Unknown index="484" dependencies=""/>
+      <Unknown index="485" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="282"/>
@@ -2421,6 +2426,7 @@
       <Unknown index="482"/>
       <Unknown index="483"/>
       <Unknown index="484"/>
+      <Unknown index="485"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

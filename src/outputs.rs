@@ -122,6 +122,10 @@ pub struct Outputs {
     pub contact_singular: bool,
     /// Number of inverse-kinematics branch jumps (folds) detected since the start.
     pub ik_jumps: i32,
+    /// Number of excursions of a joint acceleration above
+    /// [`crate::inverse_kinematics::paddler::JOINT_ACC_ARTEFACT`] since the start.
+    #[serde(default)]
+    pub ik_artefacts: i32,
     /// Smallest eigenvalue of the criterion's reduced Hessian on the task manifold (→ 0 at a
     /// fold) [-].
     pub ik_conditioning: f64,
@@ -208,6 +212,7 @@ impl Default for Outputs {
             seat_lift: false,
             contact_singular: false,
             ik_jumps: 0,
+            ik_artefacts: 0,
             ik_conditioning: 0.0,
             contact_violation: 0.0,
             rope_stretch: [0.0; 2],

@@ -80,8 +80,13 @@ pub const WARN_CYCLE_FALLBACK: u32 = 64;
 /// default technique and the tasks): the motion solves the tasks on another branch.
 pub const WARN_CYCLE_BRANCH: u32 = 128;
 
+/// Warning bit: a joint acceleration went above
+/// [`crate::inverse_kinematics::paddler::JOINT_ACC_ARTEFACT`] in this step (an artefact of the
+/// motion's resolution; `diagnostics.ikArtefacts`).
+pub const WARN_IK_ARTEFACT: u32 = 256;
+
 /// Human-readable text of each warning bit.
-pub const WARNING_TEXT: [(u32, &str); 8] = [
+pub const WARNING_TEXT: [(u32, &str); 9] = [
     (
         WARN_TASK_UNREACHABLE,
         "the kinematic task is unreachable: closest pose used, see diagnostics.taskResidual",
@@ -110,6 +115,10 @@ pub const WARNING_TEXT: [(u32, &str); 8] = [
     (
         WARN_CYCLE_BRANCH,
         "the whole-cycle homotopy from the default technique crossed a fold: the motion is a whole-cycle solution of the tasks on another branch, not the continuation of the default technique's",
+    ),
+    (
+        WARN_IK_ARTEFACT,
+        "a joint acceleration went above 300 rad/s², which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)",
     ),
 ];
 
@@ -999,6 +1008,9 @@ impl Simulation {
         if self.stats.jumps > before.jumps {
             info.warnings |= WARN_IK_JUMP;
         }
+        if self.stats.artefacts > before.artefacts {
+            info.warnings |= WARN_IK_ARTEFACT;
+        }
         let unreachable = self.stats.unconverged > before.unconverged;
         if unreachable && !self.excursions[0] {
             info.warnings |= WARN_TASK_UNREACHABLE;
@@ -1121,6 +1133,7 @@ impl Simulation {
             let s = &mut self.stats;
             s.evaluations += 1;
             s.max_residual = s.max_residual.max(k.residual);
+            s.record_accelerations(&k);
             return Ok((k, node, m));
         }
         let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
@@ -1138,6 +1151,7 @@ impl Simulation {
         s.max_residual = s.max_residual.max(k.residual);
         s.unconverged += u64::from(!k.converged);
         s.jumps += u64::from(k.jumped);
+        s.record_accelerations(&k);
         let (node, m) = MotionNode::of(&self.model, &mut self.ik, &k);
         Ok((k, node, m))
     }
@@ -1274,6 +1288,7 @@ impl Simulation {
         o.task_residual = k.residual;
         o.seat_lift = c.seat.z < 0.0;
         o.ik_jumps = self.stats.jumps.min(i32::MAX as u64) as i32;
+        o.ik_artefacts = self.stats.artefacts.min(i32::MAX as u64) as i32;
         let c = &mut o.coupling;
         for side in 0..2 {
             c.tip_position[side] = m.tip_pos[side].into();

@@ -29,10 +29,9 @@ use crate::plausibility::{Figures, CONTACT_LIMITS, TARGET_TORQUE};
 use crate::simulation::Simulation;
 use crate::simulation::TaskInputs;
 
-/// Joint acceleration above which a run has an artefact [rad/s²]: 6.7 times the default run's
-/// largest (45 rad/s²), where the paper's criterion's fold reached 367 rad/s² in the thesis'
-/// motion; a joint reaching 6 rad/s within 20 ms.
-pub const JOINT_ACC_ARTEFACT: f64 = 300.0;
+/// Joint acceleration above which a run has an artefact [rad/s²] (the bound of
+/// `diagnostics.ikArtefacts`).
+pub use crate::inverse_kinematics::paddler::JOINT_ACC_ARTEFACT;
 /// CoM acceleration relative to T above which a run has an artefact [m/s²]: 2.5 times the
 /// plausibility target of a seated paddler (6 m/s²).
 pub const COM_ACC_ARTEFACT: f64 = 15.0;

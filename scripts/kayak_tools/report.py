@@ -135,7 +135,7 @@ TARGETS = {
                                   source="smallest reduced-Hessian eigenvalue; 0 at a fold"),
 }
 
-EVENT_KEYS = ["event_count", "ik_jumps", "rope_slack_any", "seat_lift_any",
+EVENT_KEYS = ["event_count", "ik_jumps", "ik_artefacts", "rope_slack_any", "seat_lift_any",
               "task_residual_max", "warnings"]
 
 
@@ -296,6 +296,8 @@ def summarize(cols, stroke_rate, window=5.0, warnings=0, default_scenario=True, 
     events = {
         "event_count": int(round(cols["brake.eventCount"][-1])),
         "ik_jumps": int(round(cols["diagnostics.ikJumps"][-1])),
+        "ik_artefacts": int(round(cols["diagnostics.ikArtefacts"][-1]))
+        if "diagnostics.ikArtefacts" in cols else 0,
         "rope_slack_any": bool(np.any(cols["diagnostics.ropeSlack"] > 0.5)),
         "seat_lift_any": bool(np.any(cols["diagnostics.seatLift"] > 0.5))
         if "diagnostics.seatLift" in cols else False,
@@ -403,7 +405,8 @@ def table(summary) -> str:
             source = f"{mt['torque_max_joint']}; {source}"
         lines.append(f"{t.label:34s} {_fmt(v):>10s} {t.unit:6s} {tgt:>12s}  {kind:12s} "
                      f"{status(t, summary):7s} {source}")
-    lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}"
+    lines.append(f"events (whole run): brake events {ev['event_count']}, IK jumps {ev['ik_jumps']}, "
+                 f"artefacts {ev.get('ik_artefacts', 0)}"
         f", rope slack {_fmt(ev['rope_slack_any'])}, seat lift {_fmt(ev['seat_lift_any'])}"
         f", max task residual {ev['task_residual_max']:.2e} m, FMU warnings {ev['warnings']}")
     lim = summary.get("contact_limits")

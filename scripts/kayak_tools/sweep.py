@@ -63,14 +63,15 @@ TASK_RESIDUAL_WARNING = 1e-6
 #: contact-constraint violation above which a point gets a warning [N] (as the study)
 CONTACT_VIOLATION_WARNING = 1e-6
 #: the reasons of a "warning", in the order they are listed
-REASONS = ("slack rope", "IK jump", "fold", "missed plausibility target", "contact violation",
-           "task residual", "FMU warning")
+REASONS = ("slack rope", "IK jump", "artefact", "fold", "missed plausibility target",
+           "contact violation", "task residual", "FMU warning")
 
 
 def point_status(summary) -> tuple[str, list[str], list[str]]:
     """(status, reasons, details) of a completed run from its summary: "ok", or "warning"
     with the reasons (labels of REASONS) and a detail for each (which target, how far): a
-    rope that went slack, an IK branch jump or a fold (conditioning below
+    rope that went slack, an IK branch jump, a joint-acceleration artefact
+    (diagnostics.ikArtefacts) or a fold (conditioning below
     FOLD_CONDITIONING), a missed plausibility target, a violated contact constraint, a task
     the IK could not reach (residual above TASK_RESIDUAL_WARNING) or a warning of the FMU."""
     mt, ev = summary["metrics"], summary["events"]
@@ -85,6 +86,8 @@ def point_status(summary) -> tuple[str, list[str], list[str]]:
         add("slack rope", f"rope slack ({mt['rope_slack_samples']} samples in the window)")
     if ev["ik_jumps"] > 0:
         add("IK jump", f"{ev['ik_jumps']} IK branch jump(s)")
+    if ev.get("ik_artefacts", 0) > 0:
+        add("artefact", f"{ev['ik_artefacts']} joint-acceleration artefact(s) above 300 rad/s²")
     cond = mt.get("ik_conditioning_min", float("nan"))
     if cond == cond and cond < FOLD_CONDITIONING:
         add("fold", f"IK fold (conditioning {cond:.2e})")

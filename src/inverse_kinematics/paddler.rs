@@ -130,6 +130,13 @@ impl TaskProvider {
     }
 }
 
+/// Joint acceleration above which the motion has an artefact [rad/s²]: 6.7 times the default
+/// run's largest (45 rad/s²), where the paper's criterion's fold reached 367 rad/s² in the
+/// thesis' motion; a joint reaching 6 rad/s within 20 ms. No paddler's joint accelerates so
+/// fast: such a node is the resolution's snap (a fold it crossed smoothly, or a reference it
+/// follows too closely), whatever the task source.
+pub const JOINT_ACC_ARTEFACT: f64 = 300.0;
+
 /// Inverse-kinematics statistics gathered while the dynamics evaluates the motion.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct IkStats {
@@ -141,6 +148,28 @@ pub struct IkStats {
     pub jumps: u64,
     /// Evaluations.
     pub evaluations: u64,
+    /// Excursions of a joint acceleration (q1…q22) above [`JOINT_ACC_ARTEFACT`] at the
+    /// evaluated nodes: each run of consecutive nodes above it counts once.
+    #[serde(default)]
+    pub artefacts: u64,
+    /// Whether the last evaluated node was above [`JOINT_ACC_ARTEFACT`].
+    #[serde(default)]
+    pub in_artefact: bool,
+}
+
+impl IkStats {
+    /// Records the joint accelerations of an evaluated node ([`IkStats::artefacts`]).
+    pub fn record_accelerations(&mut self, k: &Kinematics) {
+        let largest = (1..=crate::params::N_PADDLER)
+            .map(|j| k.qdd[j].abs())
+            .fold(0.0, f64::max);
+        // a non-finite acceleration is an artefact too (NaN compares false)
+        let over = largest.is_nan() || largest > JOINT_ACC_ARTEFACT;
+        if over && !self.in_artefact {
+            self.artefacts += 1;
+        }
+        self.in_artefact = over;
+    }
 }
 
 /// Tip kinematics in T of a solved pose (the IK workspace holds its kinematics).

@@ -3,7 +3,7 @@
 
 use kayak_ergometer::inverse_kinematics::tasks::fourier;
 use kayak_ergometer::params::{Params, TaskSource};
-use kayak_ergometer::simulation::{Simulation, TaskInputs, WARN_ROPE_SLACK};
+use kayak_ergometer::simulation::{Simulation, TaskInputs, WARN_IK_ARTEFACT, WARN_ROPE_SLACK};
 use kayak_ergometer::Outputs;
 
 fn run(sim: &mut Simulation, n: usize, h: f64) -> Vec<Outputs> {
@@ -171,6 +171,61 @@ fn external_source_with_exact_derivatives_reproduces_the_fourier_run() {
     // the quadratic over each 1 ms step differs from the series by ~x⃛h³/6 ≈ 1e-9
     assert!(worst < 1e-6, "trolley positions differ by {worst} m");
     println!("External vs Fourier: largest trolley difference {worst:e} m");
+}
+
+#[test]
+fn a_snapped_joint_of_external_motion_is_counted_as_an_artefact() {
+    // the default technique through the inputs: smooth, no artefact; the same with the
+    // paddle's middle carried 3 cm forward within 10 ms from t = 0.5 s (a quintic smoothstep,
+    // with its exact derivatives: an acceleration and a deceleration lobe of 1 700 m/s²):
+    // the joints follow it at thousands of rad/s², which the counter sees (once per lobe
+    // above the bound), with the warning in those steps only
+    let p = Params::default();
+    let mut pe = p;
+    pe.task.source = TaskSource::External;
+    for kink in [0.0, 0.03] {
+        let inputs_at = |t: f64| {
+            let mut i = TaskInputs::with_derivatives(&fourier(&p.task, t));
+            let (w, u) = (0.01, ((t - 0.5) / 0.01).clamp(0.0, 1.0));
+            let s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+            let ds = 30.0 * u * u * (1.0 - u) * (1.0 - u) / w;
+            let dds = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (w * w);
+            i.value[0] += kink * s;
+            i.d1[0] += kink * ds;
+            i.d2[0] += kink * dds;
+            i
+        };
+        let mut e = Simulation::new(pe, 0.0, Some(&inputs_at(0.0))).unwrap();
+        let mut warned = Vec::new();
+        let mut largest: f64 = 0.0;
+        for s in 0..1500 {
+            e.set_inputs(&inputs_at(e.time())).unwrap();
+            let info = e.step(1e-3).unwrap();
+            if info.warnings & WARN_IK_ARTEFACT != 0 {
+                warned.push(s);
+            }
+            let o = e.outputs();
+            largest = o
+                .joint_acceleration
+                .iter()
+                .fold(largest, |m, a| m.max(a.abs()));
+        }
+        let n = e.outputs().ik_artefacts;
+        println!(
+            "kink {kink} m: {n} artefacts, warned at steps {warned:?}, largest joint \
+             acceleration {largest:.0} rad/s²"
+        );
+        if kink == 0.0 {
+            assert_eq!(n, 0);
+            assert!(warned.is_empty());
+            assert!(largest < 100.0, "{largest}");
+        } else {
+            assert!(largest > 300.0, "{largest}");
+            assert!((1..=2).contains(&n), "{n} excursions");
+            assert_eq!(warned.len(), n as usize);
+            assert!(warned.iter().all(|s| (499..=511).contains(s)), "{warned:?}");
+        }
+    }
 }
 
 #[test]

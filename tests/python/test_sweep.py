@@ -193,6 +193,7 @@ def test_each_reason_of_a_warning_is_found(fmu_path):
     cases = {
         "slack rope": dict(events__rope_slack_any=True),
         "IK jump": dict(events__ik_jumps=2),
+        "artefact": dict(events__ik_artefacts=1),
         "fold": dict(metrics__ik_conditioning_min=1e-5),
         "missed plausibility target": dict(metrics__torque_max=450.0),
         "contact violation": dict(metrics__contact_violation_max=3.0),
