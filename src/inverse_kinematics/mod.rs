@@ -15,8 +15,12 @@
 //! - [`motion_cache`]: q(t) = Q(β), q̇ = Q′ Ω, q̈ = Q″ Ω² from exact solutions at phase nodes.
 //! - [`motion`]: what the ergometer dynamics needs of the paddler (tip kinematics in T, the
 //!   root row Σ_b m_b a_b,x), as a function of time alone.
+//! - [`input_cycle`]: the cycle External inputs paddle, learned from them: the period by the
+//!   normalised squared difference of the signals a lag apart, the tasks by the Fourier series
+//!   of the last period.
 //! - [`paddler`]: the task source → inverse kinematics → tip kinematics chain that provides it.
 
+pub mod input_cycle;
 pub mod motion;
 pub mod motion_cache;
 pub mod paddler;
