@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{fd5b0bfc-0de7-0588-0a69-8b8b06089ed7}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{9cf42d95-ba6f-4c6c-ac39-b59887fd2526}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -679,1345 +679,1348 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- Index 152 -->
+    <ScalarVariable name="ik.externalReference" valueReference="1368" description="External tasks (task.source = 1) with ik.resolution = 1: the technique whose whole-cycle solution the motion follows, as the pose closest to it on the inputs&apos; task manifold: 0 the parameters&apos; (task.*, task.strokeRate), 1 the cycle the inputs paddle, learned from them cycle by cycle (period from the signals, Fourier tasks of the last period, resolved over the whole cycle, blended in over one period; the parameters&apos; technique until a cycle is known and while the inputs do not repeat)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- Index 153 -->
     <ScalarVariable name="solver.kinematicsStep" valueReference="1603" description="Largest distance between two exact kinematic nodes inside a communication step (the prescribed motion is interpolated between them)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.002"/>
     </ScalarVariable>
-    <!-- Index 153 -->
+    <!-- Index 154 -->
     <ScalarVariable name="solver.motionCache" valueReference="1604" description="Fourier tasks: solve the inverse kinematics once per cycle at 8192 phase nodes and interpolate (quintic Hermite) instead of solving at every kinematic node (false: solve at every node)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- Index 154 -->
+    <!-- Index 155 -->
     <ScalarVariable name="contact.seat.weight.x" valueReference="1700" description="Weight of the seat force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 155 -->
+    <!-- Index 156 -->
     <ScalarVariable name="contact.seat.weight.y" valueReference="1701" description="Weight of the seat force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100.0"/>
     </ScalarVariable>
-    <!-- Index 156 -->
+    <!-- Index 157 -->
     <ScalarVariable name="contact.seat.weight.z" valueReference="1702" description="Weight of the seat force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 157 -->
+    <!-- Index 158 -->
     <ScalarVariable name="contact.foot.weight.x" valueReference="1703" description="Weight of each foot force x component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 158 -->
+    <!-- Index 159 -->
     <ScalarVariable name="contact.foot.weight.y" valueReference="1704" description="Weight of each foot force y component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 159 -->
+    <!-- Index 160 -->
     <ScalarVariable name="contact.foot.weight.z" valueReference="1705" description="Weight of each foot force z component in the weighted pseudo-inverse (eq. 19)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 160 -->
+    <!-- Index 161 -->
     <ScalarVariable name="contact.model" valueReference="1706" description="Contact-force distribution: 0 the paper&apos;s weighted pseudo-inverse (eq. 19), 1 constrained (seat roll moment, seat yaw friction, unilateral seat, friction pyramids, foot strap, exact root equations)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- Index 161 -->
+    <!-- Index 162 -->
     <ScalarVariable name="contact.seat.weight.momentX" valueReference="1707" description="Weight of the seat&apos;s roll (x) moment in the constrained distribution (contact.model = 1)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- Index 162 -->
+    <!-- Index 163 -->
     <ScalarVariable name="contact.seat.friction" valueReference="1708" description="Seat friction coefficient mu_seat (constrained model: |F_x|, |F_y| &lt;= mu F_z; yaw friction torque M_z = -mu r_seat F_z tanh(q1 rate / yawSpeed))" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.5"/>
     </ScalarVariable>
-    <!-- Index 163 -->
+    <!-- Index 164 -->
     <ScalarVariable name="contact.seat.yawRadius" valueReference="1709" description="Effective radius r_seat of the seat&apos;s yaw friction torque (constrained model; 0: no yaw moment)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 164 -->
+    <!-- Index 165 -->
     <ScalarVariable name="contact.seat.yawSpeed" valueReference="1710" description="Regularisation speed of the seat&apos;s yaw friction torque (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.05"/>
     </ScalarVariable>
-    <!-- Index 165 -->
+    <!-- Index 166 -->
     <ScalarVariable name="contact.seat.rollArm" valueReference="1711" description="Lateral reach d of the seat&apos;s centre of pressure: |M_x| &lt;= d F_z (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- Index 166 -->
+    <!-- Index 167 -->
     <ScalarVariable name="contact.foot.friction" valueReference="1712" description="Footrest friction coefficient mu_foot (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.8"/>
     </ScalarVariable>
-    <!-- Index 167 -->
+    <!-- Index 168 -->
     <ScalarVariable name="contact.foot.strapForce" valueReference="1713" description="Largest pull F_strap of each foot on its strap along the footrest normal (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="300.0"/>
     </ScalarVariable>
-    <!-- Index 168 -->
+    <!-- Index 169 -->
     <ScalarVariable name="contact.footrest.angle" valueReference="1714" description="Inclination alpha of the footrest plate from the vertical; its normal on the foot is (-cos alpha, 0, sin alpha) (constrained model)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
-    <!-- Index 169 -->
+    <!-- Index 170 -->
     <ScalarVariable name="paddle.junction" valueReference="1715" description="Half-paddle junction: 0 the loop cut at the paddle middle, no force between the halves (the paper&apos;s); 1 a rigid paddle, the halves exchanging the wrench at the middle that minimises the sum of the squared arm joint torques (force.paddleJunction, moment.paddleJunction)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- Index 170 -->
+    <!-- Index 171 -->
     <ScalarVariable name="task.paddle.x.c6" valueReference="4000" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 171 -->
+    <!-- Index 172 -->
     <ScalarVariable name="task.paddle.x.c7" valueReference="4001" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.x; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 172 -->
+    <!-- Index 173 -->
     <ScalarVariable name="task.paddle.x.c8" valueReference="4002" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 173 -->
+    <!-- Index 174 -->
     <ScalarVariable name="task.paddle.x.c9" valueReference="4003" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.x; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 174 -->
+    <!-- Index 175 -->
     <ScalarVariable name="task.paddle.x.c10" valueReference="4004" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 175 -->
+    <!-- Index 176 -->
     <ScalarVariable name="task.paddle.x.c11" valueReference="4005" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.x; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 176 -->
+    <!-- Index 177 -->
     <ScalarVariable name="task.paddle.x.c12" valueReference="4006" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 177 -->
+    <!-- Index 178 -->
     <ScalarVariable name="task.paddle.x.c13" valueReference="4007" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.x; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 178 -->
+    <!-- Index 179 -->
     <ScalarVariable name="task.paddle.x.c14" valueReference="4008" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 179 -->
+    <!-- Index 180 -->
     <ScalarVariable name="task.paddle.x.c15" valueReference="4009" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.x; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 180 -->
+    <!-- Index 181 -->
     <ScalarVariable name="task.paddle.x.c16" valueReference="4010" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 181 -->
+    <!-- Index 182 -->
     <ScalarVariable name="task.paddle.x.c17" valueReference="4011" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.x; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 182 -->
+    <!-- Index 183 -->
     <ScalarVariable name="task.paddle.x.c18" valueReference="4012" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 183 -->
+    <!-- Index 184 -->
     <ScalarVariable name="task.paddle.x.c19" valueReference="4013" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.x; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 184 -->
+    <!-- Index 185 -->
     <ScalarVariable name="task.paddle.x.c20" valueReference="4014" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 185 -->
+    <!-- Index 186 -->
     <ScalarVariable name="task.paddle.x.c21" valueReference="4015" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.x; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 186 -->
+    <!-- Index 187 -->
     <ScalarVariable name="task.paddle.y.c6" valueReference="4016" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 187 -->
+    <!-- Index 188 -->
     <ScalarVariable name="task.paddle.y.c7" valueReference="4017" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.y; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 188 -->
+    <!-- Index 189 -->
     <ScalarVariable name="task.paddle.y.c8" valueReference="4018" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 189 -->
+    <!-- Index 190 -->
     <ScalarVariable name="task.paddle.y.c9" valueReference="4019" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.y; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 190 -->
+    <!-- Index 191 -->
     <ScalarVariable name="task.paddle.y.c10" valueReference="4020" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 191 -->
+    <!-- Index 192 -->
     <ScalarVariable name="task.paddle.y.c11" valueReference="4021" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.y; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 192 -->
+    <!-- Index 193 -->
     <ScalarVariable name="task.paddle.y.c12" valueReference="4022" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 193 -->
+    <!-- Index 194 -->
     <ScalarVariable name="task.paddle.y.c13" valueReference="4023" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.y; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 194 -->
+    <!-- Index 195 -->
     <ScalarVariable name="task.paddle.y.c14" valueReference="4024" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 195 -->
+    <!-- Index 196 -->
     <ScalarVariable name="task.paddle.y.c15" valueReference="4025" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.y; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 196 -->
+    <!-- Index 197 -->
     <ScalarVariable name="task.paddle.y.c16" valueReference="4026" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 197 -->
+    <!-- Index 198 -->
     <ScalarVariable name="task.paddle.y.c17" valueReference="4027" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.y; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 198 -->
+    <!-- Index 199 -->
     <ScalarVariable name="task.paddle.y.c18" valueReference="4028" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 199 -->
+    <!-- Index 200 -->
     <ScalarVariable name="task.paddle.y.c19" valueReference="4029" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.y; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 200 -->
+    <!-- Index 201 -->
     <ScalarVariable name="task.paddle.y.c20" valueReference="4030" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 201 -->
+    <!-- Index 202 -->
     <ScalarVariable name="task.paddle.y.c21" valueReference="4031" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.y; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 202 -->
+    <!-- Index 203 -->
     <ScalarVariable name="task.paddle.z.c6" valueReference="4032" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 203 -->
+    <!-- Index 204 -->
     <ScalarVariable name="task.paddle.z.c7" valueReference="4033" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.z; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 204 -->
+    <!-- Index 205 -->
     <ScalarVariable name="task.paddle.z.c8" valueReference="4034" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 205 -->
+    <!-- Index 206 -->
     <ScalarVariable name="task.paddle.z.c9" valueReference="4035" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.z; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 206 -->
+    <!-- Index 207 -->
     <ScalarVariable name="task.paddle.z.c10" valueReference="4036" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 207 -->
+    <!-- Index 208 -->
     <ScalarVariable name="task.paddle.z.c11" valueReference="4037" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.z; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 208 -->
+    <!-- Index 209 -->
     <ScalarVariable name="task.paddle.z.c12" valueReference="4038" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 209 -->
+    <!-- Index 210 -->
     <ScalarVariable name="task.paddle.z.c13" valueReference="4039" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.z; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 210 -->
+    <!-- Index 211 -->
     <ScalarVariable name="task.paddle.z.c14" valueReference="4040" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 211 -->
+    <!-- Index 212 -->
     <ScalarVariable name="task.paddle.z.c15" valueReference="4041" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.z; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 212 -->
+    <!-- Index 213 -->
     <ScalarVariable name="task.paddle.z.c16" valueReference="4042" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 213 -->
+    <!-- Index 214 -->
     <ScalarVariable name="task.paddle.z.c17" valueReference="4043" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.z; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 214 -->
+    <!-- Index 215 -->
     <ScalarVariable name="task.paddle.z.c18" valueReference="4044" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 215 -->
+    <!-- Index 216 -->
     <ScalarVariable name="task.paddle.z.c19" valueReference="4045" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.z; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 216 -->
+    <!-- Index 217 -->
     <ScalarVariable name="task.paddle.z.c20" valueReference="4046" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 217 -->
+    <!-- Index 218 -->
     <ScalarVariable name="task.paddle.z.c21" valueReference="4047" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.z; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 218 -->
+    <!-- Index 219 -->
     <ScalarVariable name="task.paddle.azimuth.c6" valueReference="4048" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 219 -->
+    <!-- Index 220 -->
     <ScalarVariable name="task.paddle.azimuth.c7" valueReference="4049" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 220 -->
+    <!-- Index 221 -->
     <ScalarVariable name="task.paddle.azimuth.c8" valueReference="4050" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 221 -->
+    <!-- Index 222 -->
     <ScalarVariable name="task.paddle.azimuth.c9" valueReference="4051" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 222 -->
+    <!-- Index 223 -->
     <ScalarVariable name="task.paddle.azimuth.c10" valueReference="4052" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 223 -->
+    <!-- Index 224 -->
     <ScalarVariable name="task.paddle.azimuth.c11" valueReference="4053" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 224 -->
+    <!-- Index 225 -->
     <ScalarVariable name="task.paddle.azimuth.c12" valueReference="4054" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 225 -->
+    <!-- Index 226 -->
     <ScalarVariable name="task.paddle.azimuth.c13" valueReference="4055" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 226 -->
+    <!-- Index 227 -->
     <ScalarVariable name="task.paddle.azimuth.c14" valueReference="4056" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 227 -->
+    <!-- Index 228 -->
     <ScalarVariable name="task.paddle.azimuth.c15" valueReference="4057" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 228 -->
+    <!-- Index 229 -->
     <ScalarVariable name="task.paddle.azimuth.c16" valueReference="4058" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 229 -->
+    <!-- Index 230 -->
     <ScalarVariable name="task.paddle.azimuth.c17" valueReference="4059" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 230 -->
+    <!-- Index 231 -->
     <ScalarVariable name="task.paddle.azimuth.c18" valueReference="4060" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 231 -->
+    <!-- Index 232 -->
     <ScalarVariable name="task.paddle.azimuth.c19" valueReference="4061" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 232 -->
+    <!-- Index 233 -->
     <ScalarVariable name="task.paddle.azimuth.c20" valueReference="4062" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 233 -->
+    <!-- Index 234 -->
     <ScalarVariable name="task.paddle.azimuth.c21" valueReference="4063" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.azimuth; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 234 -->
+    <!-- Index 235 -->
     <ScalarVariable name="task.paddle.elevation.c6" valueReference="4064" description="Fourier coefficient c6 (cos(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 235 -->
+    <!-- Index 236 -->
     <ScalarVariable name="task.paddle.elevation.c7" valueReference="4065" description="Fourier coefficient c7 (sin(3 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 236 -->
+    <!-- Index 237 -->
     <ScalarVariable name="task.paddle.elevation.c8" valueReference="4066" description="Fourier coefficient c8 (cos(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 237 -->
+    <!-- Index 238 -->
     <ScalarVariable name="task.paddle.elevation.c9" valueReference="4067" description="Fourier coefficient c9 (sin(4 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 238 -->
+    <!-- Index 239 -->
     <ScalarVariable name="task.paddle.elevation.c10" valueReference="4068" description="Fourier coefficient c10 (cos(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 239 -->
+    <!-- Index 240 -->
     <ScalarVariable name="task.paddle.elevation.c11" valueReference="4069" description="Fourier coefficient c11 (sin(5 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 240 -->
+    <!-- Index 241 -->
     <ScalarVariable name="task.paddle.elevation.c12" valueReference="4070" description="Fourier coefficient c12 (cos(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 241 -->
+    <!-- Index 242 -->
     <ScalarVariable name="task.paddle.elevation.c13" valueReference="4071" description="Fourier coefficient c13 (sin(6 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 242 -->
+    <!-- Index 243 -->
     <ScalarVariable name="task.paddle.elevation.c14" valueReference="4072" description="Fourier coefficient c14 (cos(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 243 -->
+    <!-- Index 244 -->
     <ScalarVariable name="task.paddle.elevation.c15" valueReference="4073" description="Fourier coefficient c15 (sin(7 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 244 -->
+    <!-- Index 245 -->
     <ScalarVariable name="task.paddle.elevation.c16" valueReference="4074" description="Fourier coefficient c16 (cos(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 245 -->
+    <!-- Index 246 -->
     <ScalarVariable name="task.paddle.elevation.c17" valueReference="4075" description="Fourier coefficient c17 (sin(8 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 246 -->
+    <!-- Index 247 -->
     <ScalarVariable name="task.paddle.elevation.c18" valueReference="4076" description="Fourier coefficient c18 (cos(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 247 -->
+    <!-- Index 248 -->
     <ScalarVariable name="task.paddle.elevation.c19" valueReference="4077" description="Fourier coefficient c19 (sin(9 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 248 -->
+    <!-- Index 249 -->
     <ScalarVariable name="task.paddle.elevation.c20" valueReference="4078" description="Fourier coefficient c20 (cos(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 249 -->
+    <!-- Index 250 -->
     <ScalarVariable name="task.paddle.elevation.c21" valueReference="4079" description="Fourier coefficient c21 (sin(10 beta)) of task.paddle.elevation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 250 -->
+    <!-- Index 251 -->
     <ScalarVariable name="task.pelvis.rotation.c6" valueReference="4080" description="Fourier coefficient c6 (cos(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 251 -->
+    <!-- Index 252 -->
     <ScalarVariable name="task.pelvis.rotation.c7" valueReference="4081" description="Fourier coefficient c7 (sin(3 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 252 -->
+    <!-- Index 253 -->
     <ScalarVariable name="task.pelvis.rotation.c8" valueReference="4082" description="Fourier coefficient c8 (cos(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 253 -->
+    <!-- Index 254 -->
     <ScalarVariable name="task.pelvis.rotation.c9" valueReference="4083" description="Fourier coefficient c9 (sin(4 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 254 -->
+    <!-- Index 255 -->
     <ScalarVariable name="task.pelvis.rotation.c10" valueReference="4084" description="Fourier coefficient c10 (cos(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 255 -->
+    <!-- Index 256 -->
     <ScalarVariable name="task.pelvis.rotation.c11" valueReference="4085" description="Fourier coefficient c11 (sin(5 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 256 -->
+    <!-- Index 257 -->
     <ScalarVariable name="task.pelvis.rotation.c12" valueReference="4086" description="Fourier coefficient c12 (cos(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 257 -->
+    <!-- Index 258 -->
     <ScalarVariable name="task.pelvis.rotation.c13" valueReference="4087" description="Fourier coefficient c13 (sin(6 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 258 -->
+    <!-- Index 259 -->
     <ScalarVariable name="task.pelvis.rotation.c14" valueReference="4088" description="Fourier coefficient c14 (cos(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 259 -->
+    <!-- Index 260 -->
     <ScalarVariable name="task.pelvis.rotation.c15" valueReference="4089" description="Fourier coefficient c15 (sin(7 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 260 -->
+    <!-- Index 261 -->
     <ScalarVariable name="task.pelvis.rotation.c16" valueReference="4090" description="Fourier coefficient c16 (cos(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 261 -->
+    <!-- Index 262 -->
     <ScalarVariable name="task.pelvis.rotation.c17" valueReference="4091" description="Fourier coefficient c17 (sin(8 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 262 -->
+    <!-- Index 263 -->
     <ScalarVariable name="task.pelvis.rotation.c18" valueReference="4092" description="Fourier coefficient c18 (cos(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 263 -->
+    <!-- Index 264 -->
     <ScalarVariable name="task.pelvis.rotation.c19" valueReference="4093" description="Fourier coefficient c19 (sin(9 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 264 -->
+    <!-- Index 265 -->
     <ScalarVariable name="task.pelvis.rotation.c20" valueReference="4094" description="Fourier coefficient c20 (cos(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 265 -->
+    <!-- Index 266 -->
     <ScalarVariable name="task.pelvis.rotation.c21" valueReference="4095" description="Fourier coefficient c21 (sin(10 beta)) of task.pelvis.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 266 -->
+    <!-- Index 267 -->
     <ScalarVariable name="task.thorax.rotation.c6" valueReference="4096" description="Fourier coefficient c6 (cos(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 267 -->
+    <!-- Index 268 -->
     <ScalarVariable name="task.thorax.rotation.c7" valueReference="4097" description="Fourier coefficient c7 (sin(3 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 268 -->
+    <!-- Index 269 -->
     <ScalarVariable name="task.thorax.rotation.c8" valueReference="4098" description="Fourier coefficient c8 (cos(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 269 -->
+    <!-- Index 270 -->
     <ScalarVariable name="task.thorax.rotation.c9" valueReference="4099" description="Fourier coefficient c9 (sin(4 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 270 -->
+    <!-- Index 271 -->
     <ScalarVariable name="task.thorax.rotation.c10" valueReference="4100" description="Fourier coefficient c10 (cos(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 271 -->
+    <!-- Index 272 -->
     <ScalarVariable name="task.thorax.rotation.c11" valueReference="4101" description="Fourier coefficient c11 (sin(5 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 272 -->
+    <!-- Index 273 -->
     <ScalarVariable name="task.thorax.rotation.c12" valueReference="4102" description="Fourier coefficient c12 (cos(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 273 -->
+    <!-- Index 274 -->
     <ScalarVariable name="task.thorax.rotation.c13" valueReference="4103" description="Fourier coefficient c13 (sin(6 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 6" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 274 -->
+    <!-- Index 275 -->
     <ScalarVariable name="task.thorax.rotation.c14" valueReference="4104" description="Fourier coefficient c14 (cos(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 275 -->
+    <!-- Index 276 -->
     <ScalarVariable name="task.thorax.rotation.c15" valueReference="4105" description="Fourier coefficient c15 (sin(7 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 7" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 276 -->
+    <!-- Index 277 -->
     <ScalarVariable name="task.thorax.rotation.c16" valueReference="4106" description="Fourier coefficient c16 (cos(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 277 -->
+    <!-- Index 278 -->
     <ScalarVariable name="task.thorax.rotation.c17" valueReference="4107" description="Fourier coefficient c17 (sin(8 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 8" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 278 -->
+    <!-- Index 279 -->
     <ScalarVariable name="task.thorax.rotation.c18" valueReference="4108" description="Fourier coefficient c18 (cos(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 279 -->
+    <!-- Index 280 -->
     <ScalarVariable name="task.thorax.rotation.c19" valueReference="4109" description="Fourier coefficient c19 (sin(9 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 9" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 280 -->
+    <!-- Index 281 -->
     <ScalarVariable name="task.thorax.rotation.c20" valueReference="4110" description="Fourier coefficient c20 (cos(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 281 -->
+    <!-- Index 282 -->
     <ScalarVariable name="task.thorax.rotation.c21" valueReference="4111" description="Fourier coefficient c21 (sin(10 beta)) of task.thorax.rotation; used when task.harmonics &gt;= 10" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 282 -->
+    <!-- Index 283 -->
     <ScalarVariable name="force.seat.x" valueReference="5110" description="Seat force on the pelvis at the seat point S, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 283 -->
+    <!-- Index 284 -->
     <ScalarVariable name="force.seat.y" valueReference="5111" description="Seat force on the pelvis at the seat point S, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 284 -->
+    <!-- Index 285 -->
     <ScalarVariable name="force.seat.z" valueReference="5112" description="Seat force on the pelvis at the seat point S, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 285 -->
+    <!-- Index 286 -->
     <ScalarVariable name="force.footRight.x" valueReference="5113" description="Footrest force on the right foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 286 -->
+    <!-- Index 287 -->
     <ScalarVariable name="force.footRight.y" valueReference="5114" description="Footrest force on the right foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 287 -->
+    <!-- Index 288 -->
     <ScalarVariable name="force.footRight.z" valueReference="5115" description="Footrest force on the right foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 288 -->
+    <!-- Index 289 -->
     <ScalarVariable name="force.footLeft.x" valueReference="5116" description="Footrest force on the left foot at the ankle joint centre, x in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 289 -->
+    <!-- Index 290 -->
     <ScalarVariable name="force.footLeft.y" valueReference="5117" description="Footrest force on the left foot at the ankle joint centre, y in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 290 -->
+    <!-- Index 291 -->
     <ScalarVariable name="force.footLeft.z" valueReference="5118" description="Footrest force on the left foot at the ankle joint centre, z in W (depends on the contact model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 291 -->
+    <!-- Index 292 -->
     <ScalarVariable name="force.paddleJunction.x" valueReference="5121" description="Force of the left half-paddle on the right one at the paddle middle, x in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 292 -->
+    <!-- Index 293 -->
     <ScalarVariable name="force.paddleJunction.y" valueReference="5122" description="Force of the left half-paddle on the right one at the paddle middle, y in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 293 -->
+    <!-- Index 294 -->
     <ScalarVariable name="force.paddleJunction.z" valueReference="5123" description="Force of the left half-paddle on the right one at the paddle middle, z in W (paddle.junction = 1; 0 when the loop is cut)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 294 -->
+    <!-- Index 295 -->
     <ScalarVariable name="moment.paddleJunction.x" valueReference="5124" description="Moment of the left half-paddle on the right one about the paddle middle, x in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 295 -->
+    <!-- Index 296 -->
     <ScalarVariable name="moment.paddleJunction.y" valueReference="5125" description="Moment of the left half-paddle on the right one about the paddle middle, y in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 296 -->
+    <!-- Index 297 -->
     <ScalarVariable name="moment.paddleJunction.z" valueReference="5126" description="Moment of the left half-paddle on the right one about the paddle middle, z in W (paddle.junction = 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 297 -->
+    <!-- Index 298 -->
     <ScalarVariable name="tip.right.x" valueReference="5200" description="Right paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 298 -->
+    <!-- Index 299 -->
     <ScalarVariable name="tip.right.y" valueReference="5201" description="Right paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 299 -->
+    <!-- Index 300 -->
     <ScalarVariable name="tip.right.z" valueReference="5202" description="Right paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 300 -->
+    <!-- Index 301 -->
     <ScalarVariable name="tip.left.x" valueReference="5203" description="Left paddle-tip position, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 301 -->
+    <!-- Index 302 -->
     <ScalarVariable name="tip.left.y" valueReference="5204" description="Left paddle-tip position, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 302 -->
+    <!-- Index 303 -->
     <ScalarVariable name="tip.left.z" valueReference="5205" description="Left paddle-tip position, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 303 -->
+    <!-- Index 304 -->
     <ScalarVariable name="athlete.com.x" valueReference="5206" description="Centre of mass of the paddler and paddle, x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 304 -->
+    <!-- Index 305 -->
     <ScalarVariable name="athlete.com.y" valueReference="5207" description="Centre of mass of the paddler and paddle, y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 305 -->
+    <!-- Index 306 -->
     <ScalarVariable name="athlete.com.z" valueReference="5208" description="Centre of mass of the paddler and paddle, z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 306 -->
+    <!-- Index 307 -->
     <ScalarVariable name="point.seat.x" valueReference="5300" description="Landmark seat (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 307 -->
+    <!-- Index 308 -->
     <ScalarVariable name="point.seat.y" valueReference="5301" description="Landmark seat (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 308 -->
+    <!-- Index 309 -->
     <ScalarVariable name="point.seat.z" valueReference="5302" description="Landmark seat (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 309 -->
+    <!-- Index 310 -->
     <ScalarVariable name="point.hipRight.x" valueReference="5303" description="Landmark hipRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 310 -->
+    <!-- Index 311 -->
     <ScalarVariable name="point.hipRight.y" valueReference="5304" description="Landmark hipRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 311 -->
+    <!-- Index 312 -->
     <ScalarVariable name="point.hipRight.z" valueReference="5305" description="Landmark hipRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 312 -->
+    <!-- Index 313 -->
     <ScalarVariable name="point.kneeRight.x" valueReference="5306" description="Landmark kneeRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 313 -->
+    <!-- Index 314 -->
     <ScalarVariable name="point.kneeRight.y" valueReference="5307" description="Landmark kneeRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 314 -->
+    <!-- Index 315 -->
     <ScalarVariable name="point.kneeRight.z" valueReference="5308" description="Landmark kneeRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 315 -->
+    <!-- Index 316 -->
     <ScalarVariable name="point.ankleRight.x" valueReference="5309" description="Landmark ankleRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 316 -->
+    <!-- Index 317 -->
     <ScalarVariable name="point.ankleRight.y" valueReference="5310" description="Landmark ankleRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 317 -->
+    <!-- Index 318 -->
     <ScalarVariable name="point.ankleRight.z" valueReference="5311" description="Landmark ankleRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 318 -->
+    <!-- Index 319 -->
     <ScalarVariable name="point.hipLeft.x" valueReference="5312" description="Landmark hipLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 319 -->
+    <!-- Index 320 -->
     <ScalarVariable name="point.hipLeft.y" valueReference="5313" description="Landmark hipLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 320 -->
+    <!-- Index 321 -->
     <ScalarVariable name="point.hipLeft.z" valueReference="5314" description="Landmark hipLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 321 -->
+    <!-- Index 322 -->
     <ScalarVariable name="point.kneeLeft.x" valueReference="5315" description="Landmark kneeLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 322 -->
+    <!-- Index 323 -->
     <ScalarVariable name="point.kneeLeft.y" valueReference="5316" description="Landmark kneeLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 323 -->
+    <!-- Index 324 -->
     <ScalarVariable name="point.kneeLeft.z" valueReference="5317" description="Landmark kneeLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 324 -->
+    <!-- Index 325 -->
     <ScalarVariable name="point.ankleLeft.x" valueReference="5318" description="Landmark ankleLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 325 -->
+    <!-- Index 326 -->
     <ScalarVariable name="point.ankleLeft.y" valueReference="5319" description="Landmark ankleLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 326 -->
+    <!-- Index 327 -->
     <ScalarVariable name="point.ankleLeft.z" valueReference="5320" description="Landmark ankleLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 327 -->
+    <!-- Index 328 -->
     <ScalarVariable name="point.lumbar.x" valueReference="5321" description="Landmark lumbar (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 328 -->
+    <!-- Index 329 -->
     <ScalarVariable name="point.lumbar.y" valueReference="5322" description="Landmark lumbar (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 329 -->
+    <!-- Index 330 -->
     <ScalarVariable name="point.lumbar.z" valueReference="5323" description="Landmark lumbar (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 330 -->
+    <!-- Index 331 -->
     <ScalarVariable name="point.neck.x" valueReference="5324" description="Landmark neck (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 331 -->
+    <!-- Index 332 -->
     <ScalarVariable name="point.neck.y" valueReference="5325" description="Landmark neck (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 332 -->
+    <!-- Index 333 -->
     <ScalarVariable name="point.neck.z" valueReference="5326" description="Landmark neck (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 333 -->
+    <!-- Index 334 -->
     <ScalarVariable name="point.headTop.x" valueReference="5327" description="Landmark headTop (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 334 -->
+    <!-- Index 335 -->
     <ScalarVariable name="point.headTop.y" valueReference="5328" description="Landmark headTop (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 335 -->
+    <!-- Index 336 -->
     <ScalarVariable name="point.headTop.z" valueReference="5329" description="Landmark headTop (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 336 -->
+    <!-- Index 337 -->
     <ScalarVariable name="point.shoulderRight.x" valueReference="5330" description="Landmark shoulderRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 337 -->
+    <!-- Index 338 -->
     <ScalarVariable name="point.shoulderRight.y" valueReference="5331" description="Landmark shoulderRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 338 -->
+    <!-- Index 339 -->
     <ScalarVariable name="point.shoulderRight.z" valueReference="5332" description="Landmark shoulderRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 339 -->
+    <!-- Index 340 -->
     <ScalarVariable name="point.elbowRight.x" valueReference="5333" description="Landmark elbowRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 340 -->
+    <!-- Index 341 -->
     <ScalarVariable name="point.elbowRight.y" valueReference="5334" description="Landmark elbowRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 341 -->
+    <!-- Index 342 -->
     <ScalarVariable name="point.elbowRight.z" valueReference="5335" description="Landmark elbowRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 342 -->
+    <!-- Index 343 -->
     <ScalarVariable name="point.wristRight.x" valueReference="5336" description="Landmark wristRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 343 -->
+    <!-- Index 344 -->
     <ScalarVariable name="point.wristRight.y" valueReference="5337" description="Landmark wristRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 344 -->
+    <!-- Index 345 -->
     <ScalarVariable name="point.wristRight.z" valueReference="5338" description="Landmark wristRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 345 -->
+    <!-- Index 346 -->
     <ScalarVariable name="point.gripRight.x" valueReference="5339" description="Landmark gripRight (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 346 -->
+    <!-- Index 347 -->
     <ScalarVariable name="point.gripRight.y" valueReference="5340" description="Landmark gripRight (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 347 -->
+    <!-- Index 348 -->
     <ScalarVariable name="point.gripRight.z" valueReference="5341" description="Landmark gripRight (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 348 -->
+    <!-- Index 349 -->
     <ScalarVariable name="point.shoulderLeft.x" valueReference="5342" description="Landmark shoulderLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 349 -->
+    <!-- Index 350 -->
     <ScalarVariable name="point.shoulderLeft.y" valueReference="5343" description="Landmark shoulderLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 350 -->
+    <!-- Index 351 -->
     <ScalarVariable name="point.shoulderLeft.z" valueReference="5344" description="Landmark shoulderLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 351 -->
+    <!-- Index 352 -->
     <ScalarVariable name="point.elbowLeft.x" valueReference="5345" description="Landmark elbowLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 352 -->
+    <!-- Index 353 -->
     <ScalarVariable name="point.elbowLeft.y" valueReference="5346" description="Landmark elbowLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 353 -->
+    <!-- Index 354 -->
     <ScalarVariable name="point.elbowLeft.z" valueReference="5347" description="Landmark elbowLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 354 -->
+    <!-- Index 355 -->
     <ScalarVariable name="point.wristLeft.x" valueReference="5348" description="Landmark wristLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 355 -->
+    <!-- Index 356 -->
     <ScalarVariable name="point.wristLeft.y" valueReference="5349" description="Landmark wristLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 356 -->
+    <!-- Index 357 -->
     <ScalarVariable name="point.wristLeft.z" valueReference="5350" description="Landmark wristLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 357 -->
+    <!-- Index 358 -->
     <ScalarVariable name="point.gripLeft.x" valueReference="5351" description="Landmark gripLeft (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 358 -->
+    <!-- Index 359 -->
     <ScalarVariable name="point.gripLeft.y" valueReference="5352" description="Landmark gripLeft (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 359 -->
+    <!-- Index 360 -->
     <ScalarVariable name="point.gripLeft.z" valueReference="5353" description="Landmark gripLeft (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 360 -->
+    <!-- Index 361 -->
     <ScalarVariable name="point.paddleMiddle.x" valueReference="5354" description="Landmark paddleMiddle (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 361 -->
+    <!-- Index 362 -->
     <ScalarVariable name="point.paddleMiddle.y" valueReference="5355" description="Landmark paddleMiddle (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 362 -->
+    <!-- Index 363 -->
     <ScalarVariable name="point.paddleMiddle.z" valueReference="5356" description="Landmark paddleMiddle (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 363 -->
+    <!-- Index 364 -->
     <ScalarVariable name="point.trolley.x" valueReference="5357" description="Landmark trolley (for drawing the paddler), x in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 364 -->
+    <!-- Index 365 -->
     <ScalarVariable name="point.trolley.y" valueReference="5358" description="Landmark trolley (for drawing the paddler), y in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 365 -->
+    <!-- Index 366 -->
     <ScalarVariable name="point.trolley.z" valueReference="5359" description="Landmark trolley (for drawing the paddler), z in W" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 366 -->
+    <!-- Index 367 -->
     <ScalarVariable name="joint.pelvisRotation.angle" valueReference="5400" description="Joint angle q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 367 -->
+    <!-- Index 368 -->
     <ScalarVariable name="joint.pelvisRotation.velocity" valueReference="5401" description="Joint velocity of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 368 -->
+    <!-- Index 369 -->
     <ScalarVariable name="joint.pelvisRotation.acceleration" valueReference="5402" description="Joint acceleration of q1 (pelvisRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 369 -->
+    <!-- Index 370 -->
     <ScalarVariable name="joint.hipFlexionRight.angle" valueReference="5403" description="Joint angle q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 370 -->
+    <!-- Index 371 -->
     <ScalarVariable name="joint.hipFlexionRight.velocity" valueReference="5404" description="Joint velocity of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 371 -->
+    <!-- Index 372 -->
     <ScalarVariable name="joint.hipFlexionRight.acceleration" valueReference="5405" description="Joint acceleration of q2 (hipFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 372 -->
+    <!-- Index 373 -->
     <ScalarVariable name="joint.hipFlexionRight.torque" valueReference="5406" description="Joint torque of q2 (hipFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 373 -->
+    <!-- Index 374 -->
     <ScalarVariable name="joint.hipAbductionRight.angle" valueReference="5407" description="Joint angle q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 374 -->
+    <!-- Index 375 -->
     <ScalarVariable name="joint.hipAbductionRight.velocity" valueReference="5408" description="Joint velocity of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 375 -->
+    <!-- Index 376 -->
     <ScalarVariable name="joint.hipAbductionRight.acceleration" valueReference="5409" description="Joint acceleration of q3 (hipAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 376 -->
+    <!-- Index 377 -->
     <ScalarVariable name="joint.hipAbductionRight.torque" valueReference="5410" description="Joint torque of q3 (hipAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 377 -->
+    <!-- Index 378 -->
     <ScalarVariable name="joint.kneeFlexionRight.angle" valueReference="5411" description="Joint angle q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 378 -->
+    <!-- Index 379 -->
     <ScalarVariable name="joint.kneeFlexionRight.velocity" valueReference="5412" description="Joint velocity of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 379 -->
+    <!-- Index 380 -->
     <ScalarVariable name="joint.kneeFlexionRight.acceleration" valueReference="5413" description="Joint acceleration of q4 (kneeFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 380 -->
+    <!-- Index 381 -->
     <ScalarVariable name="joint.kneeFlexionRight.torque" valueReference="5414" description="Joint torque of q4 (kneeFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 381 -->
+    <!-- Index 382 -->
     <ScalarVariable name="joint.hipFlexionLeft.angle" valueReference="5415" description="Joint angle q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 382 -->
+    <!-- Index 383 -->
     <ScalarVariable name="joint.hipFlexionLeft.velocity" valueReference="5416" description="Joint velocity of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 383 -->
+    <!-- Index 384 -->
     <ScalarVariable name="joint.hipFlexionLeft.acceleration" valueReference="5417" description="Joint acceleration of q5 (hipFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 384 -->
+    <!-- Index 385 -->
     <ScalarVariable name="joint.hipFlexionLeft.torque" valueReference="5418" description="Joint torque of q5 (hipFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 385 -->
+    <!-- Index 386 -->
     <ScalarVariable name="joint.hipAbductionLeft.angle" valueReference="5419" description="Joint angle q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 386 -->
+    <!-- Index 387 -->
     <ScalarVariable name="joint.hipAbductionLeft.velocity" valueReference="5420" description="Joint velocity of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 387 -->
+    <!-- Index 388 -->
     <ScalarVariable name="joint.hipAbductionLeft.acceleration" valueReference="5421" description="Joint acceleration of q6 (hipAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 388 -->
+    <!-- Index 389 -->
     <ScalarVariable name="joint.hipAbductionLeft.torque" valueReference="5422" description="Joint torque of q6 (hipAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 389 -->
+    <!-- Index 390 -->
     <ScalarVariable name="joint.kneeFlexionLeft.angle" valueReference="5423" description="Joint angle q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 390 -->
+    <!-- Index 391 -->
     <ScalarVariable name="joint.kneeFlexionLeft.velocity" valueReference="5424" description="Joint velocity of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 391 -->
+    <!-- Index 392 -->
     <ScalarVariable name="joint.kneeFlexionLeft.acceleration" valueReference="5425" description="Joint acceleration of q7 (kneeFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 392 -->
+    <!-- Index 393 -->
     <ScalarVariable name="joint.kneeFlexionLeft.torque" valueReference="5426" description="Joint torque of q7 (kneeFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 393 -->
+    <!-- Index 394 -->
     <ScalarVariable name="joint.thoraxFlexion.angle" valueReference="5427" description="Joint angle q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 394 -->
+    <!-- Index 395 -->
     <ScalarVariable name="joint.thoraxFlexion.velocity" valueReference="5428" description="Joint velocity of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 395 -->
+    <!-- Index 396 -->
     <ScalarVariable name="joint.thoraxFlexion.acceleration" valueReference="5429" description="Joint acceleration of q8 (thoraxFlexion)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 396 -->
+    <!-- Index 397 -->
     <ScalarVariable name="joint.thoraxFlexion.torque" valueReference="5430" description="Joint torque of q8 (thoraxFlexion), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 397 -->
+    <!-- Index 398 -->
     <ScalarVariable name="joint.thoraxLateralBending.angle" valueReference="5431" description="Joint angle q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 398 -->
+    <!-- Index 399 -->
     <ScalarVariable name="joint.thoraxLateralBending.velocity" valueReference="5432" description="Joint velocity of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 399 -->
+    <!-- Index 400 -->
     <ScalarVariable name="joint.thoraxLateralBending.acceleration" valueReference="5433" description="Joint acceleration of q9 (thoraxLateralBending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 400 -->
+    <!-- Index 401 -->
     <ScalarVariable name="joint.thoraxLateralBending.torque" valueReference="5434" description="Joint torque of q9 (thoraxLateralBending), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 401 -->
+    <!-- Index 402 -->
     <ScalarVariable name="joint.thoraxRotation.angle" valueReference="5435" description="Joint angle q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 402 -->
+    <!-- Index 403 -->
     <ScalarVariable name="joint.thoraxRotation.velocity" valueReference="5436" description="Joint velocity of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 403 -->
+    <!-- Index 404 -->
     <ScalarVariable name="joint.thoraxRotation.acceleration" valueReference="5437" description="Joint acceleration of q10 (thoraxRotation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 404 -->
+    <!-- Index 405 -->
     <ScalarVariable name="joint.thoraxRotation.torque" valueReference="5438" description="Joint torque of q10 (thoraxRotation), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 405 -->
+    <!-- Index 406 -->
     <ScalarVariable name="joint.shoulderFlexionRight.angle" valueReference="5439" description="Joint angle q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 406 -->
+    <!-- Index 407 -->
     <ScalarVariable name="joint.shoulderFlexionRight.velocity" valueReference="5440" description="Joint velocity of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 407 -->
+    <!-- Index 408 -->
     <ScalarVariable name="joint.shoulderFlexionRight.acceleration" valueReference="5441" description="Joint acceleration of q11 (shoulderFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 408 -->
+    <!-- Index 409 -->
     <ScalarVariable name="joint.shoulderFlexionRight.torque" valueReference="5442" description="Joint torque of q11 (shoulderFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 409 -->
+    <!-- Index 410 -->
     <ScalarVariable name="joint.shoulderAbductionRight.angle" valueReference="5443" description="Joint angle q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 410 -->
+    <!-- Index 411 -->
     <ScalarVariable name="joint.shoulderAbductionRight.velocity" valueReference="5444" description="Joint velocity of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 411 -->
+    <!-- Index 412 -->
     <ScalarVariable name="joint.shoulderAbductionRight.acceleration" valueReference="5445" description="Joint acceleration of q12 (shoulderAbductionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 412 -->
+    <!-- Index 413 -->
     <ScalarVariable name="joint.shoulderAbductionRight.torque" valueReference="5446" description="Joint torque of q12 (shoulderAbductionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 413 -->
+    <!-- Index 414 -->
     <ScalarVariable name="joint.shoulderRotationRight.angle" valueReference="5447" description="Joint angle q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 414 -->
+    <!-- Index 415 -->
     <ScalarVariable name="joint.shoulderRotationRight.velocity" valueReference="5448" description="Joint velocity of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 415 -->
+    <!-- Index 416 -->
     <ScalarVariable name="joint.shoulderRotationRight.acceleration" valueReference="5449" description="Joint acceleration of q13 (shoulderRotationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 416 -->
+    <!-- Index 417 -->
     <ScalarVariable name="joint.shoulderRotationRight.torque" valueReference="5450" description="Joint torque of q13 (shoulderRotationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 417 -->
+    <!-- Index 418 -->
     <ScalarVariable name="joint.elbowFlexionRight.angle" valueReference="5451" description="Joint angle q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 418 -->
+    <!-- Index 419 -->
     <ScalarVariable name="joint.elbowFlexionRight.velocity" valueReference="5452" description="Joint velocity of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 419 -->
+    <!-- Index 420 -->
     <ScalarVariable name="joint.elbowFlexionRight.acceleration" valueReference="5453" description="Joint acceleration of q14 (elbowFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 420 -->
+    <!-- Index 421 -->
     <ScalarVariable name="joint.elbowFlexionRight.torque" valueReference="5454" description="Joint torque of q14 (elbowFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 421 -->
+    <!-- Index 422 -->
     <ScalarVariable name="joint.forearmPronationRight.angle" valueReference="5455" description="Joint angle q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 422 -->
+    <!-- Index 423 -->
     <ScalarVariable name="joint.forearmPronationRight.velocity" valueReference="5456" description="Joint velocity of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 423 -->
+    <!-- Index 424 -->
     <ScalarVariable name="joint.forearmPronationRight.acceleration" valueReference="5457" description="Joint acceleration of q15 (forearmPronationRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 424 -->
+    <!-- Index 425 -->
     <ScalarVariable name="joint.forearmPronationRight.torque" valueReference="5458" description="Joint torque of q15 (forearmPronationRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 425 -->
+    <!-- Index 426 -->
     <ScalarVariable name="joint.wristFlexionRight.angle" valueReference="5459" description="Joint angle q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 426 -->
+    <!-- Index 427 -->
     <ScalarVariable name="joint.wristFlexionRight.velocity" valueReference="5460" description="Joint velocity of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 427 -->
+    <!-- Index 428 -->
     <ScalarVariable name="joint.wristFlexionRight.acceleration" valueReference="5461" description="Joint acceleration of q16 (wristFlexionRight)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 428 -->
+    <!-- Index 429 -->
     <ScalarVariable name="joint.wristFlexionRight.torque" valueReference="5462" description="Joint torque of q16 (wristFlexionRight), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 429 -->
+    <!-- Index 430 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.angle" valueReference="5463" description="Joint angle q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 430 -->
+    <!-- Index 431 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.velocity" valueReference="5464" description="Joint velocity of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 431 -->
+    <!-- Index 432 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.acceleration" valueReference="5465" description="Joint acceleration of q17 (shoulderFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 432 -->
+    <!-- Index 433 -->
     <ScalarVariable name="joint.shoulderFlexionLeft.torque" valueReference="5466" description="Joint torque of q17 (shoulderFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 433 -->
+    <!-- Index 434 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.angle" valueReference="5467" description="Joint angle q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 434 -->
+    <!-- Index 435 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.velocity" valueReference="5468" description="Joint velocity of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 435 -->
+    <!-- Index 436 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.acceleration" valueReference="5469" description="Joint acceleration of q18 (shoulderAbductionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 436 -->
+    <!-- Index 437 -->
     <ScalarVariable name="joint.shoulderAbductionLeft.torque" valueReference="5470" description="Joint torque of q18 (shoulderAbductionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 437 -->
+    <!-- Index 438 -->
     <ScalarVariable name="joint.shoulderRotationLeft.angle" valueReference="5471" description="Joint angle q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 438 -->
+    <!-- Index 439 -->
     <ScalarVariable name="joint.shoulderRotationLeft.velocity" valueReference="5472" description="Joint velocity of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 439 -->
+    <!-- Index 440 -->
     <ScalarVariable name="joint.shoulderRotationLeft.acceleration" valueReference="5473" description="Joint acceleration of q19 (shoulderRotationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 440 -->
+    <!-- Index 441 -->
     <ScalarVariable name="joint.shoulderRotationLeft.torque" valueReference="5474" description="Joint torque of q19 (shoulderRotationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 441 -->
+    <!-- Index 442 -->
     <ScalarVariable name="joint.elbowFlexionLeft.angle" valueReference="5475" description="Joint angle q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 442 -->
+    <!-- Index 443 -->
     <ScalarVariable name="joint.elbowFlexionLeft.velocity" valueReference="5476" description="Joint velocity of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 443 -->
+    <!-- Index 444 -->
     <ScalarVariable name="joint.elbowFlexionLeft.acceleration" valueReference="5477" description="Joint acceleration of q20 (elbowFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 444 -->
+    <!-- Index 445 -->
     <ScalarVariable name="joint.elbowFlexionLeft.torque" valueReference="5478" description="Joint torque of q20 (elbowFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 445 -->
+    <!-- Index 446 -->
     <ScalarVariable name="joint.forearmPronationLeft.angle" valueReference="5479" description="Joint angle q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 446 -->
+    <!-- Index 447 -->
     <ScalarVariable name="joint.forearmPronationLeft.velocity" valueReference="5480" description="Joint velocity of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 447 -->
+    <!-- Index 448 -->
     <ScalarVariable name="joint.forearmPronationLeft.acceleration" valueReference="5481" description="Joint acceleration of q21 (forearmPronationLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 448 -->
+    <!-- Index 449 -->
     <ScalarVariable name="joint.forearmPronationLeft.torque" valueReference="5482" description="Joint torque of q21 (forearmPronationLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 449 -->
+    <!-- Index 450 -->
     <ScalarVariable name="joint.wristFlexionLeft.angle" valueReference="5483" description="Joint angle q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- Index 450 -->
+    <!-- Index 451 -->
     <ScalarVariable name="joint.wristFlexionLeft.velocity" valueReference="5484" description="Joint velocity of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- Index 451 -->
+    <!-- Index 452 -->
     <ScalarVariable name="joint.wristFlexionLeft.acceleration" valueReference="5485" description="Joint acceleration of q22 (wristFlexionLeft)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
-    <!-- Index 452 -->
+    <!-- Index 453 -->
     <ScalarVariable name="joint.wristFlexionLeft.torque" valueReference="5486" description="Joint torque of q22 (wristFlexionLeft), recursive Newton-Euler" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 453 -->
+    <!-- Index 454 -->
     <ScalarVariable name="power.joints" valueReference="5603" description="Net mechanical power of the joint torques" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- Index 454 -->
+    <!-- Index 455 -->
     <ScalarVariable name="diagnostics.taskResidual" valueReference="5700" description="Norm of the inverse-kinematics task residual" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 455 -->
+    <!-- Index 456 -->
     <ScalarVariable name="diagnostics.seatLift" valueReference="5702" description="True while the seat&apos;s vertical force is negative (the unilateral seat would lift off)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 456 -->
+    <!-- Index 457 -->
     <ScalarVariable name="diagnostics.ikJumps" valueReference="5703" description="Number of inverse-kinematics branch jumps (folds) detected since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 457 -->
+    <!-- Index 458 -->
     <ScalarVariable name="diagnostics.contactSingular" valueReference="5704" description="True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- Index 458 -->
+    <!-- Index 459 -->
     <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- Index 459 -->
+    <!-- Index 460 -->
     <ScalarVariable name="athlete.com.acceleration.x" valueReference="5800" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, x (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 460 -->
+    <!-- Index 461 -->
     <ScalarVariable name="athlete.com.acceleration.y" valueReference="5801" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, y (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 461 -->
+    <!-- Index 462 -->
     <ScalarVariable name="athlete.com.acceleration.z" valueReference="5802" description="Acceleration of the paddler-and-paddle centre of mass relative to the trolley frame T, z (exact, from the joint accelerations)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 462 -->
+    <!-- Index 463 -->
     <ScalarVariable name="force.seat.momentX" valueReference="5803" description="Seat roll (about x) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 463 -->
+    <!-- Index 464 -->
     <ScalarVariable name="force.seat.momentZ" valueReference="5804" description="Seat yaw (about z) moment on the pelvis, W (constrained contact model; 0 with the pseudo-inverse)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- Index 464 -->
+    <!-- Index 465 -->
     <ScalarVariable name="diagnostics.ikConditioning" valueReference="5805" description="Smallest eigenvalue of the inverse-kinematics criterion&apos;s reduced Hessian on the task manifold (goes to 0 at a fold): of the whole-cycle problem, the same at every instant (ik.resolution = 1), or of the pointwise criterion at this instant (ik.resolution = 0)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- Index 465 -->
+    <!-- Index 466 -->
     <ScalarVariable name="diagnostics.contactViolation" valueReference="5806" description="Largest violation of the contact constraints (unilateral seat, friction pyramids, strap, seat roll capacity) by the distribution in use: 0 when they all hold; with the pseudo-inverse (contact.model = 0), which ignores them, how far it is from admissible" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 466 -->
+    <!-- Index 467 -->
     <ScalarVariable name="tip.right.relative.x" valueReference="5900" description="Right paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 467 -->
+    <!-- Index 468 -->
     <ScalarVariable name="tip.right.relative.velocity.x" valueReference="5901" description="Right paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 468 -->
+    <!-- Index 469 -->
     <ScalarVariable name="tip.right.relative.acceleration.x" valueReference="5902" description="Right paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 469 -->
+    <!-- Index 470 -->
     <ScalarVariable name="tip.right.relative.y" valueReference="5903" description="Right paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 470 -->
+    <!-- Index 471 -->
     <ScalarVariable name="tip.right.relative.velocity.y" valueReference="5904" description="Right paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 471 -->
+    <!-- Index 472 -->
     <ScalarVariable name="tip.right.relative.acceleration.y" valueReference="5905" description="Right paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 472 -->
+    <!-- Index 473 -->
     <ScalarVariable name="tip.right.relative.z" valueReference="5906" description="Right paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 473 -->
+    <!-- Index 474 -->
     <ScalarVariable name="tip.right.relative.velocity.z" valueReference="5907" description="Right paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 474 -->
+    <!-- Index 475 -->
     <ScalarVariable name="tip.right.relative.acceleration.z" valueReference="5908" description="Right paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 475 -->
+    <!-- Index 476 -->
     <ScalarVariable name="tip.left.relative.x" valueReference="5909" description="Left paddle-tip position relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 476 -->
+    <!-- Index 477 -->
     <ScalarVariable name="tip.left.relative.velocity.x" valueReference="5910" description="Left paddle-tip velocity relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 477 -->
+    <!-- Index 478 -->
     <ScalarVariable name="tip.left.relative.acceleration.x" valueReference="5911" description="Left paddle-tip acceleration relative to the trolley frame T, x (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 478 -->
+    <!-- Index 479 -->
     <ScalarVariable name="tip.left.relative.y" valueReference="5912" description="Left paddle-tip position relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 479 -->
+    <!-- Index 480 -->
     <ScalarVariable name="tip.left.relative.velocity.y" valueReference="5913" description="Left paddle-tip velocity relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 480 -->
+    <!-- Index 481 -->
     <ScalarVariable name="tip.left.relative.acceleration.y" valueReference="5914" description="Left paddle-tip acceleration relative to the trolley frame T, y (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 481 -->
+    <!-- Index 482 -->
     <ScalarVariable name="tip.left.relative.z" valueReference="5915" description="Left paddle-tip position relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- Index 482 -->
+    <!-- Index 483 -->
     <ScalarVariable name="tip.left.relative.velocity.z" valueReference="5916" description="Left paddle-tip velocity relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- Index 483 -->
+    <!-- Index 484 -->
     <ScalarVariable name="tip.left.relative.acceleration.z" valueReference="5917" description="Left paddle-tip acceleration relative to the trolley frame T, z (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- Index 484 -->
+    <!-- Index 485 -->
     <ScalarVariable name="athlete.momentumRate.x" valueReference="5918" description="Sum of m_b a_b,x of the paddler and paddle relative to T: the root row of the tree&apos;s inverse dynamics, the paddler&apos;s term of the trolley equation (prescribed motion: depends on no input)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- Index 485 -->
+    <!-- Index 486 -->
     <ScalarVariable name="athlete.totalMass" valueReference="5919" description="Mass of the paddler and paddle (from the anthropometry and paddle.mass; the ergometer side&apos;s parameter athlete.totalMass must equal it)" causality="output" variability="discrete" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="282" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="283" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="284" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="285" dependencies="8 9 10 11 12 13 14 15 16"/>
@@ -2026,13 +2029,13 @@
       <Unknown index="288" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="289" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="290" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="291" dependencies=""/>
+      <Unknown index="291" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="292" dependencies=""/>
       <Unknown index="293" dependencies=""/>
       <Unknown index="294" dependencies=""/>
       <Unknown index="295" dependencies=""/>
       <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies="8"/>
+      <Unknown index="297" dependencies=""/>
       <Unknown index="298" dependencies="8"/>
       <Unknown index="299" dependencies="8"/>
       <Unknown index="300" dependencies="8"/>
@@ -2101,107 +2104,107 @@
       <Unknown index="363" dependencies="8"/>
       <Unknown index="364" dependencies="8"/>
       <Unknown index="365" dependencies="8"/>
-      <Unknown index="366" dependencies=""/>
+      <Unknown index="366" dependencies="8"/>
       <Unknown index="367" dependencies=""/>
       <Unknown index="368" dependencies=""/>
       <Unknown index="369" dependencies=""/>
       <Unknown index="370" dependencies=""/>
       <Unknown index="371" dependencies=""/>
-      <Unknown index="372" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="373" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="374" dependencies=""/>
       <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="377" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="378" dependencies=""/>
       <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="381" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="382" dependencies=""/>
       <Unknown index="383" dependencies=""/>
-      <Unknown index="384" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="385" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="386" dependencies=""/>
       <Unknown index="387" dependencies=""/>
-      <Unknown index="388" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="389" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="390" dependencies=""/>
       <Unknown index="391" dependencies=""/>
-      <Unknown index="392" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="393" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="394" dependencies=""/>
       <Unknown index="395" dependencies=""/>
-      <Unknown index="396" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="397" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="398" dependencies=""/>
       <Unknown index="399" dependencies=""/>
-      <Unknown index="400" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="401" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="402" dependencies=""/>
       <Unknown index="403" dependencies=""/>
-      <Unknown index="404" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="405" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="406" dependencies=""/>
       <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="409" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="410" dependencies=""/>
       <Unknown index="411" dependencies=""/>
-      <Unknown index="412" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="413" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="414" dependencies=""/>
       <Unknown index="415" dependencies=""/>
-      <Unknown index="416" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="417" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="418" dependencies=""/>
       <Unknown index="419" dependencies=""/>
-      <Unknown index="420" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="421" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="422" dependencies=""/>
       <Unknown index="423" dependencies=""/>
-      <Unknown index="424" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="425" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="426" dependencies=""/>
       <Unknown index="427" dependencies=""/>
-      <Unknown index="428" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="429" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="430" dependencies=""/>
       <Unknown index="431" dependencies=""/>
-      <Unknown index="432" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="433" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="434" dependencies=""/>
       <Unknown index="435" dependencies=""/>
-      <Unknown index="436" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="437" dependencies=""/>
+      <Unknown index="436" dependencies=""/>
+      <Unknown index="437" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="438" dependencies=""/>
       <Unknown index="439" dependencies=""/>
-      <Unknown index="440" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="441" dependencies=""/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="442" dependencies=""/>
       <Unknown index="443" dependencies=""/>
-      <Unknown index="444" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="445" dependencies=""/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="446" dependencies=""/>
       <Unknown index="447" dependencies=""/>
-      <Unknown index="448" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="449" dependencies=""/>
+      <Unknown index="448" dependencies=""/>
+      <Unknown index="449" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="450" dependencies=""/>
       <Unknown index="451" dependencies=""/>
-      <Unknown index="452" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="452" dependencies=""/>
       <Unknown index="453" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="454" dependencies=""/>
-      <Unknown index="455" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="456" dependencies=""/>
-      <Unknown index="457" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="458" dependencies=""/>
+      <Unknown index="454" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="459" dependencies=""/>
       <Unknown index="460" dependencies=""/>
       <Unknown index="461" dependencies=""/>
-      <Unknown index="462" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="462" dependencies=""/>
       <Unknown index="463" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="464" dependencies=""/>
-      <Unknown index="465" dependencies="8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="466" dependencies=""/>
+      <Unknown index="464" dependencies="8 9 10 11 12 13 14 15 16"/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies="8 9 10 11 12 13 14 15 16"/>
       <Unknown index="467" dependencies=""/>
       <Unknown index="468" dependencies=""/>
       <Unknown index="469" dependencies=""/>
@@ -2221,9 +2224,9 @@
       <Unknown index="483" dependencies=""/>
       <Unknown index="484" dependencies=""/>
       <Unknown index="485" dependencies=""/>
+      <Unknown index="486" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="282"/>
       <Unknown index="283"/>
       <Unknown index="284"/>
       <Unknown index="285"/>
@@ -2427,6 +2430,7 @@
       <Unknown index="483"/>
       <Unknown index="484"/>
       <Unknown index="485"/>
+      <Unknown index="486"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

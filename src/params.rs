@@ -300,6 +300,41 @@ pub struct IkParams {
     /// The criterion of the whole-cycle problem (`ik.wholeCycle.criterion`).
     #[serde(default)]
     pub cycle_criterion: CycleCriterion,
+    /// The technique whose whole-cycle solution External tasks follow
+    /// (`ik.externalReference`).
+    #[serde(default)]
+    pub external_reference: ExternalReference,
+}
+
+/// The technique whose whole-cycle solution External tasks follow (`ik.externalReference`;
+/// `docs/MODEL.md`, "The cycle learned from the inputs").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ExternalReference {
+    /// 0: the parameters' Fourier tasks (`task.*`, `task.strokeRate`).
+    #[default]
+    Parameters,
+    /// 1: the cycle the inputs paddle, learned from them cycle by cycle
+    /// ([`crate::inverse_kinematics::input_cycle`]); the parameters' tasks until a cycle is
+    /// known and while the inputs do not repeat.
+    Learned,
+}
+
+impl ExternalReference {
+    /// The FMU's Integer code.
+    pub fn code(self) -> i32 {
+        match self {
+            ExternalReference::Parameters => 0,
+            ExternalReference::Learned => 1,
+        }
+    }
+    /// The reference of an Integer code.
+    pub fn from_code(v: i32) -> Option<Self> {
+        match v {
+            0 => Some(ExternalReference::Parameters),
+            1 => Some(ExternalReference::Learned),
+            _ => None,
+        }
+    }
 }
 
 /// How the redundancy of the upper body is resolved (`ik.resolution`).
@@ -841,6 +876,7 @@ impl Default for IkParams {
             smoothing: DEFAULT_SMOOTHING,
             bound_barrier: DEFAULT_BOUND_BARRIER,
             cycle_criterion: CycleCriterion::Range,
+            external_reference: ExternalReference::Parameters,
         }
     }
 }

@@ -36,10 +36,11 @@ use crate::forward_dynamics::ergometer::modes::Switch;
 use crate::forward_dynamics::ergometer::{ErgoEval, ErgoState, ErgometerModel};
 use crate::forward_dynamics::integrator::{HybridIntegrator, StepReport};
 use crate::inverse_dynamics::{inverse_dynamics, ContactForces, ContactSolver};
+use crate::inverse_kinematics::input_cycle::{CycleStatus, InputCycle};
 use crate::inverse_kinematics::motion::{PaddlerMotion, TrolleyResponse};
 use crate::inverse_kinematics::motion_cache::MotionCache;
 use crate::inverse_kinematics::paddler::{IkStats, InterpolatedSource, MotionNode, TaskProvider};
-use crate::inverse_kinematics::solver::{IkSolver, Kinematics, WarmStart};
+use crate::inverse_kinematics::solver::{IkSolver, Kinematics, Reference, WarmStart};
 use crate::inverse_kinematics::task_table::TaskTable;
 use crate::inverse_kinematics::tasks::{cycle_frequency, follow_athlete, Tasks};
 use crate::inverse_kinematics::whole_cycle::WholeCycle;
@@ -47,7 +48,7 @@ use crate::multibody::kinematics::center_of_mass;
 use crate::multibody::model::Model;
 use crate::multibody::{Data, VecQ};
 use crate::outputs::Outputs;
-use crate::params::Resolution;
+use crate::params::{ExternalReference, Resolution};
 use crate::params::{Params, TaskSource, N_PADDLER, TASK_NAMES};
 
 mod me;
@@ -346,6 +347,39 @@ pub struct Snapshot {
     /// whole-cycle solution the motion follows, with its phase (absent: none).
     #[serde(default)]
     pub reference_tasks: Option<TaskProvider>,
+    /// External source with `ik.externalReference` = 1: the learner of the inputs' cycle,
+    /// the time of its next detection [s] and the blend from the previous reference.
+    #[serde(default)]
+    pub learned: Option<LearnedState>,
+}
+
+/// The state of the learned reference (`ik.externalReference` = 1) in a [`Snapshot`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LearnedState {
+    /// The samples and the last detection.
+    pub learner: InputCycle,
+    /// Time of the next detection [s].
+    pub next_detect: f64,
+    /// The blend in progress, if any.
+    pub blend: Option<BlendState>,
+    /// Whether the reference in force is a learned one.
+    pub in_force: bool,
+}
+
+/// A blend from the previous reference technique to the one in force over [t0, t1]: the
+/// reference pose is r = r_prev + w (r_new − r_prev), w the quintic smoothstep of
+/// (t − t0)/(t1 − t0), with its exact rates.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BlendState {
+    /// The previous reference technique, with its phase.
+    pub from: TaskProvider,
+    /// Whether the previous technique has its own whole-cycle solution (else only the phase
+    /// changed: the solution in force serves both).
+    pub own_cycle: bool,
+    /// Start of the blend [s].
+    pub t0: f64,
+    /// End of the blend [s].
+    pub t1: f64,
 }
 
 /// Source of the outputs' generation numbers: every evaluation of the outputs, in any
@@ -386,6 +420,9 @@ pub struct Simulation {
     /// Why the last whole-cycle resolution failed (the motion then follows the pointwise
     /// criterion).
     cycle_failure: Option<crate::inverse_kinematics::whole_cycle::Failure>,
+    /// External source with `ik.externalReference` = 1: the learner, the next detection time
+    /// and the blend in progress (see [`LearnedState`]).
+    learning: Option<Box<Learning>>,
     /// The athlete's arm length relative to the reference athlete's, when the tasks follow
     /// the athlete (`task.followAthlete`); else 1.
     arm_ratio: f64,
@@ -416,6 +453,96 @@ pub struct Simulation {
     me_motion: Option<me::MeMotion>,
     /// Model Exchange: which event indicators of the mode are armed.
     me_armed: [bool; crate::forward_dynamics::ergometer::modes::MAX_INDICATORS],
+}
+
+/// The learned reference of External tasks (`ik.externalReference` = 1; `docs/MODEL.md`,
+/// "The cycle learned from the inputs").
+#[derive(Debug, Clone)]
+struct Learning {
+    learner: InputCycle,
+    next_detect: f64,
+    blend: Option<BlendState>,
+    /// Whether the reference in force is a learned one (else still the parameters' tasks).
+    in_force: bool,
+    /// The previous technique's whole-cycle solution while a blend needs it (its storage is
+    /// kept and swapped with the simulation's: nothing is allocated at a switch).
+    previous: WholeCycle,
+    previous_key: Option<CycleKey>,
+}
+
+/// Learned coefficients closer than this to those in force [m, rad] keep the whole-cycle
+/// solution in force (only the phase and the rate follow the inputs).
+const LEARNED_TASKS_TOL: f64 = 1e-4;
+
+/// The acceleration a blend between two references adds at most [rad/s²]: a blend over d
+/// seconds of references Δ apart adds up to 5.77 Δ / d² (the quintic smoothstep's largest
+/// second derivative), so d = √(5.77 Δ / A), within a quarter and one period.
+const BLEND_ACCELERATION: f64 = 100.0;
+
+/// The learned tasks with the phase origin moved to where the first harmonic of the first
+/// signal that has one (the paddle's x in practice) is a cosine of positive amplitude, and
+/// the phase offset that keeps the series unchanged: tasks learned a period apart from
+/// inputs that repeat then have the same coefficients, wherever their period started.
+fn canonical_phase(
+    mut tasks: crate::params::TaskParams,
+    phase0: f64,
+) -> (crate::params::TaskParams, f64) {
+    let n = tasks.harmonics.min(crate::params::MAX_HARMONICS) as usize;
+    let Some(i) = (0..7).find(|&i| tasks.coefficient(i, 2).hypot(tasks.coefficient(i, 3)) > 1e-6)
+    else {
+        return (tasks, phase0);
+    };
+    let phi = tasks.coefficient(i, 3).atan2(tasks.coefficient(i, 2));
+    for s in 0..7 {
+        for k in 1..=n {
+            let (a, b) = (tasks.coefficient(s, 2 * k), tasks.coefficient(s, 2 * k + 1));
+            let (sk, ck) = (k as f64 * phi).sin_cos();
+            tasks.set_coefficient(s, 2 * k, a * ck + b * sk);
+            tasks.set_coefficient(s, 2 * k + 1, -a * sk + b * ck);
+        }
+    }
+    (tasks, phase0 - phi)
+}
+
+/// Whether two Fourier task sets agree within [`LEARNED_TASKS_TOL`] in every coefficient.
+fn tasks_close(a: &crate::params::TaskParams, b: &crate::params::TaskParams) -> bool {
+    let n = 2 * crate::params::MAX_HARMONICS as usize + 1;
+    a.harmonics == b.harmonics
+        && (0..7).all(|i| {
+            (1..=n).all(|c| (a.coefficient(i, c) - b.coefficient(i, c)).abs() <= LEARNED_TASKS_TOL)
+        })
+}
+
+/// The quintic smoothstep w(u) = 10u³ − 15u⁴ + 6u⁵ of u = (t − t0)/(t1 − t0), with its first
+/// and second time derivatives (0 and 1 outside [t0, t1]).
+fn smoothstep(t: f64, t0: f64, t1: f64) -> [f64; 3] {
+    let d = t1 - t0;
+    if d <= 0.0 || t >= t1 {
+        return [1.0, 0.0, 0.0];
+    }
+    if t <= t0 {
+        return [0.0, 0.0, 0.0];
+    }
+    let u = (t - t0) / d;
+    let w = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+    let dw = 30.0 * u * u * (1.0 - u) * (1.0 - u) / d;
+    let ddw = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (d * d);
+    [w, dw, ddw]
+}
+
+/// r_from + w (r_to − r_from) with the rates of the product.
+fn blend_reference(from: &Reference, to: &Reference, w: [f64; 3]) -> Reference {
+    let mut r = Reference::default();
+    for k in 0..crate::multibody::model::NQ {
+        let (a, b) = (from.q[k], to.q[k]);
+        let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        r.q[k] = [
+            a[0] + w[0] * d[0],
+            a[1] + w[0] * d[1] + w[1] * d[0],
+            a[2] + w[0] * d[2] + 2.0 * w[1] * d[1] + w[2] * d[0],
+        ];
+    }
+    r
 }
 
 /// What a whole-cycle solution was solved for: the Fourier tasks (stroke rate excluded) or a
@@ -704,6 +831,19 @@ impl Simulation {
                 && params.ik.resolution == Resolution::WholeCycle)
                 .then(|| TaskProvider::fourier(follow_athlete(&params.task, arm_ratio))),
             cycle_failure: None,
+            learning: (params.task.source == TaskSource::External
+                && params.ik.resolution == Resolution::WholeCycle
+                && params.ik.external_reference == ExternalReference::Learned)
+                .then(|| {
+                    Box::new(Learning {
+                        learner: InputCycle::new(120.0 / params.task.stroke_rate),
+                        next_detect: t0,
+                        blend: None,
+                        in_force: false,
+                        previous: WholeCycle::new(&params.ik),
+                        previous_key: None,
+                    })
+                }),
             arm_ratio,
             pending_warnings: 0,
             start_time: t0,
@@ -851,10 +991,11 @@ impl Simulation {
             }
             TaskProvider::External { .. } => {}
         }
+        let learned_in_force = self.learning.as_ref().is_some_and(|l| l.in_force);
         if let Some(TaskProvider::Fourier {
             params: old,
             phase0,
-        }) = &mut self.reference_tasks
+        }) = self.reference_tasks.as_mut().filter(|_| !learned_in_force)
         {
             let phase = cycle_frequency(old) * t + *phase0;
             *phase0 = phase - cycle_frequency(&params.task) * t;
@@ -862,7 +1003,10 @@ impl Simulation {
         }
         self.params = params;
         self.ergo_model = ergo_model;
-        if motion_changed && self.reference_tasks.is_some() {
+        if let Some(l) = self.learning.as_mut() {
+            l.learner.set_prior(120.0 / params.task.stroke_rate);
+        }
+        if motion_changed && self.reference_tasks.is_some() && !learned_in_force {
             // External: the reference technique changed; the motion follows it from the next
             // node on
             self.refresh_cache();
@@ -913,6 +1057,12 @@ impl Simulation {
             TaskSource::External => {}
         }
         self.history.push(t, &self.inputs.value);
+        if let Some(l) = self.learning.as_mut() {
+            l.learner.push(t, &self.inputs.value);
+            if t >= l.next_detect {
+                self.learn(t);
+            }
+        }
         let mut d1 = [0.0; 7];
         let mut d2 = [0.0; 7];
         for k in 0..7 {
@@ -1020,6 +1170,152 @@ impl Simulation {
         Ok(info)
     }
 
+    /// External source with `ik.externalReference` = 1, at the detection time `t` of the
+    /// schedule: looks for the inputs' cycle and, when they repeat, makes the learned tasks the
+    /// reference, blended in from the reference in force over one period (`docs/MODEL.md`,
+    /// "The cycle learned from the inputs"). The next detection comes one period later (a
+    /// quarter of the prior period while no cycle is known); no switch starts while a blend
+    /// runs.
+    fn learn(&mut self, t: f64) {
+        let Some(l) = self.learning.as_mut() else {
+            return;
+        };
+        let status = l.learner.detect(&self.params.task);
+        let prior = l.learner.t_min() * crate::inverse_kinematics::input_cycle::PRIOR_SPAN;
+        if let Some(b) = &l.blend {
+            if t < b.t1 {
+                l.next_detect = b.t1;
+                return;
+            }
+            l.blend = None;
+        }
+        let found = match (status, l.learner.last()) {
+            (CycleStatus::Repeating, Some(c)) => *c,
+            _ => {
+                l.next_detect = t + 0.25 * prior;
+                return;
+            }
+        };
+        let (tasks, phase0) = canonical_phase(found.tasks, found.phase0());
+        let new = TaskProvider::Fourier {
+            params: tasks,
+            phase0,
+        };
+        let Some(old) = self.reference_tasks.clone() else {
+            return;
+        };
+        let keep_cycle = l.in_force
+            && matches!(&old, TaskProvider::Fourier { params, .. } if tasks_close(params, &tasks));
+        if keep_cycle {
+            // the same technique: its solution serves, only the phase and the rate follow
+            if let TaskProvider::Fourier { params, .. } = &old {
+                let mut same = *params;
+                same.stroke_rate = tasks.stroke_rate;
+                self.reference_tasks = Some(TaskProvider::Fourier {
+                    params: same,
+                    phase0,
+                });
+            }
+            l.blend = Some(BlendState {
+                from: old,
+                own_cycle: false,
+                t0: t,
+                t1: t,
+            });
+            self.set_blend_length(t, found.period);
+            return;
+        }
+        // another technique: the solution in force becomes the previous one, and the new one
+        // is resolved into the other storage
+        std::mem::swap(&mut self.cycle, &mut l.previous);
+        std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
+        let failure_before = self.cycle_failure;
+        self.reference_tasks = Some(new);
+        self.refresh_cache();
+        let l = self.learning.as_mut().expect("learning");
+        if self.cycle.is_valid() {
+            l.in_force = true;
+            l.blend = Some(BlendState {
+                from: old,
+                own_cycle: true,
+                t0: t,
+                t1: t,
+            });
+            self.set_blend_length(t, found.period);
+        } else {
+            // the learned tasks could not be resolved: the reference in force stays (the
+            // fallback warning of refresh_cache is reported)
+            std::mem::swap(&mut self.cycle, &mut l.previous);
+            std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
+            self.reference_tasks = Some(old);
+            self.cycle_failure = failure_before;
+        }
+    }
+
+    /// The length of the blend that starts at `t` ([`BLEND_ACCELERATION`]): from the largest
+    /// difference of the two references over the next period (256 instants), within a quarter
+    /// and one period; the next detection at its end.
+    fn set_blend_length(&mut self, t: f64, period: f64) {
+        let mut delta: f64 = 0.0;
+        let n = crate::inverse_kinematics::whole_cycle::N_CYCLE;
+        for i in 0..n {
+            let ti = t + period * i as f64 / n as f64;
+            let (Some(a), Some(b)) = (self.unblended_reference(ti), self.previous_reference(ti))
+            else {
+                continue;
+            };
+            for k in 0..crate::multibody::model::NQ {
+                delta = delta.max((a.q[k][0] - b.q[k][0]).abs());
+            }
+        }
+        let d = (5.77 * delta / BLEND_ACCELERATION)
+            .sqrt()
+            .clamp(0.25 * period, period);
+        let l = self.learning.as_mut().expect("learning");
+        if let Some(b) = l.blend.as_mut() {
+            b.t1 = t + d;
+        }
+        l.next_detect = t + d.max(period);
+    }
+
+    /// The reference of the technique in force at `t`, without a blend.
+    fn unblended_reference(&self, t: f64) -> Option<Reference> {
+        let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
+        let (beta, omega) = periodic.phase(t)?;
+        self.cycle
+            .is_valid()
+            .then(|| self.cycle.reference(beta, omega))
+    }
+
+    /// The reference of the previous technique at `t`, while a blend from it runs.
+    fn previous_reference(&self, t: f64) -> Option<Reference> {
+        let l = self.learning.as_ref()?;
+        let b = l.blend.as_ref()?;
+        let from = if b.own_cycle {
+            &l.previous
+        } else {
+            &self.cycle
+        };
+        let (beta, omega) = b.from.phase(t)?;
+        from.is_valid().then(|| from.reference(beta, omega))
+    }
+
+    /// The reference pose the instant solver follows at `t`: the whole-cycle solution in force
+    /// at the reference technique's phase, blended from the previous one while a blend runs.
+    fn current_reference(&self, t: f64) -> Option<Reference> {
+        let r = self.unblended_reference(t)?;
+        let Some(b) = self.learning.as_ref().and_then(|l| l.blend.as_ref()) else {
+            return Some(r);
+        };
+        if t >= b.t1 {
+            return Some(r);
+        }
+        let Some(r0) = self.previous_reference(t) else {
+            return Some(r);
+        };
+        Some(blend_reference(&r0, &r, smoothstep(t, b.t0, b.t1)))
+    }
+
     /// Brings the whole-cycle solution and the motion cache up to the tasks in force.
     ///
     /// With `ik.resolution` = 1 and periodic tasks (Fourier or Table) the whole cycle is resolved
@@ -1106,6 +1402,16 @@ impl Simulation {
         self.cycle_failure
     }
 
+    /// External source with `ik.externalReference` = 1: the period [s] of the learned
+    /// reference in force (`None` while the parameters' technique is the reference).
+    pub fn learned_period(&self) -> Option<f64> {
+        self.learning.as_ref().filter(|l| l.in_force)?;
+        match &self.reference_tasks {
+            Some(TaskProvider::Fourier { params, .. }) => Some(120.0 / params.stroke_rate),
+            _ => None,
+        }
+    }
+
     /// The whole-cycle solution the motion follows, when there is one.
     pub fn whole_cycle(&self) -> Option<&WholeCycle> {
         self.cycle.is_valid().then_some(&self.cycle)
@@ -1136,11 +1442,7 @@ impl Simulation {
             s.record_accelerations(&k);
             return Ok((k, node, m));
         }
-        let periodic = self.reference_tasks.as_ref().unwrap_or(&self.provider);
-        let reference = match periodic.phase(t) {
-            Some((beta, omega)) if self.cycle.is_valid() => Some(self.cycle.reference(beta, omega)),
-            _ => None,
-        };
+        let reference = self.current_reference(t);
         self.ik.set_reference(reference);
         let mut k = self.ik.solve(&self.model, &tk)?;
         if reference.is_some() {
@@ -1338,6 +1640,12 @@ impl Simulation {
             initial_response: self.initial_response,
             me_armed: self.me_armed,
             reference_tasks: self.reference_tasks.clone(),
+            learned: self.learning.as_ref().map(|l| LearnedState {
+                learner: l.learner.clone(),
+                next_detect: l.next_detect,
+                blend: l.blend.clone(),
+                in_force: l.in_force,
+            }),
         }
     }
 
@@ -1383,6 +1691,32 @@ impl Simulation {
         self.me_armed = s.me_armed;
         if s.reference_tasks.is_some() {
             self.reference_tasks = s.reference_tasks.clone();
+        }
+        if let (Some(l), Some(ls)) = (self.learning.as_mut(), &s.learned) {
+            l.learner = ls.learner.clone();
+            l.learner.after_deserialize();
+            l.next_detect = ls.next_detect;
+            l.blend = ls.blend.clone();
+            l.in_force = ls.in_force;
+            // the whole-cycle solutions are functions of their tasks: solved again (the
+            // previous one only while a blend needs it)
+            if let Some(BlendState {
+                from,
+                own_cycle: true,
+                ..
+            }) = ls.blend.clone()
+            {
+                std::mem::swap(&mut self.cycle, &mut l.previous);
+                std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
+                let current = self.reference_tasks.replace(from);
+                self.refresh_cache();
+                self.reference_tasks = current;
+                let l = self.learning.as_mut().expect("learning");
+                std::mem::swap(&mut self.cycle, &mut l.previous);
+                std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
+            }
+            self.refresh_cache();
+            self.ik.set_warm_start(s.warm);
         }
         self.me_motion = None;
         self.generation = next_generation();

@@ -23,8 +23,9 @@ use super::{
 };
 use crate::outputs::{Outputs, POINT_NAMES};
 use crate::params::{
-    ContactModel, CordReference, CycleCriterion, PaddleJunction, Params, Resolution, RopeModel,
-    TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, MAX_HARMONICS, N_HIGHER, TASK_NAMES,
+    ContactModel, CordReference, CycleCriterion, ExternalReference, PaddleJunction, Params,
+    Resolution, RopeModel, TaskSource, IK_WEIGHT_JOINTS, JOINT_NAMES, MAX_HARMONICS, N_HIGHER,
+    TASK_NAMES,
 };
 
 /// The accessor pair of a Real parameter and the index passed to it.
@@ -508,6 +509,7 @@ fn inverse_kinematics(b: &mut Builder) {
     b.real(P, "ik.wholeCycle.boundBarrier", "", FIXED, GE0, field!(ik.bound_barrier), "Weight tau of the whole-cycle hard range barrier tau sum -ln(1 - x^2), x the joint's place in its range from -1 to 1: the joint ranges are hard bounds of the whole-cycle problem (0: off)");
     b.int(P, "ik.wholeCycle.criterion", FIXED, (0, Some(1)), |p, _| p.ik.cycle_criterion.code(), |p, _, v| { p.ik.cycle_criterion = CycleCriterion::from_code(v).ok_or("must be 0 (range criterion) or 1 (minimum acceleration)")?; Ok(()) }, "Criterion of the whole-cycle problem: 0 the range criterion H plus the smoothing term (the default), 1 minimum phase acceleration (the smoothing term with mu >= 1, H weighted 0.01)");
     b.boolean(P, "task.followAthlete", |p, _| p.task.follow_athlete, |p, _, v| p.task.follow_athlete = v, "Fourier and Table tasks are the reference athlete's (1.80 m, male) and follow this athlete: the cycle's mean paddle position in T is scaled by the ratio of the arm lengths (upper arm + forearm + hand); amplitudes and angles unchanged (false: the tasks in absolute metres, the paper's; set it false for tasks measured on the athlete)");
+    b.int(P, "ik.externalReference", FIXED, (0, Some(1)), |p, _| p.ik.external_reference.code(), |p, _, v| { p.ik.external_reference = ExternalReference::from_code(v).ok_or("must be 0 (the parameters' technique) or 1 (the cycle learned from the inputs)")?; Ok(()) }, "External tasks (task.source = 1) with ik.resolution = 1: the technique whose whole-cycle solution the motion follows, as the pose closest to it on the inputs' task manifold: 0 the parameters' (task.*, task.strokeRate), 1 the cycle the inputs paddle, learned from them cycle by cycle (period from the signals, Fourier tasks of the last period, resolved over the whole cycle, blended in over one period; the parameters' technique until a cycle is known and while the inputs do not repeat)");
 }
 
 /// Bungee, rail friction, return cord, air brake and ropes (1400).

@@ -37,6 +37,7 @@ mod fmi3_model_description;
 mod ik;
 mod junction;
 mod kinematics;
+mod learned_reference;
 mod model_exchange;
 mod motion_cache;
 mod no_alloc;
