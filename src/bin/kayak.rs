@@ -525,17 +525,21 @@ fn study_config(name: &str, p: Params) -> Result<Params, String> {
         "paper" => p = p.paper(),
         "min-acceleration" => p.ik.cycle_criterion = CycleCriterion::MinimumAcceleration,
         // the External source fed the variation's tasks, with the default technique (at the
-        // variation's stroke rate) as its reference, or resolved pointwise
-        "external" | "external-pointwise" => {
+        // variation's stroke rate) as its reference, resolved pointwise, or with the
+        // reference learned from the inputs (ik.externalReference = 1)
+        "external" | "external-pointwise" | "external-learned" => {
             p.task.coefficients = Params::default().task.coefficients;
             if name == "external-pointwise" {
                 p.ik.resolution = Resolution::Pointwise;
+            }
+            if name == "external-learned" {
+                p.ik.external_reference = kayak_ergometer::params::ExternalReference::Learned;
             }
         }
         other => {
             return Err(format!(
                 "--configs: unknown configuration '{other}' (default, pointwise, paper, \
-                 min-acceleration, external, external-pointwise)"
+                 min-acceleration, external, external-pointwise, external-learned)"
             ))
         }
     }
