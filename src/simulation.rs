@@ -81,13 +81,17 @@ pub const WARN_CYCLE_FALLBACK: u32 = 64;
 /// default technique and the tasks): the motion solves the tasks on another branch.
 pub const WARN_CYCLE_BRANCH: u32 = 128;
 
+/// Warning bit: the whole-cycle resolution of the tasks learned from the inputs failed; the
+/// motion keeps following the reference in force (`ik.externalReference` = 1).
+pub const WARN_LEARNED_CYCLE: u32 = 512;
+
 /// Warning bit: a joint acceleration went above
 /// [`crate::inverse_kinematics::paddler::JOINT_ACC_ARTEFACT`] in this step (an artefact of the
 /// motion's resolution; `diagnostics.ikArtefacts`).
 pub const WARN_IK_ARTEFACT: u32 = 256;
 
 /// Human-readable text of each warning bit.
-pub const WARNING_TEXT: [(u32, &str); 9] = [
+pub const WARNING_TEXT: [(u32, &str); 10] = [
     (
         WARN_TASK_UNREACHABLE,
         "the kinematic task is unreachable: closest pose used, see diagnostics.taskResidual",
@@ -120,6 +124,10 @@ pub const WARNING_TEXT: [(u32, &str); 9] = [
     (
         WARN_IK_ARTEFACT,
         "a joint acceleration went above 300 rad/s², which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)",
+    ),
+    (
+        WARN_LEARNED_CYCLE,
+        "the whole-cycle resolution of the tasks learned from the inputs failed: the motion keeps following the reference in force",
     ),
 ];
 
@@ -364,6 +372,19 @@ pub struct LearnedState {
     pub blend: Option<BlendState>,
     /// Whether the reference in force is a learned one.
     pub in_force: bool,
+    /// The nodes and statistics of the learned solution in force (a homotopy from the
+    /// previous solution made it: it is carried, not solved again).
+    #[serde(default)]
+    pub nodes: Vec<[f64; crate::multibody::model::NQ]>,
+    /// Their statistics.
+    #[serde(default)]
+    pub stats: Option<crate::inverse_kinematics::whole_cycle::CycleStats>,
+    /// The previous solution's nodes and statistics while a blend from it needs them.
+    #[serde(default)]
+    pub previous_nodes: Vec<[f64; crate::multibody::model::NQ]>,
+    /// Their statistics.
+    #[serde(default)]
+    pub previous_stats: Option<crate::inverse_kinematics::whole_cycle::CycleStats>,
 }
 
 /// A blend from the previous reference technique to the one in force over [t0, t1]: the
@@ -1226,14 +1247,24 @@ impl Simulation {
             return;
         }
         // another technique: the solution in force becomes the previous one, and the new one
-        // is resolved into the other storage
+        // is resolved into the other storage, from the solution in force
         std::mem::swap(&mut self.cycle, &mut l.previous);
         std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
-        let failure_before = self.cycle_failure;
-        self.reference_tasks = Some(new);
-        self.refresh_cache();
-        let l = self.learning.as_mut().expect("learning");
-        if self.cycle.is_valid() {
+        let warm = *self.ik.warm_start();
+        let result = self
+            .cycle
+            .resolve_from(&self.model, &mut self.ik, &l.previous, &|b| {
+                new.phase_tasks(b).unwrap_or_default()
+            });
+        self.ik.set_reference(None);
+        self.ik.set_warm_start(warm);
+        if let Ok(stats) = result {
+            if stats.branch_changes > 0 {
+                self.pending_warnings |= WARN_CYCLE_BRANCH;
+            }
+            self.cycle_key = CycleKey::of(&new);
+            self.reference_tasks = Some(new);
+            let l = self.learning.as_mut().expect("learning");
             l.in_force = true;
             l.blend = Some(BlendState {
                 from: old,
@@ -1243,12 +1274,11 @@ impl Simulation {
             });
             self.set_blend_length(t, found.period);
         } else {
-            // the learned tasks could not be resolved: the reference in force stays (the
-            // fallback warning of refresh_cache is reported)
+            // the learned tasks could not be resolved: the reference in force stays
+            let l = self.learning.as_mut().expect("learning");
             std::mem::swap(&mut self.cycle, &mut l.previous);
             std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
-            self.reference_tasks = Some(old);
-            self.cycle_failure = failure_before;
+            self.pending_warnings |= WARN_LEARNED_CYCLE;
         }
     }
 
@@ -1640,11 +1670,32 @@ impl Simulation {
             initial_response: self.initial_response,
             me_armed: self.me_armed,
             reference_tasks: self.reference_tasks.clone(),
-            learned: self.learning.as_ref().map(|l| LearnedState {
-                learner: l.learner.clone(),
-                next_detect: l.next_detect,
-                blend: l.blend.clone(),
-                in_force: l.in_force,
+            learned: self.learning.as_ref().map(|l| {
+                let nodes = |c: &WholeCycle| -> Vec<[f64; crate::multibody::model::NQ]> {
+                    c.nodes().iter().map(|q| (*q).into()).collect()
+                };
+                let previous = l
+                    .blend
+                    .as_ref()
+                    .is_some_and(|b| b.own_cycle && l.previous.is_valid());
+                LearnedState {
+                    learner: l.learner.clone(),
+                    next_detect: l.next_detect,
+                    blend: l.blend.clone(),
+                    in_force: l.in_force,
+                    nodes: if l.in_force {
+                        nodes(&self.cycle)
+                    } else {
+                        Vec::new()
+                    },
+                    stats: l.in_force.then(|| *self.cycle.stats()),
+                    previous_nodes: if previous {
+                        nodes(&l.previous)
+                    } else {
+                        Vec::new()
+                    },
+                    previous_stats: previous.then(|| *l.previous.stats()),
+                }
             }),
         }
     }
@@ -1698,24 +1749,33 @@ impl Simulation {
             l.next_detect = ls.next_detect;
             l.blend = ls.blend.clone();
             l.in_force = ls.in_force;
-            // the whole-cycle solutions are functions of their tasks: solved again (the
-            // previous one only while a blend needs it)
+            // the solutions the blend and the reference use, as they were
+            let restore = |c: &mut WholeCycle,
+                           nodes: &[[f64; crate::multibody::model::NQ]],
+                           stats: Option<crate::inverse_kinematics::whole_cycle::CycleStats>,
+                           tasks: &TaskProvider| {
+                let q: Vec<VecQ> = nodes.iter().map(|a| VecQ::from(*a)).collect();
+                c.restore_solution(&q, stats.unwrap_or_default(), &|b| {
+                    tasks.phase_tasks(b).unwrap_or_default()
+                });
+            };
             if let Some(BlendState {
                 from,
                 own_cycle: true,
                 ..
-            }) = ls.blend.clone()
+            }) = &ls.blend
             {
-                std::mem::swap(&mut self.cycle, &mut l.previous);
-                std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
-                let current = self.reference_tasks.replace(from);
-                self.refresh_cache();
-                self.reference_tasks = current;
-                let l = self.learning.as_mut().expect("learning");
-                std::mem::swap(&mut self.cycle, &mut l.previous);
-                std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
+                restore(&mut l.previous, &ls.previous_nodes, ls.previous_stats, from);
+                l.previous_key = CycleKey::of(from);
             }
-            self.refresh_cache();
+            if ls.in_force {
+                if let Some(tasks) = &self.reference_tasks {
+                    restore(&mut self.cycle, &ls.nodes, ls.stats, tasks);
+                    self.cycle_key = CycleKey::of(tasks);
+                }
+            } else {
+                self.refresh_cache();
+            }
             self.ik.set_warm_start(s.warm);
         }
         self.me_motion = None;

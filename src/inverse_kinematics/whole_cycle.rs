@@ -53,6 +53,7 @@
 //! the tasks triggers) allocates nothing.
 
 use nalgebra::{Cholesky, SMatrix, SVector, SymmetricEigen};
+use serde::{Deserialize, Serialize};
 
 use crate::inverse_kinematics::solver::{
     IkSolver, MatTU, Reference, VecT, VecU, BASIC, FREE, NT, NU, UPPER,
@@ -146,7 +147,7 @@ impl std::fmt::Display for Failure {
 }
 
 /// Statistics of the last resolution.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct CycleStats {
     /// Newton iterations, all homotopy steps together.
     pub newton_iterations: usize,
@@ -306,6 +307,8 @@ pub struct WholeCycle {
     start_valid: bool,
     tasks: Vec<Tasks>,
     start_tasks: Vec<Tasks>,
+    /// The tasks the homotopy starts from (the start tasks, or another solution's tasks).
+    from_tasks: Vec<Tasks>,
     target_tasks: Vec<Tasks>,
     z: Vec<MatZ>,
     rg: Vec<Vec4>,
@@ -361,6 +364,7 @@ impl WholeCycle {
             start_valid: false,
             tasks: tasks(),
             start_tasks: tasks(),
+            from_tasks: tasks(),
             target_tasks: tasks(),
             z: vec![MatZ::zeros(); N_CYCLE],
             rg: vec![Vec4::zeros(); N_CYCLE],
@@ -438,22 +442,90 @@ impl WholeCycle {
             self.start_valid = true;
         }
         self.q.copy_from_slice(&self.start);
+        self.from_tasks.copy_from_slice(&self.start_tasks);
         let same = self
             .start_tasks
             .iter()
             .zip(&self.target_tasks)
             .all(|(a, b)| a.x == b.x);
-        let mut s = 0.0;
-        let mut ds = if same {
+        let ds = if same {
             1.0
         } else {
             1.0 / HOMOTOPY_STEPS as f64
         };
+        self.homotopy(model, ik, ds)?;
+        self.finish(model, ik)
+    }
+
+    /// Resolves the whole cycle for the target tasks `target(β)` from the solution `from`
+    /// holds (of its own target tasks): the homotopy of the module header from `from`'s tasks
+    /// and nodes, a single step first (halved as needed), so that a small change of the tasks
+    /// costs a few Newton iterations. The start solution of [`WholeCycle::resolve`] is neither
+    /// used nor changed. The IK solver's warm start and reference are consumed. No allocation.
+    pub fn resolve_from(
+        &mut self,
+        model: &Model,
+        ik: &mut IkSolver,
+        from: &WholeCycle,
+        target: &dyn Fn(f64) -> Tasks,
+    ) -> Result<CycleStats, Failure> {
+        if !from.valid {
+            return Err(Failure::Start);
+        }
+        self.valid = false;
+        self.stats = CycleStats::default();
+        self.smooth_k.fill(self.smooth);
+        ik.set_reference(None);
+        ik.clear_warm_start();
+        let h = 2.0 * std::f64::consts::PI / N_CYCLE as f64;
+        for k in 0..N_CYCLE {
+            self.target_tasks[k] = target(k as f64 * h);
+        }
+        self.q.copy_from_slice(&from.q);
+        self.from_tasks.copy_from_slice(&from.target_tasks);
+        self.homotopy(model, ik, 1.0)?;
+        self.finish(model, ik)
+    }
+
+    /// The nodes of the solution (for a saved state; [`WholeCycle::restore_solution`]).
+    pub fn nodes(&self) -> &[VecQ] {
+        &self.q
+    }
+
+    /// Installs a solution saved from [`WholeCycle::nodes`] and [`WholeCycle::stats`], with the
+    /// target tasks `target(β)` it was solved for: the spline is rebuilt from the nodes (the
+    /// same bits as the solution's), nothing is solved. A node count other than
+    /// [`N_CYCLE`] leaves the solution invalid.
+    pub fn restore_solution(
+        &mut self,
+        nodes: &[VecQ],
+        stats: CycleStats,
+        target: &dyn Fn(f64) -> Tasks,
+    ) {
+        self.valid = false;
+        if nodes.len() != N_CYCLE {
+            return;
+        }
+        let h = 2.0 * std::f64::consts::PI / N_CYCLE as f64;
+        for k in 0..N_CYCLE {
+            self.target_tasks[k] = target(k as f64 * h);
+        }
+        self.q.copy_from_slice(nodes);
+        self.stats = stats;
+        self.build_spline();
+        self.valid = true;
+    }
+
+    /// The homotopy from `from_tasks` (at the nodes in `q`) to `target_tasks`, first step
+    /// `ds` (module header).
+    fn homotopy(&mut self, model: &Model, ik: &mut IkSolver, ds: f64) -> Result<(), Failure> {
+        let mut s = 0.0;
+        let mut ds = ds;
         while s < 1.0 {
             let s1 = (s + ds).min(1.0);
             self.saved.copy_from_slice(&self.q);
             for k in 0..N_CYCLE {
-                self.tasks[k] = blend(&self.start_tasks[k], &self.target_tasks[k], s1);
+                self.tasks[k] = blend(&self.from_tasks[k], &self.target_tasks[k], s1);
             }
             self.stats.homotopy_steps += 1;
             let ok = self.project_all(model, ik) && self.newton(model, ik, MAX_NEWTON).is_ok();
@@ -489,6 +561,12 @@ impl WholeCycle {
             self.q.copy_from_slice(&self.saved);
             ds *= 0.5;
         }
+        Ok(())
+    }
+
+    /// After the homotopy: the adaptive smoothing, the checks (no jump between neighbouring
+    /// nodes), the statistics and the spline.
+    fn finish(&mut self, model: &Model, ik: &mut IkSolver) -> Result<CycleStats, Failure> {
         self.adapt_smoothing(model, ik);
         // the solution: no jump between neighbouring nodes, a minimum, its spline
         let step = (0..N_CYCLE)

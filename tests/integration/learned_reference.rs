@@ -189,3 +189,110 @@ fn before_a_cycle_is_known_and_without_learning_the_parameters_technique_is_the_
     }
     assert!(a.learned_period().is_none());
 }
+
+#[test]
+fn a_stroke_rate_ramp_and_a_drifting_technique_are_followed_period_by_period() {
+    // 86 -> 98 strokes/min over 12 s (the phase the integral of the rate, the derivatives
+    // exact), the technique's amplitudes drifting by 4 % meanwhile: learned again period by
+    // period, every switch blended: no branch jump after the first switch, and once the first
+    // blend is over (it carries, while its weight is small, the snaps of the parameters'
+    // technique as the reference: measured 2 in its first 0.16 s) no artefact, and joint
+    // accelerations of paddling
+    let base = technique(92.0);
+    let unit = TaskParams {
+        stroke_rate: 120.0 / (2.0 * std::f64::consts::PI),
+        ..base
+    };
+    let omega = |t: f64| 2.0 * std::f64::consts::PI * (86.0 + 12.0 * (t / 12.0).min(1.0)) / 120.0;
+    let d_omega = |t: f64| {
+        if t < 12.0 {
+            2.0 * std::f64::consts::PI * 1.0 / 120.0
+        } else {
+            0.0
+        }
+    };
+    let beta = |t: f64| {
+        let w0 = 2.0 * std::f64::consts::PI * 86.0 / 120.0;
+        let tt = t.min(12.0);
+        w0 * tt + 0.5 * d_omega(0.0) * tt * tt + omega(12.0) * (t - tt)
+    };
+    let at = |t: f64| {
+        let mut p = unit;
+        let f = 1.0 + 0.04 * (t / 12.0).min(1.0);
+        for c in p.coefficients.iter_mut() {
+            for v in c[1..].iter_mut() {
+                *v *= f;
+            }
+        }
+        // x(β(t)) with ẋ = x′ β̇ and ẍ = x″ β̇² + x′ β̈ (the drift's own rate is negligible:
+        // 4 % over 12 s)
+        let x = fourier(&p, beta(t));
+        let (w, dw) = (omega(t), d_omega(t));
+        let mut i = TaskInputs::default();
+        for k in 0..7 {
+            let j = x.x[k];
+            i.value[k] = j.v;
+            i.d1[k] = j.d * w;
+            i.d2[k] = j.dd * w * w + j.d * dw;
+            i.has_d1[k] = true;
+            i.has_d2[k] = true;
+        }
+        i
+    };
+    let mut e = Simulation::new(external_learned(), 0.0, Some(&at(0.0))).unwrap();
+    let mut first = None;
+    let (mut acc, mut periods) = (0.0f64, Vec::new());
+    let (mut jumps0, mut artefacts0) = (0, 0);
+    let mut longest_after: f64 = 0.0;
+    let mut last_artefacts = 0;
+    let mut artefacts1 = None;
+    for _ in 0..14000 {
+        e.set_inputs(&at(e.time())).unwrap();
+        let clock = std::time::Instant::now();
+        e.step(1e-3).unwrap();
+        let dt = clock.elapsed().as_secs_f64();
+        let o = *e.outputs();
+        if o.ik_artefacts != last_artefacts {
+            last_artefacts = o.ik_artefacts;
+            println!("artefact {last_artefacts} at t = {:.3} s", e.time());
+        }
+        if let Some(p) = e.learned_period() {
+            if first.is_none() {
+                first = Some(e.time());
+                jumps0 = o.ik_jumps;
+                artefacts0 = o.ik_artefacts;
+            } else if e.time() > first.unwrap() + 1.4 {
+                longest_after = longest_after.max(dt);
+                acc = o.joint_acceleration.iter().fold(acc, |m, a| m.max(a.abs()));
+                if artefacts1.is_none() {
+                    artefacts1 = Some(o.ik_artefacts);
+                }
+            }
+            if periods.last() != Some(&p) {
+                periods.push(p);
+            }
+        }
+    }
+    let t0 = first.expect("a cycle is learned");
+    println!(
+        "first learned at {t0:.2} s; {} periods followed, {:.4} .. {:.4} s; largest joint \
+         acceleration after the first blend {acc:.1} rad/s²; longest step after it {:.1} ms (not \
+         asserted)",
+        periods.len(),
+        periods[0],
+        periods[periods.len() - 1],
+        longest_after * 1e3
+    );
+    assert!(periods.len() >= 3, "{periods:?}");
+    // the rate at the end is 98 /min: the last period learned is that of the signals
+    let last = periods[periods.len() - 1];
+    assert!((last - 120.0 / 98.0).abs() < 0.01 * last, "{last}");
+    assert_eq!(e.outputs().ik_jumps, jumps0);
+    println!(
+        "artefacts after the first switch: {}, after its blend: {}",
+        e.outputs().ik_artefacts - artefacts0,
+        e.outputs().ik_artefacts - artefacts1.unwrap()
+    );
+    assert_eq!(Some(e.outputs().ik_artefacts), artefacts1);
+    assert!(acc < 200.0, "{acc}");
+}

@@ -53,8 +53,8 @@ use crate::outputs::Outputs;
 use crate::params::{Params, TaskSource};
 use crate::simulation::{
     Simulation, TaskInputs, ME_NOMINALS, ME_NX, WARN_CONTACT_SINGULAR, WARN_CYCLE_BRANCH,
-    WARN_CYCLE_FALLBACK, WARN_IK_ARTEFACT, WARN_IK_JUMP, WARN_RAIL, WARN_ROPE_SLACK,
-    WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
+    WARN_CYCLE_FALLBACK, WARN_IK_ARTEFACT, WARN_IK_JUMP, WARN_LEARNED_CYCLE, WARN_RAIL,
+    WARN_ROPE_SLACK, WARN_SEAT_LIFT, WARN_TASK_UNREACHABLE,
 };
 use crate::variables::{self, Access, Causality, VarType, Variability};
 
