@@ -257,11 +257,12 @@ fn a_stroke_rate_ramp_and_a_drifting_technique_are_followed_period_by_period() {
             println!("artefact {last_artefacts} at t = {:.3} s", e.time());
         }
         if let Some(p) = e.learned_period() {
-            if first.is_none() {
-                first = Some(e.time());
+            let t_first = *first.get_or_insert_with(|| {
                 jumps0 = o.ik_jumps;
                 artefacts0 = o.ik_artefacts;
-            } else if e.time() > first.unwrap() + 1.4 {
+                e.time()
+            });
+            if e.time() > t_first + 1.4 {
                 longest_after = longest_after.max(dt);
                 acc = o.joint_acceleration.iter().fold(acc, |m, a| m.max(a.abs()));
                 if artefacts1.is_none() {
