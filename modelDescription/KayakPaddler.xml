@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{9cf42d95-ba6f-4c6c-ac39-b59887fd2526}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakPaddler" guid="{2d445665-2527-f236-1b6a-0f4cf1bf8b5a}" description="The paddler of the kayak ergometer (Begon &amp; Sardain) as one side of a coupled system: prescribed kinematic tasks, inverse kinematics, inverse dynamics against the trolley motion and rope forces given as inputs; outputs the paddle-tip kinematics relative to the trolley and the paddler&apos;s momentum rate" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="KayakPaddler" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1907,7 +1907,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- Index 459 -->
-    <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s^2 since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 460 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{4cf23274-e6b2-d8ff-02f7-475a055d13de}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="KayakErgometer" guid="{fd6f49b5-3fcb-5565-bc7c-af1acf532e62}" description="Paddling on a kayak ergometer with a sliding seat-footrest trolley and an air brake (Begon &amp; Sardain): prescribed kinematic tasks, inverse kinematics, trolley and air-brake dynamics with freewheel mode switches, inverse dynamics" generationTool="kayak_ergometer 0.6.0" version="0.6.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="KayakErgometer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="KayakErgometer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -2156,7 +2156,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- Index 521 -->
-    <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="diagnostics.ikArtefacts" valueReference="5705" description="Number of excursions of a joint acceleration (q1...q22) above 300 rad/s^2 since the start, whatever the task source: no paddler&apos;s joint accelerates so fast, so each is an artefact of the motion&apos;s resolution (a snapped joint), logged once per excursion" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- Index 522 -->

@@ -123,7 +123,7 @@ pub const WARNING_TEXT: [(u32, &str); 10] = [
     ),
     (
         WARN_IK_ARTEFACT,
-        "a joint acceleration went above 300 rad/s², which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)",
+        "a joint acceleration went above 300 rad/s^2, which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)",
     ),
     (
         WARN_LEARNED_CYCLE,

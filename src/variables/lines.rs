@@ -711,7 +711,7 @@ fn diagnostics(b: &mut Builder) {
     b.out_bool(P, "diagnostics.seatLift", RESPONSE, output!(seat_lift), "True while the seat's vertical force is negative (the unilateral seat would lift off)");
     b.out_int(P, "diagnostics.ikJumps", INDEP, output!(ik_jumps), "Number of inverse-kinematics branch jumps (folds) detected since the start");
     b.out_bool(P, "diagnostics.contactSingular", RESPONSE, output!(contact_singular), "True while the contact system of contact.model = 0 is singular (seat point and ankles collinear): the contact forces are then the least-squares distribution");
-    b.out_int(P, "diagnostics.ikArtefacts", INDEP, output!(ik_artefacts), "Number of excursions of a joint acceleration (q1...q22) above 300 rad/s² since the start, whatever the task source: no paddler's joint accelerates so fast, so each is an artefact of the motion's resolution (a snapped joint), logged once per excursion");
+    b.out_int(P, "diagnostics.ikArtefacts", INDEP, output!(ik_artefacts), "Number of excursions of a joint acceleration (q1...q22) above 300 rad/s^2 since the start, whatever the task source: no paddler's joint accelerates so fast, so each is an artefact of the motion's resolution (a snapped joint), logged once per excursion");
 }
 
 /// Centre-of-mass acceleration, seat moments, conditioning and contact violation (5800).

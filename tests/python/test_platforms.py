@@ -278,15 +278,18 @@ def test_the_host_runs_a_whole_session(runs, platform):
 @pytest.mark.parametrize("platform", ["linux64", "aarch64-linux", "win64"])
 def test_unloading_releases_what_the_library_holds(runs, platform):
     # per reload cycle: what the library holds once its instance is freed (its process-wide
-    # tables), and what is left of it after the unload; released, the second is a small
-    # fraction of the first (the C runtime's and Wine's loader's own bookkeeping)
+    # tables), and what is left of it after the unload. Released, the second is what the C
+    # runtime and the loader keep for themselves: 0 bytes on Linux (2.3 kB in the first
+    # cycle), 4.5 to 30 kB of Wine's process heap per cycle (measured over several runs;
+    # the heap walk sees Wine's own loader records too). Without the release all of the
+    # ~280-340 kB would stay: the bound is a third of what is held.
     cycles = [line.split() for line in runs[platform][1].splitlines() if line.startswith("RELOAD ")]
     assert len(cycles) == 3
     print(platform, " ".join(" ".join(c[1:4]) for c in cycles))
     for _, k, held, left, _ in cycles:
         held, left = int(held.split("=")[1]), int(left.split("=")[1])
         assert held > 50_000, (platform, k, held)
-        assert left < 0.1 * held, (platform, k, held, left)
+        assert left < held / 3, (platform, k, held, left)
 
 
 def test_aarch64_gives_the_same_bits_as_linux64(runs):

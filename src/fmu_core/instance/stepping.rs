@@ -153,7 +153,7 @@ impl Instance {
             (WARN_TASK_UNREACHABLE, "the kinematic task became unreachable (see diagnostics.taskResidual)"),
             (WARN_IK_JUMP, "inverse-kinematics branch jump (fold) detected (see diagnostics.ikJumps)"),
             (WARN_LEARNED_CYCLE, "the whole-cycle resolution of the tasks learned from the inputs failed: the motion keeps following the reference in force (ik.externalReference = 1)"),
-            (WARN_IK_ARTEFACT, "a joint acceleration went above 300 rad/s², which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)"),
+            (WARN_IK_ARTEFACT, "a joint acceleration went above 300 rad/s^2, which no paddler reaches: an artefact of the motion's resolution (see diagnostics.ikArtefacts)"),
             (WARN_ROPE_SLACK, "a rope went slack: a rigid rope's tension went negative (the taut-rope assumption fails) or a compliant rope carries no force (see diagnostics.ropeSlack)"),
             (WARN_SEAT_LIFT, "the seat's vertical force went negative (see diagnostics.seatLift)"),
             (WARN_RAIL, "the trolley left the rail travel"),
