@@ -1202,7 +1202,7 @@ impl Simulation {
             return;
         };
         let status = l.learner.detect(&self.params.task);
-        let prior = l.learner.t_min() * crate::inverse_kinematics::input_cycle::PRIOR_SPAN;
+        let prior = l.learner.prior();
         if let Some(b) = &l.blend {
             if t < b.t1 {
                 l.next_detect = b.t1;
@@ -1237,13 +1237,7 @@ impl Simulation {
                     phase0,
                 });
             }
-            l.blend = Some(BlendState {
-                from: old,
-                own_cycle: false,
-                t0: t,
-                t1: t,
-            });
-            self.set_blend_length(t, found.period);
+            self.start_blend(old, false, t, found.period);
             return;
         }
         // another technique: the solution in force becomes the previous one, and the new one
@@ -1264,15 +1258,8 @@ impl Simulation {
             }
             self.cycle_key = CycleKey::of(&new);
             self.reference_tasks = Some(new);
-            let l = self.learning.as_mut().expect("learning");
-            l.in_force = true;
-            l.blend = Some(BlendState {
-                from: old,
-                own_cycle: true,
-                t0: t,
-                t1: t,
-            });
-            self.set_blend_length(t, found.period);
+            self.learning.as_mut().expect("learning").in_force = true;
+            self.start_blend(old, true, t, found.period);
         } else {
             // the learned tasks could not be resolved: the reference in force stays
             let l = self.learning.as_mut().expect("learning");
@@ -1280,6 +1267,19 @@ impl Simulation {
             std::mem::swap(&mut self.cycle_key, &mut l.previous_key);
             self.pending_warnings |= WARN_LEARNED_CYCLE;
         }
+    }
+
+    /// Starts the blend from the reference technique `from` (with its own whole-cycle solution,
+    /// in the previous storage, when `own_cycle`) at `t`; its length is
+    /// [`Simulation::set_blend_length`]'s.
+    fn start_blend(&mut self, from: TaskProvider, own_cycle: bool, t: f64, period: f64) {
+        self.learning.as_mut().expect("learning").blend = Some(BlendState {
+            from,
+            own_cycle,
+            t0: t,
+            t1: t,
+        });
+        self.set_blend_length(t, period);
     }
 
     /// The length of the blend that starts at `t` ([`BLEND_ACCELERATION`]): from the largest

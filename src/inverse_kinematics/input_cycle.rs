@@ -127,6 +127,11 @@ impl InputCycle {
         self.spacing = 2.5 * self.t_max() / CAPACITY as f64;
     }
 
+    /// The prior period T0 [s].
+    pub fn prior(&self) -> f64 {
+        self.prior
+    }
+
     /// Longest period searched [s].
     pub fn t_max(&self) -> f64 {
         self.prior * PRIOR_SPAN
